@@ -2,7 +2,8 @@
 // (mixed, fixed_suction, monodisperse, polydisperse, bidisperse). Runs are named bridge/<set>/<law>[/many];
 // under each the ratio reporter prints its time as a ratio to the first run of its set (toroidal, whose code
 // this work does not touch: a load-independent yardstick measured side by side in the same process). `/many`
-// runs call evaluate_many on the whole set (the capillary network's batch call), cost reported per query. The
+// runs call evaluate_many on the whole set (the capillary network's batch call), `/pairs` runs evaluate_pairs
+// with a memo per query (the DEM step's call), cost reported per query. The
 // table law reads WETDEM_BRIDGE_TABLE if set, else generates the default table in-process first.
 #include "bridge/law.hpp"
 #include "bridge/table.hpp"
@@ -10,6 +11,7 @@
 #include "query_sets.hpp"
 #include "ratio_reporter.hpp"
 
+#include <algorithm>
 #include <benchmark/benchmark.h>
 #include <cstdio>
 #include <cstdlib>
@@ -70,6 +72,39 @@ void run_law_many(benchmark::State& state, const std::string& name, QuerySet set
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * qs.size()));
 }
 
+// evaluate_pairs over the whole set per iteration, every query a pair with its memo (as in the DEM step's
+// capillary update); time per query. drift = 0: the same gaps each time (every lookup through its memo, the
+// best case). drift > 0: each pair's gap walks a triangle of +-8 drift D_rupt over 32 iterations (a quasi-
+// static relaxation moves gaps by much less than 1e-3 D_rupt a step), so stencils change as in a DEM run.
+void run_law_pairs(benchmark::State& state, const std::string& name, QuerySet set, double drift) {
+  const auto law = make_law(name);
+  const std::vector<BridgeQuery> base = accepted(*law, set);
+  constexpr int cycle = 32;
+  std::vector<std::vector<BridgeQuery>> steps(cycle, base);
+  for (int c = 0; c < cycle; ++c)
+    for (std::size_t i = 0; i < base.size(); ++i) {
+      const BridgeQuery& q = base[i];
+      const double rupt = law->rupture_gap(q.r1, q.r2, q.suction, q.contact_angle, q.surface_tension);
+      const double tri = c < cycle / 2 ? c : cycle - c; // 0 .. 16 .. 1
+      steps[static_cast<std::size_t>(c)][i].gap = std::max(0.0, q.gap + drift * rupt * (tri - 8.0));
+    }
+  std::vector<PairMemo> memo(base.size());
+  std::vector<PairMemo*> memo_of;
+  for (auto& m : memo)
+    memo_of.push_back(&m);
+  std::vector<BridgeState> out(base.size());
+  std::size_t c = 0;
+  for (auto _ : state) {
+    law->evaluate_pairs(steps[c], out, memo_of);
+    c = c + 1 == cycle ? 0 : c + 1;
+    benchmark::DoNotOptimize(out.data());
+    benchmark::ClobberMemory();
+  }
+  state.counters["queries"] = static_cast<double>(base.size());
+  state.counters["batch"] = static_cast<double>(base.size());
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * base.size()));
+}
+
 void register_all() {
   const std::pair<const char*, QuerySet> sets[] = {{"mixed", QuerySet::mixed},
                                                    {"fixed_suction", QuerySet::fixed_suction},
@@ -81,6 +116,10 @@ void register_all() {
     benchmark::RegisterBenchmark((prefix + "toroidal").c_str(), run_law, std::string("toroidal"), set);
     benchmark::RegisterBenchmark((prefix + "table").c_str(), run_law, std::string("table"), set);
     benchmark::RegisterBenchmark((prefix + "table/many").c_str(), run_law_many, std::string("table"), set);
+    benchmark::RegisterBenchmark((prefix + "table/pairs").c_str(), run_law_pairs, std::string("table"), set,
+                                 0.0);
+    benchmark::RegisterBenchmark((prefix + "table/pairs-drift").c_str(), run_law_pairs, std::string("table"),
+                                 set, 1e-3);
     benchmark::RegisterBenchmark((prefix + "young-laplace").c_str(), run_law, std::string("young-laplace"),
                                  set);
     if (set == QuerySet::mixed)

@@ -31,6 +31,13 @@ void BridgeLaw::evaluate_many(std::span<const BridgeQuery> queries, std::span<Br
     out[k] = evaluate(queries[k]);
 }
 
+void BridgeLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<BridgeState> out,
+                               std::span<PairMemo* const> memos) const {
+  require_input(memos.size() == queries.size(), "evaluate_pairs memo count",
+                static_cast<double>(memos.size()), "must equal the number of queries");
+  evaluate_many(queries, out);
+}
+
 std::unique_ptr<BridgeLaw> make_bridge_law(std::string_view name, const BridgeLawOptions& options) {
   if (name == "toroidal") return std::make_unique<ToroidalLaw>();
   if (name == "young-laplace") return std::make_unique<YoungLaplaceLaw>();

@@ -1,6 +1,7 @@
 #pragma once
 // The liquid bridge between two spheres under suction control: the interface every bridge law implements and
 // the factory that builds a law by name. SI units throughout (m, Pa, N/m, rad, m^3, N).
+#include <cstdint>
 #include <memory>
 #include <span>
 #include <string>
@@ -22,6 +23,18 @@ struct BridgeState {
   double neck_radius = 0, rupture_gap = 0;         // m
 };
 
+// What a law may keep for one pair between calls of evaluate_pairs(): the caller holds one per pair (e.g. per
+// candidate of a Verlet list) and hands it back with that pair's next query. Only the law instance that wrote
+// it (`owner`) reads it, and it changes only the cost, never a result. The table law keeps its key (r_small,
+// r_large, Su / gamma), the rupture gap, ln k and the ratio- and suction-interpolated values of the current
+// gap stencil (`tag` = its first node): while those stay, a lookup interpolates only along the gap axis.
+struct PairMemo {
+  std::uint64_t owner = 0; // 0: empty
+  int tag = -1;
+  double key[3] = {};
+  double values[22] = {};
+};
+
 class BridgeLaw {
 public:
   virtual ~BridgeLaw() = default;
@@ -33,6 +46,10 @@ public:
   // each. The default loops over evaluate(); a law may override it to share work between queries (e.g. the
   // table's suction slice). Called by the capillary network inside its own OpenMP loop, one chunk per thread.
   virtual void evaluate_many(std::span<const BridgeQuery> queries, std::span<BridgeState> out) const;
+  // As evaluate_many, with memos[i] kept by the caller for the pair of queries[i] (not shared between threads
+  // or between pairs evaluated in one call). Bitwise the results of evaluate_many; the default ignores them.
+  virtual void evaluate_pairs(std::span<const BridgeQuery> queries, std::span<BridgeState> out,
+                              std::span<PairMemo* const> memos) const;
   // The largest gap (m) at which a stable bridge exists at this suction.
   virtual double rupture_gap(double r1, double r2, double suction, double contact_angle,
                              double surface_tension) const = 0;

@@ -9,6 +9,7 @@
 #include <atomic>
 #include <bit>
 #include <cmath>
+#include <iterator>
 #include <numbers>
 #include <string>
 
@@ -149,6 +150,7 @@ struct Query {
 };
 struct Plan {
   bool unit_ratio, exists;
+  double x;       // ln k (0 for equal spheres)
   double rupture; // SI
   Stencil sk, sw;
 };
@@ -157,36 +159,39 @@ template <class Rows>
 [[gnu::always_inline]] inline Plan plan(const BridgeTable& t, const Rows& rows, const Query& q) {
   Plan p;
   p.unit_ratio = q.k == 1.0;
-  const double x = p.unit_ratio ? 0.0 : fast_log(q.k);
-  p.rupture = q.rs * rupture_at(t, rows, p.unit_ratio, x);
+  p.x = p.unit_ratio ? 0.0 : fast_log(q.k);
+  p.rupture = q.rs * rupture_at(t, rows, p.unit_ratio, p.x);
   p.exists = !(q.gap > p.rupture);
   if (!p.exists) return p;
   p.sw = stencil(t.w, std::sqrt(1.0 - q.gap / p.rupture));
-  if (!p.unit_ratio) p.sk = stencil(t.ln_ratio, x);
+  if (!p.unit_ratio) p.sk = stencil(t.ln_ratio, p.x);
   return p;
 }
 
-// Equal spheres (k == 1 exactly) skip the ratio stencil: it would reproduce the first row exactly.
+// The 20 values (4 w nodes x all fields, from node iw0) interpolated in ratio; equal spheres (k == 1
+// exactly) skip the ratio stencil: it would reproduce the first row exactly.
 template <class Rows>
-[[gnu::always_inline]] inline BridgeState finish(const Rows& rows, const Plan& p, const Query& q) {
-  BridgeState out;
-  out.rupture_gap = p.rupture;
-  if (!p.exists) return out;
-  double buffer[5][row_values];
-  const double* along_k = rows.row(0, p.sw.first, buffer[0]);
-  if (!p.unit_ratio) {
-    const double* r0 = rows.row(p.sk.first, p.sw.first, buffer[0]);
-    const double* r1 = rows.row(p.sk.first + 1, p.sw.first, buffer[1]);
-    const double* r2 = rows.row(p.sk.first + 2, p.sw.first, buffer[2]);
-    const double* r3 = rows.row(p.sk.first + 3, p.sw.first, buffer[3]);
-    for (int j = 0; j < row_values; ++j)
-      buffer[4][j] = combine(p.sk.weight, r0[j], r1[j], r2[j], r3[j]);
-    along_k = buffer[4];
-  }
+[[gnu::always_inline]] inline const double* along_ratio(const Rows& rows, bool unit_ratio, const Stencil& sk,
+                                                        int iw0, double (&buffer)[5][row_values]) {
+  if (unit_ratio) return rows.row(0, iw0, buffer[0]);
+  const double* r0 = rows.row(sk.first, iw0, buffer[0]);
+  const double* r1 = rows.row(sk.first + 1, iw0, buffer[1]);
+  const double* r2 = rows.row(sk.first + 2, iw0, buffer[2]);
+  const double* r3 = rows.row(sk.first + 3, iw0, buffer[3]);
+  for (int j = 0; j < row_values; ++j)
+    buffer[4][j] = combine(sk.weight, r0[j], r1[j], r2[j], r3[j]);
+  return buffer[4];
+}
+
+// The last contraction (along w) of an existing bridge and its scaling to SI.
+[[gnu::always_inline]] inline BridgeState from_row(const double* along_k, const Stencil& sw, double rupture,
+                                                   const Query& q) {
   double f[nf];
   for (int i = 0; i < 4; ++i) // fields 0-3 as one vector, then field 4 (the loop of 5 is not vectorised)
-    f[i] = combine(p.sw.weight, along_k[i], along_k[nf + i], along_k[2 * nf + i], along_k[3 * nf + i]);
-  f[4] = combine(p.sw.weight, along_k[4], along_k[nf + 4], along_k[2 * nf + 4], along_k[3 * nf + 4]);
+    f[i] = combine(sw.weight, along_k[i], along_k[nf + i], along_k[2 * nf + i], along_k[3 * nf + i]);
+  f[4] = combine(sw.weight, along_k[4], along_k[nf + 4], along_k[2 * nf + 4], along_k[3 * nf + 4]);
+  BridgeState out;
+  out.rupture_gap = rupture;
   out.exists = true;
   out.volume = (f[0] * f[0]) * (f[0] * f[0]) * (q.rs * q.rs * q.rs);
   out.force = (f[1] * f[1]) * (q.gamma * q.rs);
@@ -195,6 +200,22 @@ template <class Rows>
   out.neck_radius = f[4] * q.rs;
   return out;
 }
+
+template <class Rows>
+[[gnu::always_inline]] inline BridgeState finish(const Rows& rows, const Plan& p, const Query& q) {
+  if (!p.exists) {
+    BridgeState out;
+    out.rupture_gap = p.rupture;
+    return out;
+  }
+  double buffer[5][row_values];
+  return from_row(along_ratio(rows, p.unit_ratio, p.sk, p.sw.first, buffer), p.sw, p.rupture, q);
+}
+
+// The pair memo (law.hpp PairMemo) of the table law: key {r_s, r_l, s}; values[0] the rupture gap (SI),
+// values[1] ln k, values[2..21] along_ratio() of the w stencil starting at node `tag` (-1: none held).
+constexpr int memo_rupture = 0, memo_ln_ratio = 1, memo_row = 2;
+static_assert(memo_row + row_values <= static_cast<int>(std::size(PairMemo{}.values)));
 
 // The lookups, each compiled twice where GCC targets x86-64: for AVX2 (4 doubles a vector: the direct path's
 // 3-D contraction takes half the instructions) and for the baseline, picked at load time by the CPU. Neither
@@ -212,6 +233,59 @@ WETDEM_TABLE_CLONES BridgeState direct_lookup(const BridgeTable& t, double s, co
 WETDEM_TABLE_CLONES BridgeState slice_lookup(const SuctionSlice& slice, const Query& q) {
   const SliceRows rows{&slice};
   return finish(rows, plan(*slice.table, rows, q), q);
+}
+
+// Through the pair's memo (key already matched): true with `out` set when the rupture gap decides or the w
+// stencil's first node is the memo's, false when the memo must be refilled.
+WETDEM_TABLE_CLONES bool memo_lookup(const BridgeTable& t, const PairMemo& m, const Query& q,
+                                     BridgeState& out) {
+  const double rupture = m.values[memo_rupture];
+  if (q.gap > rupture) {
+    out = BridgeState{};
+    out.rupture_gap = rupture;
+    return true;
+  }
+  const Stencil sw = stencil(t.w, std::sqrt(1.0 - q.gap / rupture));
+  if (sw.first != m.tag) return false;
+  out = from_row(m.values + memo_row, sw, rupture, q);
+  return true;
+}
+
+// Refills the memo from the rows (all of it for a new key, else the stencil's values) and looks up: the
+// operations of plan() and finish(), so bitwise their result.
+template <class Rows>
+[[gnu::always_inline]] inline BridgeState fill_memo(const BridgeTable& t, const Rows& rows, PairMemo& m,
+                                                    const Query& q, bool new_key) {
+  Plan p;
+  if (new_key) {
+    p = plan(t, rows, q);
+    m.values[memo_rupture] = p.rupture;
+    m.values[memo_ln_ratio] = p.x;
+  } else {
+    p.unit_ratio = q.k == 1.0;
+    p.x = m.values[memo_ln_ratio];
+    p.rupture = m.values[memo_rupture];
+    p.exists = !(q.gap > p.rupture);
+    if (p.exists) {
+      p.sw = stencil(t.w, std::sqrt(1.0 - q.gap / p.rupture));
+      if (!p.unit_ratio) p.sk = stencil(t.ln_ratio, p.x);
+    }
+  }
+  m.tag = -1;
+  if (!p.exists) return finish(rows, p, q);
+  double buffer[5][row_values];
+  const double* a = along_ratio(rows, p.unit_ratio, p.sk, p.sw.first, buffer);
+  std::copy(a, a + row_values, m.values + memo_row);
+  m.tag = p.sw.first;
+  return from_row(m.values + memo_row, p.sw, p.rupture, q);
+}
+WETDEM_TABLE_CLONES BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q,
+                                                     bool new_key) {
+  return fill_memo(*slice.table, SliceRows{&slice}, m, q, new_key);
+}
+WETDEM_TABLE_CLONES BridgeState fill_memo_direct(const BridgeTable& t, double s, PairMemo& m, const Query& q,
+                                                 bool new_key) {
+  return fill_memo(t, DirectRows(t, s), m, q, new_key);
 }
 
 // A block of queries: all at one slice, or all direct (suction s[i] each); results to out[index[i]].
@@ -466,6 +540,54 @@ void TableLaw::evaluate_many(std::span<const BridgeQuery> queries, std::span<Bri
     if (++block.n == block_size) flush();
   }
   flush();
+}
+
+void TableLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<BridgeState> out,
+                              std::span<PairMemo* const> memos) const {
+  require_input(out.size() == queries.size(), "evaluate_pairs output size", static_cast<double>(out.size()),
+                "must equal the number of queries");
+  require_input(memos.size() == queries.size(), "evaluate_pairs memo count",
+                static_cast<double>(memos.size()), "must equal the number of queries");
+  SliceCache& cache = *thread_cache();
+  // The checks as in evaluate_many: once per run of queries sharing suction, surface tension and angle.
+  double suction = std::nan(""), tension = std::nan(""), angle = std::nan(""), su_over_gamma = 0;
+  bool run_ok = false;
+  double run_s = std::nan("");
+  const SuctionSlice* run_slice = nullptr;
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const BridgeQuery& q = queries[i];
+    if (!(q.suction == suction && q.surface_tension == tension && q.contact_angle == angle)) {
+      suction = q.suction;
+      tension = q.surface_tension;
+      angle = q.contact_angle;
+      run_ok = common_inputs_ok(q, table_.grid.contact_angle);
+      su_over_gamma = q.suction / q.surface_tension;
+    }
+    const bool first_small = q.r1 <= q.r2;
+    const double rs = first_small ? q.r1 : q.r2, rl = first_small ? q.r2 : q.r1;
+    const double k = rl / rs, s = su_over_gamma * rs;
+    if (!(run_ok && pair_inputs_ok(q) && in_table(table_, k, s))) [[unlikely]] {
+      out[i] = evaluate(q); // throws evaluate's InputError (the same checks failed)
+      run_slice = nullptr;
+      continue;
+    }
+    const Query query{k, rs, q.gap, q.surface_tension, first_small};
+    PairMemo& m = *memos[i];
+    const bool same_key = m.owner == id_ && m.key[0] == rs && m.key[1] == rl && m.key[2] == s;
+    if (same_key && memo_lookup(table_, m, query, out[i])) continue;
+    if (!same_key) {
+      m.owner = id_;
+      m.key[0] = rs;
+      m.key[1] = rl;
+      m.key[2] = s;
+    }
+    if (!(s == run_s && run_slice)) { // as evaluate_many: a miss asks every time (its count builds the slice)
+      run_slice = cache.find(table_, id_, s);
+      run_s = s;
+    }
+    out[i] = run_slice ? fill_memo_from_slice(*run_slice, m, query, !same_key)
+                       : fill_memo_direct(table_, s, m, query, !same_key);
+  }
 }
 
 double TableLaw::rupture_gap(double r1, double r2, double suction, double contact_angle,

@@ -105,6 +105,11 @@ public:
   // share them, the thread's slice looked up once per run of queries at one s. Bitwise equal to evaluate()
   // on each query, whatever the batch split or the thread.
   void evaluate_many(std::span<const BridgeQuery> queries, std::span<BridgeState> out) const override;
+  // The DEM step's path: a pair whose radii and suction stay keeps its rupture gap and the ratio- and
+  // suction-interpolated values of its gap stencil in its memo, so while the gap stays within one w interval
+  // a lookup is the 1-D cubic in w alone. Bitwise equal to evaluate() on each query.
+  void evaluate_pairs(std::span<const BridgeQuery> queries, std::span<BridgeState> out,
+                      std::span<PairMemo* const> memos) const override;
   double rupture_gap(double r1, double r2, double suction, double contact_angle,
                      double surface_tension) const override;
   const BridgeTable& table() const { return table_; }

@@ -10,6 +10,7 @@
 #include <omp.h>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 namespace wetdem::capillary {
 
@@ -77,6 +78,8 @@ void NetworkBuilder::evaluate_and_compact(const bridge::BridgeLaw& law, std::spa
     rupture_ri_.resize(n, std::numeric_limits<double>::quiet_NaN());
     rupture_rj_.resize(n, std::numeric_limits<double>::quiet_NaN());
     rupture_.resize(n);
+    memo_.resize(n);
+    memo_of_.resize(n);
   }
   const int threads = dem::go_parallel(n) ? omp_get_max_threads() : 1;
   for (auto* v : {&share_begin_, &share_queries_, &share_bridges_})
@@ -104,10 +107,16 @@ void NetworkBuilder::evaluate_and_compact(const bridge::BridgeLaw& law, std::spa
         if (gap > last.gap * (1.0 + 1e-9)) continue; // past rupture: no bridge
       }
       queries_[lo + nq] = bridge::BridgeQuery{ri, rj, gap, suction, s.contact_angle, s.surface_tension};
+      if (rupture_filter_) memo_of_[lo + nq] = &memo_[k];
       candidate_[lo + nq++] = k;
     }
     try {
-      law.evaluate_many(std::span(queries_).subspan(lo, nq), std::span(states_).subspan(lo, nq));
+      const auto queries = std::span(std::as_const(queries_)).subspan(lo, nq);
+      const auto states = std::span(states_).subspan(lo, nq);
+      if (rupture_filter_)
+        law.evaluate_pairs(queries, states, std::span(std::as_const(memo_of_)).subspan(lo, nq));
+      else
+        law.evaluate_many(queries, states);
     } catch (...) {
       // The error path only: find the share's first failing query one by one.
       std::size_t k_fail = candidate_[lo];

@@ -44,6 +44,8 @@ private:
   std::vector<bridge::BridgeQuery> queries_; // per thread share: its queries first, in candidate order
   std::vector<bridge::BridgeState> states_;  // the law's answers, same positions
   std::vector<std::size_t> candidate_;       // the candidate of each query
+  std::vector<bridge::PairMemo> memo_;       // with the rupture filter: per candidate index
+  std::vector<bridge::PairMemo*> memo_of_;   // the memo of each query, same positions as queries_
   std::vector<std::size_t> share_begin_, share_queries_, share_bridges_; // per thread
   // Rupture filter: per candidate, the radii its rupture gap was computed for, and the gap.
   std::vector<double> rupture_ri_, rupture_rj_, rupture_;

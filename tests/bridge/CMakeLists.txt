@@ -1,5 +1,5 @@
 wetdem_add_catch_test(test_bridge LABELS unit
-  SOURCES test_toroidal.cpp test_young_laplace.cpp test_table.cpp test_regression.cpp test_extremes.cpp test_yade_tables.cpp test_properties.cpp test_fast_math.cpp test_table_batch.cpp
+  SOURCES test_toroidal.cpp test_young_laplace.cpp test_table.cpp test_regression.cpp test_extremes.cpp test_yade_tables.cpp test_properties.cpp test_fast_math.cpp test_table_batch.cpp test_table_memo.cpp
   LIBS GSL::gsl OpenMP::OpenMP_CXX hdf5::hdf5)
 
 # CLI contract of `wetdem bridge` and `wetdem bridge-table` (exit codes, JSON keys, messages naming the option).
