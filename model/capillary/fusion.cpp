@@ -42,12 +42,19 @@ namespace {
 // (cos decreases on [0, pi]), decided without a transcendental call per pair of bridges; within 1e-12 of the
 // boundary, where the two forms may round differently (caps that exactly touch, as in a lattice at its
 // critical angle), the acos form decides.
-bool caps_meet(double dot, double da, double dc, double cos_da, double sin_da, double cos_dc, double sin_dc) {
-  if (da + dc >= std::numbers::pi) return true;
-  const double c = std::clamp(dot, -1.0, 1.0);
-  const double margin = c - (cos_da * cos_dc - sin_da * sin_dc);
-  if (std::abs(margin) > 1e-12) return margin > 0.0;
-  return std::acos(c) <= da + dc;
+// The rare cases (caps at the boundary within 1e-12, or half-angles summing to pi or more) out of line.
+[[gnu::noinline]] int caps_meet_exactly(double dot, double da, double dc) {
+  if (da + dc >= std::numbers::pi) return 1;
+  return std::acos(std::clamp(dot, -1.0, 1.0)) <= da + dc ? 1 : 0;
+}
+// 1 if the caps meet, else 0: the common case without a data-dependent branch (the outcome of a pair is
+// random in a random packing; a mispredicted branch per pair costed more than the test).
+inline int caps_meet(double dot, double da, double dc, double cos_da, double sin_da, double cos_dc,
+                     double sin_dc) {
+  const double margin = std::clamp(dot, -1.0, 1.0) - (cos_da * cos_dc - sin_da * sin_dc);
+  if (!(std::abs(margin) > 1e-12) || da + dc >= std::numbers::pi) [[unlikely]]
+    return caps_meet_exactly(dot, da, dc);
+  return margin > 0.0 ? 1 : 0;
 }
 
 void check_ends(std::size_t particle_count, const BridgeEnds& b) {
@@ -108,11 +115,9 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
       int n = 0;
       for (std::size_t y = x + 1; y < hi; ++y) {
         if (end[y] / 2 == a) continue; // a sphere bridged to its own periodic image: one bridge
-        const double dot = xx * ux[y] + xy * uy[y] + xz * uz[y];
-        if (caps_meet(dot, ax, angle[y], cx, sx, cs[y], sn[y])) {
-          ++n;
-          ++overlaps[y];
-        }
+        const int meet = caps_meet(xx * ux[y] + xy * uy[y] + xz * uz[y], ax, angle[y], cx, sx, cs[y], sn[y]);
+        n += meet;
+        overlaps[y] += meet;
       }
       overlaps[x] += n;
     }
