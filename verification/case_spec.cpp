@@ -12,7 +12,7 @@
 namespace wetdem::verification {
 
 std::string to_string(Tier t) {
-  return t == Tier::fast ? "fast" : "full";
+  return t == Tier::fast ? "fast" : t == Tier::full ? "full" : "study";
 }
 std::string to_string(Label l) {
   switch (l) {
@@ -29,7 +29,8 @@ std::string to_string(Label l) {
 Tier parse_tier(const std::string& name) {
   if (name == "fast") return Tier::fast;
   if (name == "full") return Tier::full;
-  throw InputError("tier = '" + name + "': allowed fast, full");
+  if (name == "study") return Tier::study;
+  throw InputError("tier = '" + name + "': allowed fast, full, study");
 }
 
 namespace {
@@ -269,7 +270,7 @@ CaseSpec parse_case_spec_text(const std::string& text, const std::string& path, 
   c.dir = std::filesystem::path(path).parent_path().string();
   c.shows = r.string("shows", true);
   c.notes = r.string("notes", false);
-  c.tier = r.choice("tier", {"fast", "full"}, true) == "fast" ? Tier::fast : Tier::full;
+  c.tier = parse_tier(r.choice("tier", {"fast", "full", "study"}, true));
   const std::string label = r.choice("label", {"verification", "validation", "comparison"}, true);
   c.label = label == "verification" ? Label::verification
             : label == "validation" ? Label::validation

@@ -9,7 +9,10 @@
 
 namespace wetdem::verification {
 
-enum class Tier { fast, full }; // fast: CI and ctest's default; full: paper sizes (label heavy)
+// Nested tiers: fast (CI and ctest's default) < full (the paper's cases at the paper's sizes, label heavy) < study
+// (wetdem's own studies at scale, e.g. the speed/accuracy grid; label heavy). A tier selects its cases and those
+// of the tiers below it.
+enum class Tier { fast, full, study };
 // verification: a model against its own closed form or golden runs (round-off) | validation: against the
 // paper or measured data | comparison: one model against another (exact Young-Laplace against the toroidal
 // closed form). The developers' guide keeps code verification and model comparison apart in names, labels and

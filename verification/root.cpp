@@ -63,8 +63,8 @@ std::vector<CaseSpec> discover_cases(const std::string& root, const std::vector<
     // Unselected cases are not even parsed: one broken spec does not stop the others' ctest tests.
     if (!only.empty() && std::find(only.begin(), only.end(), n) == only.end()) continue;
     CaseSpec c = parse_case_spec((fs::path(root) / "cases" / n / "case.toml").string());
-    // An explicitly named case runs whatever its tier; otherwise full includes fast.
-    if (only.empty() && tier && *tier == Tier::fast && c.tier == Tier::full) continue;
+    // An explicitly named case runs whatever its tier; otherwise a tier includes the tiers below it.
+    if (only.empty() && tier && c.tier > *tier) continue;
     cases.push_back(std::move(c));
   }
   return cases;

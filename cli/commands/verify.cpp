@@ -140,9 +140,11 @@ void add_verify_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<VerifyOptions>();
   CLI::App* sub =
       app.add_subcommand("verify", "Run the verification and validation cases and write the report");
-  sub->add_option("--tier", o->tier, "fast (CI, minutes) or full (paper sizes; includes fast)")
+  sub->add_option("--tier", o->tier,
+                  "fast (CI, minutes), full (the paper's cases at its sizes; includes fast) or study (wetdem's "
+                  "own studies at scale; includes full)")
       ->capture_default_str()
-      ->check(CLI::IsMember({"fast", "full"}));
+      ->check(CLI::IsMember({"fast", "full", "study"}));
   sub->add_option("--case", o->cases, "Only this case (repeatable); runs it whatever its tier");
   sub->add_option("--out", o->out, "Output folder: summary.json, report.md, report.html, one folder per case")
       ->capture_default_str();

@@ -1,7 +1,8 @@
 # The verification harness: Catch2 unit tests of its parts, and every case of cases/ as two ctest tests,
 #   "case-run: NAME"      wetdem verify --step run     (fixture setup)
 #   "case-compare: NAME"  wetdem verify --step compare (requires the run; fails on a failed gated comparison)
-# labelled with the case's label (verification | validation | comparison) and, for tier = "full", heavy. Cases are found
+# labelled with the case's label (verification | validation | comparison), for tier = "full" or "study" heavy, and
+# for tier = "study" also study. Cases are found
 # at configure time (adding a case folder re-runs cmake's configure step on the next build).
 wetdem_add_catch_test(test_verification LABELS unit
   SOURCES test_csv_reference.cpp test_case_spec.cpp test_compare.cpp test_report.cpp test_golden.cpp
@@ -19,12 +20,15 @@ foreach(case_file IN LISTS case_files)
   set(case_tier ${CMAKE_MATCH_1})
   string(REGEX MATCH "\"([a-z]+)\"" _ "${label_line}")
   set(case_labels ${CMAKE_MATCH_1})
-  if(NOT case_tier MATCHES "^(fast|full)$" OR NOT case_labels MATCHES "^(verification|validation|comparison)$")
-    message(FATAL_ERROR "${case_file}: needs tier = \"fast\"|\"full\" and label = \"verification\"|\"validation\"|\"comparison\" "
+  if(NOT case_tier MATCHES "^(fast|full|study)$" OR NOT case_labels MATCHES "^(verification|validation|comparison)$")
+    message(FATAL_ERROR "${case_file}: needs tier = \"fast\"|\"full\"|\"study\" and label = \"verification\"|\"validation\"|\"comparison\" "
                         "(found '${tier_line}', '${label_line}')")
   endif()
-  if(case_tier STREQUAL "full")
+  if(case_tier STREQUAL "full" OR case_tier STREQUAL "study")
     list(APPEND case_labels heavy)
+  endif()
+  if(case_tier STREQUAL "study")
+    list(APPEND case_labels study)
   endif()
   set(verify $<TARGET_FILE:wetdem> verify --root ${PROJECT_SOURCE_DIR} --out ${case_out} --case ${case_name})
   add_test(NAME "case-run: ${case_name}" COMMAND ${verify} --step run)

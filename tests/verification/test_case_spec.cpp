@@ -71,7 +71,7 @@ TEST_CASE("case spec: every bad kind names file, line and key", "[verification][
   using P = std::pair<std::string, std::vector<std::string>>; // spec text, fragments of the message
   const std::vector<P> bad = {
       {replace(valid, "tier = \"full\"", "tier = \"slow\""),
-       {"cases/x/case.toml:2", "key 'tier'", "'slow'", "fast, full"}},
+       {"cases/x/case.toml:2", "key 'tier'", "'slow'", "fast, full, study"}},
       {replace(valid, "shows = \"The lattice shall match eq. (12) to 1e-10.\"\n", ""),
        {"key 'shows'", "missing"}},
       {replace(valid, "seed = 42", "gates = 42"), {":4:", "key 'gates'", "unknown key"}},

@@ -158,6 +158,13 @@ TEST_CASE("root: case discovery by name and tier", "[verification][root]") {
   CHECK_FALSE(fast.empty());
   for (const auto& c : fast)
     CHECK(c.tier == Tier::fast);
+  // Nested: full holds every fast case and no study case; study holds everything.
+  const auto full = discover_cases(WETDEM_SOURCE_DIR, {}, Tier::full);
+  const auto study = discover_cases(WETDEM_SOURCE_DIR, {}, Tier::study);
+  CHECK(full.size() > fast.size());
+  CHECK(study.size() > full.size());
+  for (const auto& c : full)
+    CHECK(c.tier != Tier::study);
   CHECK_THROWS_WITH(discover_cases(WETDEM_SOURCE_DIR, {"nope"}, Tier::fast),
                     Contains("--case nope: no such case"));
 }
