@@ -7,6 +7,7 @@
 // change of the result of order e, nine orders below the interpolation error (1e-5). Zero, negative,
 // subnormal and non-finite x are not handled (the callers check their inputs first).
 #include <bit>
+#include <cmath>
 #include <cstdint>
 
 namespace wetdem::bridge {
@@ -28,6 +29,43 @@ inline double fast_log(double x) {
   constexpr double ln2_hi = 0.6931471803691238, ln2_lo = 1.9082149292705877e-10;
   const auto ed = static_cast<double>(e);
   return ed * ln2_hi + (ed * ln2_lo + 2.0 * z * p);
+}
+
+// cos x and sin x for the fusion test's filling angles x in [0, pi/2] (outside it: std::cos, std::sin),
+// inline and without a call. x = pi/4 + t, |t| <= pi/4: Taylor series of sin t to t^17 and cos t to t^16
+// (remainders |t|^19/19! = 8e-20, |t|^18/18! = 2e-18), then cos x = (cos t - sin t) / sqrt 2, sin x = (cos t
+// + sin t) / sqrt 2. Bound (tests/bridge/test_fast_math.cpp, against std::cos / std::sin): absolute error <=
+// 1e-15, three orders below the 1e-12 band inside which the fusion test falls back to its exact acos form, so
+// no fusion decision moves.
+struct CosSin {
+  double cos, sin;
+};
+inline CosSin fast_cos_sin(double x) {
+  constexpr double quarter_pi = 0.78539816339744830962, half_pi = 1.57079632679489661923;
+  if (!(x >= 0.0 && x <= half_pi)) return {std::cos(x), std::sin(x)};
+  // pi/4 in two parts (pi/4 = hi + lo to 2^-107): t = (x - hi) - lo, exact to an ulp of t.
+  constexpr double quarter_pi_hi = 0.78539816339744828, quarter_pi_lo = 3.0616169978683830e-17;
+  static_assert(quarter_pi_hi == quarter_pi);
+  const double t = (x - quarter_pi_hi) - quarter_pi_lo, t2 = t * t;
+  // sin t = t (1 - t2/3! + t2^2/5! - ... + t2^8/17!), cos t = 1 - t2/2! + ... + t2^8/16!, by Horner.
+  const double s =
+      t * (1.0 + t2 * (-1.0 / 6 +
+                       t2 * (1.0 / 120 +
+                             t2 * (-1.0 / 5040 + t2 * (1.0 / 362880 +
+                                                       t2 * (-1.0 / 39916800 +
+                                                             t2 * (1.0 / 6227020800 +
+                                                                   t2 * (-1.0 / 1307674368000 +
+                                                                         t2 * (1.0 / 355687428096000)))))))));
+  const double c =
+      1.0 +
+      t2 * (-1.0 / 2 +
+            t2 * (1.0 / 24 +
+                  t2 * (-1.0 / 720 + t2 * (1.0 / 40320 + t2 * (-1.0 / 3628800 +
+                                                               t2 * (1.0 / 479001600 +
+                                                                     t2 * (-1.0 / 87178291200 +
+                                                                           t2 * (1.0 / 20922789888000))))))));
+  constexpr double inv_sqrt2 = 0.70710678118654752440;
+  return {(c - s) * inv_sqrt2, (c + s) * inv_sqrt2};
 }
 
 } // namespace wetdem::bridge

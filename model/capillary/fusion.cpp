@@ -1,5 +1,6 @@
 #include "capillary/fusion.hpp"
 
+#include "bridge/fast_math.hpp"
 #include "core/errors.hpp"
 #include "dem/deterministic_sum.hpp"
 
@@ -137,8 +138,9 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
       const double a = e % 2 == 1 ? b.angle_j[k] : b.angle_i[k];
       if (a != last) {
         last = a;
-        last_cos = std::cos(a);
-        last_sin = std::sin(a);
+        const bridge::CosSin cs = bridge::fast_cos_sin(a); // error <= 1e-15: caps_meet's 1e-12 band holds
+        last_cos = cs.cos;
+        last_sin = cs.sin;
       }
       angle_[x] = a;
       cos_[x] = last_cos;

@@ -5,6 +5,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 
+using wetdem::bridge::fast_cos_sin;
 using wetdem::bridge::fast_log;
 
 TEST_CASE("fast_log: absolute error <= 2e-14 over 1e-300 to 1e300", "[bridge][fast_math]") {
@@ -45,4 +46,24 @@ TEST_CASE("fast_log: exact at 1, relative error <= 1e-13 near 1, monotone", "[br
     CHECK(v >= previous);
     previous = v;
   }
+}
+
+TEST_CASE("fast_cos_sin: absolute error <= 1e-15 on [0, pi/2], std outside", "[bridge][fast_math]") {
+  // 1e6 + 1 points over [0, pi/2] and both ends; reference std::cos / std::sin (glibc, within 1 ulp
+  // <= 1.1e-16). Tolerance 1e-15: series remainders <= 2e-18 plus the rounding of ~25 operations on values <=
+  // 1 (measured max below). Outside [0, pi/2] (and NaN) the std functions are used: bitwise equal there.
+  const double half_pi = std::acos(-1.0) / 2;
+  double worst = 0;
+  for (int i = 0; i <= 1000000; ++i) {
+    const double x = half_pi * i / 1e6;
+    const auto [c, s] = fast_cos_sin(x);
+    worst = std::max({worst, std::abs(c - std::cos(x)), std::abs(s - std::sin(x))});
+  }
+  INFO("worst " << worst);
+  CHECK(worst <= 1e-15);
+  for (const double x : {-1e-3, 1.6, 3.0, -2.0}) {
+    CHECK(fast_cos_sin(x).cos == std::cos(x));
+    CHECK(fast_cos_sin(x).sin == std::sin(x));
+  }
+  CHECK(std::isnan(fast_cos_sin(std::nan("")).cos));
 }
