@@ -103,11 +103,43 @@ std::string reference_text_for(const CsvTable& result, const CaseSpec& spec, con
   return text;
 }
 
-std::vector<UpdateLine> update_references(const RunContext& ctx, const CaseSpec& spec,
-                                          const std::string& version, const std::string& date) {
-  const RunOutcome run = run_case(ctx, spec);
+namespace {
+// The earlier run in ctx.out/<case>/ that `reference update --from` takes its results from: it must exist
+// and, when verify recorded it (run.json), have succeeded.
+void require_earlier_run(const RunContext& ctx, const CaseSpec& spec) {
+  const fs::path dir = case_out_dir(ctx, spec.name);
+  if (!fs::is_directory(dir))
+    throw InputError("--from " + ctx.out + ": no folder " + dir.string() +
+                     " (the outputs of `wetdem verify --case " + spec.name + " --out " + ctx.out + "`)");
+  if (!fs::exists(dir / "run.json")) return; // the case's commands run by hand into this layout
+  const RunOutcome run = read_run_outcome(ctx, spec.name);
   if (!run.ok)
-    throw CheckFailure("case " + spec.name + ": the run step failed, nothing updated: " + run.error);
+    throw CheckFailure("case " + spec.name + ": the earlier run in " + dir.string() +
+                       " failed, nothing updated: " + run.error);
+}
+
+// Every result a comparison names, before any reference is written: a missing one must not leave the
+// references half updated.
+void require_results(const RunContext& ctx, const CaseSpec& spec) {
+  for (const ComparisonSpec& c : spec.comparisons) {
+    const fs::path p = fs::path(case_out_dir(ctx, spec.name)) / c.result;
+    if (!fs::exists(p))
+      throw InputError(p.string() + ": result of case " + spec.name + " not found, nothing updated");
+  }
+}
+} // namespace
+
+std::vector<UpdateLine> update_references(const RunContext& ctx, const CaseSpec& spec,
+                                          const std::string& version, const std::string& date,
+                                          ResultSource source) {
+  if (source == ResultSource::earlier_run) {
+    require_earlier_run(ctx, spec);
+  } else {
+    const RunOutcome run = run_case(ctx, spec);
+    if (!run.ok)
+      throw CheckFailure("case " + spec.name + ": the run step failed, nothing updated: " + run.error);
+  }
+  require_results(ctx, spec);
   std::vector<UpdateLine> lines;
   std::set<std::string> done;
   for (const ComparisonSpec& c : spec.comparisons) {
@@ -150,8 +182,9 @@ std::vector<UpdateLine> update_references(const RunContext& ctx, const CaseSpec&
     lines.push_back({c.reference, change, true});
   }
   std::ofstream log(fs::path(ctx.root) / "reference" / "CHANGELOG.md", std::ios::app);
-  log << "\n## " << date << ": `wetdem reference update --case " << spec.name << "` (wetdem " << version
-      << ")\n\n";
+  log << "\n## " << date << ": `wetdem reference update --case " << spec.name
+      << (source == ResultSource::earlier_run ? " --from " + ctx.out : std::string()) << "` (wetdem "
+      << version << ")\n\n";
   for (const auto& l : lines)
     log << "- `" << l.reference << "`: " << l.change << "\n";
   return lines;

@@ -29,10 +29,19 @@ struct UpdateLine {
   bool written = false;
 };
 
-// Runs the case's run step into ctx.out, then updates each regenerable reference whose content changed and
-// appends a dated entry to root/reference/CHANGELOG.md (also when nothing changed, so every update is on
-// record). Returns one line per reference.
+// Where the new results come from: a fresh run of the case into ctx.out (the default), or the outputs an
+// earlier run left in ctx.out/<case>/ (`reference update --from DIR`: what `wetdem verify --case NAME --out
+// DIR` leaves, or the case's commands run by hand into that layout), so that an expensive case is not run
+// twice. An earlier run is refused when its folder is absent or its run record (run.json, written by verify)
+// says it failed; a result file it lacks is an InputError naming the file.
+enum class ResultSource { rerun, earlier_run };
+
+// Runs the case's run step into ctx.out (or takes an earlier run's outputs there, see ResultSource), then
+// updates each regenerable reference whose content changed and appends a dated entry to
+// root/reference/CHANGELOG.md (also when nothing changed, so every update is on record). Returns one line per
+// reference.
 std::vector<UpdateLine> update_references(const RunContext& ctx, const CaseSpec& spec,
-                                          const std::string& version, const std::string& date);
+                                          const std::string& version, const std::string& date,
+                                          ResultSource source = ResultSource::rerun);
 
 } // namespace wetdem::verification

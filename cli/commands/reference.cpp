@@ -48,6 +48,7 @@ struct UpdateOptions {
   std::string case_name;
   std::optional<std::string> root;
   std::string out;
+  std::string from; // an earlier run's output folder (holding <case>/): take its results, do not rerun
 };
 
 void write_table(const CsvTable& t, const std::string& out) {
@@ -124,17 +125,20 @@ std::string utc_now() {
 int run_update(const UpdateOptions& o) {
   const std::string root = resolve_root(o.root, WETDEM_SOURCE_DIR);
   const CaseSpec spec = discover_cases(root, {o.case_name}, std::nullopt).front();
+  const bool earlier = !o.from.empty();
+  const bool temporary = o.out.empty() && !earlier;
   const std::string out =
-      o.out.empty()
+      temporary
           ? (std::filesystem::temp_directory_path() / ("wetdem-reference-update-" + std::to_string(getpid())))
                 .string()
-          : std::filesystem::absolute(o.out).string();
+          : std::filesystem::absolute(earlier ? o.from : o.out).string();
   const RunContext ctx{root, out, current_executable()};
-  const auto lines = update_references(ctx, spec, version_string, utc_now());
+  const auto lines = update_references(ctx, spec, version_string, utc_now(),
+                                       earlier ? ResultSource::earlier_run : ResultSource::rerun);
   for (const auto& l : lines)
     std::cout << (l.written ? "updated " : "kept    ") << l.reference << ": " << l.change << '\n';
   std::cout << "logged in " << root << "/reference/CHANGELOG.md\n";
-  if (o.out.empty()) std::filesystem::remove_all(out);
+  if (temporary) std::filesystem::remove_all(out);
   return 0;
 }
 
@@ -189,12 +193,18 @@ void add_reference_command(CLI::App& app, Action& action) {
   show->callback([&action, show_path] { action = [show_path] { return run_show(*show_path); }; });
 
   auto u = std::make_shared<UpdateOptions>();
-  CLI::App* update =
-      ref->add_subcommand("update", "Rerun a case and replace its closed-form/golden references; appends the "
-                                    "changes to reference/CHANGELOG.md");
+  CLI::App* update = ref->add_subcommand(
+      "update", "Rerun a case (or take an earlier run, --from) and replace its closed-form/golden "
+                "references; appends the changes to reference/CHANGELOG.md");
   update->add_option("--case", u->case_name, "The case whose references to regenerate")->required();
   update->add_option("--root", u->root, "Repository root (as for verify)");
-  update->add_option("--out", u->out, "Keep the run output here (default: a temporary folder, removed)");
+  auto* out_opt =
+      update->add_option("--out", u->out, "Keep the run output here (default: a temporary folder, removed)");
+  update
+      ->add_option("--from", u->from,
+                   "Do not rerun: take the results an earlier run left in DIR/<case>/ (`wetdem verify --case "
+                   "NAME --out DIR`, or the case's commands run into that layout)")
+      ->excludes(out_opt);
   update->callback([&action, u] { action = [u] { return run_update(*u); }; });
 }
 

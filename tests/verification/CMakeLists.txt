@@ -59,6 +59,11 @@ wetdem_cli_test(reference-curve-bad-points PREFIX verify-cli RC 2 ERR "--points 
   ARGS reference closed-form --packing cubic --diameter 2e-4 --suction-min 100 --suction-max 1e5 --points 1)
 wetdem_cli_test(reference-critical-both-sizes PREFIX verify-cli RC 2 ERR "not both"
   ARGS reference critical --packing cubic --diameter 2e-4 --radius 1e-4)
+# --from an output folder without the case: bad input before anything in the root is touched.
+wetdem_cli_test(reference-update-from-missing-run PREFIX verify-cli RC 2 ERR "--from .*: no folder .*/c "
+  ARGS reference update --root ${roots}/reported --case c --from ${cli_out}/no-such-run)
+wetdem_cli_test(reference-update-from-and-out PREFIX verify-cli RC 2 ERR "--out excludes --from"
+  ARGS reference update --root ${roots}/reported --case c --from ${cli_out}/a --out ${cli_out}/b)
 wetdem_cli_test(jobs-gated-failure PREFIX verify-cli RC 1 OUT "c: run ok.*c: FAIL"
   ARGS verify --root ${roots}/failing --jobs 2 --out ${cli_out}/jobs-failing)
 

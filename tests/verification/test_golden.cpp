@@ -31,10 +31,11 @@ struct TempRoot {
   }
   ~TempRoot() { fs::remove_all(dir); }
   // `wetdem reference update --case g` on this root, reading the case spec as it stands now.
-  std::vector<UpdateLine> update_case_g(const std::string& date) const {
+  std::vector<UpdateLine> update_case_g(const std::string& date,
+                                        ResultSource source = ResultSource::rerun) const {
     const CaseSpec spec = discover_cases(dir.string(), {"g"}, std::nullopt).front();
     const RunContext ctx{dir.string(), (dir / "out").string(), "wetdem"};
-    return update_references(ctx, spec, "0.1.0", date);
+    return update_references(ctx, spec, "0.1.0", date, source);
   }
 };
 } // namespace
@@ -104,6 +105,43 @@ columns = [{ name = "v", rel = 0, abs = 1 }]
   const std::string log = slurp(t.dir / "reference" / "CHANGELOG.md");
   CHECK_THAT(log, Contains("2026-01-01") && Contains("2026-01-02") &&
                       Contains("`reference/golden/g.csv`: new file"));
+}
+
+TEST_CASE("golden: reference update --from takes an earlier run's results and does not rerun",
+          "[verification][golden]") {
+  TempRoot t;
+  // The case's command would write v = 2; the earlier run left v = 3: the golden must get 3.
+  std::ofstream(t.dir / "cases" / "g" / "case.toml") << R"(shows = "g"
+tier = "full"
+label = "verification"
+run = [["sh", "-c", "printf 'k,v\n1,2\n' > {out}/r.csv"]]
+[[compare]]
+result = "r.csv"
+reference = "reference/golden/g.csv"
+key = "k"
+gate = true
+columns = [{ name = "v", rel = 0, abs = 1e-12 }]
+)";
+  const fs::path golden = t.dir / "reference" / "golden" / "g.csv";
+  // No earlier run at all: bad input, nothing written.
+  CHECK_THROWS_AS(t.update_case_g("2026-01-01 00:00 UTC", ResultSource::earlier_run), wetdem::InputError);
+  fs::create_directories(t.dir / "out" / "g");
+  // The folder without the result: bad input naming the file, nothing written.
+  CHECK_THROWS_WITH(t.update_case_g("2026-01-01 00:00 UTC", ResultSource::earlier_run),
+                    Contains("r.csv: result of case g not found"));
+  CHECK_FALSE(fs::exists(golden));
+  std::ofstream(t.dir / "out" / "g" / "r.csv") << "k,v\n1,3\n";
+  auto lines = t.update_case_g("2026-01-01 00:00 UTC", ResultSource::earlier_run);
+  REQUIRE(lines.size() == 1);
+  CHECK(lines[0].written);
+  CHECK_THAT(slurp(golden), Contains("1,3"));
+  CHECK_THAT(slurp(t.dir / "reference" / "CHANGELOG.md"),
+             Contains("--case g --from " + (t.dir / "out").string()));
+  // A run record of verify that says the run failed: refused.
+  std::ofstream(t.dir / "out" / "g" / "run.json")
+      << R"({"ok": false, "error": "exit code 1: x", "seconds": 1})";
+  CHECK_THROWS_AS(t.update_case_g("2026-01-02 00:00 UTC", ResultSource::earlier_run), wetdem::CheckFailure);
+  CHECK_THAT(slurp(golden), Contains("1,3"));
 }
 
 TEST_CASE("golden: a model run compared with a closed form never overwrites the closed form",
