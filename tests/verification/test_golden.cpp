@@ -22,6 +22,19 @@ std::string slurp(const fs::path& p) {
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
+// Case g: one command writing r.csv (k = 1, v = 2), gated against the golden reference/golden/g.csv.
+const char* const case_g_golden = R"(shows = "g"
+tier = "fast"
+label = "verification"
+run = [["sh", "-c", "printf 'k,v\n1,2\n' > {out}/r.csv"]]
+[[compare]]
+result = "r.csv"
+reference = "reference/golden/g.csv"
+key = "k"
+gate = true
+columns = [{ name = "v", rel = 0, abs = 1e-12 }]
+)";
+
 struct TempRoot {
   fs::path dir = fs::temp_directory_path() / ("wetdem-test-golden-" + std::to_string(getpid()));
   TempRoot() {
@@ -73,17 +86,7 @@ TEST_CASE("golden: reference update rewrites golden references, never paper ones
           "[verification][golden]") {
   TempRoot t;
   std::ofstream(t.dir / "reference" / "paper.csv") << "# kind: paper\n# source: p\n# section: 1\nk,v\n1,5\n";
-  std::ofstream(t.dir / "cases" / "g" / "case.toml") << R"(shows = "g"
-tier = "fast"
-label = "verification"
-run = [["sh", "-c", "printf 'k,v\n1,2\n' > {out}/r.csv"]]
-[[compare]]
-result = "r.csv"
-reference = "reference/golden/g.csv"
-key = "k"
-gate = true
-columns = [{ name = "v", rel = 0, abs = 1e-12 }]
-[[compare]]
+  std::ofstream(t.dir / "cases" / "g" / "case.toml") << case_g_golden << R"([[compare]]
 result = "r.csv"
 reference = "reference/paper.csv"
 key = "k"
@@ -111,17 +114,7 @@ TEST_CASE("golden: reference update --from takes an earlier run's results and do
           "[verification][golden]") {
   TempRoot t;
   // The case's command would write v = 2; the earlier run left v = 3: the golden must get 3.
-  std::ofstream(t.dir / "cases" / "g" / "case.toml") << R"(shows = "g"
-tier = "full"
-label = "verification"
-run = [["sh", "-c", "printf 'k,v\n1,2\n' > {out}/r.csv"]]
-[[compare]]
-result = "r.csv"
-reference = "reference/golden/g.csv"
-key = "k"
-gate = true
-columns = [{ name = "v", rel = 0, abs = 1e-12 }]
-)";
+  std::ofstream(t.dir / "cases" / "g" / "case.toml") << case_g_golden;
   const fs::path golden = t.dir / "reference" / "golden" / "g.csv";
   // No earlier run at all: bad input, nothing written.
   CHECK_THROWS_AS(t.update_case_g("2026-01-01 00:00 UTC", ResultSource::earlier_run), wetdem::InputError);
