@@ -467,6 +467,34 @@ ScaledState interpolate_bridge(const BridgeTable& t, double k, double gap, doubl
 TableLaw::TableLaw(BridgeTable table) : table_(std::move(table)), id_(next_table_id++) {}
 
 namespace {
+// The batch calls' checks: the quick tests of suction, surface tension and contact angle once per run of
+// queries sharing them (Su / gamma once), then the pair's own; `pair` holds the query in units of its smaller
+// sphere. false: the query fails a check and goes to evaluate(), which throws the InputError naming it.
+struct ScaledQueries {
+  struct Pair {
+    bool first_small;
+    double rs, rl, k, s;
+  };
+  double suction = std::nan(""), tension = std::nan(""), angle = std::nan(""), su_over_gamma = 0;
+  bool run_ok = false;
+  Pair pair{};
+  bool accept(const BridgeTable& t, const BridgeQuery& q) {
+    if (!(q.suction == suction && q.surface_tension == tension && q.contact_angle == angle)) {
+      suction = q.suction;
+      tension = q.surface_tension;
+      angle = q.contact_angle;
+      run_ok = common_inputs_ok(q, t.grid.contact_angle);
+      su_over_gamma = q.suction / q.surface_tension;
+    }
+    pair.first_small = q.r1 <= q.r2;
+    pair.rs = pair.first_small ? q.r1 : q.r2;
+    pair.rl = pair.first_small ? q.r2 : q.r1;
+    pair.k = pair.rl / pair.rs;
+    pair.s = su_over_gamma * pair.rs;
+    return run_ok && pair_inputs_ok(q) && in_table(t, pair.k, pair.s);
+  }
+};
+
 // The full checks of evaluate(), in its order: they throw the InputError naming the first bad value.
 void check_query(const BridgeTable& t, const BridgeQuery& q) {
   check_rupture_inputs(q.r1, q.r2, q.suction, q.contact_angle, q.surface_tension);
@@ -498,29 +526,18 @@ void TableLaw::evaluate_many(std::span<const BridgeQuery> queries, std::span<Bri
     if (block.n > 0) finish_block(table_, block, out.data());
     block.n = 0;
   };
-  // The run of queries sharing suction, surface tension and contact angle: checked once, Su / gamma once.
-  double suction = std::nan(""), tension = std::nan(""), angle = std::nan(""), su_over_gamma = 0;
-  bool run_ok = false;
+  ScaledQueries scaled;
   double run_s = std::nan("");
   const SuctionSlice* run_slice = nullptr;
   for (std::size_t i = 0; i < queries.size(); ++i) {
     const BridgeQuery& q = queries[i];
-    if (!(q.suction == suction && q.surface_tension == tension && q.contact_angle == angle)) {
-      suction = q.suction;
-      tension = q.surface_tension;
-      angle = q.contact_angle;
-      run_ok = common_inputs_ok(q, table_.grid.contact_angle);
-      su_over_gamma = q.suction / q.surface_tension;
-    }
-    const bool first_small = q.r1 <= q.r2;
-    const double rs = first_small ? q.r1 : q.r2, rl = first_small ? q.r2 : q.r1;
-    const double k = rl / rs, s = su_over_gamma * rs;
-    if (!(run_ok && pair_inputs_ok(q) && in_table(table_, k, s))) [[unlikely]] {
+    if (!scaled.accept(table_, q)) [[unlikely]] {
       flush();
       out[i] = evaluate(q); // throws evaluate's InputError (the same checks failed)
       run_slice = nullptr;  // (had it not thrown, its cache look-up might have replaced that slice)
       continue;
     }
+    const auto [first_small, rs, rl, k, s] = scaled.pair;
     // A run at one suction asks the cache once; a miss asks every time (its count builds the slice).
     if (!(s == run_s && run_slice)) {
       if (block.slice && block.slice->suction != s) flush(); // the cache may now rebuild that slice
@@ -549,28 +566,17 @@ void TableLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<Br
   require_input(memos.size() == queries.size(), "evaluate_pairs memo count",
                 static_cast<double>(memos.size()), "must equal the number of queries");
   SliceCache& cache = *thread_cache();
-  // The checks as in evaluate_many: once per run of queries sharing suction, surface tension and angle.
-  double suction = std::nan(""), tension = std::nan(""), angle = std::nan(""), su_over_gamma = 0;
-  bool run_ok = false;
+  ScaledQueries scaled;
   double run_s = std::nan("");
   const SuctionSlice* run_slice = nullptr;
   for (std::size_t i = 0; i < queries.size(); ++i) {
     const BridgeQuery& q = queries[i];
-    if (!(q.suction == suction && q.surface_tension == tension && q.contact_angle == angle)) {
-      suction = q.suction;
-      tension = q.surface_tension;
-      angle = q.contact_angle;
-      run_ok = common_inputs_ok(q, table_.grid.contact_angle);
-      su_over_gamma = q.suction / q.surface_tension;
-    }
-    const bool first_small = q.r1 <= q.r2;
-    const double rs = first_small ? q.r1 : q.r2, rl = first_small ? q.r2 : q.r1;
-    const double k = rl / rs, s = su_over_gamma * rs;
-    if (!(run_ok && pair_inputs_ok(q) && in_table(table_, k, s))) [[unlikely]] {
+    if (!scaled.accept(table_, q)) [[unlikely]] {
       out[i] = evaluate(q); // throws evaluate's InputError (the same checks failed)
       run_slice = nullptr;
       continue;
     }
+    const auto [first_small, rs, rl, k, s] = scaled.pair;
     const Query query{k, rs, q.gap, q.surface_tension, first_small};
     PairMemo& m = *memos[i];
     const bool same_key = m.owner == id_ && m.key[0] == rs && m.key[1] == rl && m.key[2] == s;
