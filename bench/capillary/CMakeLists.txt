@@ -5,3 +5,6 @@ foreach(name bench_capillary bench_relaxed_step)
 endforeach()
 # The relaxed-step benchmark keeps its prepared packings in the packing text format of bench/yade.
 target_link_libraries(bench_relaxed_step PRIVATE wetdem_yade_bench)
+# Resident memory per particle, candidate and bridge (plain program, no Google Benchmark: it measures bytes).
+add_executable(bench_memory bench_memory.cpp)
+target_link_libraries(bench_memory PRIVATE wetdem::model wetdem_warnings)
