@@ -99,10 +99,13 @@ std::vector<SuctionRecord> run_relaxed_skeleton(dem::Packing& packing, const bri
   std::vector<SuctionRecord> records;
   for (std::size_t step = 0; step < s.suctions.size(); ++step) {
     const double su = s.suctions[step];
-    CapillaryPairForces bridges(law, s.capillary, su, sim.particles().max_radius());
-    sim.set_extra_forces(&bridges);
-    const dem::RelaxResult relaxed = sim.relax(m.criterion, m.max_steps);
-    sim.set_extra_forces(nullptr);
+    dem::RelaxResult relaxed;
+    { // the DEM hook's storage (about 620 B per bridge, README "Memory") goes before the record's network
+      CapillaryPairForces bridges(law, s.capillary, su, sim.particles().max_radius());
+      sim.set_extra_forces(&bridges);
+      relaxed = sim.relax(m.criterion, m.max_steps);
+      sim.set_extra_forces(nullptr);
+    }
     const double range = bridge_search_range(law, sim.particles().max_radius(), su, s.capillary);
     const CandidatePairs pairs = candidate_pairs(sim.packing(), range, s.capillary.contact_tolerance);
     NetworkBuilder builder;
