@@ -6,10 +6,11 @@
 //     stepped (the DEM hook: the builder with the rupture filter, one bridge::PairMemo per candidate).
 // Each stage prints the growth of the resident set (/proc/self/statm) and the peak above the stage's start
 // (VmHWM, reset through /proc/self/clear_refs), both in bytes per item, next to the bytes the code's arrays
-// account for (sizeof of the stored types times their counts, below). Two search ranges per size: `narrow`
-// (the rupture range: on the lattice every candidate is one of the 3 n^3 contacts, all bridged) and `wide`
-// (0.9 r more: 9 n^3 candidates, the 6 n^3 edge diagonals past rupture), so a candidate's bytes separate from
-// a bridge's; slopes between the two largest sizes remove the fixed overheads.
+// account for (sizeof of the stored types times their counts, below; resident: the network's room for a
+// candidate without a bridge is partly never written, see unwritten_room_bytes). Two search ranges per size:
+// `narrow` (the rupture range: on the lattice every candidate is one of the 3 n^3 contacts, all bridged) and
+// `wide` (0.9 r more: 9 n^3 candidates, the 6 n^3 edge diagonals past rupture), so a candidate's bytes
+// separate from a bridge's; slopes between the two largest sizes remove the fixed overheads.
 //   bench_memory [n ...]                       default 20 50 100; the wide range only for n <= 50
 // Law: the table of WETDEM_BRIDGE_TABLE if set (its resident size printed), else the toroidal law (memory
 // does not depend on the law, except for the table itself). Large blocks are mmap'ed (mallopt below) so a
@@ -83,6 +84,9 @@ constexpr double candidate_bytes = 2 * sizeof(int) + sizeof(V3); // CandidatePai
 constexpr double builder_candidate_bytes = sizeof(bridge::BridgeQuery) + sizeof(bridge::BridgeState) +
                                            sizeof(std::size_t) + 2 * sizeof(int) + 2 * sizeof(V3) +
                                            4 * sizeof(double);
+// Of that room the normal and branch (Eigen vectors, not initialised) are written only where a bridge is
+// compacted: a candidate without a bridge leaves them untouched, never resident.
+constexpr double unwritten_room_bytes = 2 * sizeof(V3);
 // With the rupture filter: rupture_ri_, rupture_rj_, rupture_, memo_, memo_of_.
 constexpr double filter_candidate_bytes =
     3 * sizeof(double) + sizeof(bridge::PairMemo) + sizeof(bridge::PairMemo*);
@@ -145,9 +149,10 @@ void fixed_skeleton(int n, double extra, const char* name, const bridge::BridgeL
   out.bridges = static_cast<double>(net.size());
   out.network_grown = p.grown();
   out.network_peak = p.peak();
-  const double accounted = (builder_candidate_bytes * out.candidates + swcc_bridge_bytes * out.bridges +
-                            builder_particle_bytes * out.particles) /
-                           out.bridges;
+  const double accounted =
+      (builder_candidate_bytes * out.candidates + swcc_bridge_bytes * out.bridges +
+       builder_particle_bytes * out.particles - unwritten_room_bytes * (out.candidates - out.bridges)) /
+      out.bridges;
   print(n, name, {"network (builder), 1st build", out.bridges, p.grown(), p.peak(), accounted, "bridge"});
   Probe again;
   builder.build(law, packing->particles.radius, *pairs, suction, s, 8.0, pore, net);
@@ -189,9 +194,10 @@ void relaxed_skeleton(int n, double skin, const char* name, const bridge::Bridge
   out.hook_bridges = static_cast<double>(bridges.last_network().size());
   out.hook_grown = p.grown();
   out.hook_peak = p.peak();
-  const double accounted = (hook_pair_bytes * out.verlet + bridge_bytes * out.hook_bridges +
-                            builder_particle_bytes * out.particles) /
-                           out.hook_bridges;
+  const double accounted =
+      (hook_pair_bytes * out.verlet + bridge_bytes * out.hook_bridges +
+       builder_particle_bytes * out.particles - unwritten_room_bytes * (out.verlet - out.hook_bridges)) /
+      out.hook_bridges;
   print(n, name,
         {"CapillaryPairForces, 3 steps", out.hook_bridges, p.grown(), p.peak(), accounted, "bridge"});
 }
@@ -228,11 +234,11 @@ void print_slopes(const Sample& a, const Sample& b, const Sample* wa, const Samp
     slope("fixed: candidate pairs, per extra candidate", wide->candidates_grown - narrow->candidates_grown,
           wide->candidates - narrow->candidates, candidate_bytes);
     slope("fixed: network, per extra candidate", wide->network_grown - narrow->network_grown,
-          wide->candidates - narrow->candidates, builder_candidate_bytes);
+          wide->candidates - narrow->candidates, builder_candidate_bytes - unwritten_room_bytes);
     const double dsim = wide->sim_grown - narrow->sim_grown, dp = wide->verlet - narrow->verlet;
     slope("relaxed: dem::Simulation, per extra Verlet pair", dsim, dp, dem_pair_bytes);
     slope("relaxed: CapillaryPairForces, per extra Verlet pair", wide->hook_grown - narrow->hook_grown, dp,
-          hook_pair_bytes);
+          hook_pair_bytes - unwritten_room_bytes);
   }
 }
 
