@@ -24,7 +24,8 @@ std::string suction_curve_csv(const std::vector<capillary::SuctionRecord>& recor
     out << format_double(r.suction) << ',' << format_double(r.saturation) << ','
         << format_double(r.water_content) << ',' << format_double(r.volumetric_water_content) << ','
         << format_double(r.suction_stress) << ',' << format_double(r.mean_fusion_number) << ',' << r.bridges
-        << ',' << format_double(r.porosity) << '\n';
+        << ',' << format_double(r.porosity) << ',' << r.relaxation_steps << ',' << (r.equilibrium ? 1 : 0)
+        << '\n';
   return out.str();
 }
 
