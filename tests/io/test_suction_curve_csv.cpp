@@ -1,5 +1,5 @@
-// io::suction_curve_csv: the CSV of `wetdem run` carries, per suction step, whether a relaxed skeleton reached
-// equilibrium (issue 7: a relaxed step that runs out of max_steps must say so in the curve itself).
+// io::suction_curve_csv: the CSV of `wetdem run` carries, per suction step, whether a relaxed skeleton
+// reached equilibrium (issue 7: a relaxed step that runs out of max_steps must say so in the curve itself).
 #include "io/csv_table.hpp"
 #include "io/suction_curve.hpp"
 

@@ -77,3 +77,21 @@ add_test(NAME "verify-cli: stability-checker-good-curve"
                  -DRC=0 -P ${PROJECT_SOURCE_DIR}/tests/cli/check_command.cmake)
 set_tests_properties("verify-cli: stability-checker-bad-curve" "verify-cli: stability-checker-good-curve"
                      PROPERTIES LABELS unit)
+
+# The table law refuses radius ratios above its table's ratio_max (cases/stability-extremes-random's wide PSD,
+# d_max/d_min = 20, from that case's snapshot): a clear InputError, exit 2, naming the ratio and the limit.
+# A small table (4 nodes per axis, ratio_max 10, r Su / gamma 1e-3-1e6: the range covers the scene, so the
+# ratio is what is refused); its accuracy does not matter here.
+set(table_dir ${CMAKE_CURRENT_BINARY_DIR}/stability-random)
+set(SNAPSHOT ${case_out}/stability-extremes-random/prepare-wide-psd.h5)
+set(TABLE ${table_dir}/ratio-max-10.h5)
+configure_file(roots/stability-random/wide-psd-table.toml.in ${table_dir}/wide-psd-table.toml @ONLY)
+wetdem_cli_test(stability-random-table-file PREFIX verify-cli RC 0 OUT "wrote .*ratio-max-10.h5"
+  ARGS bridge-table --out ${TABLE} --ratio-max 10 --ratio-nodes 4 --suction-nodes 4 --gap-nodes 4
+       --suction-min 1e-3 --suction-max 1e6 --rupture-refinement 1)
+wetdem_cli_test(stability-random-table-ratio PREFIX verify-cli RC 2
+  ERR "table law radius ratio r_large / r_small = 1[0-9.]+: must be <= the table's ratio_max 10"
+  ARGS run ${table_dir}/wide-psd-table.toml --out ${table_dir} --quiet)
+set_tests_properties("verify-cli: stability-random-table-file" PROPERTIES FIXTURES_SETUP stability-random-table)
+set_tests_properties("verify-cli: stability-random-table-ratio" PROPERTIES
+                     FIXTURES_REQUIRED "case-stability-extremes-random;stability-random-table")
