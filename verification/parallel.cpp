@@ -3,9 +3,11 @@
 #include "core/errors.hpp"
 #include "process.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <filesystem>
 #include <mutex>
+#include <numeric>
 #include <thread>
 
 namespace wetdem::verification {
@@ -19,10 +21,17 @@ run_cases_in_parallel(const RunContext& ctx, const std::vector<CaseSpec>& cases,
   const fs::path logs = fs::path(ctx.out) / "logs";
   fs::create_directories(logs);
   std::vector<RunOutcome> outcomes(cases.size());
+  // Start order: the higher tiers first (their cases are the long ones: a 16-minute case started last would
+  // set the wall time alone), in case order within a tier; outcomes and reports stay in case order.
+  std::vector<std::size_t> order(cases.size());
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return cases[a].tier > cases[b].tier; });
   std::atomic<std::size_t> next{0};
   std::mutex report;
   auto worker = [&] {
-    for (std::size_t i = next++; i < cases.size(); i = next++) {
+    for (std::size_t k = next++; k < cases.size(); k = next++) {
+      const std::size_t i = order[k];
       const std::string& name = cases[i].name;
       const fs::path log = logs / (name + ".log");
       fs::remove(log);
