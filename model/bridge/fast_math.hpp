@@ -41,11 +41,10 @@ struct CosSin {
   double cos, sin;
 };
 inline CosSin fast_cos_sin(double x) {
-  constexpr double quarter_pi = 0.78539816339744830962, half_pi = 1.57079632679489661923;
+  constexpr double half_pi = 1.57079632679489661923;
   if (!(x >= 0.0 && x <= half_pi)) return {std::cos(x), std::sin(x)};
   // pi/4 in two parts (pi/4 = hi + lo to 2^-107): t = (x - hi) - lo, exact to an ulp of t.
   constexpr double quarter_pi_hi = 0.78539816339744828, quarter_pi_lo = 3.0616169978683830e-17;
-  static_assert(quarter_pi_hi == quarter_pi);
   const double t = (x - quarter_pi_hi) - quarter_pi_lo, t2 = t * t;
   // sin t = t (1 - t2/3! + t2^2/5! - ... + t2^8/17!), cos t = 1 - t2/2! + ... + t2^8/16!, by Horner.
   const double s =

@@ -1,9 +1,11 @@
 #pragma once
-// Shared by the bridge tests.
+// Shared by the bridge tests (and the capillary tests' table law).
 #include "bridge/table.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <mutex>
 
 namespace wetdem::bridge::test {
 // |a - b| / |b| (b != 0 in every use: the references are physical, positive quantities).
@@ -11,20 +13,24 @@ inline double rel(double a, double b) {
   return std::abs(a - b) / std::max(std::abs(b), 1e-300);
 }
 
-// A small table over ratio 1-3, r Su / gamma 1-100, theta_c = 0.3: generated in well under a second, once per
-// test program.
-inline const BridgeTable& small_table() {
-  static const BridgeTable t = [] {
+// A small table over ratio 1-3, r Su / gamma suction_min-100, theta_c = 0.3: generated in well under a
+// second, once per suction_min and test program (the bridge tests use 1, the capillary tests 0.1).
+inline const BridgeTable& small_table(double suction_min = 1.0) {
+  static std::mutex guard;
+  static std::map<double, BridgeTable> tables; // std::map: references stay valid as tables are added
+  const std::lock_guard<std::mutex> lock(guard);
+  auto it = tables.find(suction_min);
+  if (it == tables.end()) {
     BridgeTableGrid g;
     g.ratio_max = 3.0;
     g.ratio_nodes = 10;
-    g.suction_min = 1.0;
+    g.suction_min = suction_min;
     g.suction_max = 100.0;
     g.suction_nodes = 33;
     g.gap_nodes = 33;
     g.contact_angle = 0.3;
-    return generate_bridge_table(g);
-  }();
-  return t;
+    it = tables.emplace(suction_min, generate_bridge_table(g)).first;
+  }
+  return it->second;
 }
 } // namespace wetdem::bridge::test

@@ -3,6 +3,7 @@
 // build, fusion_numbers(), the serial force loop). Tolerance: none (bitwise), since each replacement performs
 // the same floating-point operations in the same order; the thread-count checks lower the DEM's parallel
 // threshold so that 2 threads really split the work.
+#include "../bridge/test_util.hpp" // small_table
 #include "bridge/law.hpp"
 #include "bridge/table.hpp"
 #include "capillary/capillary_forces.hpp"
@@ -25,22 +26,6 @@ using namespace wetdem::capillary;
 namespace {
 dem::Packing loose_packing() {
   return test::small_random_packing();
-}
-
-// A small table (ratio 1-3, r Su / gamma 0.1-100, contact angle 0.3 rad): generated in well under a second.
-const bridge::BridgeTable& small_table() {
-  static const bridge::BridgeTable t = [] {
-    bridge::BridgeTableGrid g;
-    g.ratio_max = 3.0;
-    g.ratio_nodes = 10;
-    g.suction_min = 0.1;
-    g.suction_max = 100.0;
-    g.suction_nodes = 33;
-    g.gap_nodes = 33;
-    g.contact_angle = 0.3;
-    return bridge::generate_bridge_table(g);
-  }();
-  return t;
 }
 
 // Forwards to a law and counts the answers past rupture (exists = false) it was asked for.
@@ -102,7 +87,7 @@ struct LawCase {
 std::vector<LawCase> laws() {
   std::vector<LawCase> v;
   v.push_back({"toroidal", bridge::make_bridge_law("toroidal"), 0.0});
-  v.push_back({"table", std::make_unique<bridge::TableLaw>(small_table()), 0.3});
+  v.push_back({"table", std::make_unique<bridge::TableLaw>(bridge::test::small_table(0.1)), 0.3});
   return v;
 }
 } // namespace
