@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libgsl-dev libhdf5-dev          # numerics and snapshots
   nlohmann-json3-dev libcli11-dev libtomlplusplus-dev  # JSON output, the CLI, scene files
   catch2 libbenchmark-dev                       # tests (Catch2 2.13 with Catch.cmake) and bench/
+  libboost-dev                                  # quad-precision references in tests (Boost.Multiprecision)
   gnuplot-nox                                   # report figures
   clang libclang-rt-14-dev libomp-dev            # the scene fuzzer (libFuzzer, sanitizers)
 )

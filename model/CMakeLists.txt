@@ -17,8 +17,7 @@ target_include_directories(wetdem_model PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/wetdem>)
 target_link_libraries(wetdem_model
   PUBLIC Eigen3::Eigen
-  PRIVATE GSL::gsl OpenMP::OpenMP_CXX hdf5::hdf5 $<BUILD_INTERFACE:wetdem_warnings> $<BUILD_INTERFACE:PkgConfig::TOMLPP>
-          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json> quadmath)
+  PRIVATE GSL::gsl OpenMP::OpenMP_CXX hdf5::hdf5 $<BUILD_INTERFACE:wetdem_warnings> $<BUILD_INTERFACE:PkgConfig::TOMLPP>)
 target_compile_features(wetdem_model PUBLIC cxx_std_20)
 
 configure_file(core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.hpp @ONLY)

@@ -105,7 +105,12 @@ Packing random_loose_packing(const SizeDistribution& psd, const RandomPackingSpe
     for (std::size_t t = 0; t < spec.attempts_per_sphere && !placed; ++t) {
       // Walls: the centre at least ri from every wall (box [0, L]); minimum_image_branch is then direct.
       const double lo = walls ? ri : 0.0, span = walls ? L - di : L;
-      const Vec3 x(lo + span * uniform01(rng), lo + span * uniform01(rng), lo + span * uniform01(rng));
+      // Three named draws, z first: the order of constructor arguments is unspecified in C++ (GCC 12 drew z
+      // first, Clang 14 x first), so the draws are sequenced here, in GCC's order that made every golden.
+      const double z = lo + span * uniform01(rng);
+      const double y = lo + span * uniform01(rng);
+      const double xc = lo + span * uniform01(rng);
+      const Vec3 x(xc, y, z);
       const bool overlaps = buckets.any_near(x, [&](std::uint32_t j) {
         const double reach = ri + pk.particles.radius[j];
         return pk.cell.minimum_image_branch(x, pk.particles.position[j]).squaredNorm() < reach * reach;

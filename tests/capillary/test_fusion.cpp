@@ -81,7 +81,9 @@ TEST_CASE("fusion numbers do not depend on the thread count", "[capillary][fusio
   while (b.size() < 2000) {
     const int i = p(rng), j = p(rng);
     if (i == j) continue;
-    b.push_back(i, j, Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized(), a(rng), a(rng));
+    // Named draws in GCC's order (last argument first): argument evaluation order is unspecified (issue #21).
+    const double a2 = a(rng), a1 = a(rng), z = u(rng), y = u(rng), x = u(rng);
+    b.push_back(i, j, Eigen::Vector3d(x, y, z).normalized(), a1, a2);
   }
   wetdem::dem::parallel_min_items() = 0; // every loop parallel, however small
   omp_set_num_threads(1);
@@ -123,8 +125,11 @@ TEST_CASE("the cosine form of the cap test agrees with the exact acos form", "[c
   int checked = 0;
   for (int trial = 0; trial < 300; ++trial) {
     BridgeEnds b;
-    for (int k = 0; k < 8; ++k)
-      b.push_back(0, k + 1, Eigen::Vector3d(u(rng), u(rng), u(rng)).normalized(), a(rng), 0.1);
+    for (int k = 0; k < 8; ++k) {
+      // Named draws in GCC's order (last argument first): argument evaluation order is unspecified (issue #21).
+      const double a1 = a(rng), z = u(rng), y = u(rng), x = u(rng);
+      b.push_back(0, k + 1, Eigen::Vector3d(x, y, z).normalized(), a1, 0.1);
+    }
     std::vector<int> expected(b.size(), 0);
     bool ambiguous = false;
     for (std::size_t x = 0; x < b.size(); ++x)

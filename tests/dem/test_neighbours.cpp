@@ -17,7 +17,9 @@ Packing random_cloud(std::size_t n, double L, unsigned seed, double rmin, double
   Packing pk{Particles{}, PeriodicCell(Vec3(L, 0.8 * L, 1.1 * L))};
   for (std::size_t i = 0; i < n; ++i) {
     // Some positions outside [0, L): stored positions need not be folded.
-    const Vec3 x(L * (1.4 * u(rng) - 0.2), 0.8 * L * u(rng), 1.1 * L * (u(rng) - 1.0));
+    // Named draws in GCC's order (last argument first): argument evaluation order is unspecified (issue #21).
+    const double z = 1.1 * L * (u(rng) - 1.0), y = 0.8 * L * u(rng), xc = L * (1.4 * u(rng) - 0.2);
+    const Vec3 x(xc, y, z);
     pk.particles.add(x, rmin + (rmax - rmin) * u(rng));
   }
   return pk;

@@ -167,8 +167,11 @@ TEST_CASE("neighbour search in a box: no periodic images", "[dem][walls][neighbo
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const Vec3 L(1e-3, 0.8e-3, 1.2e-3);
   Packing pk{Particles{}, PeriodicCell(L, Boundary::walls)};
-  for (int k = 0; k < 300; ++k)
-    pk.particles.add(Vec3(L.x() * u(rng), L.y() * u(rng), L.z() * u(rng)), 2e-5 + 4e-5 * u(rng));
+  for (int k = 0; k < 300; ++k) {
+    // Named draws in GCC's order (last argument first): argument evaluation order is unspecified (issue #21).
+    const double r = 2e-5 + 4e-5 * u(rng), z = L.z() * u(rng), y = L.y() * u(rng), x = L.x() * u(rng);
+    pk.particles.add(Vec3(x, y, z), r);
+  }
   pk.particles.position[0] = Vec3(-1e-6, 0.4e-3, 0.6e-3); // slightly outside: still searched
   const auto fast = find_pairs(pk.particles, pk.cell, 3e-5);
   CHECK(fast == find_pairs_brute_force(pk.particles, pk.cell, 3e-5));
