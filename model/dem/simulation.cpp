@@ -17,14 +17,6 @@ void IntegrationParams::validate() const {
   require_non_negative("skin", skin);
 }
 
-void StressServo::validate() const {
-  if (mode == ServoMode::none) return;
-  require_positive("servo target stress (Pa)", target);
-  require_input(std::isfinite(gain) && gain > 0.0 && gain <= 1.0, "servo gain", gain, "must be in (0, 1]");
-  require_input(std::isfinite(max_strain_per_step) && max_strain_per_step > 0.0 && max_strain_per_step < 0.01,
-                "servo max strain per step", max_strain_per_step, "must be in (0, 0.01)");
-}
-
 void EquilibriumCriterion::validate() const {
   require_positive("unbalanced force ratio", unbalanced_force);
   require_positive("kinetic energy ratio", kinetic_ratio);
@@ -36,14 +28,14 @@ void EquilibriumCriterion::validate() const {
 double critical_timestep(const Particles& p, const ContactLaw& law) {
   double dt = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0; i < p.size(); ++i)
-    dt = std::min(dt, std::sqrt(p.mass[i] / (2.0 * law.young * p.radius[i])));
+    dt = std::min(dt, std::sqrt(p.mass[i] / law.plane_normal_stiffness(p.radius[i])));
   return dt;
 }
 
 double scaled_critical_timestep(const Particles& p, const ContactLaw& law) {
   double dt = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i)
-    dt = std::max(dt, std::sqrt(p.mass[i] / (2.0 * law.young * p.radius[i])));
+    dt = std::max(dt, std::sqrt(p.mass[i] / law.plane_normal_stiffness(p.radius[i])));
   return dt;
 }
 
@@ -53,8 +45,8 @@ void scaled_inertia(const Particles& p, const ContactLaw& law, std::vector<doubl
   mass.resize(p.size());
   inertia.resize(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
-    mass[i] = 2.0 * law.young * p.radius[i] * tc * tc; // sqrt(m' / (2 E r)) = t_c
-    inertia[i] = p.inertia[i] * (mass[i] / p.mass[i]); // same shape factor as the true inertia
+    mass[i] = law.plane_normal_stiffness(p.radius[i]) * tc * tc; // sqrt(m' / (2 E r)) = t_c
+    inertia[i] = p.inertia[i] * (mass[i] / p.mass[i]);           // same shape factor as the true inertia
   }
 }
 
@@ -122,100 +114,16 @@ double Simulation::list_range() const {
   return skin_ + (extra_ ? extra_->required_range() : 0.0);
 }
 
-bool Simulation::needs_rebuild() const {
-  const Particles& p = packing_.particles;
-  const PeriodicCell& cell = packing_.cell;
-  // A periodic cell maps positions affinely with its lengths; walls move alone (the particles stay).
-  const Vec3 ratio =
-      cell.periodic() ? Vec3(cell.lengths().cwiseQuotient(state_.reference_lengths)) : Vec3(Vec3::Ones());
-  double disp2 = 0.0, growth = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    disp2 = std::max(disp2, (p.position[i] - state_.reference_position[i].cwiseProduct(ratio)).squaredNorm());
-    growth = std::max(growth, p.radius[i] - state_.reference_radius[i]);
-  }
-  // Worst case: two particles approach by 2 * max displacement, an affine strain shortens a pair of length
-  // up to (2 rmax + range) by |ratio - 1| of it, and both radii grow.
-  const double strain = (ratio - Vec3::Ones()).cwiseAbs().maxCoeff();
-  const double reach = 2.0 * p.max_radius() + state_.range;
-  if (2.0 * std::sqrt(disp2) + strain * reach + 2.0 * growth > skin_ - (list_range() - state_.range))
-    return true;
-  if (cell.periodic()) return false;
-  // A sphere-wall gap closes by the sphere's displacement, its growth and the wall's travel.
-  const Vec3 low = (cell.origin() - state_.reference_origin).cwiseAbs();
-  const Vec3 high =
-      (cell.origin() + cell.lengths() - state_.reference_origin - state_.reference_lengths).cwiseAbs();
-  return std::sqrt(disp2) + growth + std::max(low.maxCoeff(), high.maxCoeff()) > skin_;
-}
-
 void Simulation::rebuild() {
-  Particles& p = packing_.particles;
-  const PeriodicCell& cell = packing_.cell;
-  // Fold positions into the cell; an old pair (i, j, s) becomes (i, j, s + moved_j - moved_i).
-  std::vector<Shift> moved(p.size());
-  for (std::size_t i = 0; i < p.size(); ++i)
-    p.position[i] = cell.wrap(p.position[i], &moved[i]);
-  std::vector<std::pair<Pair, Vec3>> history;
-  for (std::size_t c = 0; c < state_.pairs.size(); ++c) {
-    if (state_.shear_force[c] == Vec3::Zero()) continue;
-    Pair pr = state_.pairs[c];
-    pr.shift += moved[pr.j] - moved[pr.i];
-    history.emplace_back(pr, state_.shear_force[c]);
-  }
-  std::sort(history.begin(), history.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
-
-  state_.range = list_range();
-  state_.pairs = find_pairs(p, cell, state_.range);
-  state_.shear_force.assign(state_.pairs.size(), Vec3::Zero());
-  auto h = history.begin();
-  for (std::size_t c = 0; c < state_.pairs.size() && h != history.end(); ++c) {
-    while (h != history.end() && h->first < state_.pairs[c])
-      ++h;
-    if (h != history.end() && h->first == state_.pairs[c]) state_.shear_force[c] = h->second;
-  }
-  state_.reference_position = p.position;
-  state_.reference_radius = p.radius;
-  state_.reference_lengths = cell.lengths();
-  if (!cell.periodic()) rebuild_wall_contacts();
-
+  rebuild_pair_list(packing_.particles, packing_.cell, list_range(), skin_, state_);
   build_incidence();
   ++rebuilds_;
 }
 
-// Candidate sphere-wall contacts within the skin; shear history carried over (particle indices do not change:
-// a box does not refold positions).
-void Simulation::rebuild_wall_contacts() {
-  const PeriodicCell& cell = packing_.cell;
-  std::vector<WallContact> fresh = find_wall_contacts(packing_.particles, cell, skin_);
-  std::vector<Vec3> shear(fresh.size(), Vec3::Zero());
-  std::size_t h = 0;
-  for (std::size_t c = 0; c < fresh.size(); ++c) {
-    while (h < state_.wall_contacts.size() && state_.wall_contacts[h] < fresh[c])
-      ++h;
-    if (h < state_.wall_contacts.size() && state_.wall_contacts[h] == fresh[c])
-      shear[c] = state_.wall_shear_force[h];
-  }
-  state_.wall_contacts = std::move(fresh);
-  state_.wall_shear_force = std::move(shear);
-  state_.reference_origin = cell.origin();
-}
-
 // Incidence lists in pair order: deterministic per-particle sums.
 void Simulation::build_incidence() {
-  const std::size_t n = packing_.particles.size(), np = state_.pairs.size();
-  incidence_start_.assign(n + 1, 0);
-  for (const Pair& pr : state_.pairs) {
-    ++incidence_start_[pr.i + 1];
-    ++incidence_start_[pr.j + 1];
-  }
-  for (std::size_t k = 0; k < n; ++k)
-    incidence_start_[k + 1] += incidence_start_[k];
-  incidence_.resize(2 * np);
-  std::vector<std::uint32_t> fill(incidence_start_.begin(), incidence_start_.end() - 1);
-  for (std::size_t c = 0; c < np; ++c) {
-    const auto sc = static_cast<std::int64_t>(c) + 1;
-    incidence_[fill[state_.pairs[c].i]++] = sc;
-    incidence_[fill[state_.pairs[c].j]++] = -sc;
-  }
+  const std::size_t np = state_.pairs.size();
+  incidence_.build(state_.pairs, packing_.particles.size());
   pair_force_.assign(np, Vec3::Zero());
   pair_torque_i_.assign(np, Vec3::Zero());
   pair_torque_j_.assign(np, Vec3::Zero());
@@ -244,34 +152,24 @@ Simulation::Totals Simulation::contact_forces() {
       return;
     }
     const Vec3 n = l / d;
-    const double kn = law_.normal_stiffness(ri, rj);               // eq. (1)
-    const double kt = law_.stiffness_ratio * kn;                   // eq. (2)
+    const ContactSprings k = law_.springs(ri, rj);                 // eqs. (1), (2)
     const double ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap; // centre to contact point
-    // Shear force carried into the new tangent plane, magnitude kept.
-    const double old = fs.norm();
-    if (old > 0.0) {
-      fs -= fs.dot(n) * n;
-      const double now = fs.norm();
-      fs = now > 0.0 ? Vec3(fs * (old / now)) : Vec3::Zero();
-    }
+    rotate_shear(fs, n);                                           // carried into the new tangent plane
     // Velocity of j's contact point relative to i's, including the cell's homogeneous strain rate.
     const Vec3 vrel = (p.velocity[pr.j] - aj * p.angular_velocity[pr.j].cross(n)) -
                       (p.velocity[pr.i] + ai * p.angular_velocity[pr.i].cross(n)) + rate.cwiseProduct(l);
     const Vec3 vt = vrel - vrel.dot(n) * n;
-    fs -= kt * dt * vt; // incremental shear force on j
-    const double fn = kn * overlap;
-    const double fs_max = mu * fn; // eq. (3), Coulomb limit
-    const double fs_norm = fs.norm();
-    if (fs_norm > fs_max) fs *= fs_max / fs_norm;
+    const ContactResponse res = contact_step(k, mu, overlap, vt, dt, fs); // shear force on j
+    const double fn = res.normal_force;
     const Vec3 f = fn * n + fs;
     pair_force_[c] = f;
     pair_torque_i_[c] = -ai * n.cross(fs);
     pair_torque_j_[c] = -aj * n.cross(fs);
     t.stress_sum.noalias() += f * l.transpose();
     const Vec3 l2 = l.cwiseProduct(l);
-    t.axial_stiffness += kn * l2.cwiseProduct(l2) / (d * d);
-    t.iso_stiffness += kn * d * d / 3.0;
-    t.elastic_energy += 0.5 * fn * overlap + (kt > 0.0 ? 0.5 * fs.squaredNorm() / kt : 0.0);
+    t.axial_stiffness += k.kn * l2.cwiseProduct(l2) / (d * d);
+    t.iso_stiffness += k.kn * d * d / 3.0;
+    t.elastic_energy += res.elastic_energy;
     t.force_sum += f.norm();
     t.contacts += 1.0;
   });
@@ -280,11 +178,13 @@ Simulation::Totals Simulation::contact_forces() {
 void Simulation::gather_forces() {
   Particles& p = packing_.particles;
   const auto n = static_cast<std::int64_t>(p.size());
+  // Fixed-size arithmetic only: nothing in this region can throw (regions that can:
+  // core/parallel_errors.hpp).
 #pragma omp parallel for schedule(static) if (go_parallel(p.size()))
   for (std::int64_t k = 0; k < n; ++k) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (std::uint32_t s = incidence_start_[k]; s < incidence_start_[k + 1]; ++s) {
-      const std::int64_t e = incidence_[s];
+    for (std::uint32_t s = incidence_.start[k]; s < incidence_.start[k + 1]; ++s) {
+      const std::int64_t e = incidence_.entries[s];
       if (e > 0) { // particle is i of the pair: reaction
         f -= pair_force_[e - 1];
         t += pair_torque_i_[e - 1];
@@ -320,24 +220,12 @@ double Simulation::controlled_mean_stress() const {
 }
 
 void Simulation::servo_update(const Totals& t, const WallTotals& w) {
-  growth_.setZero();
-  const double V = packing_.cell.volume();
-  const double cap = servo_.max_strain_per_step;
-  const auto increment = [&](double error, double stiffness) {
-    // error = target - stress (> 0: more compression wanted); compression is a negative strain.
-    const double e = stiffness > 0.0 ? -servo_.gain * error * V / stiffness : (error > 0.0 ? -cap : cap);
-    return std::clamp(e, -cap, cap);
-  };
-  const Vec3 stress = controlled_stress();
-  if (servo_.mode == ServoMode::cell) {
-    // Walls: the same law on the boundary stress, with the wall contacts' affine stiffness added.
-    for (int k = 0; k < 3; ++k)
-      growth_[k] = increment(servo_.target - stress[k], t.axial_stiffness[k] + w.axial_stiffness[k]);
-    if (packing_.cell.periodic()) packing_.cell.set_strain_rate(growth_ / dt_);
-  } else if (servo_.mode == ServoMode::radius) {
-    // Radius growth g: overlaps grow by g (ri + rj), as an isotropic compression by g would make them.
-    growth_.x() = -increment(servo_.target - controlled_mean_stress(), t.iso_stiffness + w.iso_stiffness);
-  }
+  // Walls: the same law on the boundary stress, with the wall contacts' affine stiffness added.
+  growth_ = servo_increment(servo_, controlled_stress(), controlled_mean_stress(),
+                            t.axial_stiffness + w.axial_stiffness, t.iso_stiffness + w.iso_stiffness,
+                            packing_.cell.volume());
+  if (servo_.mode == ServoMode::cell && packing_.cell.periodic())
+    packing_.cell.set_strain_rate(growth_ / dt_);
 }
 
 // Walls, cell servo: each pair of opposite walls moves symmetrically by the strain increment of its axis.
@@ -359,6 +247,7 @@ void Simulation::integrate() {
   const auto n = static_cast<std::int64_t>(p.size());
   const double* mass = inertial_mass().data();
   const double* inertia = inertial_inertia().data();
+  // Fixed-size arithmetic only: nothing in this region can throw.
 #pragma omp parallel for schedule(static) if (go_parallel(p.size()))
   for (std::int64_t i = 0; i < n; ++i) {
     if (!p.fixed[i]) {
@@ -380,7 +269,7 @@ void Simulation::integrate() {
 }
 
 void Simulation::step() {
-  if (needs_rebuild()) rebuild();
+  if (pair_list_stale(packing_.particles, packing_.cell, state_, skin_, list_range())) rebuild();
   const Totals t = contact_forces();
   gather_forces();
   const bool walls = !packing_.cell.periodic();

@@ -2,8 +2,8 @@
 // Explicit DEM of spheres in the periodic cell or in a box with rigid walls (the cell's Boundary): the
 // contact law of Wang & Li (2015) section 2.1 (dem/contact_law.hpp; sphere-wall contacts in its sphere-plane
 // limit, dem/walls.hpp), leapfrog integration (the velocity form of Verlet), local non-viscous damping
-// (Cundall & Strack 1979), a Verlet pair list with a skin, an isotropic stress servo (cell strain or wall
-// motion, or radius expansion) and an equilibrium criterion.
+// (Cundall & Strack 1979), a Verlet pair list with a skin (dem/pair_list.hpp), an isotropic stress servo
+// (cell strain or wall motion, or radius expansion; dem/servo.hpp) and an equilibrium criterion.
 //
 // One step:  pairs (rebuilt when the skin may be exceeded)  ->  contact forces per pair (parallel)  ->
 //   per-particle sums in a fixed order (parallel)  ->  wall contact forces (walls only)  ->  extra pair
@@ -15,6 +15,8 @@
 #include "dem/extra_forces.hpp"
 #include "dem/neighbours.hpp"
 #include "dem/packing.hpp"
+#include "dem/pair_list.hpp"
+#include "dem/servo.hpp"
 #include "dem/vec.hpp"
 #include "dem/walls.hpp"
 
@@ -49,21 +51,6 @@ double critical_timestep(const Particles& p, const ContactLaw& law);
 double scaled_critical_timestep(const Particles& p, const ContactLaw& law);
 void scaled_inertia(const Particles& p, const ContactLaw& law, std::vector<double>& mass,
                     std::vector<double>& inertia);
-
-enum class ServoMode { none, cell, radius };
-
-// Isotropic stress servo: drives each diagonal stress (cell mode, per axis) or the mean stress (radius mode)
-// to `target` (Pa, compression positive) with strain increments gain * error / affine stiffness, at most
-// max_strain_per_step in magnitude. The controlled stress is the Love-Weber stress in a periodic cell and the
-// boundary stress (wall force / wall area, StepStats::boundary_stress) in a box; in a box, cell mode moves
-// each pair of opposite walls symmetrically (the particles are not mapped).
-struct StressServo {
-  ServoMode mode = ServoMode::none;
-  double target = 0.0;
-  double gain = 0.1;
-  double max_strain_per_step = 1.0e-5;
-  void validate() const;
-};
 
 struct EquilibriumCriterion {
   double unbalanced_force = 1.0e-2; // mean |net force| on free particles / mean |contact force|
@@ -105,20 +92,6 @@ struct RelaxResult {
   double unbalanced_force = 0.0;
   double kinetic_ratio = 0.0;
   double min_unbalanced_force = 0.0; // = unbalanced_force when no check was reached
-};
-
-// The complete dynamic state (what a restart needs besides the particles and the cell).
-struct PairState {
-  std::vector<Pair> pairs;              // the Verlet list, sorted
-  std::vector<Vec3> shear_force;        // per pair: shear force on j, N (zero when not in contact)
-  std::vector<Vec3> reference_position; // positions at the last rebuild (skin criterion)
-  std::vector<double> reference_radius;
-  Vec3 reference_lengths = Vec3::Ones();
-  double range = 0.0; // pair list range (skin + extra) used at the last rebuild
-  // Walls only (empty / zero in a periodic cell):
-  std::vector<WallContact> wall_contacts; // candidate sphere-wall contacts (gap <= skin), sorted
-  std::vector<Vec3> wall_shear_force;     // per wall contact: shear force on the particle, N
-  Vec3 reference_origin = Vec3::Zero();   // box origin at the last rebuild
 };
 
 class Simulation {
@@ -179,9 +152,7 @@ public:
 private:
   struct Totals;
   double list_range() const;
-  bool needs_rebuild() const;
   void rebuild();
-  void rebuild_wall_contacts();
   void build_incidence();
   Totals contact_forces();
   void gather_forces();
@@ -200,10 +171,7 @@ private:
   PairState state_;
   // Per pair, this step: force on j, torque on i, torque on j.
   std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;
-  // Incidence (CSR): pairs of particle k are incidence_[incidence_start_[k] .. [k+1]) (index, as i: +1 / j:
-  // -1).
-  std::vector<std::uint32_t> incidence_start_;
-  std::vector<std::int64_t> incidence_;
+  Incidence incidence_;                        // pairs of each particle, in pair order
   std::vector<Vec3> wall_force_, wall_torque_; // per wall contact, this step: on the particle
   Vec3 growth_ =
       Vec3::Zero(); // strain increment of this step (cell mode) / radius factor - 1 (radius mode, x)

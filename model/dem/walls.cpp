@@ -60,28 +60,24 @@ WallTotals wall_contact_forces(const Particles& p, const PeriodicCell& box, cons
       torque[c].setZero();
       return;
     }
-    const int k = wall_axis(wc.wall);
+    const int axis = wall_axis(wc.wall);
     Vec3 n = Vec3::Zero(); // unit normal from the centre towards the wall
-    n[k] = wall_is_upper(wc.wall) ? 1.0 : -1.0;
-    const double kn = 2.0 * law.young * r;      // eq. (1) with R2 -> infinity (dem/walls.hpp)
-    const double kt = law.stiffness_ratio * kn; // eq. (2)
+    n[axis] = wall_is_upper(wc.wall) ? 1.0 : -1.0;
+    const ContactSprings k = law.plane_springs(r); // eq. (1) with R2 -> infinity (dem/walls.hpp), eq. (2)
     // The plane's normal is fixed, so the shear force stays in its tangent plane; the wall moves only along
     // its normal, so the sliding velocity is the particle's contact-point velocity in that plane.
     const Vec3 vc = p.velocity[i] + a * p.angular_velocity[i].cross(n);
     const Vec3 vt = vc - vc.dot(n) * n;
-    fs -= kt * dt * vt; // incremental shear force on the particle
-    const double fn = kn * overlap;
-    const double fs_max = mu * fn; // eq. (3), Coulomb limit
-    const double fs_norm = fs.norm();
-    if (fs_norm > fs_max) fs *= fs_max / fs_norm;
+    const ContactResponse res = contact_step(k, mu, overlap, vt, dt, fs); // shear force on the particle
+    const double fn = res.normal_force;
     const Vec3 f = -fn * n + fs; // on the particle
     force[c] = f;
     torque[c] = a * n.cross(fs);
     t.normal_force[wc.wall] += fn;
     t.stress_sum.noalias() -= f * (a * n).transpose(); // force on the wall (x) branch centre -> contact
-    t.axial_stiffness[k] += kn * a * a;
-    t.iso_stiffness += kn * a * a / 3.0;
-    t.elastic_energy += 0.5 * fn * overlap + (kt > 0.0 ? 0.5 * fs.squaredNorm() / kt : 0.0);
+    t.axial_stiffness[axis] += k.kn * a * a;
+    t.iso_stiffness += k.kn * a * a / 3.0;
+    t.elastic_energy += res.elastic_energy;
     t.force_sum += f.norm();
     t.contacts += 1.0;
   });

@@ -1,0 +1,50 @@
+#pragma once
+// The Verlet pair list of the DEM with its shear history: built within a range (the skin plus what an extra
+// force needs), kept while no contact can have been missed, rebuilt with the shear forces of surviving pairs
+// carried over. In a box (Boundary::walls) it also holds the candidate sphere-wall contacts within the skin.
+#include "dem/cell.hpp"
+#include "dem/neighbours.hpp"
+#include "dem/particles.hpp"
+#include "dem/vec.hpp"
+#include "dem/walls.hpp"
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace wetdem::dem {
+
+// The complete dynamic state (what a restart needs besides the particles and the cell).
+struct PairState {
+  std::vector<Pair> pairs;              // the Verlet list, sorted
+  std::vector<Vec3> shear_force;        // per pair: shear force on j, N (zero when not in contact)
+  std::vector<Vec3> reference_position; // positions at the last rebuild (skin criterion)
+  std::vector<double> reference_radius;
+  Vec3 reference_lengths = Vec3::Ones();
+  double range = 0.0; // pair list range (skin + extra) used at the last rebuild
+  // Walls only (empty / zero in a periodic cell):
+  std::vector<WallContact> wall_contacts; // candidate sphere-wall contacts (gap <= skin), sorted
+  std::vector<Vec3> wall_shear_force;     // per wall contact: shear force on the particle, N
+  Vec3 reference_origin = Vec3::Zero();   // box origin at the last rebuild
+};
+
+// True when a contact may have been missed since the last rebuild: the worst-case closing of any gap
+// (displacements, affine strain of a periodic cell, radius growth, wall travel) exceeds what the skin leaves
+// beyond `range` (the range the list would be built with now).
+bool pair_list_stale(const Particles& p, const PeriodicCell& cell, const PairState& state, double skin,
+                     double range);
+
+// Folds the positions into the cell, finds every pair within `range` and, in a box, every sphere-wall
+// contact within `skin`; the shear force of each surviving pair (wall contact) is carried over.
+void rebuild_pair_list(Particles& p, const PeriodicCell& cell, double range, double skin, PairState& state);
+
+// Pairs of each particle in pair order (CSR): pairs of particle k are entries[start[k] .. start[k + 1]),
+// each the pair index + 1 when k is i of the pair and -(index + 1) when k is j. Deterministic per-particle
+// sums walk them in this order.
+struct Incidence {
+  std::vector<std::uint32_t> start;
+  std::vector<std::int64_t> entries;
+  void build(std::span<const Pair> pairs, std::size_t particles);
+};
+
+} // namespace wetdem::dem
