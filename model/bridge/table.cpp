@@ -3,6 +3,7 @@
 #include "bridge/dimensionless.hpp"
 #include "bridge/fast_math.hpp"
 #include "core/errors.hpp"
+#include "core/parallel_errors.hpp"
 #include "core/version.hpp"
 
 #include <algorithm>
@@ -396,6 +397,25 @@ void set_table_rupture(BridgeTable& t) {
     t.rupture[i] = std::exp(t.ln_rupture[i]);
 }
 
+namespace {
+// The nodes of one (ratio, suction) line of the table: w = 0 .. 1 below the rupture gap.
+void generate_nodes(BridgeTable& t, int ik, int is, const YoungLaplaceSettings& generator) {
+  const BridgeTableGrid& grid = t.grid;
+  const double k = std::exp(t.ln_ratio.at(ik)), s = std::exp(t.ln_suction.at(is));
+  const double rupt = young_laplace_rupture_gap(k, s, grid.contact_angle, generator); // w = 0 exactly
+  for (int iw = 0; iw < t.w.n; ++iw) {
+    const double w = t.w.at(iw);
+    const ScaledState b = young_laplace_bridge({k, rupt * (1.0 - w * w), s, grid.contact_angle}, generator);
+    if (!b.exists) throw CheckFailure("bridge table: no young-laplace bridge at a node below rupture");
+    t.nodes[t.node(ik, is, 0, iw)] = std::sqrt(std::sqrt(b.volume));
+    t.nodes[t.node(ik, is, 1, iw)] = std::sqrt(b.force);
+    t.nodes[t.node(ik, is, 2, iw)] = b.filling_angle_1;
+    t.nodes[t.node(ik, is, 3, iw)] = b.filling_angle_2;
+    t.nodes[t.node(ik, is, 4, iw)] = b.neck_radius;
+  }
+}
+} // namespace
+
 BridgeTable generate_bridge_table(const BridgeTableGrid& grid, const YoungLaplaceSettings& generator) {
   check_grid(grid);
   BridgeTable t;
@@ -407,31 +427,23 @@ BridgeTable generate_bridge_table(const BridgeTableGrid& grid, const YoungLaplac
   const int rk = t.rupture_ln_ratio.n, rs = t.rupture_ln_suction.n;
   t.nodes.assign(static_cast<std::size_t>(nk) * ns * nw * BridgeTable::fields, 0.0);
   t.ln_rupture.assign(static_cast<std::size_t>(rk) * rs, 0.0);
-  // Every node is computed on its own: the table does not depend on the schedule or the thread count.
+  // Every node is computed on its own: the table does not depend on the schedule or the thread count. A
+  // node that throws (e.g. a grid beyond the generator's range) is rethrown after its loop.
+  ParallelErrors errors;
 #pragma omp parallel for schedule(dynamic) collapse(2)
   for (int ik = 0; ik < rk; ++ik)
-    for (int is = 0; is < rs; ++is) {
-      const double k = std::exp(t.rupture_ln_ratio.at(ik)), s = std::exp(t.rupture_ln_suction.at(is));
-      t.ln_rupture[static_cast<std::size_t>(ik) * rs + is] =
-          std::log(young_laplace_rupture_gap(k, s, grid.contact_angle, generator));
-    }
+    for (int is = 0; is < rs; ++is)
+      errors.run(static_cast<std::int64_t>(ik) * rs + is, [&] {
+        const double k = std::exp(t.rupture_ln_ratio.at(ik)), s = std::exp(t.rupture_ln_suction.at(is));
+        t.ln_rupture[static_cast<std::size_t>(ik) * rs + is] =
+            std::log(young_laplace_rupture_gap(k, s, grid.contact_angle, generator));
+      });
+  errors.rethrow();
 #pragma omp parallel for schedule(dynamic) collapse(2)
   for (int ik = 0; ik < nk; ++ik)
-    for (int is = 0; is < ns; ++is) {
-      const double k = std::exp(t.ln_ratio.at(ik)), s = std::exp(t.ln_suction.at(is));
-      const double rupt = young_laplace_rupture_gap(k, s, grid.contact_angle, generator); // w = 0 exactly
-      for (int iw = 0; iw < nw; ++iw) {
-        const double w = t.w.at(iw);
-        const ScaledState b =
-            young_laplace_bridge({k, rupt * (1.0 - w * w), s, grid.contact_angle}, generator);
-        if (!b.exists) throw CheckFailure("bridge table: no young-laplace bridge at a node below rupture");
-        t.nodes[t.node(ik, is, 0, iw)] = std::sqrt(std::sqrt(b.volume));
-        t.nodes[t.node(ik, is, 1, iw)] = std::sqrt(b.force);
-        t.nodes[t.node(ik, is, 2, iw)] = b.filling_angle_1;
-        t.nodes[t.node(ik, is, 3, iw)] = b.filling_angle_2;
-        t.nodes[t.node(ik, is, 4, iw)] = b.neck_radius;
-      }
-    }
+    for (int is = 0; is < ns; ++is)
+      errors.run(static_cast<std::int64_t>(ik) * ns + is, [&] { generate_nodes(t, ik, is, generator); });
+  errors.rethrow();
   set_table_rupture(t);
   return t;
 }

@@ -1,6 +1,8 @@
 #pragma once
 // Sums whose result does not depend on the OpenMP thread count: fixed chunks of `chunk` terms are summed in
 // parallel (each chunk sequentially) and the chunk sums are then added in chunk order.
+#include "core/parallel_errors.hpp"
+
 #include <algorithm>
 #include <cstddef>
 #include <cstdint>
@@ -20,19 +22,23 @@ inline bool go_parallel(std::size_t items) {
   return items >= parallel_min_items();
 }
 
-// term(k, acc) adds term k into acc (acc starts value-initialised: T{} or a zero matrix via `zero`).
+// term(k, acc) adds term k into acc (acc starts value-initialised: T{} or a zero matrix via `zero`). An
+// exception thrown by a term is rethrown after the parallel loop (core/parallel_errors.hpp).
 template <class T, class Term> T deterministic_sum(std::size_t n, const T& zero, Term term) {
   const std::size_t chunks = (n + sum_chunk - 1) / sum_chunk;
   std::vector<T> partial(chunks, zero);
+  ParallelErrors errors;
 #pragma omp parallel for schedule(static) if (go_parallel(n))
-  for (std::int64_t c = 0; c < static_cast<std::int64_t>(chunks); ++c) {
-    const std::size_t lo = static_cast<std::size_t>(c) * sum_chunk;
-    const std::size_t hi = std::min(n, lo + sum_chunk);
-    T acc = zero;
-    for (std::size_t k = lo; k < hi; ++k)
-      term(k, acc);
-    partial[static_cast<std::size_t>(c)] = acc;
-  }
+  for (std::int64_t c = 0; c < static_cast<std::int64_t>(chunks); ++c)
+    errors.run(c, [&] {
+      const std::size_t lo = static_cast<std::size_t>(c) * sum_chunk;
+      const std::size_t hi = std::min(n, lo + sum_chunk);
+      T acc = zero;
+      for (std::size_t k = lo; k < hi; ++k)
+        term(k, acc);
+      partial[static_cast<std::size_t>(c)] = acc;
+    });
+  errors.rethrow();
   T total = zero;
   for (const T& p : partial)
     total += p;

@@ -1,6 +1,7 @@
 #include "dem/neighbours.hpp"
 
 #include "core/errors.hpp"
+#include "core/parallel_errors.hpp"
 #include "dem/deterministic_sum.hpp"
 
 #include <algorithm>
@@ -169,18 +170,22 @@ std::vector<Pair> find_pairs(const Particles& p, const PeriodicCell& cell, doubl
   // Contiguous blocks of i per thread, concatenated in block order: the result is sorted by i whatever the
   // thread count.
   std::vector<std::vector<Pair>> blocks(static_cast<std::size_t>(threads));
+  ParallelErrors errors;
 #pragma omp parallel num_threads(threads)
   {
     int t = 0;
 #ifdef _OPENMP
     t = omp_get_thread_num();
 #endif
-    const std::int64_t lo = n * t / threads;
-    const std::int64_t hi = n * (t + 1) / threads;
-    std::vector<Pair> local;
-    for (std::int64_t i = lo; i < hi; ++i)
-      pairs_of(p, cell, g, static_cast<std::uint32_t>(i), extra_range, local, blocks[t]);
+    errors.run(t, [&] {
+      const std::int64_t lo = n * t / threads;
+      const std::int64_t hi = n * (t + 1) / threads;
+      std::vector<Pair> local;
+      for (std::int64_t i = lo; i < hi; ++i)
+        pairs_of(p, cell, g, static_cast<std::uint32_t>(i), extra_range, local, blocks[t]);
+    });
   }
+  errors.rethrow();
   std::vector<Pair> out;
   std::size_t total = 0;
   for (const auto& b : blocks)
