@@ -15,13 +15,11 @@ void require_lengths(const Vec3& L) {
 } // namespace
 
 Boundary parse_boundary(const std::string& name) {
-  if (name == "periodic") return Boundary::periodic;
-  if (name == "walls") return Boundary::walls;
-  throw InputError("boundary kind '" + name + "': allowed are periodic, walls");
+  return boundary_names.parse(name);
 }
 
 std::string_view to_string(Boundary b) {
-  return b == Boundary::periodic ? "periodic" : "walls";
+  return boundary_names.name(b);
 }
 
 PeriodicCell::PeriodicCell(const Vec3& lengths, Boundary boundary, const Vec3& origin)

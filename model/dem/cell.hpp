@@ -6,6 +6,7 @@
 //  - walls: the box [origin, origin + L] bounded by six rigid planar walls (dem/walls.hpp); no images (every
 //    shift is zero, wrap() is the identity). The stress servo moves the walls (set_box); the particles are
 //    not mapped.
+#include "core/enum_names.hpp"
 #include "dem/particles.hpp"
 #include "dem/vec.hpp"
 
@@ -15,7 +16,9 @@
 namespace wetdem::dem {
 
 enum class Boundary { periodic, walls };
-// "periodic" | "walls"; parse throws InputError naming the allowed values.
+inline constexpr EnumNames<Boundary, 2> boundary_names{
+    "boundary kind", {{{Boundary::periodic, "periodic"}, {Boundary::walls, "walls"}}}};
+// "periodic" | "walls" (boundary_names); parse throws InputError naming the allowed values.
 Boundary parse_boundary(const std::string& name);
 std::string_view to_string(Boundary b);
 
