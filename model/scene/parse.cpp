@@ -8,7 +8,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 
 namespace wetdem::scene {
@@ -38,25 +37,20 @@ void read_scene_section(SectionReader r, Scene& s) {
     r.require(!name->empty() && name->find('/') == std::string::npos, "name", "a non-empty name without '/'");
     s.name = *name;
   }
-  if (auto seed = r.optional_integer("seed")) {
-    r.require(*seed >= 0, "seed", "a whole number >= 0");
-    s.seed = static_cast<std::uint64_t>(*seed);
-  }
+  s.seed = static_cast<std::uint64_t>(r.integer(key("scene", "seed")));
   r.finish();
 }
 
 void read_psd(SectionReader r, PackingSpec& p) {
   p.psd = r.optional_string("type").value_or("");
   if (p.psd == "beta") {
-    const double lo = r.number("d_min_mm"), hi = r.number("d_max_mm");
-    r.require(std::isfinite(lo) && lo > 0.0, "d_min_mm", "a diameter > 0 in mm");
-    r.require(std::isfinite(hi) && hi > lo, "d_max_mm", "a diameter > d_min_mm in mm");
-    p.d_min = lo * 1e-3;
-    p.d_max = hi * 1e-3;
-    p.beta_a = r.number("a");
-    r.require(std::isfinite(p.beta_a) && p.beta_a > 0.0, "a", "a beta exponent > 0");
-    p.beta_b = r.number("b");
-    r.require(std::isfinite(p.beta_b) && p.beta_b > 0.0, "b", "a beta exponent > 0");
+    constexpr const SceneKey& d_max = key("packing.psd", "d_max_mm");
+    const double lo = r.number(key("packing.psd", "d_min_mm")), hi = r.number(d_max);
+    r.require(hi > lo, "d_max_mm", std::string(d_max.allowed));
+    p.d_min = to_si(Unit::mm, lo);
+    p.d_max = to_si(Unit::mm, hi);
+    p.beta_a = r.number(key("packing.psd", "a"));
+    p.beta_b = r.number(key("packing.psd", "b"));
   } else if (p.psd == "sieve") {
     const toml::array* rows = r.optional_array("sieve_mm_percent");
     r.require(rows != nullptr, "sieve_mm_percent", "rows [diameter_mm, percent passing by mass]");
@@ -107,52 +101,31 @@ void read_packing(SectionReader r, PackingSpec& p) {
   else
     r.reject("kind", "allowed are simple_cubic, fcc (alias tetrahedral), random, snapshot");
   if (p.kind == PackingSpec::Kind::random) {
-    const std::int64_t n = r.integer("count");
-    r.require(n >= 2 && n <= 100000000, "count", "2 to 1e8 spheres");
-    p.count = static_cast<std::size_t>(n);
-    p.initial_solid_fraction = r.optional_number("initial_solid_fraction").value_or(p.initial_solid_fraction);
-    r.require(p.initial_solid_fraction > 0.0 && p.initial_solid_fraction <= 0.45, "initial_solid_fraction",
-              "0 < fraction <= 0.45 (random sequential addition)");
+    p.count = static_cast<std::size_t>(r.integer(key("packing", "count")));
+    p.initial_solid_fraction = r.number(key("packing", "initial_solid_fraction"));
     const toml::table* psd = r.optional_table("psd");
     if (!psd) r.reject("psd", "kind = \"random\" needs a [packing.psd] table (type = \"beta\" or \"sieve\")");
     read_psd(SectionReader(*psd, "packing.psd", r.file()), p);
   } else {
-    const std::int64_t cells = r.integer("cells");
-    r.require(cells >= 1 && cells <= 200, "cells", "lattice cells per edge, 1 to 200");
-    p.cells = static_cast<int>(cells);
-    const double d = r.number("diameter_mm");
-    r.require(std::isfinite(d) && d > 0.0, "diameter_mm", "a diameter > 0 in mm");
-    p.diameter = d * 1e-3;
+    p.cells = static_cast<int>(r.integer(key("packing", "cells")));
+    p.diameter = r.si_number(key("packing", "diameter_mm"));
   }
-  if (auto rho = r.optional_number("density")) {
-    r.require(std::isfinite(*rho) && *rho > 0.0, "density", "a solid density > 0 in kg/m^3");
-    p.density = *rho;
-  }
+  p.density = r.si_number(key("packing", "density"));
   r.finish();
 }
 
 void read_preparation(SectionReader r, PreparationSpec& x) {
-  const double p = r.optional_number("confining_stress_kPa").value_or(10.0);
-  r.require(std::isfinite(p) && p > 0.0, "confining_stress_kPa", "a radius-expansion target > 0 kPa");
-  x.confining_stress = p * 1e3;
-  const double phi = r.optional_number("generation_friction_deg").value_or(0.5);
-  r.require(std::isfinite(phi) && phi >= 0.0 && phi < 90.0, "generation_friction_deg",
-            "0 <= phi < 90 degrees");
-  x.generation_friction_angle = phi * std::numbers::pi / 180.0;
-  if (auto list = r.optional_number_array("consolidate_kPa"))
-    for (double s : *list) {
-      r.require(std::isfinite(s) && s > 0.0, "consolidate_kPa", "every stress > 0 kPa");
-      x.consolidation.push_back(s * 1e3);
-    }
-  x.restore_sizes = r.optional_boolean("restore_sizes").value_or(true);
-  x.max_steps = r.optional_integer("max_steps").value_or(x.max_steps);
-  r.require(x.max_steps >= 1, "max_steps", "a number of steps >= 1");
-  x.density_scaling = r.optional_boolean("density_scaling").value_or(false);
+  x.confining_stress = r.si_number(key("preparation", "confining_stress_kPa"));
+  x.generation_friction_angle = r.si_number(key("preparation", "generation_friction_deg"));
+  x.consolidation = r.si_numbers(key("preparation", "consolidate_kPa"));
+  x.restore_sizes = r.boolean(key("preparation", "restore_sizes"));
+  x.max_steps = r.integer(key("preparation", "max_steps"));
+  x.density_scaling = r.boolean(key("preparation", "density_scaling"));
   r.finish();
 }
 
 void read_particles(SectionReader r, ParticlesSpec& p) {
-  p.fixed = r.optional_boolean("fixed").value_or(true);
+  p.fixed = r.boolean(key("particles", "fixed"));
   r.finish();
 }
 
@@ -160,15 +133,8 @@ void read_bridges(SectionReader r, BridgesSpec& b, const std::string& scene_file
   const auto& names = bridge::bridge_law_names();
   b.law = r.optional_string("law").value_or("toroidal");
   r.require(std::find(names.begin(), names.end(), b.law) != names.end(), "law", "allowed are " + join(names));
-  if (auto deg = r.optional_number("contact_angle_deg")) {
-    r.require(std::isfinite(*deg) && *deg >= 0.0 && *deg < 90.0, "contact_angle_deg",
-              "0 <= angle < 90 degrees");
-    b.contact_angle = *deg * std::numbers::pi / 180.0;
-  }
-  if (auto g = r.optional_number("surface_tension")) {
-    r.require(std::isfinite(*g) && *g > 0.0, "surface_tension", "a surface tension > 0 in N/m");
-    b.surface_tension = *g;
-  }
+  b.contact_angle = r.si_number(key("bridges", "contact_angle_deg"));
+  b.surface_tension = r.si_number(key("bridges", "surface_tension"));
   if (auto t = r.optional_string("table_file")) {
     const std::filesystem::path tp(*t);
     b.table_file =
@@ -186,9 +152,7 @@ void read_fusion(SectionReader r, FusionSpec& f) {
       r.optional_string("max_me");
       f.max_me = 0.0;
     } else {
-      const double m = r.number("max_me");
-      r.require(std::isfinite(m) && m >= 1.0, "max_me", "a number >= 1 or \"auto\"");
-      f.max_me = m;
+      f.max_me = r.number(key("fusion", "max_me"));
     }
   } else {
     r.optional_string("max_me");
@@ -206,28 +170,30 @@ std::vector<double> log_range(double lo, double hi, std::int64_t n) {
 void read_suction_test(SectionReader r, SuctionTestSpec& t) {
   t.path = choice(r, "path", "drying", capillary::parse_wetting_path);
   t.skeleton = choice(r, "skeleton", "fixed", capillary::parse_skeleton);
-  if (auto gs = r.optional_number("specific_gravity")) {
-    r.require(std::isfinite(*gs) && *gs > 0.0, "specific_gravity", "G_s > 0");
-    t.specific_gravity = *gs;
-  }
-  const auto list = r.optional_number_array("suctions_kPa");
-  const auto lo = r.optional_number("suction_min_kPa"), hi = r.optional_number("suction_max_kPa");
-  const auto n = r.optional_integer("points");
+  t.specific_gravity = r.number(key("suction_test", "specific_gravity"));
+  constexpr const SceneKey& list_key = key("suction_test", "suctions_kPa");
+  constexpr const SceneKey& lo_key = key("suction_test", "suction_min_kPa");
+  constexpr const SceneKey& hi_key = key("suction_test", "suction_max_kPa");
+  constexpr const SceneKey& n_key = key("suction_test", "points");
+  const auto list = r.optional_number_array(std::string(list_key.name));
+  const auto lo = r.optional_number(std::string(lo_key.name)),
+             hi = r.optional_number(std::string(hi_key.name));
+  const auto n = r.optional_integer(std::string(n_key.name));
   if (list) {
     r.require(!lo && !hi && !n, "suctions_kPa",
               "give either suctions_kPa or suction_min_kPa/suction_max_kPa/points");
     r.require(!list->empty(), "suctions_kPa", "at least one suction");
     for (double x : *list)
-      r.require(std::isfinite(x) && x > 0.0, "suctions_kPa", "every suction > 0 kPa");
+      r.check(list_key, x);
     for (double x : *list)
-      t.suctions.push_back(x * 1e3);
+      t.suctions.push_back(to_si(list_key.unit, x));
   } else {
     r.require(lo && hi && n, "suction_min_kPa",
               "give suctions_kPa, or suction_min_kPa, suction_max_kPa and points");
-    r.require(std::isfinite(*lo) && *lo > 0.0, "suction_min_kPa", "a suction > 0 kPa");
-    r.require(std::isfinite(*hi) && *hi > *lo, "suction_max_kPa", "a suction > suction_min_kPa");
-    r.require(*n >= 1 && *n <= 100000, "points", "1 to 100000 log-spaced suctions");
-    t.suctions = log_range(*lo * 1e3, *hi * 1e3, *n);
+    r.check(lo_key, *lo);
+    r.require(std::isfinite(*hi) && *hi > *lo, "suction_max_kPa", std::string(hi_key.allowed));
+    r.check(n_key, static_cast<double>(*n));
+    t.suctions = log_range(to_si(Unit::kPa, *lo), to_si(Unit::kPa, *hi), *n);
     if (t.path == capillary::WettingPath::wetting) std::reverse(t.suctions.begin(), t.suctions.end());
   }
   const bool drying = t.path == capillary::WettingPath::drying;
@@ -239,15 +205,9 @@ void read_suction_test(SectionReader r, SuctionTestSpec& t) {
 }
 
 void read_contact(SectionReader r, ContactSpec& c) {
-  const double e = r.optional_number("modulus_MPa").value_or(50.0);
-  r.require(std::isfinite(e) && e > 0.0, "modulus_MPa", "a contact modulus E > 0 in MPa");
-  c.modulus = e * 1e6;
-  c.stiffness_ratio = r.optional_number("stiffness_ratio").value_or(0.4);
-  r.require(std::isfinite(c.stiffness_ratio) && c.stiffness_ratio >= 0.0, "stiffness_ratio",
-            "alpha = kt/kn >= 0");
-  const double phi = r.optional_number("friction_deg").value_or(30.0);
-  r.require(std::isfinite(phi) && phi >= 0.0 && phi < 90.0, "friction_deg", "0 <= phi < 90 degrees");
-  c.friction_angle = phi * std::numbers::pi / 180.0;
+  c.modulus = r.si_number(key("contact", "modulus_MPa"));
+  c.stiffness_ratio = r.si_number(key("contact", "stiffness_ratio"));
+  c.friction_angle = r.si_number(key("contact", "friction_deg"));
   r.finish();
 }
 
@@ -259,30 +219,22 @@ void read_boundary(SectionReader r, BoundarySpec& b, PackingSpec::Kind packing) 
   // overlap the walls.
   r.require(b.kind == dem::Boundary::periodic || packing == PackingSpec::Kind::random, "kind",
             "kind = \"walls\" needs [packing] kind = \"random\" (the lattices fill the periodic cell)");
-  const double p = r.optional_number("confining_stress_kPa").value_or(0.0);
-  r.require(std::isfinite(p) && p >= 0.0, "confining_stress_kPa",
-            "an isotropic stress >= 0 kPa (0: fixed cell)");
-  b.confining_stress = p * 1e3;
+  b.confining_stress = r.si_number(key("boundary", "confining_stress_kPa"));
   r.finish();
 }
 
 void read_relaxation(SectionReader r, RelaxationSpec& x) {
-  x.unbalanced_force = r.optional_number("unbalanced_force").value_or(x.unbalanced_force);
-  r.require(std::isfinite(x.unbalanced_force) && x.unbalanced_force > 0.0, "unbalanced_force", "a ratio > 0");
-  x.kinetic_ratio = r.optional_number("kinetic_ratio").value_or(x.kinetic_ratio);
-  r.require(std::isfinite(x.kinetic_ratio) && x.kinetic_ratio > 0.0, "kinetic_ratio", "a ratio > 0");
-  x.stress_tolerance = r.optional_number("stress_tolerance").value_or(x.stress_tolerance);
-  r.require(std::isfinite(x.stress_tolerance) && x.stress_tolerance > 0.0, "stress_tolerance", "a ratio > 0");
-  x.damping = r.optional_number("damping").value_or(x.damping);
-  r.require(std::isfinite(x.damping) && x.damping >= 0.0 && x.damping < 1.0, "damping", "0 <= damping < 1");
-  x.max_steps = r.optional_integer("max_steps").value_or(x.max_steps);
-  r.require(x.max_steps >= 1, "max_steps", "a number of steps >= 1");
-  x.density_scaling = r.optional_boolean("density_scaling").value_or(false);
+  x.unbalanced_force = r.number(key("relaxation", "unbalanced_force"));
+  x.kinetic_ratio = r.number(key("relaxation", "kinetic_ratio"));
+  x.stress_tolerance = r.number(key("relaxation", "stress_tolerance"));
+  x.damping = r.number(key("relaxation", "damping"));
+  x.max_steps = r.integer(key("relaxation", "max_steps"));
+  x.density_scaling = r.boolean(key("relaxation", "density_scaling"));
   r.finish();
 }
 
 void read_output(SectionReader r, OutputSpec& o) {
-  o.vtk = r.optional_boolean("vtk").value_or(false);
+  o.vtk = r.boolean(key("output", "vtk"));
   r.finish();
 }
 
@@ -304,9 +256,7 @@ Scene parse_scene(std::string_view text, const std::string& file_name) {
   s.text = std::string(text);
   s.name = std::filesystem::path(file_name).stem().string();
 
-  const std::vector<std::string> sections = {"scene",      "packing",      "particles",  "bridges",
-                                             "fusion",     "suction_test", "contact",    "boundary",
-                                             "relaxation", "output",       "preparation"};
+  const std::vector<std::string> sections(scene_sections.begin(), scene_sections.end());
   for (auto&& [k, v] : root) {
     const std::string name(k.str());
     const bool known = std::find(sections.begin(), sections.end(), name) != sections.end();

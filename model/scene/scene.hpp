@@ -1,9 +1,11 @@
 #pragma once
 // A scene: what one `wetdem run` builds and runs, read from a TOML file. Only the sections a scene declares
 // are built and run; everything is validated before any work (scene/parse.hpp). SI units inside; keys whose
-// unit is not SI say it in their name (diameter_mm, suctions_kPa, contact_angle_deg).
+// unit is not SI say it in their name (diameter_mm, suctions_kPa, contact_angle_deg). Every key and its
+// default is declared once in scene/keys.hpp; the defaults below are taken from there (in SI).
 #include "capillary/suction_test.hpp"
 #include "dem/cell.hpp"
+#include "scene/keys.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -17,13 +19,13 @@ namespace wetdem::scene {
 struct PackingSpec {
   enum class Kind { simple_cubic, fcc, random, snapshot };
   Kind kind = Kind::simple_cubic;
-  int cells = 1;           // lattice cells per edge: n^3 spheres (simple cubic), 4 n^3 (fcc)
-  double diameter = 0.0;   // m
-  double density = 2650.0; // kg/m^3 (solid)
+  int cells = 1;         // lattice cells per edge: n^3 spheres (simple cubic), 4 n^3 (fcc)
+  double diameter = 0.0; // m
+  double density = key("packing", "density").si_default(); // kg/m^3 (solid)
   // kind = "random" (dem/sample_preparation.hpp): count spheres from [packing.psd], seeded by [scene] seed
   std::size_t count = 0;
-  double initial_solid_fraction = 0.35; // of the loose start (random sequential addition)
-  std::string psd = "beta";             // [packing.psd] type: beta | sieve
+  double initial_solid_fraction = key("packing", "initial_solid_fraction").si_default(); // of the loose start
+  std::string psd = "beta";                                    // [packing.psd] type: beta | sieve
   double d_min = 0.0, d_max = 0.0, beta_a = 1.0, beta_b = 1.0; // m (keys d_min_mm, d_max_mm), a, b
   std::vector<std::pair<double, double>> sieve; // (diameter m, percent passing by mass), key sieve_mm_percent
   // kind = "snapshot": the packing (positions, radii, velocities, cell, density) of a snapshot written by a
@@ -33,11 +35,11 @@ struct PackingSpec {
 
 // [preparation]: radius expansion of a random packing (Wang & Li 2015 section 4), then consolidations
 struct PreparationSpec {
-  double confining_stress = 10e3;         // Pa (key confining_stress_kPa)
-  double generation_friction_angle = 0.0; // rad (key generation_friction_deg)
-  std::vector<double> consolidation;      // Pa (key consolidate_kPa), in order
-  bool restore_sizes = true;              // scale back to the sampled diameters after the expansion
-  std::int64_t max_steps = 2000000;       // per stage
+  double confining_stress = key("preparation", "confining_stress_kPa").si_default();             // Pa
+  double generation_friction_angle = key("preparation", "generation_friction_deg").si_default(); // rad
+  std::vector<double> consolidation; // Pa (key consolidate_kPa), in order
+  bool restore_sizes = true;         // scale back to the sampled diameters after the expansion
+  std::int64_t max_steps = static_cast<std::int64_t>(key("preparation", "max_steps").fallback); // per stage
   bool density_scaling = false; // inertial masses scaled to the largest sphere's critical step (dem::
                                 // IntegrationParams::density_scaling): same equilibria, fewer steps
 };
@@ -49,10 +51,10 @@ struct ParticlesSpec {
 
 // [bridges]
 struct BridgesSpec {
-  std::string law = "toroidal";    // bridge::bridge_law_names()
-  double contact_angle = 0.0;      // rad (key contact_angle_deg)
-  double surface_tension = 0.0728; // N/m
-  std::string table_file;          // for law = "table", relative to the scene file
+  std::string law = "toroidal";                                            // bridge::bridge_law_names()
+  double contact_angle = key("bridges", "contact_angle_deg").si_default(); // rad
+  double surface_tension = key("bridges", "surface_tension").si_default(); // N/m
+  std::string table_file; // for law = "table", relative to the scene file
 };
 
 // [fusion]
@@ -66,14 +68,14 @@ struct SuctionTestSpec {
   capillary::WettingPath path = capillary::WettingPath::drying;
   std::vector<double> suctions; // Pa, in the order applied
   capillary::Skeleton skeleton = capillary::Skeleton::fixed;
-  double specific_gravity = 2.65;
+  double specific_gravity = key("suction_test", "specific_gravity").si_default();
 };
 
 // [contact]: the contact law of Wang & Li (2015) section 2.1 (eqs. 1-3)
 struct ContactSpec {
-  double modulus = 50e6;        // E, Pa (key modulus_MPa)
-  double stiffness_ratio = 0.4; // alpha = kt / kn
-  double friction_angle = 0.0;  // rad (key friction_deg); default 30 deg
+  double modulus = key("contact", "modulus_MPa").si_default();             // E, Pa
+  double stiffness_ratio = key("contact", "stiffness_ratio").si_default(); // alpha = kt / kn
+  double friction_angle = key("contact", "friction_deg").si_default();     // phi, rad
 };
 
 // [boundary]: the periodic cell (default) or a box with rigid walls (key kind = "periodic" | "walls"; walls
@@ -81,16 +83,16 @@ struct ContactSpec {
 // cell/walls)
 struct BoundarySpec {
   dem::Boundary kind = dem::Boundary::periodic;
-  double confining_stress = 0.0; // Pa (key confining_stress_kPa), 0 = fixed cell
+  double confining_stress = key("boundary", "confining_stress_kPa").si_default(); // Pa, 0 = fixed cell
 };
 
 // [relaxation]: ends each suction step's mechanical relaxation (skeleton = "relaxed")
 struct RelaxationSpec {
-  double unbalanced_force = 1e-2;
-  double kinetic_ratio = 1e-4;
-  double stress_tolerance = 1e-2;
-  double damping = 0.7;
-  std::int64_t max_steps = 200000;
+  double unbalanced_force = key("relaxation", "unbalanced_force").si_default();
+  double kinetic_ratio = key("relaxation", "kinetic_ratio").si_default();
+  double stress_tolerance = key("relaxation", "stress_tolerance").si_default();
+  double damping = key("relaxation", "damping").si_default();
+  std::int64_t max_steps = static_cast<std::int64_t>(key("relaxation", "max_steps").fallback);
   bool density_scaling = false; // of each suction step's relaxation (not of [preparation], its own key)
 };
 

@@ -12,7 +12,6 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
-#include <numbers>
 
 namespace wetdem::scene {
 
@@ -28,7 +27,7 @@ std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions
   plan.packing.seed = s.seed;
   plan.packing.density = p.density;
   plan.packing.boundary = s.boundary.kind;
-  const ContactSpec c = s.contact.value_or(ContactSpec{50e6, 0.4, 30.0 * std::numbers::pi / 180.0});
+  const ContactSpec c = s.contact.value_or(ContactSpec{}); // the declared defaults (scene/keys.hpp)
   plan.law = {c.modulus, c.stiffness_ratio, c.friction_angle};
   plan.confining_stress = x.confining_stress;
   plan.generation_friction_angle = x.generation_friction_angle;

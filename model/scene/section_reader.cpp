@@ -18,8 +18,56 @@ void SectionReader::fail(const toml::source_region& where, const std::string& wh
   throw InputError(msg.str());
 }
 
-bool SectionReader::has(const std::string& key) const {
+bool SectionReader::has(std::string_view key) const {
   return table_.contains(key);
+}
+
+double SectionReader::number(const SceneKey& key) {
+  const std::string name(key.name);
+  if (!has(name) && key.has_default()) {
+    known_.push_back(name);
+    return key.fallback;
+  }
+  const double x = number(name);
+  check(key, x);
+  return x;
+}
+
+std::int64_t SectionReader::integer(const SceneKey& key) {
+  const std::string name(key.name);
+  if (!has(name) && key.has_default()) {
+    known_.push_back(name);
+    return static_cast<std::int64_t>(key.fallback);
+  }
+  const std::int64_t n = integer(name);
+  check(key, static_cast<double>(n));
+  return n;
+}
+
+bool SectionReader::boolean(const SceneKey& key) {
+  return optional_boolean(std::string(key.name)).value_or(key.fallback != 0.0);
+}
+
+std::optional<double> SectionReader::optional_number(const SceneKey& key) {
+  const auto x = optional_number(std::string(key.name));
+  if (x) check(key, *x);
+  return x;
+}
+
+std::optional<std::int64_t> SectionReader::optional_integer(const SceneKey& key) {
+  const auto n = optional_integer(std::string(key.name));
+  if (n) check(key, static_cast<double>(*n));
+  return n;
+}
+
+std::vector<double> SectionReader::si_numbers(const SceneKey& key) {
+  std::vector<double> out;
+  if (auto list = optional_number_array(std::string(key.name)))
+    for (double x : *list) {
+      check(key, x);
+      out.push_back(to_si(key.unit, x));
+    }
+  return out;
 }
 
 const toml::node* SectionReader::node(const std::string& key) const {

@@ -2,6 +2,8 @@
 // Reads one TOML table key by key, remembering which keys were used, so that finish() can reject every key
 // the scene format does not know (with its line and the allowed keys). Internal to the scene parser: the only
 // header that includes toml++.
+#include "scene/keys.hpp"
+
 #include <optional>
 #include <string>
 #include <toml++/toml.h>
@@ -13,7 +15,7 @@ class SectionReader {
 public:
   SectionReader(const toml::table& table, std::string section, std::string file);
 
-  bool has(const std::string& key) const;
+  bool has(std::string_view key) const;
   // A number (integers are accepted); InputError if missing (required) or not a number.
   double number(const std::string& key);
   std::optional<double> optional_number(const std::string& key);
@@ -25,6 +27,23 @@ public:
   const toml::table* optional_table(const std::string& key);
   // An array of any elements (e.g. rows of a table); nullptr if absent. InputError if not an array.
   const toml::array* optional_array(const std::string& key);
+  // Through a declaration (scene/keys.hpp): the value as written in the file (not converted to SI), its
+  // default when absent (InputError "missing" when it has none), rejected outside the declared range.
+  double number(const SceneKey& key);
+  std::int64_t integer(const SceneKey& key);
+  bool boolean(const SceneKey& key);
+  // Absent: nullopt (no default applied); present: range-checked.
+  std::optional<double> optional_number(const SceneKey& key);
+  std::optional<std::int64_t> optional_integer(const SceneKey& key);
+  // Every element range-checked and converted to SI; absent: empty.
+  std::vector<double> si_numbers(const SceneKey& key);
+  // The key's value in SI units (to_si of number(key)).
+  double si_number(const SceneKey& key) { return to_si(key.unit, number(key)); }
+  // Rejects `value` (of this key, as written) unless it lies in the declared range.
+  void check(const SceneKey& key, double value) const {
+    require(key.range.contains(value), std::string(key.name), std::string(key.allowed));
+  }
+
   // The value's node, for messages about impossible values.
   const toml::node* node(const std::string& key) const;
 

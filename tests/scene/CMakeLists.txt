@@ -1,1 +1,7 @@
-wetdem_add_catch_test(test_scene LABELS unit SOURCES test_scene_parse.cpp test_scene_random.cpp)
+wetdem_add_catch_test(test_scene LABELS unit SOURCES test_scene_parse.cpp test_scene_random.cpp test_scene_keys.cpp)
+
+# docs/scene-keys.md is rendered from model/scene/keys.hpp; this test fails when it is out of date.
+add_executable(scene_keys_doc scene_keys_doc.cpp)
+target_link_libraries(scene_keys_doc PRIVATE wetdem::model wetdem_warnings)
+add_test(NAME scene-keys-doc COMMAND scene_keys_doc --check ${PROJECT_SOURCE_DIR}/docs/scene-keys.md)
+set_tests_properties(scene-keys-doc PROPERTIES LABELS unit)
