@@ -1,6 +1,7 @@
 #pragma once
 // The liquid bridge between two spheres under suction control: the interface every bridge law implements and
-// the factory that builds a law by name. SI units throughout (m, Pa, N/m, rad, m^3, N).
+// the factory that builds a law by name (one row per law in bridge/registry.hpp). SI units throughout (m, Pa,
+// N/m, rad, m^3, N).
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -60,7 +61,7 @@ struct BridgeLawOptions {
   std::string volume_law = "toroidal"; // willett, rabinovich, mikami: the law giving V under suction control
 };
 
-// The law names make_bridge_law() accepts, in a fixed order.
+// The law names make_bridge_law() accepts, in the registry's order (bridge/registry.hpp).
 const std::vector<std::string>& bridge_law_names();
 
 // names: young-laplace, table, toroidal, willett, rabinovich, mikami; an unknown name -> InputError listing

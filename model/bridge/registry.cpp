@@ -1,28 +1,63 @@
-#include "bridge/law.hpp"
+#include "bridge/registry.hpp"
+
 #include "bridge/regression.hpp"
 #include "bridge/table.hpp"
 #include "bridge/toroidal.hpp"
 #include "bridge/young_laplace.hpp"
 #include "core/errors.hpp"
 
-#include <utility>
+#include <array>
 
 namespace wetdem::bridge {
 
-const std::vector<std::string>& bridge_law_names() {
-  static const std::vector<std::string> names{"young-laplace", "table",      "toroidal",
-                                              "willett",       "rabinovich", "mikami"};
-  return names;
+namespace {
+// Regression laws give the force of a bridge of given volume; under suction control the volume comes from
+// options.volume_law.
+template <Regression kind> std::unique_ptr<BridgeLaw> make_regression(const BridgeLawOptions& options) {
+  if (options.volume_law != "toroidal" && options.volume_law != "young-laplace")
+    throw InputError("bridge volume law '" + options.volume_law + "' for " +
+                     std::string(regression_names.name(kind)) + ": allowed are toroidal, young-laplace");
+  return std::make_unique<RegressionLaw>(kind, make_bridge_law(options.volume_law, options));
 }
 
-namespace {
+// clang-format off
+const std::array rows{
+  BridgeLawRow{"young-laplace", "exact Young-Laplace bridge (Scholtes et al. 2009 family), bridge/young_laplace.hpp", true,
+               [](const BridgeLawOptions&) -> std::unique_ptr<BridgeLaw> { return std::make_unique<YoungLaplaceLaw>(); }},
+  BridgeLawRow{"table", "interpolated young-laplace table of `wetdem bridge-table` (options.table_file); contract: tests/bridge/test_table.cpp against young-laplace", false,
+               [](const BridgeLawOptions& o) -> std::unique_ptr<BridgeLaw> { return std::make_unique<TableLaw>(read_bridge_table(o.table_file)); }},
+  BridgeLawRow{"toroidal", "toroidal (circular meridian) approximation, bridge/toroidal.hpp", true,
+               [](const BridgeLawOptions&) -> std::unique_ptr<BridgeLaw> { return std::make_unique<ToroidalLaw>(); }},
+  BridgeLawRow{"willett", "Willett et al. (2000) regression force at the volume law's volume; contract: tests/bridge/test_regression.cpp", false,
+               make_regression<Regression::willett>},
+  BridgeLawRow{"rabinovich", "Rabinovich et al. (2005) regression force; contract: tests/bridge/test_regression.cpp", false,
+               make_regression<Regression::rabinovich>},
+  BridgeLawRow{"mikami", "Mikami et al. (1998) regression force; contract: tests/bridge/test_regression.cpp", false,
+               make_regression<Regression::mikami>},
+};
+// clang-format on
+
 std::string allowed_names() {
   std::string list;
-  for (const auto& n : bridge_law_names())
-    list += (list.empty() ? "" : ", ") + n;
+  for (const auto& r : rows)
+    list += (list.empty() ? "" : ", ") + std::string(r.name);
   return list;
 }
 } // namespace
+
+std::span<const BridgeLawRow> bridge_laws() {
+  return rows;
+}
+
+const std::vector<std::string>& bridge_law_names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& r : rows)
+      out.emplace_back(r.name);
+    return out;
+  }();
+  return names;
+}
 
 void BridgeLaw::evaluate_many(std::span<const BridgeQuery> queries, std::span<BridgeState> out) const {
   require_input(out.size() == queries.size(), "evaluate_many output size", static_cast<double>(out.size()),
@@ -39,22 +74,8 @@ void BridgeLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<B
 }
 
 std::unique_ptr<BridgeLaw> make_bridge_law(std::string_view name, const BridgeLawOptions& options) {
-  if (name == "toroidal") return std::make_unique<ToroidalLaw>();
-  if (name == "young-laplace") return std::make_unique<YoungLaplaceLaw>();
-  if (name == "table") return std::make_unique<TableLaw>(read_bridge_table(options.table_file));
-  for (const auto& [n, kind] :
-       {std::pair{"willett", Regression::willett}, std::pair{"rabinovich", Regression::rabinovich},
-        std::pair{"mikami", Regression::mikami}}) {
-    if (name != n) continue;
-    if (options.volume_law != "toroidal" && options.volume_law != "young-laplace")
-      throw InputError("bridge volume law '" + options.volume_law + "' for " + std::string(name) +
-                       ": allowed are toroidal, young-laplace");
-    BridgeLawOptions inner = options;
-    return std::make_unique<RegressionLaw>(kind, make_bridge_law(options.volume_law, inner));
-  }
-  for (const auto& n : bridge_law_names())
-    if (name == n)
-      throw InputError("bridge law '" + std::string(name) + "' is not available in this build yet");
+  for (const auto& r : rows)
+    if (r.name == name) return r.make(options);
   throw InputError("bridge law '" + std::string(name) + "': allowed are " + allowed_names());
 }
 

@@ -106,15 +106,7 @@ RegressionLaw::RegressionLaw(Regression kind, std::unique_ptr<BridgeLaw> volume_
     : kind_(kind), volume_law_(std::move(volume_law)) {}
 
 std::string_view RegressionLaw::name() const {
-  switch (kind_) {
-  case Regression::willett:
-    return "willett";
-  case Regression::rabinovich:
-    return "rabinovich";
-  case Regression::mikami:
-    return "mikami";
-  }
-  return "";
+  return regression_names.name(kind_);
 }
 
 BridgeState RegressionLaw::evaluate(const BridgeQuery& q) const {

@@ -10,6 +10,7 @@
 // theta_c <= 50 deg for willett and mikami (the ranges of the fitted Laplace-Young solutions as reported by
 // the authors; see README for what was and was not checked here); rabinovich theta_c < 90 deg.
 #include "bridge/law.hpp"
+#include "core/enum_names.hpp"
 
 #include <memory>
 #include <string_view>
@@ -17,6 +18,10 @@
 namespace wetdem::bridge {
 
 enum class Regression { willett, rabinovich, mikami };
+inline constexpr EnumNames<Regression, 3> regression_names{"regression law",
+                                                           {{{Regression::willett, "willett"},
+                                                             {Regression::rabinovich, "rabinovich"},
+                                                             {Regression::mikami, "mikami"}}}};
 
 // Capillary force (N, attractive positive) of a bridge of volume V (m^3) at surface gap D (m), SI throughout.
 double regression_force(Regression kind, double r1, double r2, double gap, double volume,

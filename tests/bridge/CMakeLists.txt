@@ -22,3 +22,7 @@ wetdem_cli_test(bridge-table-missing-file RC 2 ERR "nothere.h5"
   ARGS bridge --r1 1e-4 --r2 1e-4 --gap 0 --suction 1000 --law table --table nothere.h5)
 wetdem_cli_test(bridge-table-bad-grid RC 2 ERR "gap_nodes"
   ARGS bridge-table --out bad.h5 --gap-nodes 2)
+# A grid beyond the generator's range: the error thrown inside the OpenMP loop reaches the user (exit 2),
+# not std::terminate (exit 134).
+wetdem_cli_test(bridge-table-ratio-beyond-range RC 2 ERR "no bridge family"
+  ARGS bridge-table --out bad.h5 --ratio-max 1e200)

@@ -1,6 +1,8 @@
-// Properties every suction-controlled bridge law must have, checked for each law built here:
-// results depend only on (r2/r1, D/r1, Su r1/gamma, theta_c); swapping the spheres swaps delta_1 and delta_2.
+// Properties every suction-controlled bridge law must have, checked for each law of the registry
+// (bridge/registry.hpp) whose row asks for them: results depend only on (r2/r1, D/r1, Su r1/gamma, theta_c);
+// swapping the spheres swaps delta_1 and delta_2. A new law's row picks these tests up by itself.
 #include "bridge/law.hpp"
+#include "bridge/registry.hpp"
 #include "test_util.hpp"
 
 #include <catch2/catch.hpp>
@@ -14,7 +16,10 @@ using wetdem::bridge::test::rel;
 namespace {
 
 std::vector<std::string> suction_laws() {
-  return {"toroidal", "young-laplace"};
+  std::vector<std::string> names;
+  for (const BridgeLawRow& row : bridge_laws())
+    if (row.contract_tests) names.emplace_back(row.name);
+  return names;
 }
 
 struct Case {
@@ -83,4 +88,16 @@ TEST_CASE("the per-thread branch caches do not change results", "[bridge][proper
     CHECK(b1.volume != a1.volume);
     CHECK(law->rupture_gap(1.0, 2.0, 30.0, 0.3, 1.0) == a1.rupture_gap);
   }
+}
+
+TEST_CASE("the registry lists the laws make_bridge_law builds, under their own names", "[bridge][registry]") {
+  REQUIRE(suction_laws().size() >= 2); // toroidal and young-laplace at least
+  for (const BridgeLawRow& row : bridge_laws()) {
+    INFO(row.name);
+    CHECK(!row.summary.empty());
+    if (row.name == "table") continue; // needs a table file (tests/bridge/test_table.cpp)
+    CHECK(make_bridge_law(row.name)->name() == row.name);
+  }
+  CHECK_THROWS_WITH(make_bridge_law("circle"),
+                    Catch::Contains("young-laplace, table, toroidal, willett, rabinovich, mikami"));
 }
