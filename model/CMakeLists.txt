@@ -10,7 +10,9 @@
 # Components add their sources with target_sources() in their own CMakeLists.txt.
 add_library(wetdem_model SHARED)
 add_library(wetdem::model ALIAS wetdem_model)
-set_target_properties(wetdem_model PROPERTIES OUTPUT_NAME wetdem EXPORT_NAME model)
+# SOVERSION major.minor: before 1.0 a minor release may change the ABI (the package's SameMinorVersion).
+set_target_properties(wetdem_model PROPERTIES OUTPUT_NAME wetdem EXPORT_NAME model VERSION ${PROJECT_VERSION}
+                                              SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_include_directories(wetdem_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
