@@ -10,6 +10,7 @@ packages=(
   catch2 libbenchmark-dev                       # tests (Catch2 2.13 with Catch.cmake) and bench/
   libboost-dev                                  # quad-precision references in tests (Boost.Multiprecision)
   gnuplot-nox                                   # report figures
+  hdf5-tools                                    # h5diff: the cross-compiler test compares HDF5 outputs
   clang libclang-rt-14-dev libomp-dev            # the scene fuzzer (libFuzzer, sanitizers)
 )
 
