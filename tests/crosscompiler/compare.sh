@@ -7,7 +7,7 @@
 # suction test, both starting from that preparation.
 # usage: compare.sh WETDEM PEER_WETDEM WORKDIR    (exit 77 = skipped: no peer binary)
 set -euo pipefail
-exe=$1 peer=$2 work=$3
+exe=$(realpath "$1") peer=$(realpath -m "$2") work=$3
 here=$(cd "$(dirname "$0")" && pwd)
 if [[ ! -x "$peer" ]]; then
   echo "SKIP: no second-compiler build at $peer (ci/test.sh builds one with Clang)"
