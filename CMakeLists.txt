@@ -32,5 +32,6 @@ endif()
 if(WETDEM_BUILD_BENCH)
   add_subdirectory(bench)
 endif()
+add_subdirectory(python) # optional: skipped with a message without pybind11-dev / python3-dev
 
 include(wetdemInstall)

@@ -10,6 +10,7 @@ packages=(
   catch2 libbenchmark-dev                       # tests (Catch2 2.13 with Catch.cmake) and bench/
   libboost-dev                                  # quad-precision references in tests (Boost.Multiprecision)
   gnuplot-nox                                   # report figures
+  pybind11-dev python3-dev python3-numpy python3-matplotlib  # the Python module (python/), its example plot
   clang libclang-rt-14-dev libomp-dev            # the scene fuzzer (libFuzzer, sanitizers)
 )
 

@@ -1,7 +1,7 @@
 // wetdem: the command line. Exit codes: 0 success, 1 a failed check, 2 bad input; errors go to stderr.
 #include "commands/registry.hpp"
 #include "core/errors.hpp"
-#include "core/version.hpp"
+#include "version_text.hpp"
 
 #include <algorithm>
 #include <iostream>
@@ -16,7 +16,7 @@ std::vector<Command>& command_registry() {
 int main(int argc, char** argv) {
   CLI::App app{
       "wetdem: wet granular DEM with capillary bridges and the Wang & Li (2015) verification harness"};
-  app.set_version_flag("--version", wetdem::version_string);
+  app.set_version_flag("--version", wetdem::cli::version_text());
   app.require_subcommand(1);
 
   wetdem::cli::Action action;

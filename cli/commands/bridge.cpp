@@ -2,6 +2,7 @@
 #include "bridge/law.hpp"
 #include "commands/print_result.hpp"
 #include "commands/registry.hpp"
+#include "commands/vocabulary.hpp"
 #include "core/units.hpp"
 
 #include <iostream>
@@ -40,12 +41,12 @@ void add_bridge_command(CLI::App& app, Action& action) {
   CLI::App* sub =
       app.add_subcommand("bridge", "Volume, force, filling angles and rupture gap of one liquid bridge "
                                    "between two spheres at a given suction");
-  sub->add_option("--r1", o->query.r1, "Radius of sphere 1, m (> 0)")->required();
-  sub->add_option("--r2", o->query.r2, "Radius of sphere 2, m (> 0)")->required();
-  sub->add_option("--gap", o->query.gap, "Surface gap, m (>= 0)")->required();
-  sub->add_option("--suction", o->query.suction, "Matric suction ua - uw, Pa (>= 0)")->required();
-  sub->add_option("--contact-angle", o->query.contact_angle, "Contact angle, rad, in [0, pi/2)")
-      ->capture_default_str();
+  add_quantity(sub, "r1", o->query.r1, "Radius of sphere 1 (> 0)", "m", "mm", mm_to_m, true);
+  add_quantity(sub, "r2", o->query.r2, "Radius of sphere 2 (> 0)", "m", "mm", mm_to_m, true);
+  add_quantity(sub, "gap", o->query.gap, "Surface gap (>= 0)", "m", "mm", mm_to_m, true);
+  add_quantity(sub, "suction", o->query.suction, "Matric suction ua - uw (>= 0)", "Pa", "kPa", kpa_to_pa, true);
+  add_quantity(sub, "contact-angle", o->query.contact_angle, "Contact angle (>= 0, below a right angle)", "rad", "deg",
+               deg_to_rad, false, true);
   sub->add_option("--surface-tension", o->query.surface_tension, "Surface tension, N/m (> 0)")
       ->capture_default_str();
   sub->add_option("--law", o->law, "Bridge law: young-laplace, table, toroidal, willett, rabinovich, mikami")

@@ -2,6 +2,7 @@
 #include "closedform/lattice_state.hpp"
 #include "commands/print_result.hpp"
 #include "commands/registry.hpp"
+#include "commands/vocabulary.hpp"
 #include "core/units.hpp"
 
 #include <iostream>
@@ -21,7 +22,7 @@ struct ClosedFormOptions {
 
 int run_closed_form(const ClosedFormOptions& o) {
   using namespace closedform;
-  const LatticeState st = lattice_state(parse_packing(o.packing), parse_constants(o.constants), o.diameter,
+  const LatticeState st = lattice_state(parse_packing(closed_form_packing(o.packing)), parse_constants(o.constants), o.diameter,
                                         o.suction, o.surface_tension);
   nlohmann::json out = {{"packing", o.packing},
                         {"constants", o.constants},
@@ -42,11 +43,11 @@ void add_closed_form_command(CLI::App& app, Action& action) {
       "closed-form",
       "Filling angle, saturation and suction stress of a regular packing (Wang & Li 2015, eqs. 11-15)");
   sub->add_option("--packing", opts->packing,
-                  "Lattice: cubic (simple cubic) or tetrahedral (close-packed, fcc)")
+                  "Lattice: simple_cubic (alias cubic) or fcc (close-packed; alias tetrahedral, the paper's name)")
       ->required()
-      ->check(CLI::IsMember({"cubic", "tetrahedral"}));
-  sub->add_option("--diameter", opts->diameter, "Sphere diameter, m (> 0)")->required();
-  sub->add_option("--suction", opts->suction, "Matric suction ua - uw, Pa (>= 0)")->required();
+      ->check(CLI::IsMember(packing_names()));
+  add_quantity(sub, "diameter", opts->diameter, "Sphere diameter (> 0)", "m", "mm", mm_to_m, true);
+  add_quantity(sub, "suction", opts->suction, "Matric suction ua - uw (>= 0)", "Pa", "kPa", kpa_to_pa, true);
   sub->add_option("--surface-tension", opts->surface_tension, "Surface tension, N/m (> 0)")
       ->capture_default_str();
   sub->add_option("--constants", opts->constants,

@@ -1,11 +1,16 @@
 // wetdem fit: van Genuchten, Brooks-Corey or Fredlund-Xing fit of an SWCC read from a CSV file.
 // Exit 0 for a converged fit, 1 when the fit does not converge (no parameters are printed), 2 for bad input.
 #include "commands/registry.hpp"
+#include "core/errors.hpp"
 #include "hydraulics/head_units.hpp"
 #include "hydraulics/swcc_fit.hpp"
 #include "hydraulics/swcc_table.hpp"
+#include "io/atomic_file.hpp"
 #include "io/csv_table.hpp"
 
+#include <algorithm>
+#include <charconv>
+#include <cmath>
 #include <iostream>
 #include <nlohmann/json.hpp>
 #include <optional>
@@ -23,6 +28,8 @@ struct FitCommandOptions {
   bool main_drying = false;
   std::string vg_restriction = "mualem";
   bool json = false;
+  std::string curve;     // --curve: the fitted curve as CSV
+  int curve_points = 201;
 };
 
 nlohmann::json optional_number(const std::optional<double>& v) {
@@ -69,6 +76,45 @@ nlohmann::json fit_json(const hydraulics::FitResult& r, const hydraulics::SwccDa
   return out;
 }
 
+std::string shortest_number(double v) {
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+// The fitted curve at `points` log-spaced suctions over the data's positive range (Pa): columns suction_Pa,
+// suction_kPa, the water column by its name and effective_saturation, shortest round-trip numbers.
+std::string fitted_curve_csv(const hydraulics::FitResult& r, const hydraulics::SwccData& d, int points) {
+  using namespace hydraulics;
+  double lo = 0.0, hi = 0.0;
+  for (double s : d.suction_Pa)
+    if (s > 0.0) {
+      lo = lo == 0.0 ? s : std::min(lo, s);
+      hi = std::max(hi, s);
+    }
+  if (hi <= lo) throw InputError("--curve: the data hold fewer than two positive suctions");
+  std::string csv = "# wetdem fit --model " + short_name(r.model) + " --curve: the fitted curve at " +
+                    std::to_string(points) + " log-spaced suctions over the data's range\n" +
+                    "suction_Pa,suction_kPa," + d.water_column + ",effective_saturation\n";
+  for (int i = 0; i < points; ++i) {
+    const double s = lo * std::pow(hi / lo, static_cast<double>(i) / (points - 1));
+    double w = 0.0, se = 0.0;
+    if (r.model == RetentionModel::van_genuchten) {
+      w = r.van_genuchten().water(s);
+      se = r.van_genuchten().effective_saturation(s);
+    } else if (r.model == RetentionModel::brooks_corey) {
+      w = r.brooks_corey().water(s);
+      se = r.brooks_corey().effective_saturation(s);
+    } else {
+      w = r.fredlund_xing().water(s);
+      se = r.fredlund_xing().effective_saturation(s);
+    }
+    csv += shortest_number(s) + ',' + shortest_number(s * 1e-3) + ',' + shortest_number(w) + ',' +
+           shortest_number(se) + '\n';
+  }
+  return csv;
+}
+
 int run_fit(const FitCommandOptions& o) {
   using namespace hydraulics;
   const io::CsvTable table = io::CsvTable::read(o.file);
@@ -92,8 +138,9 @@ int run_fit(const FitCommandOptions& o) {
   }
   if (!r.converged) {
     std::cerr << "wetdem: fit " << r.message << '\n'; // "not converged: <why>"
-    return 1;
+    return 1; // no curve from a fit that did not converge
   }
+  if (!o.curve.empty()) io::write_text_atomically(o.curve, fitted_curve_csv(r, data, o.curve_points));
   return 0;
 }
 
@@ -126,6 +173,12 @@ void add_fit_command(CLI::App& app, Action& action) {
   sub->add_flag("--main-drying", o->main_drying,
                 "Use only the main drying path (points whose suction exceeds every earlier one in the file)");
   sub->add_flag("--json", o->json, "Print one JSON object (alpha in 1/Pa, suctions in Pa)");
+  sub->add_option("--curve", o->curve,
+                  "Also write the fitted curve to this CSV (suction_Pa, suction_kPa, the water column, "
+                  "effective_saturation), e.g. for `wetdem plot`");
+  sub->add_option("--curve-points", o->curve_points, "Points of --curve, log-spaced over the data's suctions")
+      ->capture_default_str()
+      ->check(CLI::Range(2, 100000));
   sub->callback([&action, o] { action = [o] { return run_fit(*o); }; });
 }
 

@@ -6,6 +6,7 @@
 #include "closedform/lattice.hpp"
 #include "closedform_tables.hpp"
 #include "commands/registry.hpp"
+#include "commands/vocabulary.hpp"
 #include "commands/verify_common.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
@@ -146,9 +147,10 @@ void add_curve(CLI::App& ref, Action& action) {
   auto o = std::make_shared<CurveOptions>();
   CLI::App* sub =
       ref.add_subcommand("closed-form", "SWCC/SSCC curve of a lattice, eqs. (11)-(15), log-spaced suctions");
-  sub->add_option("--packing", o->packing, "cubic or tetrahedral")
+  sub->add_option("--packing", o->packing, "simple_cubic (alias cubic) or fcc (alias tetrahedral)")
       ->required()
-      ->check(CLI::IsMember({"cubic", "tetrahedral"}));
+      ->check(CLI::IsMember(packing_names()))
+      ->transform(CLI::Transformer(packing_aliases()));
   sub->add_option("--diameter", o->diameter, "Sphere diameter, m (> 0)")->required();
   sub->add_option("--suction-min", o->suction_min, "Smallest suction, Pa (> 0)")->required();
   sub->add_option("--suction-max", o->suction_max, "Largest suction, Pa (> suction-min)")->required();
@@ -166,9 +168,10 @@ void add_critical(CLI::App& ref, Action& action) {
   CLI::App* sub = ref.add_subcommand(
       "critical",
       "State of a lattice at its critical filling angle (air entry), one row per packing and size");
-  sub->add_option("--packing", o->packings, "cubic or tetrahedral (repeatable)")
+  sub->add_option("--packing", o->packings, "simple_cubic (alias cubic) or fcc (alias tetrahedral); repeatable")
       ->required()
-      ->check(CLI::IsMember({"cubic", "tetrahedral"}));
+      ->check(CLI::IsMember(packing_names()))
+      ->transform(CLI::Transformer(packing_aliases()));
   sub->add_option("--diameter", o->diameters, "Sphere diameter, m (repeatable)");
   sub->add_option("--radius", o->radii, "Sphere radius, m (repeatable; instead of --diameter)");
   sub->add_option("--surface-tension", o->surface_tension, "N/m (> 0)")->capture_default_str();

@@ -1,0 +1,25 @@
+#pragma once
+// What `wetdem --version` prints: the version, the git commit the binary was built from (with "-dirty" when
+// the tree had uncommitted changes) and the compiler that built it.
+#include "build_info.hpp" // generated at build time (cmake/wetdemBuildInfo.cmake)
+#include "core/version.hpp"
+
+#include <string>
+
+namespace wetdem::cli {
+
+inline std::string compiler_text() {
+#if defined(__clang__)
+  return "clang " __clang_version__;
+#elif defined(__GNUC__)
+  return "gcc " __VERSION__;
+#else
+  return "unknown compiler";
+#endif
+}
+
+inline std::string version_text() {
+  return std::string("wetdem ") + version_string + " (commit " + build_commit + ", " + compiler_text() + ")";
+}
+
+} // namespace wetdem::cli
