@@ -24,7 +24,7 @@ endif()
 message(STATUS "wetdem: Python module for ${Python_EXECUTABLE} (${Python_VERSION}), pybind11 ${pybind11_VERSION}")
 
 set(module_dir ${CMAKE_CURRENT_BINARY_DIR}/wetdem)
-pybind11_add_module(wetdem_python MODULE module.cpp)
+pybind11_add_module(wetdem_python MODULE NO_EXTRAS module.cpp) # NO_EXTRAS: no LTO (slow links; GNU ld with Clang)
 set_target_properties(wetdem_python PROPERTIES OUTPUT_NAME _wetdem LIBRARY_OUTPUT_DIRECTORY ${module_dir}
                       INSTALL_RPATH "$ORIGIN/../../..")
 target_include_directories(wetdem_python PRIVATE ${PROJECT_BINARY_DIR}/cli/generated)

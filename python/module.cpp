@@ -8,6 +8,7 @@
 #include "core/errors.hpp"
 #include "core/version.hpp"
 #include "hydraulics/swcc_fit.hpp"
+#include "io/packing_import.hpp"
 #include "scene/parse.hpp"
 #include "scene/scene_runner.hpp"
 
@@ -356,6 +357,24 @@ py::dict read_h5(const std::string& file) {
   return d;
 }
 
+// A packing file (io/packing_import.hpp): centres (N, 3), radii (N,), as written (no unit applied).
+py::dict read_packing(const std::string& file, const std::string& format) {
+  const auto f = format.empty() ? io::packing_format_of(file) : io::parse_packing_format(format);
+  const io::ImportedPacking p = io::read_packing_file(file, f);
+  const auto n = static_cast<py::ssize_t>(p.radius.size());
+  Doubles centre({n, py::ssize_t{3}});
+  for (py::ssize_t i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a)
+      centre.mutable_data()[i * 3 + a] = p.centre[static_cast<std::size_t>(i)][static_cast<std::size_t>(a)];
+  py::dict d;
+  d["centre"] = centre;
+  d["radius"] = Doubles(n, p.radius.data());
+  d["density"] = Doubles(static_cast<py::ssize_t>(p.density.size()), p.density.data());
+  d["box_lo"] = p.box_lo ? py::cast(*p.box_lo) : py::none();
+  d["box_hi"] = p.box_hi ? py::cast(*p.box_hi) : py::none();
+  return d;
+}
+
 } // namespace
 
 PYBIND11_MODULE(_wetdem, m) {
@@ -394,4 +413,5 @@ PYBIND11_MODULE(_wetdem, m) {
         py::arg("fix_residual") = std::nullopt, py::arg("fix_saturated") = std::nullopt);
   m.def("fit_water", &fit_water, py::arg("model"), py::arg("parameters"), py::arg("suction"));
   m.def("read_h5", &read_h5, py::arg("file"));
+  m.def("read_packing", &read_packing, py::arg("file"), py::arg("format") = "");
 }

@@ -129,6 +129,20 @@ def test_fit_equals_the_cli_and_its_curve():
     assert math.isclose(s[0], csv["suction_Pa"].min(), rel_tol=1e-15)
 
 
+def test_packing_files_read_as_written():
+    with tempfile.TemporaryDirectory() as d:
+        xyzr = os.path.join(d, "spheres.txt")
+        with open(xyzr, "w") as f:
+            f.write("# x y z r\n0 0 0 0.5\n1.5 0.25 -2 0.125\n")
+        p = wetdem.read_packing(xyzr)
+        assert p["centre"].shape == (2, 3) and list(p["radius"]) == [0.5, 0.125] and p["box_lo"] is None
+        lmp = os.path.join(d, "spheres.data")
+        with open(lmp, "w") as f:
+            f.write("t\n\n1 atoms\n0 2 xlo xhi\n0 2 ylo yhi\n0 2 zlo zhi\n\nAtoms # sphere\n\n1 1 0.5 2650 1 1 1\n")
+        p = wetdem.read_packing(lmp)
+        assert list(p["radius"]) == [0.25] and list(p["box_hi"]) == [2, 2, 2] and list(p["density"]) == [2650]
+
+
 def test_bad_input_names_what_is_allowed():
     for call, words in ((lambda: wetdem.bridge("nonsense", 1e-4, 1e-4, 0, 1e3), "young-laplace"),
                         (lambda: wetdem.closed_form("hexagonal", 2e-4, 1e3), "simple_cubic"),

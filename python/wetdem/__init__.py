@@ -19,7 +19,7 @@ compiler = _wetdem.compiler
 __all__ = [
     "BridgeLaw", "Scene", "InputError", "CheckFailure", "bridge", "bridge_law_names", "closed_form",
     "load_scene", "scene_from_dict", "scene_toml", "run_scene", "fit", "read_h5", "read_result",
-    "read_csv", "__version__",
+    "read_csv", "read_packing", "__version__",
 ]
 
 WATER_SURFACE_TENSION = 0.0728  # N/m
@@ -173,6 +173,14 @@ def read_result(path):
         raise ValueError(f"{path}: no /curve group: not a result of `wetdem run` with a [suction_test]")
     curve.update(h5["attributes"].get("/", {}))
     return curve
+
+
+def read_packing(path, format=None):
+    """A packing made elsewhere: x y z r text (Yade's ymport.text layout; format "xyzr" or "yade") or a LAMMPS
+    data file of atom_style sphere ("lammps"; by default from the extension .data/.lmp/.lammps). Returns
+    centre (N x 3), radius (N), density (LAMMPS: per atom), box_lo, box_hi (LAMMPS: the header's box), the
+    numbers as written in the file (no unit applied)."""
+    return _wetdem.read_packing(os.fspath(path), format or "")
 
 
 def read_csv(path):

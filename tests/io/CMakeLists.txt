@@ -1,6 +1,7 @@
 wetdem_add_catch_test(test_io_snapshot LABELS unit SOURCES test_snapshot.cpp)
 wetdem_add_catch_test(test_io_curve_diff LABELS unit SOURCES test_curve_diff.cpp)
 wetdem_add_catch_test(test_io_suction_curve_csv LABELS unit SOURCES test_suction_curve_csv.cpp)
+wetdem_add_catch_test(test_io_packing_import LABELS unit SOURCES test_packing_import.cpp)
 
 # VTKHDF output read back by VTK's own reader: registered only where VTK's Python module (Debian's
 # python3-vtk9, not a build dependency) is installed.
