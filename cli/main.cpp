@@ -18,6 +18,9 @@ int main(int argc, char** argv) {
       "wetdem: wet granular DEM with capillary bridges and the Wang & Li (2015) verification harness"};
   app.set_version_flag("--version", wetdem::cli::version_text());
   app.require_subcommand(1);
+  app.footer("Units: SI (m, Pa, N/m, rad) unless the option says otherwise (--diameter-mm, --suction-kPa, "
+             "--contact-angle-deg; scene files: diameter_mm, suction_kPa, ...). Packings: simple_cubic (alias "
+             "cubic), fcc (alias tetrahedral). Exit codes: 0 success, 1 a failed check, 2 bad input. Docs: docs/cli.md");
 
   wetdem::cli::Action action;
   auto& commands = wetdem::cli::command_registry();
