@@ -10,7 +10,10 @@ namespace wetdem::cli {
 
 inline std::string compiler_text() {
 #if defined(__clang__)
-  return "clang " __clang_version__;
+  std::string v = "clang " __clang_version__; // ends in a blank
+  while (!v.empty() && v.back() == ' ')
+    v.pop_back();
+  return v;
 #elif defined(__GNUC__)
   return "gcc " __VERSION__;
 #else

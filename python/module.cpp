@@ -34,7 +34,10 @@ using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
 std::string compiler_text() {
 #if defined(__clang__)
-  return "clang " __clang_version__;
+  std::string v = "clang " __clang_version__; // ends in a blank
+  while (!v.empty() && v.back() == ' ')
+    v.pop_back();
+  return v;
 #elif defined(__GNUC__)
   return "gcc " __VERSION__;
 #else
