@@ -263,7 +263,7 @@ CaseSpec parse_case_spec_text(const std::string& text, const std::string& path, 
                      ": TOML syntax: " + std::string(e.description()));
   }
   const Reader r(path, root, "");
-  r.only({"shows", "notes", "tier", "label", "seed", "run", "compare", "figure"});
+  r.only({"shows", "notes", "tier", "label", "seed", "timeout_s", "run", "compare", "figure"});
   CaseSpec c;
   c.name = name;
   c.path = path;
@@ -278,6 +278,11 @@ CaseSpec parse_case_spec_text(const std::string& text, const std::string& path, 
   if (const toml::node* s = r.get("seed", false)) {
     if (!s->is_integer()) r.fail("seed", s, "must be an integer");
     c.seed = s->as_integer()->get();
+  }
+  if (const toml::node* t = r.get("timeout_s", false)) { // the run step's limit (runner.hpp)
+    if (!t->is_number() || !(t->value<double>().value_or(0.0) > 0.0))
+      r.fail("timeout_s", t, "must be a number > 0 (s)");
+    c.timeout_s = t->value<double>().value_or(0.0);
   }
   c.run = r.commands("run");
   for (const Reader& cmp : r.tables("compare", true))

@@ -9,9 +9,9 @@
 
 namespace wetdem::verification {
 
-// Nested tiers: fast (CI and ctest's default) < full (the paper's cases at the paper's sizes, label heavy) < study
-// (wetdem's own studies at scale, e.g. the speed/accuracy grid; label heavy). A tier selects its cases and those
-// of the tiers below it.
+// Nested tiers: fast (CI and ctest's default) < full (the paper's cases at the paper's sizes, label heavy) <
+// study (wetdem's own studies at scale, e.g. the speed/accuracy grid; label heavy). A tier selects its cases
+// and those of the tiers below it.
 enum class Tier { fast, full, study };
 // verification: a model against its own closed form or golden runs (round-off) | validation: against the
 // paper or measured data | comparison: one model against another (exact Young-Laplace against the toroidal
@@ -70,6 +70,7 @@ struct CaseSpec {
   Tier tier = Tier::fast;
   Label label = Label::verification;
   std::optional<std::int64_t> seed;
+  double timeout_s = 0.0; // wall-time limit of the run step, s; 0: the tier's default (runner.hpp)
   // Each command is an argument vector; placeholders {wetdem} {out} {case} {root} are substituted.
   std::vector<std::vector<std::string>> run;
   std::vector<ComparisonSpec> comparisons;

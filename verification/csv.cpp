@@ -1,6 +1,7 @@
 #include "csv.hpp"
 
 #include "core/errors.hpp"
+#include "io/atomic_file.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -152,9 +153,7 @@ std::string to_csv_text(const CsvTable& table) {
 
 void write_csv(const std::string& path, const CsvTable& table) {
   const std::string text = to_csv_text(table);
-  std::ofstream f(path);
-  if (!f) throw InputError(path + ": cannot write CSV file");
-  f << text;
+  io::write_text_atomically(path, text);
 }
 
 std::string format_number(double value) {

@@ -1,6 +1,7 @@
 #include "figures.hpp"
 
 #include "csv.hpp"
+#include "io/atomic_file.hpp"
 #include "process.hpp"
 
 #include <exception>
@@ -33,11 +34,12 @@ std::string style(const SeriesSpec& series) {
 void write_series_data(const SeriesSpec& s, const std::string& source_path, const std::string& out_path) {
   const CsvTable t = read_csv(source_path);
   const std::vector<double> x = t.numbers(s.x), y = t.numbers(s.y);
-  std::ofstream f(out_path);
+  std::ostringstream f;
   f << "# " << s.title << ": x = " << s.x << " * " << format_number(s.x_scale) << ", y = " << s.y << " * "
     << format_number(s.y_scale) << ", from " << source_path << '\n';
   for (std::size_t i = 0; i < x.size(); ++i)
     f << format_number(x[i] * s.x_scale) << ' ' << format_number(y[i] * s.y_scale) << '\n';
+  io::write_text_atomically(out_path, f.str());
 }
 } // namespace
 
@@ -81,7 +83,7 @@ std::vector<FigureOutcome> render_figures(const CaseSpec& spec, const std::strin
             s.data == SeriesData::result ? fs::path(case_out) / s.file : fs::path(root) / s.file;
         write_series_data(s, src.string(), (dir / (f.name + "." + std::to_string(i + 1) + ".dat")).string());
       }
-      std::ofstream(dir / (f.name + ".gp")) << gnuplot_script(f);
+      io::write_text_atomically(dir / (f.name + ".gp"), gnuplot_script(f));
       fs::remove(dir / (f.name + ".png"));
       const int rc = run_process({"gnuplot", f.name + ".gp"}, dir.string(), (dir / "gnuplot.log").string());
       if (rc == 0 && fs::exists(dir / (f.name + ".png")))

@@ -1,6 +1,7 @@
 #include "golden.hpp"
 
 #include "core/errors.hpp"
+#include "io/atomic_file.hpp"
 #include "process.hpp"
 #include "reference.hpp"
 
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 
 namespace wetdem::verification {
 
@@ -178,15 +180,16 @@ std::vector<UpdateLine> update_references(const RunContext& ctx, const CaseSpec&
     }
     const std::string text = reference_text_for(result, spec, version, date);
     fs::create_directories(ref_path.parent_path());
-    std::ofstream(ref_path) << text;
+    io::write_text_atomically(ref_path, text); // never a golden cut mid-row
     lines.push_back({c.reference, change, true});
   }
-  std::ofstream log(fs::path(ctx.root) / "reference" / "CHANGELOG.md", std::ios::app);
+  std::ostringstream log;
   log << "\n## " << date << ": `wetdem reference update --case " << spec.name
       << (source == ResultSource::earlier_run ? " --from " + ctx.out : std::string()) << "` (wetdem "
       << version << ")\n\n";
   for (const auto& l : lines)
     log << "- `" << l.reference << "`: " << l.change << "\n";
+  io::append_text_atomically(fs::path(ctx.root) / "reference" / "CHANGELOG.md", log.str());
   return lines;
 }
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstdlib>
 #include <filesystem>
 #include <mutex>
 #include <numeric>
@@ -36,9 +37,14 @@ run_cases_in_parallel(const RunContext& ctx, const std::vector<CaseSpec>& cases,
       const fs::path log = logs / (name + ".log");
       fs::remove(log);
       fs::remove(fs::path(case_out_dir(ctx, name)) / "run.json"); // never read a stale record
-      const int rc = run_process(
-          {ctx.wetdem, "verify", "--root", ctx.root, "--out", ctx.out, "--case", name, "--step", "run"},
-          ctx.root, log.string());
+      int rc = 0;
+      try { // the child has its own per-case timeout; after SIGINT/SIGTERM no new case starts
+        rc = run_process(
+            {ctx.wetdem, "verify", "--root", ctx.root, "--out", ctx.out, "--case", name, "--step", "run"},
+            ctx.root, log.string());
+      } catch (const Interrupted&) {
+        return;
+      }
       RunOutcome o;
       try {
         o = read_run_outcome(ctx, name);
@@ -52,12 +58,15 @@ run_cases_in_parallel(const RunContext& ctx, const std::vector<CaseSpec>& cases,
       done(i, o);
     }
   };
+  // The children run under this verify's lock of --out (runner.hpp OutputLock): they take none of their own.
+  setenv("WETDEM_VERIFY_LOCK_HELD", "1", 1);
   std::vector<std::thread> threads;
   const std::size_t n = std::min<std::size_t>(static_cast<std::size_t>(jobs), cases.size());
   for (std::size_t t = 0; t < n; ++t)
     threads.emplace_back(worker);
   for (auto& t : threads)
     t.join();
+  throw_if_interrupted();
   return outcomes;
 }
 

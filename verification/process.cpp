@@ -2,15 +2,93 @@
 
 #include "core/errors.hpp"
 
+#include <array>
+#include <atomic>
 #include <cerrno>
+#include <chrono>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
 #include <sys/wait.h>
+#include <thread>
 #include <unistd.h>
 
 namespace wetdem::verification {
+
+namespace {
+std::atomic<int> noted_signal{0};
+constexpr int child_slots = 64;
+std::array<std::atomic<pid_t>, child_slots> live_children{};
+
+int add_child(pid_t pid) {
+  for (int k = 0; k < child_slots; ++k) {
+    pid_t none = 0;
+    if (live_children[k].compare_exchange_strong(none, pid)) return k;
+  }
+  return -1;
+}
+
+// Waits for `pid`; SIGTERM at the deadline, SIGKILL 5 s later (and 10 s after an interrupt was forwarded).
+int wait_child(pid_t pid, double timeout_s, bool& timed_out) {
+  using clock = std::chrono::steady_clock;
+  const auto start = clock::now();
+  auto since = [](clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); };
+  clock::time_point terminated{}, interrupted{};
+  bool sent_term = false, sent_kill = false, saw_interrupt = false;
+  int status = 0;
+  for (;;) {
+    const pid_t r = waitpid(pid, &status, WNOHANG);
+    if (r == pid) break;
+    if (r < 0 && errno != EINTR) return 127;
+    if (!saw_interrupt && noted_signal.load() != 0) {
+      saw_interrupt = true;
+      interrupted = clock::now();
+    }
+    if (!sent_term && timeout_s > 0.0 && since(start) > timeout_s) {
+      timed_out = sent_term = true;
+      terminated = clock::now();
+      kill(pid, SIGTERM);
+    }
+    if (!sent_kill &&
+        ((sent_term && since(terminated) > 5.0) || (saw_interrupt && since(interrupted) > 10.0))) {
+      sent_kill = true;
+      kill(pid, SIGKILL);
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return 127;
+}
+} // namespace
+
+Interrupted::Interrupted(int sig)
+    : std::runtime_error(std::string("interrupted by ") + (sig == SIGINT    ? "SIGINT"
+                                                           : sig == SIGTERM ? "SIGTERM"
+                                                                            : "a signal")),
+      signal(sig) {}
+
+void note_interrupt(int sig) noexcept {
+  int none = 0;
+  noted_signal.compare_exchange_strong(none, sig);
+}
+
+void forward_signal_to_children(int sig) noexcept {
+  for (auto& c : live_children) {
+    const pid_t pid = c.load();
+    if (pid > 0) kill(pid, sig);
+  }
+}
+
+int interrupt_signal() noexcept {
+  return noted_signal.load();
+}
+
+void throw_if_interrupted() {
+  if (const int sig = noted_signal.load()) throw Interrupted(sig);
+}
 
 std::string substitute(const std::string& text, const std::map<std::string, std::string>& values) {
   std::string out;
@@ -51,7 +129,9 @@ std::string command_line(const std::vector<std::string>& argv) {
   return s;
 }
 
-int run_process(const std::vector<std::string>& argv, const std::string& cwd, const std::string& log_path) {
+int run_process(const std::vector<std::string>& argv, const std::string& cwd, const std::string& log_path,
+                double timeout_s) {
+  throw_if_interrupted();
   {
     std::ofstream log(log_path, std::ios::app);
     log << "$ " << command_line(argv) << "   (in " << cwd << ")\n";
@@ -68,6 +148,8 @@ int run_process(const std::vector<std::string>& argv, const std::string& cwd, co
   const pid_t pid = fork();
   if (pid < 0) return 127;
   if (pid == 0) {
+    signal(SIGINT, SIG_DFL); // the child installs its own handlers
+    signal(SIGTERM, SIG_DFL);
     const int fd = open(log_path.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);
     if (fd >= 0) {
       dup2(fd, STDOUT_FILENO);
@@ -82,12 +164,19 @@ int run_process(const std::vector<std::string>& argv, const std::string& cwd, co
     dprintf(STDERR_FILENO, "cannot run %s: %s\n", args[0], std::strerror(errno));
     _exit(127);
   }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return 127;
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return 127;
+  const int slot = add_child(pid);
+  if (const int sig = noted_signal.load()) kill(pid, sig); // a signal that came between fork and add_child
+  bool timed_out = false;
+  const int rc = wait_child(pid, timeout_s, timed_out);
+  if (slot >= 0) live_children[slot].store(0);
+  if (timed_out) {
+    std::ofstream log(log_path, std::ios::app);
+    log << "wetdem verify: timed out after " << timeout_s
+        << " s (the case's timeout_s); the command was stopped\n";
+    return timed_out_code;
+  }
+  throw_if_interrupted();
+  return rc;
 }
 
 } // namespace wetdem::verification

@@ -1,6 +1,7 @@
 #include "report.hpp"
 
 #include "csv.hpp"
+#include "io/atomic_file.hpp"
 #include "process.hpp"
 
 #include <algorithm>
@@ -349,9 +350,11 @@ std::string report_html(const std::vector<CaseReport>& cases, const ReportInfo& 
 
 void write_report(const std::vector<CaseReport>& cases, const ReportInfo& info, const std::string& out) {
   fs::create_directories(out);
-  std::ofstream(fs::path(out) / "summary.json") << summary_json(cases, info);
-  std::ofstream(fs::path(out) / "report.md") << report_markdown(cases, info);
-  std::ofstream(fs::path(out) / "report.html") << report_html(cases, info, out);
+  // Through the one checked, atomic writer (io/atomic_file.hpp): a full disk is an error, never a 0-byte
+  // report.
+  io::write_text_atomically(fs::path(out) / "summary.json", summary_json(cases, info));
+  io::write_text_atomically(fs::path(out) / "report.md", report_markdown(cases, info));
+  io::write_text_atomically(fs::path(out) / "report.html", report_html(cases, info, out));
 }
 
 } // namespace wetdem::verification

@@ -1,13 +1,21 @@
 #include "runner.hpp"
 
 #include "core/errors.hpp"
+#include "csv.hpp"
+#include "io/atomic_file.hpp"
 #include "process.hpp"
 
+#include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
+#include <cstring>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sys/file.h>
+#include <unistd.h>
 
 namespace wetdem::verification {
 
@@ -25,7 +33,21 @@ std::string case_out_dir(const RunContext& ctx, const std::string& case_name) {
   return (fs::path(ctx.out) / case_name).string();
 }
 
+double case_timeout_s(const CaseSpec& spec) {
+  if (spec.timeout_s > 0.0) return spec.timeout_s;
+  switch (spec.tier) {
+  case Tier::fast:
+    return default_timeout_fast_s;
+  case Tier::full:
+    return default_timeout_full_s;
+  case Tier::study:
+    return default_timeout_study_s;
+  }
+  return default_timeout_study_s;
+}
+
 RunOutcome run_case(const RunContext& ctx, const CaseSpec& spec) {
+  throw_if_interrupted();
   const fs::path dir = case_out_dir(ctx, spec.name);
   fs::remove_all(dir);
   fs::create_directories(dir);
@@ -33,11 +55,19 @@ RunOutcome run_case(const RunContext& ctx, const CaseSpec& spec) {
       {"wetdem", ctx.wetdem}, {"out", fs::absolute(dir).string()}, {"case", spec.dir}, {"root", ctx.root}};
   RunOutcome o;
   const auto start = std::chrono::steady_clock::now();
+  const double limit = case_timeout_s(spec);
   for (const auto& command : spec.run) {
     std::vector<std::string> argv;
     for (const auto& arg : command)
       argv.push_back(substitute(arg, values));
-    const int rc = run_process(argv, spec.dir, (dir / "run.log").string());
+    const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const int rc = run_process(argv, spec.dir, (dir / "run.log").string(), std::max(limit - elapsed, 1e-3));
+    if (rc == timed_out_code) {
+      o.ok = false;
+      o.error = "timed out after " + format_number(limit) + " s (timeout_s): " + command_line(argv) +
+                " (see " + spec.name + "/run.log)";
+      break;
+    }
     if (rc != 0) {
       o.ok = false;
       o.error =
@@ -118,7 +148,11 @@ ComparisonRow row_from_json(const json& j) {
 json read_json(const fs::path& p, const std::string& what) {
   std::ifstream f(p);
   if (!f) throw InputError(p.string() + ": no " + what + " (run the earlier step first)");
-  return json::parse(f);
+  try {
+    return json::parse(f);
+  } catch (const json::exception& e) {
+    throw InputError(p.string() + ": damaged " + what + " (" + e.what() + "); run the earlier step again");
+  }
 }
 
 json run_json(const RunOutcome& run) {
@@ -130,7 +164,8 @@ RunOutcome run_from_json(const json& j) {
 } // namespace
 
 void write_run_outcome(const RunContext& ctx, const std::string& case_name, const RunOutcome& run) {
-  std::ofstream(fs::path(case_out_dir(ctx, case_name)) / "run.json") << run_json(run).dump(2) << '\n';
+  io::write_text_atomically(fs::path(case_out_dir(ctx, case_name)) / "run.json",
+                            run_json(run).dump(2) + "\n");
 }
 
 RunOutcome read_run_outcome(const RunContext& ctx, const std::string& case_name) {
@@ -146,7 +181,7 @@ void write_outcome(const RunContext& ctx, const CaseOutcome& o) {
         {{"name", f.name}, {"title", f.title}, {"png", f.png}, {"script", f.script}, {"message", f.message}});
   const json j = {{"case", o.name},       {"run", run_json(o.run)}, {"error", o.error},
                   {"failed", o.failed()}, {"rows", rows},           {"figures", figures}};
-  std::ofstream(fs::path(case_out_dir(ctx, o.name)) / "outcome.json") << j.dump(2) << '\n';
+  io::write_text_atomically(fs::path(case_out_dir(ctx, o.name)) / "outcome.json", j.dump(2) + "\n");
 }
 
 CaseOutcome read_outcome(const RunContext& ctx, const std::string& case_name) {
@@ -160,6 +195,31 @@ CaseOutcome read_outcome(const RunContext& ctx, const std::string& case_name) {
   for (const auto& f : j.at("figures"))
     o.figures.push_back({f.at("name"), f.at("title"), f.at("png"), f.at("script"), f.at("message")});
   return o;
+}
+
+OutputLock::OutputLock(const std::string& file, bool exclusive, const std::string& what) {
+  fs::create_directories(fs::path(file).parent_path());
+  fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0) throw InputError(what + ": cannot create the lock file " + file + ": " + std::strerror(errno));
+  if (::flock(fd_, (exclusive ? LOCK_EX : LOCK_SH) | LOCK_NB) != 0) {
+    char holder[32] = {0};
+    const ssize_t n = ::pread(fd_, holder, sizeof holder - 1, 0);
+    ::close(fd_);
+    fd_ = -1;
+    std::string pid = n > 0 ? std::string(holder, static_cast<std::size_t>(n)) : "";
+    pid.erase(std::remove(pid.begin(), pid.end(), '\n'), pid.end());
+    throw InputError(what + ": another wetdem verify" + (pid.empty() ? "" : " (pid " + pid + ")") +
+                     " is writing there (lock " + file + "); wait for it or choose another --out");
+  }
+  if (exclusive) {
+    const std::string me = std::to_string(::getpid()) + "\n";
+    if (::ftruncate(fd_, 0) == 0 && ::pwrite(fd_, me.data(), me.size(), 0) < 0) {
+    } // the pid is only for the message
+  }
+}
+
+OutputLock::~OutputLock() {
+  if (fd_ >= 0) ::close(fd_); // releases the lock; the file stays (removing it would race a new locker)
 }
 
 } // namespace wetdem::verification

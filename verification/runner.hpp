@@ -35,7 +35,30 @@ struct CaseOutcome {
 
 std::string case_out_dir(const RunContext& ctx, const std::string& case_name);
 
-// The run step: clears <out>/<case>/, runs the commands (stops at the first that fails), logs to run.log.
+// Wall-time limit of a case's run step: its timeout_s, else its tier's default. A command still running at
+// the limit is stopped (SIGTERM, then SIGKILL) and the case fails naming the limit. The defaults are several
+// times the longest case of each tier as measured (fast: about 1 min; the study grid as one case: 2.9 h).
+inline constexpr double default_timeout_fast_s = 900.0;
+inline constexpr double default_timeout_full_s = 4.0 * 3600.0;
+inline constexpr double default_timeout_study_s = 12.0 * 3600.0;
+double case_timeout_s(const CaseSpec& spec);
+
+// An advisory lock (flock) on a file: released when the process ends, however it ends, so a killed verify
+// never leaves a stale lock. `exclusive` false takes a shared lock. InputError (exit 2) naming the folder and
+// the holder's pid when another live process holds it.
+class OutputLock {
+public:
+  OutputLock(const std::string& file, bool exclusive, const std::string& what);
+  ~OutputLock();
+  OutputLock(const OutputLock&) = delete;
+  OutputLock& operator=(const OutputLock&) = delete;
+
+private:
+  int fd_ = -1;
+};
+
+// The run step: clears <out>/<case>/, runs the commands (stops at the first that fails or passes the case's
+// timeout), logs to run.log. Throws Interrupted (process.hpp) after SIGINT/SIGTERM, once the child ended.
 RunOutcome run_case(const RunContext& ctx, const CaseSpec& spec);
 // The compare step: all comparisons and figures. Bad references (NaN, provenance) throw InputError;
 // missing result files or columns are recorded in CaseOutcome::error.

@@ -2,8 +2,11 @@
 #include "bridge/law.hpp"
 #include "commands/print_result.hpp"
 #include "commands/registry.hpp"
+#include "core/errors.hpp"
 #include "core/units.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -11,6 +14,12 @@
 namespace wetdem::cli {
 
 namespace {
+std::string g6(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 struct BridgeOptions {
   bridge::BridgeQuery query{0.0, 0.0, 0.0, 0.0, 0.0, units::water_surface_tension};
   std::string law = "young-laplace";
@@ -18,11 +27,31 @@ struct BridgeOptions {
   bool json = false;
 };
 
+// The largest r Su / gamma a law is used at, on the larger sphere (as scene_runner.cpp, where it is
+// explained): beyond it the meniscus is below molecular size and the laws' numbers mean nothing.
+constexpr double max_dimensionless_suction = 1e6;
+
+void check_query(const bridge::BridgeQuery& q) {
+  require_positive("--r1", q.r1);
+  require_positive("--r2", q.r2);
+  require_non_negative("--gap", q.gap);
+  require_non_negative("--suction", q.suction);
+  require_positive("--surface-tension", q.surface_tension);
+  const double s = std::max(q.r1, q.r2) * q.suction / q.surface_tension;
+  require_input(s <= max_dimensionless_suction, "--suction", q.suction,
+                "gives r Su / gamma = " + g6(s) + " on the larger sphere; the bridge laws hold up to " +
+                    g6(max_dimensionless_suction));
+}
+
 int run_bridge(const BridgeOptions& o) {
+  check_query(o.query);
   bridge::BridgeLawOptions opt;
   opt.table_file = o.table;
   const auto law = bridge::make_bridge_law(o.law, opt);
   const bridge::BridgeState st = law->evaluate(o.query);
+  if (st.exists && !(std::isfinite(st.volume) && st.volume >= 0.0 && std::isfinite(st.force)))
+    throw InputError("bridge law " + o.law + " gives volume " + g6(st.volume) + " m^3, force " +
+                     g6(st.force) + " N here: outside the range where it holds");
   const nlohmann::ordered_json out = {{"law", std::string(law->name())},
                                       {"exists", st.exists},
                                       {"volume", st.volume},

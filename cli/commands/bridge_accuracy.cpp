@@ -3,10 +3,11 @@
 #include "bridge/accuracy.hpp"
 #include "commands/registry.hpp"
 #include "core/errors.hpp"
+#include "io/atomic_file.hpp"
 
-#include <fstream>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 namespace wetdem::cli {
 
@@ -21,8 +22,7 @@ struct BridgeAccuracyOptions {
 // A gnuplot script: relative force and volume error against r1 Su / gamma, one point per bridge, per law.
 void write_plot_script(const std::string& script, const std::string& csv,
                        const std::vector<std::string>& laws) {
-  std::ofstream gp(script);
-  if (!gp) throw InputError("--plot '" + script + "': cannot write");
+  std::ostringstream gp;
   gp << "# gnuplot " << script << "  (data: " << csv << ", written by wetdem bridge-accuracy)\n"
      << "set terminal pngcairo size 1400,600\nset output '" << script << ".png'\n"
      << "set datafile separator ','\nset logscale xy\nset format y '10^{%L}'\nset key outside\n"
@@ -37,13 +37,25 @@ void write_plot_script(const std::string& script, const std::string& csv,
     gp << "\n";
   }
   gp << "unset multiplot\n";
+  io::write_text_atomically(script, gp.str());
+}
+
+// Every argument checked before any file is opened or any work starts (issue #17: an unknown law emptied
+// the --out file before it was rejected).
+void check_arguments(const BridgeAccuracyOptions& o, const bridge::BridgeLawOptions& opt) {
+  if (o.laws.empty()) throw InputError("--laws: give at least one law");
+  for (const auto& law : o.laws)
+    if (law != "table") bridge::make_bridge_law(law, opt); // InputError naming the law and the allowed ones
+  if (o.volume_law != "toroidal" && o.volume_law != "young-laplace")
+    throw InputError("--volume-law " + o.volume_law + ": allowed are toroidal, young-laplace");
+  io::require_writable_file(o.out, "--out");
+  if (!o.plot.empty()) io::require_writable_file(o.plot, "--plot");
 }
 
 int run_bridge_accuracy(const BridgeAccuracyOptions& o) {
-  std::ofstream csv(o.out);
-  if (!csv) throw InputError("--out '" + o.out + "': cannot write");
   bridge::BridgeLawOptions opt;
   opt.volume_law = o.volume_law;
+  check_arguments(o, opt);
   std::vector<bridge::AccuracyRow> all;
   std::vector<bridge::AccuracySummary> summaries;
   for (const auto& law : o.laws) {
@@ -51,7 +63,9 @@ int run_bridge_accuracy(const BridgeAccuracyOptions& o) {
     summaries.push_back(bridge::summarize(law, rows));
     all.insert(all.end(), rows.begin(), rows.end());
   }
+  std::ostringstream csv;
   bridge::write_accuracy_csv(csv, all);
+  io::write_text_atomically(o.out, csv.str());
   bridge::write_accuracy_markdown(std::cout, summaries);
   if (!o.plot.empty()) write_plot_script(o.plot, o.out, o.laws);
   return 0;

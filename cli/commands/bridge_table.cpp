@@ -2,7 +2,10 @@
 // writes it to HDF5 (grid and generator settings as attributes).
 #include "bridge/table.hpp"
 #include "commands/registry.hpp"
+#include "io/atomic_file.hpp"
+#include "io/memory_budget.hpp"
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -16,6 +19,17 @@ struct BridgeTableOptions {
 };
 
 int run_bridge_table(const BridgeTableOptions& o) {
+  const bridge::BridgeTableGrid& g = o.grid;
+  // Nodes (5 doubles each) and the refined rupture grid, before anything is allocated.
+  const double nodes =
+      5.0 * std::max(g.ratio_nodes, 0) * std::max(g.suction_nodes, 0) * std::max(g.gap_nodes, 0);
+  const double rupture =
+      (std::max(g.ratio_nodes - 1, 0) * static_cast<double>(std::max(g.rupture_refinement, 0)) + 1) *
+      (std::max(g.suction_nodes - 1, 0) * static_cast<double>(std::max(g.rupture_refinement, 0)) + 1);
+  io::require_memory(3.0 * 8.0 * (nodes + rupture), "the table grid (" + std::to_string(g.ratio_nodes) +
+                                                        " x " + std::to_string(g.suction_nodes) + " x " +
+                                                        std::to_string(g.gap_nodes) + " nodes)");
+  io::require_writable_file(o.out, "--out"); // before the (long) generation
   const bridge::BridgeTable t = bridge::generate_bridge_table(o.grid, o.generator);
   bridge::write_bridge_table(t, o.out);
   std::cout << "wrote " << o.out << ": " << t.ln_ratio.n << " x " << t.ln_suction.n << " x " << t.w.n

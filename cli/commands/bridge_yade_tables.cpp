@@ -1,6 +1,7 @@
 // wetdem bridge-yade-tables: the exact (young-laplace) bridge tabulated in Yade's "M(r=...)" text format.
 #include "bridge/yade_tables.hpp"
 #include "commands/registry.hpp"
+#include "io/atomic_file.hpp"
 
 #include <iostream>
 #include <memory>
@@ -14,6 +15,7 @@ struct YadeTablesOptions {
 };
 
 int run_yade_tables(const YadeTablesOptions& o) {
+  io::require_writable_folder(o.dir, "--dir");
   for (const auto& path : bridge::write_yade_tables(o.dir, o.grid))
     std::cout << "wrote " << path << '\n';
   return 0;

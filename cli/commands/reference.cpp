@@ -11,9 +11,12 @@
 #include "core/units.hpp"
 #include "core/version.hpp"
 #include "golden.hpp"
+#include "io/atomic_file.hpp"
+#include "io/memory_budget.hpp"
 #include "process.hpp"
 #include "root.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <ctime>
 #include <filesystem>
@@ -63,7 +66,21 @@ std::string g(double v) {
   return format_number(v);
 }
 
+// Checked before anything is computed or opened: sizes (subnormal ones too), the memory the table needs, the
+// output folder.
+void check_output(const std::string& out) {
+  if (!out.empty() && out != "-") io::require_writable_file(out, "--out");
+}
+
 int run_curve(const CurveOptions& o) {
+  require_positive("--diameter", o.diameter);
+  require_positive("--suction-min", o.suction_min);
+  require_positive("--suction-max", o.suction_max);
+  require_positive("--surface-tension", o.surface_tension);
+  // One row: about a dozen numbers as text and in the table, a few hundred bytes; 1 KiB per point is
+  // generous.
+  io::require_memory(1024.0 * std::max(o.points, 0), "--points " + std::to_string(o.points));
+  check_output(o.out);
   CurveRequest r{closedform::parse_packing(o.packing),
                  closedform::parse_constants(o.constants),
                  o.diameter,
@@ -82,6 +99,12 @@ int run_curve(const CurveOptions& o) {
 int run_critical(const CriticalOptions& o) {
   require_input(o.diameters.empty() != o.radii.empty(), "--diameter/--radius", 0,
                 "give sphere sizes either as --diameter or as --radius, not both");
+  for (double d : o.diameters)
+    require_positive("--diameter", d);
+  for (double r : o.radii)
+    require_positive("--radius", r);
+  require_positive("--surface-tension", o.surface_tension);
+  check_output(o.out);
   std::vector<closedform::Packing> packings;
   std::string cmd =
       "wetdem reference critical --constants " + o.constants + " --surface-tension " + g(o.surface_tension);
@@ -133,6 +156,8 @@ int run_update(const UpdateOptions& o) {
                 .string()
           : std::filesystem::absolute(earlier ? o.from : o.out).string();
   const RunContext ctx{root, out, current_executable()};
+  io::require_writable_folder(std::filesystem::path(root) / "reference", "--root (its reference/ folder)");
+  if (!earlier) io::require_writable_folder(out, "--out");
   const auto lines = update_references(ctx, spec, version_string, utc_now(),
                                        earlier ? ResultSource::earlier_run : ResultSource::rerun);
   for (const auto& l : lines)

@@ -5,15 +5,18 @@
 #include "commands/registry.hpp"
 #include "commands/verify_common.hpp"
 #include "core/version.hpp"
+#include "io/atomic_file.hpp"
 #include "parallel.hpp"
 #include "report.hpp"
 #include "root.hpp"
 #include "runner.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <memory>
 
 namespace wetdem::cli {
 
@@ -69,12 +72,31 @@ int list_cases(const std::vector<CaseSpec>& cases) {
   return 0;
 }
 
+// Two verify runs into one --out would overwrite each other's case folders and report (issue #17): a whole
+// run holds --out exclusively; a run of selected cases (ctest runs one process per case, concurrently) holds
+// it shared and each of its cases exclusively. The children of --jobs run under their parent's locks.
+std::vector<std::unique_ptr<OutputLock>> lock_output(const RunContext& ctx, const VerifyOptions& o,
+                                                     const std::vector<CaseSpec>& cases) {
+  std::vector<std::unique_ptr<OutputLock>> locks;
+  if (const char* held = std::getenv("WETDEM_VERIFY_LOCK_HELD"); held && std::string(held) == "1")
+    return locks;
+  const std::string what = "--out " + ctx.out;
+  const bool whole = o.cases.empty() && (o.step == "all" || o.step == "report");
+  locks.push_back(std::make_unique<OutputLock>(ctx.out + "/.wetdem-verify.lock", whole, what));
+  if (!whole)
+    for (const auto& c : cases)
+      locks.push_back(std::make_unique<OutputLock>(ctx.out + "/.locks/" + c.name + ".lock", true,
+                                                   what + " (case " + c.name + ")"));
+  return locks;
+}
+
 int run_verify(const VerifyOptions& o) {
   const std::string root = resolve_root(o.root, WETDEM_SOURCE_DIR);
   const std::vector<CaseSpec> cases = discover_cases(root, o.cases, parse_tier(o.tier));
   if (o.list) return list_cases(cases);
   const RunContext ctx{root, std::filesystem::absolute(o.out).string(), current_executable()};
-  std::filesystem::create_directories(ctx.out);
+  io::require_writable_folder(ctx.out, "--out"); // before any case runs
+  const auto locks = lock_output(ctx, o, cases);
   const std::string tier_label = o.cases.empty() ? o.tier : "selected cases";
   std::cout << "wetdem verify: " << cases.size() << " case(s), tier " << tier_label << ", root " << root
             << ", out " << ctx.out << std::endl;
@@ -140,9 +162,10 @@ void add_verify_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<VerifyOptions>();
   CLI::App* sub =
       app.add_subcommand("verify", "Run the verification and validation cases and write the report");
-  sub->add_option("--tier", o->tier,
-                  "fast (CI, minutes), full (the paper's cases at its sizes; includes fast) or study (wetdem's "
-                  "own studies at scale; includes full)")
+  sub->add_option(
+         "--tier", o->tier,
+         "fast (CI, minutes), full (the paper's cases at its sizes; includes fast) or study (wetdem's "
+         "own studies at scale; includes full)")
       ->capture_default_str()
       ->check(CLI::IsMember({"fast", "full", "study"}));
   sub->add_option("--case", o->cases, "Only this case (repeatable); runs it whatever its tier");

@@ -2,9 +2,13 @@
 // and the generator settings as attributes of the root group, so a file says how it was made.
 #include "bridge/table.hpp"
 #include "core/errors.hpp"
+#include "io/atomic_file.hpp"
+#include "io/hdf5_writer.hpp"
+#include "io/memory_budget.hpp"
 
 #include <cmath>
 #include <hdf5.h>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -44,26 +48,13 @@ private:
   void* data_ = nullptr;
 };
 
-void write_attr(hid_t loc, const char* name, double v) {
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle attr(H5Acreate2(loc, name, H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  H5Awrite(attr.get(), H5T_NATIVE_DOUBLE, &v);
-}
-
-void write_attr(hid_t loc, const char* name, const std::string& v) {
-  Handle type(H5Tcopy(H5T_C_S1), H5Tclose);
-  H5Tset_size(type.get(), v.size() + 1);
-  Handle space(H5Screate(H5S_SCALAR), H5Sclose);
-  Handle attr(H5Acreate2(loc, name, type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
-  H5Awrite(attr.get(), type.get(), v.c_str());
-}
-
 double read_attr(hid_t loc, const char* name, const std::string& file) {
   if (H5Aexists(loc, name) <= 0)
     throw InputError("bridge table '" + file + "': attribute '" + name + "' missing");
   Handle attr(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
   double v = 0;
-  H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v);
+  if (!attr.ok() || H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v) < 0 || !std::isfinite(v))
+    throw InputError("bridge table '" + file + "': attribute '" + name + "' unreadable or not finite");
   return v;
 }
 
@@ -74,15 +65,6 @@ std::string read_string_attr(hid_t loc, const char* name) {
   std::vector<char> buf(H5Tget_size(type.get()) + 1, '\0');
   H5Aread(attr.get(), type.get(), buf.data());
   return std::string(buf.data());
-}
-
-void write_dataset(hid_t file, const char* name, const std::vector<hsize_t>& dims,
-                   const std::vector<double>& v) {
-  Handle space(H5Screate_simple(static_cast<int>(dims.size()), dims.data(), nullptr), H5Sclose);
-  Handle set(H5Dcreate2(file, name, H5T_NATIVE_DOUBLE, space.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT),
-             H5Dclose);
-  if (!set.ok() || H5Dwrite(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
-    throw InputError(std::string("bridge table: cannot write dataset ") + name);
 }
 
 std::vector<double> read_dataset(hid_t file, const char* name, const std::vector<hsize_t>& dims,
@@ -99,10 +81,43 @@ std::vector<double> read_dataset(hid_t file, const char* name, const std::vector
   for (auto d : dims)
     n *= d;
   std::vector<double> v(n);
-  H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
+  if (H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
+    throw InputError("bridge table '" + path + "': dataset '" + name +
+                     "' cannot be read: the file is damaged (checksum or storage error)");
+  for (std::size_t i = 0; i < n; ++i)
+    if (!std::isfinite(v[i]))
+      throw InputError("bridge table '" + path + "': dataset '" + name + "' holds a non-finite value at " +
+                       std::to_string(i) +
+                       " (damaged or badly generated; regenerate it with `wetdem bridge-table`)");
   return v;
 }
+// Files written since issue #17 add the dataset "grid" (checksummed like every dataset) to format 2: the grid
+// attributes must equal it, so a patched attribute is refused instead of silently moving every node. A file
+// without it (written before) is read as before.
 constexpr const char* format_name = "wetdem bridge table 2";
+constexpr const char* grid_keys[] = {"ratio_max",          "ratio_nodes",      "suction_min",
+                                     "suction_max",        "suction_nodes",    "gap_nodes",
+                                     "rupture_refinement", "contact_angle_rad"};
+
+std::vector<double> grid_record(const BridgeTableGrid& g) {
+  return {g.ratio_max,
+          static_cast<double>(g.ratio_nodes),
+          g.suction_min,
+          g.suction_max,
+          static_cast<double>(g.suction_nodes),
+          static_cast<double>(g.gap_nodes),
+          static_cast<double>(g.rupture_refinement),
+          g.contact_angle};
+}
+
+// An attribute that must hold a whole number of nodes in [lo, hi].
+int read_count(hid_t f, const char* name, const std::string& path, int lo, int hi) {
+  const double v = read_attr(f, name, path);
+  if (!(v >= lo && v <= hi) || v != std::floor(v))
+    throw InputError("bridge table '" + path + "': attribute '" + name + "' = " + std::to_string(v) +
+                     ", must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  return static_cast<int>(v);
+}
 
 // The file stores the nodes as [ratio][suction][field][w] (format 2); memory holds [ratio][suction][w][field]
 // (table.hpp). Converts between the two: to_file true maps memory to file order.
@@ -121,34 +136,36 @@ std::vector<double> reorder_nodes(const BridgeTable& t, const std::vector<double
 } // namespace
 
 void write_bridge_table(const BridgeTable& t, const std::string& path) {
-  Handle file(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-  if (!file.ok()) throw InputError("bridge table '" + path + "': cannot create the file");
-  const hid_t f = file.get();
-  const auto nk = static_cast<hsize_t>(t.ln_ratio.n), ns = static_cast<hsize_t>(t.ln_suction.n),
-             nw = static_cast<hsize_t>(t.w.n);
-  write_dataset(f, "nodes", {nk, ns, static_cast<hsize_t>(BridgeTable::fields), nw},
-                reorder_nodes(t, t.nodes, true));
-  write_dataset(f, "ln_rupture_gap",
-                {static_cast<hsize_t>(t.rupture_ln_ratio.n), static_cast<hsize_t>(t.rupture_ln_suction.n)},
-                t.ln_rupture);
-  write_attr(f, "format", std::string(format_name));
-  write_attr(f, "fields",
-             std::string("(V/r_s^3)^(1/4), (F/(gamma r_s))^(1/2), delta_small (rad), delta_large "
-                         "(rad), r_n/r_s; array [ratio][suction][field][w]"));
-  write_attr(f, "axes",
-             std::string("ln(r_large/r_small) in [0, ln ratio_max], ln(r_s Su/gamma), w = sqrt(1 - D/D_rupt)"
-                         " in [0, 1]; uniform; ln_rupture_gap on the grid refined by rupture_refinement"));
-  write_attr(f, "generated_by", t.generated_by);
-  write_attr(f, "ratio_max", t.grid.ratio_max);
-  write_attr(f, "ratio_nodes", t.grid.ratio_nodes);
-  write_attr(f, "suction_min", t.grid.suction_min);
-  write_attr(f, "suction_max", t.grid.suction_max);
-  write_attr(f, "suction_nodes", t.grid.suction_nodes);
-  write_attr(f, "gap_nodes", t.grid.gap_nodes);
-  write_attr(f, "rupture_refinement", t.grid.rupture_refinement);
-  write_attr(f, "contact_angle_rad", t.grid.contact_angle);
-  write_attr(f, "generator_quadrature_tolerance", t.generator.quadrature_tolerance);
-  write_attr(f, "generator_root_tolerance", t.generator.root_tolerance);
+  io::AtomicFile out(path); // the target is replaced only once the whole table is written and closed
+  {
+    io::Hdf5Writer w(out.temporary());
+    const auto nk = static_cast<std::uint64_t>(t.ln_ratio.n), ns = static_cast<std::uint64_t>(t.ln_suction.n),
+               nw = static_cast<std::uint64_t>(t.w.n);
+    w.dataset("/nodes", reorder_nodes(t, t.nodes, true),
+              {nk, ns, static_cast<std::uint64_t>(BridgeTable::fields), nw});
+    w.dataset("/ln_rupture_gap", t.ln_rupture,
+              {static_cast<std::uint64_t>(t.rupture_ln_ratio.n),
+               static_cast<std::uint64_t>(t.rupture_ln_suction.n)});
+    const std::vector<double> grid = grid_record(t.grid);
+    w.dataset("/grid", grid, {grid.size()});
+    w.attribute("/", "format", std::string(format_name));
+    w.attribute("/", "fields",
+                std::string("(V/r_s^3)^(1/4), (F/(gamma r_s))^(1/2), delta_small (rad), delta_large "
+                            "(rad), r_n/r_s; array [ratio][suction][field][w]"));
+    w.attribute(
+        "/", "axes",
+        std::string("ln(r_large/r_small) in [0, ln ratio_max], ln(r_s Su/gamma), w = sqrt(1 - D/D_rupt)"
+                    " in [0, 1]; uniform; ln_rupture_gap on the grid refined by rupture_refinement; grid = "
+                    "the grid attributes in the order ratio_max, ratio_nodes, suction_min, suction_max, "
+                    "suction_nodes, gap_nodes, rupture_refinement, contact_angle_rad"));
+    w.attribute("/", "generated_by", t.generated_by);
+    for (std::size_t k = 0; k < grid.size(); ++k)
+      w.attribute("/", grid_keys[k], grid[k]);
+    w.attribute("/", "generator_quadrature_tolerance", t.generator.quadrature_tolerance);
+    w.attribute("/", "generator_root_tolerance", t.generator.root_tolerance);
+    w.close();
+  }
+  out.commit();
 }
 
 BridgeTable read_bridge_table(const std::string& path) {
@@ -167,12 +184,13 @@ BridgeTable read_bridge_table(const std::string& path) {
                      format_name + "' (regenerate it with `wetdem bridge-table`)");
   BridgeTableGrid g;
   g.ratio_max = read_attr(f, "ratio_max", path);
-  g.ratio_nodes = static_cast<int>(read_attr(f, "ratio_nodes", path));
+  constexpr int max_nodes = 1 << 16;
+  g.ratio_nodes = read_count(f, "ratio_nodes", path, 4, max_nodes);
   g.suction_min = read_attr(f, "suction_min", path);
   g.suction_max = read_attr(f, "suction_max", path);
-  g.suction_nodes = static_cast<int>(read_attr(f, "suction_nodes", path));
-  g.gap_nodes = static_cast<int>(read_attr(f, "gap_nodes", path));
-  g.rupture_refinement = static_cast<int>(read_attr(f, "rupture_refinement", path));
+  g.suction_nodes = read_count(f, "suction_nodes", path, 4, max_nodes);
+  g.gap_nodes = read_count(f, "gap_nodes", path, 4, max_nodes);
+  g.rupture_refinement = read_count(f, "rupture_refinement", path, 1, 64);
   g.contact_angle = read_attr(f, "contact_angle_rad", path);
   BridgeTable t;
   t.grid = g;
@@ -182,6 +200,15 @@ BridgeTable read_bridge_table(const std::string& path) {
   if (g.ratio_nodes < 4 || g.suction_nodes < 4 || g.gap_nodes < 4 || g.rupture_refinement < 1 ||
       !(g.ratio_max > 1.0) || !(g.suction_max > g.suction_min) || !(g.suction_min > 0.0))
     throw InputError("bridge table '" + path + "': malformed grid attributes");
+  if (H5Lexists(f, "grid", H5P_DEFAULT) > 0 &&
+      read_dataset(f, "grid", {std::size(grid_keys)}, path) != grid_record(g))
+    throw InputError(
+        "bridge table '" + path +
+        "': the grid attributes differ from the checksummed dataset 'grid' (the file was altered; "
+        "regenerate it with `wetdem bridge-table`)");
+  io::require_memory(2.0 * 8.0 * BridgeTable::fields * g.ratio_nodes * static_cast<double>(g.suction_nodes) *
+                         g.gap_nodes,
+                     "bridge table '" + path + "'");
   set_table_axes(t);
   const auto nk = static_cast<hsize_t>(g.ratio_nodes), ns = static_cast<hsize_t>(g.suction_nodes),
              nw = static_cast<hsize_t>(g.gap_nodes);

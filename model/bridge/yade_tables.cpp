@@ -2,6 +2,7 @@
 
 #include "bridge/young_laplace.hpp"
 #include "core/errors.hpp"
+#include "io/atomic_file.hpp"
 
 #include <cmath>
 #include <fstream>
@@ -36,9 +37,8 @@ std::vector<std::string> write_yade_tables(const std::string& directory, const Y
     for (const double p : suction)
       rupture.push_back(young_laplace_rupture_gap(r, p / r, g.contact_angle) / r);
     const std::string path = directory + "/" + yade_table_name(r);
-    std::ofstream out(path);
-    if (!out) throw InputError("yade table '" + path + "': cannot write");
-    out.precision(17); // round-trips every double: a row re-evaluates to itself
+    std::ostringstream out; // written in one piece through the checked atomic writer (issue #17)
+    out.precision(17);      // round-trips every double: a row re-evaluates to itself
     out << r << '\n' << g.gap_nodes << '\n';
     for (int j = 0; j < g.gap_nodes; ++j) {
       const double d = rupture.front() * j / (g.gap_nodes - 1) * (1.0 - 1e-9); // below rupture at suction_min
@@ -55,6 +55,7 @@ std::vector<std::string> write_yade_tables(const std::string& directory, const Y
       }
       out << n << '\n' << rows.str();
     }
+    io::write_text_atomically(path, out.str());
     written.push_back(path);
   }
   return written;

@@ -93,11 +93,13 @@ SuctionRecord measure(const dem::Packing& packing, const bridge::BridgeLaw& law,
 std::vector<SuctionRecord> run_relaxed_skeleton(dem::Packing& packing, const bridge::BridgeLaw& law,
                                                 const SuctionTestSettings& s, const StepObserver& observe) {
   const RelaxationSettings& m = s.relaxation;
-  const double max_me = resolve_max_me(packing, s); // on the initial skeleton, kept for the whole test
-  dem::Simulation sim(packing, m.contact, m.integration);
-  sim.set_servo(m.servo);
+  // MaxMe on the initial skeleton, kept for the whole test (a resumed run brings the value it resolved).
+  const double max_me = s.resume_simulation ? s.resume_max_me : resolve_max_me(packing, s);
+  dem::Simulation sim =
+      s.resume_simulation ? *s.resume_simulation : dem::Simulation(packing, m.contact, m.integration);
+  if (!s.resume_simulation) sim.set_servo(m.servo);
   std::vector<SuctionRecord> records;
-  for (std::size_t step = 0; step < s.suctions.size(); ++step) {
+  for (std::size_t step = s.first_step; step < s.suctions.size(); ++step) {
     const double su = s.suctions[step];
     dem::RelaxResult relaxed;
     { // the DEM hook's storage (about 620 B per bridge, README "Memory") goes before the record's network
@@ -118,6 +120,7 @@ std::vector<SuctionRecord> run_relaxed_skeleton(dem::Packing& packing, const bri
     r.min_unbalanced_force = relaxed.min_unbalanced_force;
     r.mean_stress = sim.stats().stress.trace() / 3.0;
     records.push_back(r);
+    if (s.checkpoint) s.checkpoint(step, sim);
     if (observe) observe(step, records.back(), net, sim.packing());
   }
   packing = sim.packing();
@@ -136,7 +139,7 @@ std::vector<SuctionRecord> run_fixed_skeleton(dem::Packing& packing, const bridg
   records.reserve(s.suctions.size());
   NetworkBuilder builder;
   BridgeNetwork net;
-  for (std::size_t step = 0; step < s.suctions.size(); ++step) {
+  for (std::size_t step = s.first_step; step < s.suctions.size(); ++step) {
     records.push_back(measure(packing, law, s, s.suctions[step], max_me, pairs, builder, net));
     if (observe) observe(step, records.back(), net, packing);
   }

@@ -32,6 +32,14 @@ struct SuctionTestSettings {
   Skeleton skeleton = Skeleton::fixed;
   double specific_gravity = 2.65; // G_s, for the gravimetric water content
   RelaxationSettings relaxation;  // used by Skeleton::relaxed only
+  // Resume of a killed run (wetdem run --resume, docs/faults.md): the steps before first_step are done; a
+  // relaxed skeleton continues from resume_simulation (its state after step first_step - 1, restarted from
+  // a snapshot, bitwise) with resume_max_me (the MaxMe resolved on the initial skeleton).
+  std::size_t first_step = 0;
+  const dem::Simulation* resume_simulation = nullptr;
+  double resume_max_me = 0.0;
+  // Relaxed skeleton: called after each step with the simulation as it stands (a restart snapshot).
+  std::function<void(std::size_t step, const dem::Simulation&)> checkpoint;
 };
 
 // Called after each suction step, e.g. to write per-step output (VTK, HDF5).

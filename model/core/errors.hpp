@@ -29,11 +29,15 @@ inline void require_input(bool ok, std::string_view name, double value, std::str
 }
 
 // Common checks on physical inputs; each names the quantity in its message.
-inline void require_positive(std::string_view name, double value) { // finite and > 0
-  require_input(std::isfinite(value) && value > 0.0, name, value, "must be a finite number > 0");
+// Subnormal numbers (below 2.2e-308) are refused too: no physical input is one, and they turned into
+// inf or NaN downstream (issue #17: closed-form --diameter 1e-320 printed null).
+inline void require_positive(std::string_view name, double value) { // finite, normal and > 0
+  require_input(std::isnormal(value) && value > 0.0, name, value,
+                "must be a finite number > 0 (and not subnormal, below 2.2e-308)");
 }
-inline void require_non_negative(std::string_view name, double value) { // finite and >= 0
-  require_input(std::isfinite(value) && value >= 0.0, name, value, "must be a finite number >= 0");
+inline void require_non_negative(std::string_view name, double value) { // finite and >= 0, not subnormal
+  require_input(value == 0.0 || (std::isnormal(value) && value > 0.0), name, value,
+                "must be a finite number >= 0 (and not subnormal, below 2.2e-308)");
 }
 
 } // namespace wetdem

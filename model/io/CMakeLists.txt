@@ -1,2 +1,2 @@
 target_sources(wetdem_model PRIVATE atomic_file.cpp hdf5_writer.cpp suction_curve.cpp csv_table.cpp vtkhdf.cpp
-  hdf5_reader.cpp snapshot.cpp curve_diff.cpp)
+  hdf5_reader.cpp snapshot.cpp curve_diff.cpp memory_budget.cpp)

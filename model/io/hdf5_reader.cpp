@@ -47,7 +47,7 @@ std::vector<T> read_dataset(hid_t fid, const std::filesystem::path& file, const 
   std::vector<T> out(n);
   const herr_t st = n == 0 ? 0 : H5Dread(set, type, defaults, defaults, defaults, out.data());
   H5Dclose(set);
-  if (st < 0) fail(file, "cannot read dataset " + path);
+  if (st < 0) fail(file, "cannot read dataset " + path + ": the file is damaged (checksum or storage error)");
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 
+#include <algorithm>
 #include <hdf5.h>
 
 namespace wetdem::io {
@@ -15,6 +16,27 @@ hid_t checked(hid_t id, const std::filesystem::path& file, const std::string& wh
   return id;
 }
 
+// Dataset creation: no modification times (a file is a function of its content, byte for byte: a resumed run
+// equals an uninterrupted one) and, for a non-empty dataset, the Fletcher32 checksum over chunks of at most
+// about 1 MiB, so a damaged file is refused on reading instead of read wrong (docs/faults.md).
+hid_t dataset_properties(const std::vector<hsize_t>& dims, std::size_t element_size) {
+  const hid_t dcpl = H5Pcreate(H5P_DATASET_CREATE);
+  H5Pset_obj_track_times(dcpl, 0);
+  std::uint64_t n = 1;
+  for (auto x : dims)
+    n *= x;
+  if (n == 0 || dims.empty()) return dcpl;
+  std::vector<hsize_t> chunk = dims;
+  std::uint64_t row = element_size; // bytes of one index of the first dimension
+  for (std::size_t k = 1; k < dims.size(); ++k)
+    row *= dims[k];
+  constexpr std::uint64_t chunk_bytes = 1u << 20;
+  chunk[0] = std::max<hsize_t>(1, std::min<hsize_t>(dims[0], chunk_bytes / std::max<std::uint64_t>(row, 1)));
+  H5Pset_chunk(dcpl, static_cast<int>(chunk.size()), chunk.data());
+  H5Pset_fletcher32(dcpl);
+  return dcpl;
+}
+
 template <class T>
 void write_dataset(hid_t fid, const std::filesystem::path& file, const std::string& path,
                    std::span<const T> data, const std::vector<std::uint64_t>& dims, hid_t type) {
@@ -24,12 +46,14 @@ void write_dataset(hid_t fid, const std::filesystem::path& file, const std::stri
     n *= x;
   if (n != data.size()) throw InputError("HDF5: dataset " + path + " has the wrong size");
   const hid_t space = checked(H5Screate_simple(static_cast<int>(d.size()), d.data(), nullptr), file, path);
-  const hid_t set = H5Dcreate2(fid, path.c_str(), type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  const hid_t dcpl = dataset_properties(d, sizeof(T));
+  const hid_t set = H5Dcreate2(fid, path.c_str(), type, space, H5P_DEFAULT, dcpl, H5P_DEFAULT);
+  H5Pclose(dcpl);
   H5Sclose(space);
   checked(set, file, path);
   const herr_t st = n == 0 ? 0 : H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
-  H5Dclose(set);
-  check(st, file, path);
+  const herr_t closed = H5Dclose(set);
+  check(st < 0 ? st : closed, file, path);
 }
 
 template <class Write>
@@ -47,20 +71,35 @@ void with_attribute(hid_t fid, const std::filesystem::path& file, const std::str
 } // namespace
 
 Hdf5Writer::Hdf5Writer(const std::filesystem::path& file) : file_(file) {
-  id_ = checked(H5Fcreate(file.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), file, "the file");
+  const hid_t fcpl = H5Pcreate(H5P_FILE_CREATE);
+  H5Pset_obj_track_times(fcpl, 0); // the root group too: no times in the file
+  id_ = H5Fcreate(file.c_str(), H5F_ACC_TRUNC, fcpl, H5P_DEFAULT);
+  H5Pclose(fcpl);
+  checked(id_, file, "the file");
 }
 
 Hdf5Writer::~Hdf5Writer() {
-  if (id_ >= 0) H5Fclose(id_);
+  if (id_ >= 0) H5Fclose(id_); // after a failure: the caller's AtomicFile removes the temporary
 }
 
+// The identifier is given up before the close is checked: a failed H5Fclose (a full disk) is never followed
+// by a second close of the same identifier in the destructor (issue #17: SIGSEGV).
 void Hdf5Writer::close() {
-  if (id_ >= 0) check(H5Fclose(id_), file_, "the file");
+  const hid_t id = id_;
   id_ = -1;
+  if (id >= 0) {
+    const herr_t flushed = H5Fflush(id, H5F_SCOPE_GLOBAL);
+    const herr_t closed = H5Fclose(id);
+    check(flushed < 0 ? flushed : closed, file_, "the file (flush and close)");
+  }
 }
 
 void Hdf5Writer::group(const std::string& path) {
-  H5Gclose(checked(H5Gcreate2(id_, path.c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), file_, path));
+  const hid_t gcpl = H5Pcreate(H5P_GROUP_CREATE);
+  H5Pset_obj_track_times(gcpl, 0);
+  const hid_t g = H5Gcreate2(id_, path.c_str(), H5P_DEFAULT, gcpl, H5P_DEFAULT);
+  H5Pclose(gcpl);
+  H5Gclose(checked(g, file_, path));
 }
 
 void Hdf5Writer::dataset(const std::string& path, std::span<const double> data,
@@ -104,4 +143,13 @@ void Hdf5Writer::attribute(const std::string& object, const std::string& name, d
                  [&](hid_t a) { return H5Awrite(a, H5T_NATIVE_DOUBLE, &value); });
 }
 
+} // namespace wetdem::io
+
+namespace wetdem::io {
+void set_hdf5_diagnostics(bool on) {
+  if (on)
+    H5Eset_auto2(H5E_DEFAULT, reinterpret_cast<H5E_auto2_t>(H5Eprint2), stderr);
+  else
+    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+}
 } // namespace wetdem::io

@@ -32,3 +32,10 @@ private:
 };
 
 } // namespace wetdem::io
+
+namespace wetdem::io {
+// HDF5 prints its diagnostic stack to stderr on every failed call unless silenced. wetdem reports failures
+// itself (InputError naming file and object), so the CLI turns the stack off; `--debug-hdf5` (or
+// WETDEM_DEBUG_HDF5=1) turns it on.
+void set_hdf5_diagnostics(bool on);
+} // namespace wetdem::io

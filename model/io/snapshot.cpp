@@ -5,6 +5,8 @@
 #include "io/atomic_file.hpp"
 #include "io/hdf5_reader.hpp"
 
+#include <cmath>
+
 namespace wetdem::io {
 
 namespace {
@@ -143,6 +145,62 @@ template <class Fill> void write_atomically(const std::filesystem::path& path, F
   f.commit();
 }
 
+// What a snapshot read back must satisfy before any DEM code sees it (issue #17: NaN or 1e10 m positions
+// crashed the neighbour search; a 1 cm sphere in a 0.32 mm cell ran away). Positions lie within one cell
+// length of the cell (a periodic state is wrapped at every neighbour-list rebuild, a box holds its
+// particles), no sphere is wider than the cell, velocities are finite, flags are 0 or 1.
+void validate_packing(const std::filesystem::path& file, const dem::Packing& pk) {
+  const auto bad = [&](const std::string& what) {
+    throw InputError(file.string() + ": damaged or invalid snapshot: " + what);
+  };
+  const dem::Vec3& L = pk.cell.lengths();
+  const dem::Vec3& o = pk.cell.origin();
+  if (!pk.cell.strain_rate().allFinite()) bad("/cell/strain_rate is not finite");
+  const dem::Particles& p = pk.particles;
+  if (!(std::isfinite(p.density) && p.density > 0.0)) bad("/particles@density must be finite and > 0");
+  const double smallest = L.minCoeff();
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const std::string at = " of particle " + std::to_string(i);
+    const double r = p.radius[i];
+    if (!(std::isnormal(r) && r > 0.0)) bad("radius" + at + " = " + std::to_string(r) + ", must be > 0");
+    if (r > 0.5 * smallest * (1.0 + 1e-9))
+      bad("radius" + at + " = " + std::to_string(r) + " m exceeds half the smallest cell length (" +
+          std::to_string(smallest) + " m)");
+    if (!p.position[i].allFinite()) bad("/particles/position" + at + " is not finite");
+    for (int k = 0; k < 3; ++k)
+      if (p.position[i][k] < o[k] - L[k] || p.position[i][k] > o[k] + 2.0 * L[k])
+        bad("/particles/position" + at + " lies outside the cell (more than one cell length beyond it)");
+    if (!p.velocity[i].allFinite()) bad("/particles/velocity" + at + " is not finite");
+    if (!p.angular_velocity[i].allFinite()) bad("/particles/angular_velocity" + at + " is not finite");
+    if (p.fixed[i] > 1) bad("/particles/fixed" + at + " must be 0 or 1");
+  }
+}
+
+void validate_dynamics(const std::filesystem::path& file, const Snapshot::Dynamics& d, std::size_t n) {
+  const auto bad = [&](const std::string& what) {
+    throw InputError(file.string() + ": damaged or invalid snapshot: " + what);
+  };
+  if (!(std::isfinite(d.time) && d.time >= 0.0)) bad("/dynamics@time must be finite and >= 0");
+  if (!(std::isfinite(d.dt) && d.dt >= 0.0)) bad("/dynamics@dt must be finite and >= 0");
+  if (d.steps < 0 || d.rebuilds < 0) bad("/dynamics@steps and @rebuilds must be >= 0");
+  for (double v : {d.params.skin, d.params.damping, d.params.timestep_safety, d.servo.target, d.servo.gain,
+                   d.servo.max_strain_per_step, d.state.range})
+    if (!std::isfinite(v)) bad("a /dynamics attribute is not finite");
+  for (const auto& x : d.state.reference_position)
+    if (!x.allFinite()) bad("/dynamics/reference_position is not finite");
+  if (d.state.reference_radius.size() != n) bad("/dynamics/reference_radius has the wrong length");
+  for (double r : d.state.reference_radius)
+    if (!std::isfinite(r)) bad("/dynamics/reference_radius is not finite");
+  for (const auto& pair : d.state.pairs)
+    if (pair.i >= n || pair.j >= n) bad("/contacts/ij holds a particle index >= the particle count");
+  for (const auto& f : d.state.shear_force)
+    if (!f.allFinite()) bad("/contacts/shear_force is not finite");
+  for (const auto& w : d.state.wall_contacts)
+    if (w.particle >= n) bad("/walls/contacts holds a particle index >= the particle count");
+  for (const auto& f : d.state.wall_shear_force)
+    if (!f.allFinite()) bad("/walls/shear_force is not finite");
+}
+
 dem::Packing read_packing(const Hdf5Reader& r) {
   dem::Packing pk;
   // Snapshots written before walls existed have no boundary attribute: periodic.
@@ -239,8 +297,11 @@ Snapshot read_snapshot(const std::filesystem::path& path) {
   s.law.young = r.attribute_double("/contact_law", "contact_modulus");
   s.law.stiffness_ratio = r.attribute_double("/contact_law", "stiffness_ratio");
   s.law.friction_angle = r.attribute_double("/contact_law", "friction_angle");
-  if (r.exists("/dynamics"))
+  validate_packing(path, s.packing);
+  if (r.exists("/dynamics")) {
     s.dynamics = read_dynamics(r, s.packing.particles.size(), !s.packing.cell.periodic());
+    validate_dynamics(path, *s.dynamics, s.packing.particles.size());
+  }
   return s;
 }
 

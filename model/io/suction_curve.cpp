@@ -1,7 +1,9 @@
 #include "io/suction_curve.hpp"
 
+#include "core/errors.hpp"
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
+#include "io/hdf5_reader.hpp"
 #include "io/hdf5_writer.hpp"
 
 #include <cstdio>
@@ -84,6 +86,45 @@ void write_suction_curve(const std::filesystem::path& dir, const RunMetadata& me
   write_curve_h5(h5.temporary(), meta, records);
   write_text_atomically(dir / (meta.scene_name + ".csv"), suction_curve_csv(records));
   h5.commit();
+}
+
+std::vector<capillary::SuctionRecord> read_suction_curve_records(const std::filesystem::path& file) {
+  const Hdf5Reader h5(file);
+  std::vector<std::uint64_t> dims;
+  const std::size_t n = h5.doubles("/curve/suction_Pa", dims).size();
+  std::vector<capillary::SuctionRecord> records(n);
+  const auto column = [&](const std::string& name, auto assign) {
+    const std::vector<double> v = h5.doubles("/curve/" + name, dims);
+    if (v.size() != n) throw InputError(file.string() + ": /curve/" + name + " has the wrong length");
+    for (std::size_t i = 0; i < n; ++i)
+      assign(records[i], v[i]);
+  };
+  column("suction_Pa", [](auto& r, double x) { r.suction = x; });
+  column("saturation", [](auto& r, double x) { r.saturation = x; });
+  column("water_content", [](auto& r, double x) { r.water_content = x; });
+  column("volumetric_water_content", [](auto& r, double x) { r.volumetric_water_content = x; });
+  column("suction_stress_Pa", [](auto& r, double x) { r.suction_stress = x; });
+  column("mean_fusion_number", [](auto& r, double x) { r.mean_fusion_number = x; });
+  column("bridges", [](auto& r, double x) { r.bridges = static_cast<std::size_t>(x); });
+  column("porosity", [](auto& r, double x) { r.porosity = x; });
+  column("coordination", [](auto& r, double x) { r.coordination = x; });
+  column("flooded_fraction", [](auto& r, double x) { r.flooded_fraction = x; });
+  column("overfilled", [](auto& r, double x) { r.overfilled = x != 0.0; });
+  column("relaxation_steps", [](auto& r, double x) { r.relaxation_steps = static_cast<std::int64_t>(x); });
+  column("equilibrium", [](auto& r, double x) { r.equilibrium = x != 0.0; });
+  column("mean_stress_Pa", [](auto& r, double x) { r.mean_stress = x; });
+  column("unbalanced_force", [](auto& r, double x) { r.unbalanced_force = x; });
+  column("unbalanced_force_min", [](auto& r, double x) { r.min_unbalanced_force = x; });
+  column("kinetic_ratio", [](auto& r, double x) { r.kinetic_ratio = x; });
+  const std::vector<double> stress = h5.doubles("/curve/capillary_stress_Pa", dims);
+  if (stress.size() != 9 * n)
+    throw InputError(file.string() + ": /curve/capillary_stress_Pa has the wrong shape");
+  for (std::size_t i = 0; i < n; ++i)
+    for (int a = 0; a < 3; ++a)
+      for (int b = 0; b < 3; ++b)
+        records[i].capillary_stress(a, b) =
+            stress[9 * i + 3 * static_cast<std::size_t>(a) + static_cast<std::size_t>(b)];
+  return records;
 }
 
 } // namespace wetdem::io

@@ -28,8 +28,13 @@ struct RunMetadata {
   double max_me = 0.0;
 };
 
-// Writes both files atomically: <dir>/<scene>.csv and <dir>/<scene>.h5.
+// Writes both files atomically: <dir>/<scene>.csv and <dir>/<scene>.h5. `wetdem run` calls it after every
+// finished suction step (the files then hold the steps done so far) and once at the end.
 void write_suction_curve(const std::filesystem::path& dir, const RunMetadata& meta,
                          const std::vector<capillary::SuctionRecord>& records);
+
+// The records of a curve .h5 written above, every field the file holds, bitwise (a resumed run rewrites
+// them unchanged). InputError naming the file when it is missing, damaged or not a wetdem curve.
+std::vector<capillary::SuctionRecord> read_suction_curve_records(const std::filesystem::path& file);
 
 } // namespace wetdem::io

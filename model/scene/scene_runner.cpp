@@ -1,9 +1,13 @@
 #include "scene/scene_runner.hpp"
 
 #include "bridge/law.hpp"
+#include "core/errors.hpp"
 #include "dem/packing_lattice.hpp"
 #include "dem/sample_preparation.hpp"
 #include "dem/stress.hpp"
+#include "io/atomic_file.hpp"
+#include "io/hdf5_reader.hpp"
+#include "io/memory_budget.hpp"
 #include "io/snapshot.hpp"
 #include "io/suction_curve.hpp"
 #include "io/vtkhdf.hpp"
@@ -13,10 +17,18 @@
 #include <cstdio>
 #include <memory>
 #include <numbers>
+#include <optional>
+#include <span>
 
 namespace wetdem::scene {
 
 namespace {
+std::string g6(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 // kind = "random": loose packing, radius expansion, consolidations, working friction
 // (dem/sample_preparation).
 std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions& options) {
@@ -119,32 +131,154 @@ std::string progress_line(std::size_t step, std::size_t steps, const capillary::
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
+
+// The largest r Su / gamma any law is used at (upper end of bridge::AccuracyGrid's 1e5, with a decade of
+// margin): the meniscus radius gamma / Su is then a millionth of the sphere's radius, below a nanometre for
+// 0.1 mm spheres, where Young-Laplace capillarity no longer applies (and the toroidal law returned a
+// negative volume at 1e75, issue #17). Checked at the scene's edge, before any work.
+constexpr double max_dimensionless_suction = 1e6;
+
+void check_suction_range(const Scene& s, const dem::Packing& packing) {
+  const double r_max = packing.particles.max_radius(), gamma = s.bridges->surface_tension;
+  for (double su : s.suction_test->suctions)
+    if (!(r_max * su / gamma <= max_dimensionless_suction))
+      throw InputError(s.file + ": [suction_test] suction " + g6(su) + " Pa gives r Su / gamma = " +
+                       g6(r_max * su / gamma) + " on the largest sphere (r = " + g6(r_max) +
+                       " m); the bridge laws hold up to " + g6(max_dimensionless_suction) +
+                       " (suction <= " + g6(max_dimensionless_suction * gamma / r_max) + " Pa here)");
+}
+
+// Spheres the scene will hold, known before anything is built (a snapshot's count is its file's).
+double planned_particles(const Scene& s) {
+  const PackingSpec& p = s.packing;
+  if (p.kind == PackingSpec::Kind::random) return static_cast<double>(p.count);
+  if (p.kind == PackingSpec::Kind::snapshot) return 0.0;
+  const double n3 = static_cast<double>(p.cells) * p.cells * p.cells;
+  return p.kind == PackingSpec::Kind::simple_cubic ? n3 : 4.0 * n3;
+}
+
+std::filesystem::path curve_file(const std::filesystem::path& dir, const Scene& s, const char* ext) {
+  return dir / (s.name + ext);
+}
+
+void write_restart(const std::filesystem::path& file, const Scene& s, const dem::Packing* packing,
+                   const dem::Simulation* sim, std::size_t steps_done, double max_me) {
+  const io::SnapshotExtra extra = [&](io::Hdf5Writer& w) {
+    w.group("/restart");
+    const std::int64_t done = static_cast<std::int64_t>(steps_done);
+    w.attribute("/restart", "steps_done", std::span<const std::int64_t>(&done, 1));
+    w.attribute("/restart", "max_me", max_me);
+  };
+  const io::SnapshotInfo info{s.name, s.text};
+  if (sim) {
+    io::write_snapshot(file, *sim, info, extra);
+  } else {
+    const ContactSpec c = s.contact.value_or(ContactSpec{50e6, 0.4, 30.0 * std::numbers::pi / 180.0});
+    io::write_packing_snapshot(file, *packing, {c.modulus, c.stiffness_ratio, c.friction_angle}, info, extra);
+  }
+}
+
+struct RestartState {
+  io::Snapshot snapshot;
+  std::size_t steps_done = 0;
+  double max_me = 0.0;
+};
+
+RestartState read_restart(const std::filesystem::path& file, const Scene& s) {
+  if (!std::filesystem::exists(file))
+    throw InputError("--resume: no restart file " + file.string() +
+                     " (nothing to resume there: the run completed or never started a suction step)");
+  RestartState r;
+  r.snapshot = io::read_snapshot(file);
+  if (r.snapshot.info.scene_text != s.text)
+    throw InputError("--resume: " + file.string() + " was written by a run of another scene text than " +
+                     s.file + " (resume with the scene file the run started from)");
+  const io::Hdf5Reader h5(file);
+  const auto done = h5.attribute_integers("/restart", "steps_done");
+  if (done.size() != 1 || done[0] < 0) throw InputError(file.string() + ": /restart@steps_done is damaged");
+  r.steps_done = static_cast<std::size_t>(done[0]);
+  r.max_me = h5.attribute_double("/restart", "max_me");
+  return r;
+}
 } // namespace
 
+std::filesystem::path restart_file(const std::filesystem::path& out_dir, const Scene& scene) {
+  return out_dir / (scene.name + ".restart.h5");
+}
+
 RunSummary run_scene(const Scene& s, const RunOptions& options) {
+  // Before any work: the output folder is writable, the memory the scene needs is there.
+  io::require_writable_folder(options.out_dir, "--out");
+  io::require_memory(planned_particles(s) * io::bytes_per_particle,
+                     "[packing] of " + s.file + " (" + g6(planned_particles(s)) + " spheres)");
+  const std::filesystem::path restart = restart_file(options.out_dir, s);
+  std::optional<RestartState> resumed;
+  if (options.resume) {
+    if (!s.suction_test) throw InputError("--resume: " + s.file + " has no [suction_test] to continue");
+    resumed = read_restart(restart, s);
+  }
   RunSummary summary;
   std::unique_ptr<dem::Simulation> prepared;
   const auto t_packing = std::chrono::steady_clock::now();
-  dem::Packing packing = build_packing(s, options, prepared);
+  dem::Packing packing = resumed ? resumed->snapshot.packing : build_packing(s, options, prepared);
   summary.packing_seconds = seconds_since(t_packing);
   summary.particles = packing.particles.size();
   summary.porosity = dem::porosity(packing.particles, packing.cell.volume());
   if (!s.suction_test) {
     if (prepared) { // mechanics-only scene: the prepared sample as a restartable snapshot
-      std::filesystem::create_directories(options.out_dir);
       const auto file = options.out_dir / (s.name + ".h5");
       io::write_snapshot(file, *prepared, {s.name, s.text});
       summary.written.push_back(file);
     }
     return summary;
   }
+  check_suction_range(s, packing);
 
   const auto start = std::chrono::steady_clock::now();
   const auto law = bridge::make_bridge_law(s.bridges->law, bridge::BridgeLawOptions{s.bridges->table_file});
-  const capillary::SuctionTestSettings settings = suction_settings(s);
+  capillary::SuctionTestSettings settings = suction_settings(s);
+  const capillary::SuctionTestSettings original = settings;
   const std::size_t steps = settings.suctions.size();
+  const bool relaxed = settings.skeleton == capillary::Skeleton::relaxed;
   const bool vtk = options.vtk || s.output.vtk;
-  if (vtk) std::filesystem::create_directories(options.out_dir);
+  io::RunMetadata meta{s.name,
+                       s.text,
+                       s.bridges->law,
+                       capillary::to_string(s.fusion.variant),
+                       capillary::to_string(settings.capillary.path),
+                       capillary::to_string(settings.skeleton),
+                       0.0};
+  std::vector<capillary::SuctionRecord> records;
+  std::optional<dem::Simulation> resume_sim;
+  // MaxMe on the initial skeleton (what a relaxed test resolves and keeps): stored in the restart file.
+  double initial_max_me = 0.0;
+  if (resumed) {
+    initial_max_me = resumed->max_me;
+    std::size_t first = resumed->steps_done;
+    const auto h5 = curve_file(options.out_dir, s, ".h5");
+    if (!relaxed) first = std::filesystem::exists(h5) ? io::read_suction_curve_records(h5).size() : 0;
+    first = std::min(first, steps);
+    if (first > 0) {
+      records = io::read_suction_curve_records(h5);
+      if (records.size() < first)
+        throw InputError("--resume: " + h5.string() + " holds fewer steps than " + restart.string());
+      records.resize(first);
+    }
+    settings.first_step = first;
+    if (relaxed && first > 0) {
+      resume_sim.emplace(io::restart(resumed->snapshot));
+      settings.resume_simulation = &*resume_sim;
+      settings.resume_max_me = initial_max_me;
+    }
+  } else {
+    if (relaxed) initial_max_me = capillary::resolve_max_me(packing, settings);
+    write_restart(restart, s, &packing, nullptr, 0, initial_max_me);
+  }
+  if (!relaxed) meta.max_me = capillary::resolve_max_me(packing, original); // the skeleton does not move
+  if (options.steps_done) options.steps_done(records.size(), steps);
+
+  const dem::Simulation* checkpoint_sim = nullptr;
+  if (relaxed) settings.checkpoint = [&](std::size_t, const dem::Simulation& sim) { checkpoint_sim = &sim; };
   const capillary::StepObserver observe = [&](std::size_t step, const capillary::SuctionRecord& r,
                                               const capillary::BridgeNetwork& net, const dem::Packing& pk) {
     if (vtk) {
@@ -153,6 +287,14 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
       io::write_particles_vtkhdf(options.out_dir / (s.name + "-particles" + tag), pk, net);
       io::write_bridges_vtkhdf(options.out_dir / (s.name + "-bridges" + tag), pk, net);
     }
+    // The finished step on disk: the curve first, then the state the next step needs (a kill between the
+    // two redoes this step from the previous restart state, with the same result).
+    records.push_back(r);
+    if (relaxed) meta.max_me = capillary::resolve_max_me(pk, original);
+    io::write_suction_curve(options.out_dir, meta, records);
+    if (relaxed && checkpoint_sim)
+      write_restart(restart, s, nullptr, checkpoint_sim, step + 1, initial_max_me);
+    if (options.steps_done) options.steps_done(records.size(), steps);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     if (options.progress && (sec > 1.0 || step + 1 == steps))
       options.progress(progress_line(step, steps, r, sec));
@@ -160,18 +302,12 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
       options.progress("warning: pendular bridge volumes exceed the pore volume at suction " +
                        std::to_string(r.suction) + " Pa; Sr taken as 1 (flagged in the .h5 records)");
   };
-  summary.records = capillary::run_suction_test(packing, *law, settings, observe);
+  capillary::run_suction_test(packing, *law, settings, observe);
   summary.suction_test_seconds = seconds_since(start);
-
-  io::RunMetadata meta{s.name,
-                       s.text,
-                       s.bridges->law,
-                       capillary::to_string(s.fusion.variant),
-                       capillary::to_string(settings.capillary.path),
-                       capillary::to_string(settings.skeleton),
-                       capillary::resolve_max_me(packing, settings)};
-  io::write_suction_curve(options.out_dir, meta, summary.records);
-  summary.written = {options.out_dir / (s.name + ".csv"), options.out_dir / (s.name + ".h5")};
+  summary.records = records;
+  std::error_code ec;
+  std::filesystem::remove(restart, ec); // the run is complete: its curve files are final
+  summary.written = {curve_file(options.out_dir, s, ".csv"), curve_file(options.out_dir, s, ".h5")};
   return summary;
 }
 

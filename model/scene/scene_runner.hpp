@@ -15,7 +15,18 @@ struct RunOptions {
   std::filesystem::path out_dir = ".";
   bool vtk = false;                                 // also per-step VTKHDF (or the scene's [output] vtk)
   std::function<void(const std::string&)> progress; // one line per suction step on long runs
+  // Continue the run a kill interrupted in out_dir, from its restart file <scene>.restart.h5 (below).
+  bool resume = false;
+  // Called with the number of finished suction steps (kept on disk) as the run proceeds.
+  std::function<void(std::size_t done, std::size_t steps)> steps_done;
 };
+
+// A suction test survives a kill (docs/faults.md): after each finished step the curve files <scene>.csv and
+// <scene>.h5 are rewritten atomically with the steps done so far, and <scene>.restart.h5 holds what the next
+// step needs (the packing before the test; on a relaxed skeleton the whole simulation after the step, with
+// the steps done and MaxMe). `resume` continues from it; the final files equal an uninterrupted run's byte
+// for byte, and the restart file is removed when the run completes.
+std::filesystem::path restart_file(const std::filesystem::path& out_dir, const Scene& scene);
 
 struct RunSummary {
   std::size_t particles = 0;
