@@ -23,6 +23,7 @@ std::vector<Command>& command_registry() {
 } // namespace wetdem::cli
 
 int main(int argc, char** argv) {
+  wetdem::io::set_hdf5_diagnostics(false); // before any HDF5 call (hdf5_writer.hpp); --debug-hdf5 below
   CLI::App app{
       "wetdem: wet granular DEM with capillary bridges and the Wang & Li (2015) verification harness"};
   app.set_version_flag("--version", wetdem::version_string);

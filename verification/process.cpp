@@ -49,12 +49,12 @@ int wait_child(pid_t pid, double timeout_s, bool& timed_out) {
     if (!sent_term && timeout_s > 0.0 && since(start) > timeout_s) {
       timed_out = sent_term = true;
       terminated = clock::now();
-      kill(pid, SIGTERM);
+      kill(-pid, SIGTERM);
     }
     if (!sent_kill &&
         ((sent_term && since(terminated) > 5.0) || (saw_interrupt && since(interrupted) > 10.0))) {
       sent_kill = true;
-      kill(pid, SIGKILL);
+      kill(-pid, SIGKILL);
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
@@ -78,7 +78,7 @@ void note_interrupt(int sig) noexcept {
 void forward_signal_to_children(int sig) noexcept {
   for (auto& c : live_children) {
     const pid_t pid = c.load();
-    if (pid > 0) kill(pid, sig);
+    if (pid > 0) kill(-pid, sig); // the child's process group (run_process makes one per child)
   }
 }
 
@@ -150,6 +150,7 @@ int run_process(const std::vector<std::string>& argv, const std::string& cwd, co
   if (pid == 0) {
     signal(SIGINT, SIG_DFL); // the child installs its own handlers
     signal(SIGTERM, SIG_DFL);
+    setpgid(0, 0); // its own process group: a forwarded signal or the timeout reaches its children too
     const int fd = open(log_path.c_str(), O_WRONLY | O_APPEND | O_CREAT, 0644);
     if (fd >= 0) {
       dup2(fd, STDOUT_FILENO);
@@ -164,8 +165,9 @@ int run_process(const std::vector<std::string>& argv, const std::string& cwd, co
     dprintf(STDERR_FILENO, "cannot run %s: %s\n", args[0], std::strerror(errno));
     _exit(127);
   }
+  setpgid(pid, pid); // also here: no race with the child's own call
   const int slot = add_child(pid);
-  if (const int sig = noted_signal.load()) kill(pid, sig); // a signal that came between fork and add_child
+  if (const int sig = noted_signal.load()) kill(-pid, sig); // a signal that came between fork and add_child
   bool timed_out = false;
   const int rc = wait_child(pid, timeout_s, timed_out);
   if (slot >= 0) live_children[slot].store(0);

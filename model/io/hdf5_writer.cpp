@@ -9,7 +9,8 @@ namespace wetdem::io {
 
 namespace {
 void check(herr_t status, const std::filesystem::path& file, const std::string& what) {
-  if (status < 0) throw InputError("HDF5: cannot write " + what + " in " + file.string());
+  if (status < 0)
+    throw InputError("HDF5: cannot write " + what + " in " + file.string() + " (is the disk full?)");
 }
 hid_t checked(hid_t id, const std::filesystem::path& file, const std::string& what) {
   if (id < 0) throw InputError("HDF5: cannot create " + what + " in " + file.string());
@@ -147,6 +148,10 @@ void Hdf5Writer::attribute(const std::string& object, const std::string& name, d
 
 namespace wetdem::io {
 void set_hdf5_diagnostics(bool on) {
+  // HDF5 1.10 keeps a file whose close failed (a full disk) in its tables and crashes (SIGSEGV in
+  // H5F__close_cb) when it tries again in its atexit handler. Every file wetdem opens is closed explicitly,
+  // so the handler is not needed: it is switched off before the library initialises.
+  H5dont_atexit();
   if (on)
     H5Eset_auto2(H5E_DEFAULT, reinterpret_cast<H5E_auto2_t>(H5Eprint2), stderr);
   else

@@ -36,6 +36,7 @@ private:
 namespace wetdem::io {
 // HDF5 prints its diagnostic stack to stderr on every failed call unless silenced. wetdem reports failures
 // itself (InputError naming file and object), so the CLI turns the stack off; `--debug-hdf5` (or
-// WETDEM_DEBUG_HDF5=1) turns it on.
+// WETDEM_DEBUG_HDF5=1) turns it on. Call it first, before any other HDF5 call: it also switches off HDF5's
+// atexit clean-up, which crashes on a file whose close failed (full disk).
 void set_hdf5_diagnostics(bool on);
 } // namespace wetdem::io
