@@ -19,12 +19,14 @@ AirRedistribution redistribute_air(std::span<const double> pendular_volume, std:
   return r;
 }
 
-void redistribute_air(std::span<const double> pendular_volume, std::optional<std::span<const int>> fusion,
-                      double pore_volume, double max_me, AirRedistribution& r) {
+namespace {
+// The pendular totals into r; true if there is a redistribution to do.
+bool pendular_totals(std::span<const double> pendular_volume, std::size_t fusion_size, bool has_fusion,
+                     double pore_volume, double max_me, AirRedistribution& r) {
   require_positive("pore volume", pore_volume);
   require_input(max_me >= 1.0, "max_me", max_me, "MaxMe must be >= 1");
-  if (fusion && pendular_volume.size() != fusion->size())
-    require_input(false, "fusion numbers", static_cast<double>(fusion->size()), "one per bridge");
+  if (has_fusion && pendular_volume.size() != fusion_size)
+    require_input(false, "fusion numbers", static_cast<double>(fusion_size), "one per bridge");
   r.pore_volume = pore_volume;
   r.pendular_water = 0.0;
   for (double v : pendular_volume)
@@ -34,15 +36,32 @@ void redistribute_air(std::span<const double> pendular_volume, std::optional<std
   const std::size_t nb = pendular_volume.size();
   r.added_volume.assign(nb, 0.0);
   r.flooded_fraction = 0.0;
-  if (nb == 0 || !fusion) return;
+  return nb != 0 && has_fusion;
+}
 
+// Eq. (5), normalised per bridge (header), over fusion numbers of type M (int or double).
+template <class M> void added_volumes(std::span<const M> fusion, double max_me, AirRedistribution& r) {
+  const std::size_t nb = fusion.size();
   double share_sum = 0.0; // sum_i min(m_i, MaxMe) / MaxMe
   for (std::size_t k = 0; k < nb; ++k) {
-    const double share = std::min(static_cast<double>((*fusion)[k]), max_me) / max_me;
+    const double share = std::min(static_cast<double>(fusion[k]), max_me) / max_me;
     share_sum += share;
     r.added_volume[k] = r.remaining_air * share / static_cast<double>(nb); // eq. (5), normalised per bridge
   }
   r.flooded_fraction = share_sum / static_cast<double>(nb);
+}
+} // namespace
+
+void redistribute_air(std::span<const double> pendular_volume, std::optional<std::span<const int>> fusion,
+                      double pore_volume, double max_me, AirRedistribution& r) {
+  if (pendular_totals(pendular_volume, fusion ? fusion->size() : 0, fusion.has_value(), pore_volume, max_me, r))
+    added_volumes(*fusion, max_me, r);
+}
+
+void redistribute_air(std::span<const double> pendular_volume, std::span<const double> fusion,
+                      double pore_volume, double max_me, AirRedistribution& r) {
+  if (pendular_totals(pendular_volume, fusion.size(), true, pore_volume, max_me, r))
+    added_volumes(fusion, max_me, r);
 }
 
 } // namespace wetdem::capillary

@@ -38,5 +38,9 @@ AirRedistribution redistribute_air(std::span<const double> pendular_volume, std:
 // m_i counts as 0: nothing is added, f = 0, and the totals are those of the pendular bridges.
 void redistribute_air(std::span<const double> pendular_volume, std::optional<std::span<const int>> fusion,
                       double pore_volume, double max_me, AirRedistribution& r);
+// The same with real fusion numbers (m_eff of the smooth rule, fusion_regularised.hpp): integral values give
+// the bits of the int overload.
+void redistribute_air(std::span<const double> pendular_volume, std::span<const double> fusion,
+                      double pore_volume, double max_me, AirRedistribution& r);
 
 } // namespace wetdem::capillary

@@ -5,6 +5,9 @@
 #include "bridge/law.hpp"
 #include "capillary/air_redistribution.hpp"
 #include "capillary/fusion.hpp"
+#include "capillary/fusion_regularised.hpp"
+
+#include <numbers>
 
 #include <span>
 #include <vector>
@@ -28,6 +31,8 @@ std::string to_string(WettingPath p);
 
 struct CapillarySettings {
   FusionVariant variant = FusionVariant::paper;
+  // The band of the regularised rules, rad (fusion_regularised.hpp); the other rules do not read it.
+  double fusion_band = default_fusion_band_deg * std::numbers::pi / 180.0;
   WettingPath path = WettingPath::drying;
   double contact_angle = 0.0;      // rad
   double surface_tension = 0.0728; // N/m
@@ -40,11 +45,16 @@ struct BridgeNetwork {
   BridgeEnds ends;                     // particles, unit normals, filling angles per end
   std::vector<Eigen::Vector3d> branch; // l = x_j - x_i
   std::vector<double> pendular_volume; // V_m from the law, m^3
-  std::vector<double> added_volume;    // V_a from eq. (5) (paper variant), m^3
+  std::vector<double> added_volume;    // V_a from eq. (5) (rules that redistribute air), m^3
   std::vector<double> pendular_force;  // F from the law, N
   std::vector<double> force;           // F after the fusion variant, N (attractive)
-  std::vector<int> fusion;             // m_i
-  AirRedistribution air;               // totals of eq. (5) (flooded fraction 0 unless paper variant)
+  std::vector<int> fusion;             // m_i, the paper's count of overlapping caps
+  std::vector<double> fusion_weight;   // m_eff of a regularised rule (fusion_regularised.hpp); else empty
+  AirRedistribution air;               // totals of eq. (5) (flooded fraction 0 unless the rule redistributes)
+  // The fusion number the rule uses: m_eff for a regularised rule, else m.
+  double fusion_number(std::size_t k) const {
+    return fusion_weight.empty() ? static_cast<double>(fusion[k]) : fusion_weight[k];
+  }
   std::size_t size() const { return ends.size(); }
 };
 

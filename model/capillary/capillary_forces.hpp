@@ -23,6 +23,7 @@ public:
   double force_magnitude_sum() const override { return force_sum_; }
   std::size_t force_count() const override { return network_.size(); }
   const BridgeNetwork& last_network() const { return network_; }
+  NetworkBuilder& builder() { return builder_; } // e.g. its fusion history (hysteresis rule)
 
 private:
   const bridge::BridgeLaw& law_;

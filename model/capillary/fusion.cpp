@@ -1,5 +1,7 @@
 #include "capillary/fusion.hpp"
 
+#include "capillary/fusion_caps.hpp"
+
 #include "bridge/fast_math.hpp"
 #include "core/errors.hpp"
 #include "dem/deterministic_sum.hpp"
@@ -38,25 +40,7 @@ void BridgeEnds::push_back(int pi, int pj, const Eigen::Vector3d& n, double delt
 }
 
 namespace {
-// Caps of half-angles da, dc around unit axes with cosine `dot` meet iff acos(dot) <= da + dc (the exact
-// test; Yade approximates acos). For da + dc < pi it is dot >= cos(da + dc) = cos da cos dc - sin da sin dc
-// (cos decreases on [0, pi]), decided without a transcendental call per pair of bridges; within 1e-12 of the
-// boundary, where the two forms may round differently (caps that exactly touch, as in a lattice at its
-// critical angle), the acos form decides.
-// The rare cases (caps at the boundary within 1e-12, or half-angles summing to pi or more) out of line.
-[[gnu::noinline]] int caps_meet_exactly(double dot, double da, double dc) {
-  if (da + dc >= std::numbers::pi) return 1;
-  return std::acos(std::clamp(dot, -1.0, 1.0)) <= da + dc ? 1 : 0;
-}
-// 1 if the caps meet, else 0: the common case without a data-dependent branch (the outcome of a pair is
-// random in a random packing; a mispredicted branch per pair costed more than the test).
-inline int caps_meet(double dot, double da, double dc, double cos_da, double sin_da, double cos_dc,
-                     double sin_dc) {
-  const double margin = std::clamp(dot, -1.0, 1.0) - (cos_da * cos_dc - sin_da * sin_dc);
-  if (!(std::abs(margin) > 1e-12) || da + dc >= std::numbers::pi) [[unlikely]]
-    return caps_meet_exactly(dot, da, dc);
-  return margin > 0.0 ? 1 : 0;
-}
+using detail::caps_meet;
 
 void check_ends(std::size_t particle_count, const BridgeEnds& b) {
   for (std::size_t k = 0; k < b.size(); ++k) // the message is built only on failure (this loop is hot)
@@ -171,39 +155,62 @@ double mean_fusion_number(std::span<const int> m) {
   return static_cast<double>(total) / static_cast<double>(m.size());
 }
 
+double mean_fusion_number(std::span<const double> m_eff) {
+  if (m_eff.empty()) return 0.0;
+  double total = 0.0;
+  for (double m : m_eff)
+    total += m;
+  return total / static_cast<double>(m_eff.size());
+}
+
+namespace {
+// The registry (one row per variant, in enum order: fusion_rule() indexes it).
+constexpr FusionRule rules[] = {
+    {FusionVariant::none, "none", FusedForce::pendular, OverlapMeasure::count, false,
+     "pendular bridges only (no fusion)"},
+    {FusionVariant::binary, "binary", FusedForce::zero_fused, OverlapMeasure::count, false,
+     "Jiang et al. (2004): F = 0 once m >= 1"},
+    {FusionVariant::reduce, "reduce", FusedForce::reduced, OverlapMeasure::count, false,
+     "Wang & Li (2015) eq. (6); Yade's binaryFusion = False"},
+    {FusionVariant::paper, "paper", FusedForce::reduced, OverlapMeasure::count, true,
+     "Wang & Li (2015) eqs. (5) and (6)"},
+    {FusionVariant::smooth, "smooth", FusedForce::reduced, OverlapMeasure::ramp, true,
+     "wetdem (issue #16): eqs. (5) and (6) with m_eff, a linear ramp over band_deg around first touch"},
+    {FusionVariant::hysteresis, "hysteresis", FusedForce::reduced, OverlapMeasure::hysteresis, true,
+     "wetdem (issue #16): eqs. (5) and (6), pairs fuse at margin +band_deg and unfuse at -band_deg"},
+};
+} // namespace
+
+std::span<const FusionRule> fusion_rules() {
+  return rules;
+}
+
+const FusionRule& fusion_rule(FusionVariant v) {
+  const auto k = static_cast<std::size_t>(v);
+  require_input(k < std::size(rules) && rules[k].variant == v, "fusion variant", static_cast<double>(k),
+                "one of the registered variants");
+  return rules[k];
+}
+
+std::string fusion_variant_names() {
+  std::string names;
+  for (const FusionRule& r : rules)
+    names += (names.empty() ? "" : ", ") + std::string(r.name);
+  return names;
+}
+
 FusionVariant parse_fusion_variant(const std::string& name) {
-  if (name == "none") return FusionVariant::none;
-  if (name == "binary") return FusionVariant::binary;
-  if (name == "reduce") return FusionVariant::reduce;
-  if (name == "paper") return FusionVariant::paper;
-  throw InputError("fusion variant '" + name + "': allowed are none, binary, reduce, paper");
+  for (const FusionRule& r : rules)
+    if (name == r.name) return r.variant;
+  throw InputError("fusion variant '" + name + "': allowed are " + fusion_variant_names());
 }
 
 std::string to_string(FusionVariant v) {
-  switch (v) {
-  case FusionVariant::none:
-    return "none";
-  case FusionVariant::binary:
-    return "binary";
-  case FusionVariant::reduce:
-    return "reduce";
-  case FusionVariant::paper:
-    return "paper";
-  }
-  return "?";
+  return fusion_rule(v).name;
 }
 
 double fused_force(FusionVariant v, double force, int m) {
-  switch (v) {
-  case FusionVariant::none:
-    return force;
-  case FusionVariant::binary:
-    return m >= 1 ? 0.0 : force; // Jiang et al. (2004)
-  case FusionVariant::reduce:
-  case FusionVariant::paper:
-    return force / (1.0 + static_cast<double>(m)); // Wang & Li (2015) eq. (6)
-  }
-  return force;
+  return fused_force(fusion_rule(v).force, force, static_cast<double>(m));
 }
 
 } // namespace wetdem::capillary

@@ -67,18 +67,67 @@ private:
 
 // Mean fusion number Me over the bridges (0 when there are none).
 double mean_fusion_number(std::span<const int> m);
+double mean_fusion_number(std::span<const double> m_eff); // of a regularised rule (sum in bridge order)
 
 // How the fusion number changes a bridge (selectable per scene; all compiled in, compared on one packing).
+// Every variant is one row of fusion_rules() below, with its properties; nothing else special-cases a name.
 enum class FusionVariant {
-  none,   // pendular only: forces and volumes unchanged
-  binary, // F = 0 once m >= 1 (Jiang et al. 2004)
-  reduce, // F' = F / (1 + m), Wang & Li (2015) eq. (6); Yade's binaryFusion = False
-  paper,  // eq. (6) plus eq. (5), the redistribution of the air volume (air_redistribution.hpp)
+  none,       // pendular only: forces and volumes unchanged
+  binary,     // F = 0 once m >= 1 (Jiang et al. 2004)
+  reduce,     // F' = F / (1 + m), Wang & Li (2015) eq. (6); Yade's binaryFusion = False
+  paper,      // eq. (6) plus eq. (5), the redistribution of the air volume (air_redistribution.hpp)
+  smooth,     // eqs. (5), (6) with the regularised fusion number m_eff (fusion_regularised.hpp)
+  hysteresis, // eqs. (5), (6) with pairs that fuse at margin +band, unfuse at -band (fusion_regularised.hpp)
 };
+
+// What the fusion number does to a bridge's force.
+enum class FusedForce {
+  pendular,   // F unchanged
+  zero_fused, // F = 0 once m >= 1
+  reduced,    // F / (1 + m), eq. (6)
+};
+
+// How a pair of caps on one particle counts towards the fusion numbers of its two bridges.
+enum class OverlapMeasure {
+  count,      // 1 if the caps meet (acos(u_a . u_c) <= da + dc), else 0: the paper's m, an integer
+  ramp,       // a weight rising linearly from 0 to 1 across the band around first touch (m_eff, real)
+  hysteresis, // 1 above margin +band, 0 below -band, in between the pair's previous state (an integer)
+};
+
+// One fusion rule: its name in scene files, force factor, overlap measure, whether it redistributes the air
+// (eq. 5), whether it takes [fusion] band_deg, and where it comes from.
+struct FusionRule {
+  FusionVariant variant;
+  const char* name;
+  FusedForce force;
+  OverlapMeasure measure;
+  bool redistributes_air;
+  const char* source;
+  bool uses_band() const { return measure != OverlapMeasure::count; }
+};
+
+// The registry: one row per variant, in the order of the enum (parse, names, CLI and docs loop over it).
+std::span<const FusionRule> fusion_rules();
+const FusionRule& fusion_rule(FusionVariant v);
+std::string fusion_variant_names(); // "none, binary, ...": the allowed values, for messages
+
 FusionVariant parse_fusion_variant(const std::string& name); // InputError naming the allowed values
 std::string to_string(FusionVariant v);
 
-// The force of a bridge after fusion under variant v.
+// The force of a bridge after fusion under variant v (m the paper's count).
 double fused_force(FusionVariant v, double force, int m);
+// The same for a fusion number that may be real (m_eff of the smooth rule); an integral m gives the same
+// bits as the int overload.
+inline double fused_force(FusedForce f, double force, double m) {
+  switch (f) {
+  case FusedForce::pendular:
+    return force;
+  case FusedForce::zero_fused:
+    return m >= 1.0 ? 0.0 : force; // Jiang et al. (2004)
+  case FusedForce::reduced:
+    return force / (1.0 + m); // Wang & Li (2015) eq. (6)
+  }
+  return force;
+}
 
 } // namespace wetdem::capillary

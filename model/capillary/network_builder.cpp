@@ -175,11 +175,21 @@ void NetworkBuilder::build_forces(const bridge::BridgeLaw& law, std::span<const 
                                   BridgeNetwork& net) {
   require_positive("suction", suction);
   evaluate_and_compact(law, radius, pairs, suction, s, net);
-  fusion_.count(radius.size(), net.ends, net.fusion);
+  const FusionRule& rule = fusion_rule(s.variant);
   const std::size_t nb = net.size();
   net.force.resize(nb);
-  for (std::size_t k = 0; k < nb; ++k) // serial: too cheap for a parallel region (a barrier under load)
-    net.force[k] = fused_force(s.variant, net.pendular_force[k], net.fusion[k]);
+  if (rule.uses_band()) {
+    regularised_.evaluate(radius.size(), net.ends, rule.measure, s.fusion_band, net.fusion, net.fusion_weight);
+    incidence_ = &regularised_.incidence();
+    for (std::size_t k = 0; k < nb; ++k)
+      net.force[k] = fused_force(rule.force, net.pendular_force[k], net.fusion_weight[k]);
+  } else {
+    fusion_.count(radius.size(), net.ends, net.fusion);
+    incidence_ = &fusion_.incidence();
+    net.fusion_weight.clear();
+    for (std::size_t k = 0; k < nb; ++k) // serial: too cheap for a parallel region (a barrier under load)
+      net.force[k] = fused_force(rule.force, net.pendular_force[k], static_cast<double>(net.fusion[k]));
+  }
   // No eq. (5) here: the air totals and added volumes are left empty (their storage kept).
   std::vector<double> keep = std::move(net.air.added_volume);
   keep.clear();
@@ -192,10 +202,16 @@ void NetworkBuilder::build(const bridge::BridgeLaw& law, std::span<const double>
                            const CandidatePairs& pairs, double suction, const CapillarySettings& s,
                            double max_me, double pore_volume, BridgeNetwork& net) {
   build_forces(law, radius, pairs, suction, s, net);
-  // Eq. (5) only for the paper's variant; the others keep the pendular volumes (f = 0).
-  const auto fusion =
-      s.variant == FusionVariant::paper ? std::optional(std::span<const int>(net.fusion)) : std::nullopt;
-  redistribute_air(net.pendular_volume, fusion, pore_volume, max_me, net.air);
+  // Eq. (5) only for the rules that redistribute the air (with the fusion number the rule uses); the others
+  // keep the pendular volumes (f = 0).
+  const FusionRule& rule = fusion_rule(s.variant);
+  if (rule.redistributes_air && rule.uses_band())
+    redistribute_air(net.pendular_volume, std::span<const double>(net.fusion_weight), pore_volume, max_me,
+                     net.air);
+  else
+    redistribute_air(net.pendular_volume,
+                     rule.redistributes_air ? std::optional(std::span<const int>(net.fusion)) : std::nullopt,
+                     pore_volume, max_me, net.air);
   net.added_volume = net.air.added_volume;
 }
 

@@ -5,7 +5,8 @@
 // build_bridge_forces / build_bridge_network (bridge_network.hpp, which call this) for any thread count:
 //   1. per thread, over its contiguous share of the candidates: the queries, then law.evaluate_many();
 //   2. compaction in candidate order (per-thread counts, prefix sum, each thread writes its own bridges);
-//   3. fusion numbers (fusion.hpp, FusionCounter) and the fusion variant's forces.
+//   3. fusion numbers (fusion.hpp, FusionCounter; a regularised rule: fusion_regularised.hpp) and the fusion
+//      rule's forces (its row of fusion_rules()).
 #include "capillary/bridge_network.hpp"
 
 #include <span>
@@ -31,7 +32,10 @@ public:
              BridgeNetwork& net);
 
   // The bridge ends per particle of the last build's network (for add_capillary_forces).
-  const BridgeIncidence& incidence() const { return fusion_.incidence(); }
+  const BridgeIncidence& incidence() const { return *incidence_; }
+  // The hysteresis rule's state (fused pairs), carried from one build to the next; to hand on to another
+  // builder (the relaxed test measures its record with a builder of its own).
+  FusionHistory& fusion_history() { return regularised_.history(); }
 
 private:
   void evaluate_and_compact(const bridge::BridgeLaw& law, std::span<const double> radius,
@@ -52,6 +56,8 @@ private:
   const bridge::BridgeLaw* rupture_law_ = nullptr;
   double rupture_suction_ = 0, rupture_angle_ = 0, rupture_gamma_ = 0;
   FusionCounter fusion_;
+  RegularisedFusion regularised_;
+  const BridgeIncidence* incidence_ = &fusion_.incidence(); // of the last build
 };
 
 } // namespace wetdem::capillary

@@ -97,18 +97,22 @@ std::vector<SuctionRecord> run_relaxed_skeleton(dem::Packing& packing, const bri
   dem::Simulation sim(packing, m.contact, m.integration);
   sim.set_servo(m.servo);
   std::vector<SuctionRecord> records;
+  FusionHistory history; // the hysteresis rule's fused pairs, along the whole path (empty for other rules)
   for (std::size_t step = 0; step < s.suctions.size(); ++step) {
     const double su = s.suctions[step];
     dem::RelaxResult relaxed;
     { // the DEM hook's storage (about 620 B per bridge, README "Memory") goes before the record's network
       CapillaryPairForces bridges(law, s.capillary, su, sim.particles().max_radius());
+      bridges.builder().fusion_history() = std::move(history);
       sim.set_extra_forces(&bridges);
       relaxed = sim.relax(m.criterion, m.max_steps);
       sim.set_extra_forces(nullptr);
+      history = std::move(bridges.builder().fusion_history());
     }
     const double range = bridge_search_range(law, sim.particles().max_radius(), su, s.capillary);
     const CandidatePairs pairs = candidate_pairs(sim.packing(), range, s.capillary.contact_tolerance);
     NetworkBuilder builder;
+    builder.fusion_history() = history; // the record sees the state the relaxation ended in
     BridgeNetwork net;
     SuctionRecord r = measure(sim.packing(), law, s, su, max_me, pairs, builder, net);
     r.relaxation_steps = relaxed.steps;

@@ -23,7 +23,7 @@ struct SuctionRecord {
   double volumetric_water_content = 0.0; // V_w / V
   double suction_stress = 0.0;           // tr(sigma_cap) / 3, Pa
   Eigen::Matrix3d capillary_stress = Eigen::Matrix3d::Zero();
-  double mean_fusion_number = 0.0; // Me
+  double mean_fusion_number = 0.0; // Me (the mean of m_eff under a regularised rule)
   std::size_t bridges = 0;
   double porosity = 0.0;
   double coordination = 0.0;     // mechanical contacts per particle (2 N_c / N)

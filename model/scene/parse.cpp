@@ -178,6 +178,19 @@ void read_bridges(SectionReader r, BridgesSpec& b, const std::string& scene_file
   r.finish();
 }
 
+// [fusion] band_deg: only for a rule that takes a band (fusion_rules()), 0 < band_deg <= 30.
+void read_fusion_band(SectionReader& r, FusionSpec& f) {
+  const auto deg = r.optional_number("band_deg");
+  if (!deg) return;
+  std::string with_band;
+  for (const capillary::FusionRule& rule : capillary::fusion_rules())
+    if (rule.uses_band()) with_band += (with_band.empty() ? "" : ", ") + std::string(rule.name);
+  r.require(capillary::fusion_rule(f.variant).uses_band(), "band_deg",
+            "only with a variant that takes a band (" + with_band + ")");
+  r.require(std::isfinite(*deg) && *deg > 0.0 && *deg <= 30.0, "band_deg", "0 < band_deg <= 30 degrees");
+  f.band = *deg * std::numbers::pi / 180.0;
+}
+
 void read_fusion(SectionReader r, FusionSpec& f) {
   f.variant = choice(r, "variant", "paper", capillary::parse_fusion_variant);
   if (r.has("max_me")) {
@@ -193,6 +206,7 @@ void read_fusion(SectionReader r, FusionSpec& f) {
   } else {
     r.optional_string("max_me");
   }
+  read_fusion_band(r, f); // issue #16
   r.finish();
 }
 

@@ -6,6 +6,7 @@
 #include "dem/cell.hpp"
 
 #include <cstdint>
+#include <numbers>
 #include <optional>
 #include <string>
 #include <utility>
@@ -59,6 +60,9 @@ struct BridgesSpec {
 struct FusionSpec {
   capillary::FusionVariant variant = capillary::FusionVariant::paper;
   double max_me = 0.0; // 0: automatic ("auto")
+  // key band_deg, rad: the band of a regularised rule (variant smooth or hysteresis; capillary/
+  // fusion_regularised.hpp), refused with any other variant
+  double band = capillary::default_fusion_band_deg * std::numbers::pi / 180.0;
 };
 
 // [suction_test]

@@ -76,6 +76,7 @@ dem::Packing build_packing(const Scene& s, const RunOptions& options,
 capillary::SuctionTestSettings suction_settings(const Scene& s) {
   capillary::SuctionTestSettings t;
   t.capillary.variant = s.fusion.variant;
+  t.capillary.fusion_band = s.fusion.band;
   t.capillary.path = s.suction_test->path;
   t.capillary.contact_angle = s.bridges->contact_angle;
   t.capillary.surface_tension = s.bridges->surface_tension;

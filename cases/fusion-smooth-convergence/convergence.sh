@@ -1,0 +1,46 @@
+#!/bin/sh
+# The convergence of one packing's smooth-rule curves to its paper-variant curve as the band halves: one CSV
+# row per band with the largest and the mean |dSr| and |d sigma_s| (Pa) over the suction steps, the mean
+# |dMe|, and the observed orders log2(e(2b) / e(b)) of the mean errors against the next wider band (empty for
+# the widest band, or where an error is 0). Columns found by name ('#' lines skipped); exits 1 when a run does
+# not share the paper run's suction steps (relative 1e-12).
+# Usage: convergence.sh OUT.csv PAPER.csv BAND_DEG=SMOOTH.csv ... (bands from the widest, each half the last)
+set -eu
+out=$1
+paper=$2
+shift 2
+tmp="$out.tmp"
+echo "band_deg,sr_max_abs,sr_mean_abs,suction_stress_max_abs_Pa,suction_stress_mean_abs_Pa,mean_fusion_number_mean_abs,sr_order,suction_stress_order" >"$tmp"
+prev_sr="" prev_ss=""
+for arg in "$@"; do
+  band=${arg%%=*}
+  file=${arg#*=}
+  row=$(awk -F, -v band="$band" -v psr="$prev_sr" -v pss="$prev_ss" '
+    function col(want,   i) { for (i = 1; i <= NF; i++) if ($i == want) return i; return 0 }
+    function abs(x) { return x < 0 ? -x : x }
+    function order(wide, e) { return (wide != "" && wide > 0 && e > 0) ? sprintf("%.6g", log(wide / e) / log(2)) : "" }
+    FNR == 1 { file++; header = 1; row = 0 }
+    /^#/ { next }
+    header { header = 0; cs = col("suction_Pa"); cr = col("saturation"); ct = col("suction_stress_Pa")
+      cm = col("mean_fusion_number")
+      if (!cs || !cr || !ct || !cm) { print FILENAME ": a column is missing" > "/dev/stderr"; bad = 1; exit 1 }
+      next }
+    file == 1 { row++; s[row] = $cs; r[row] = $cr; t[row] = $ct; m[row] = $cm; nb = row; next }
+    { row++
+      if (row > nb || abs($cs - s[row]) > 1e-12 * s[row]) {
+        print FILENAME ": suction steps differ from the paper run at row " row > "/dev/stderr"; bad = 1; exit 1 }
+      d = abs($cr - r[row]); if (d > dr) dr = d; sumr += d
+      d = abs($ct - t[row]); if (d > dt) dt = d; sumt += d
+      summ += abs($cm - m[row]); nr = row }
+    END { if (bad) exit 1
+      if (nr != nb) { print "row count differs from the paper run" > "/dev/stderr"; exit 1 }
+      mr = sumr / nr; mt = sumt / nr
+      printf "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%s|%.17g|%.17g\n", band, dr + 0, mr, dt + 0, mt, summ / nr,
+        order(psr, mr), order(pss, mt), mr, mt }
+  ' "$paper" "$file")
+  echo "${row%%|*}" >>"$tmp"
+  rest=${row#*|}
+  prev_sr=${rest%%|*}
+  prev_ss=${rest#*|}
+done
+mv "$tmp" "$out"
