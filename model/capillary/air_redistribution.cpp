@@ -54,7 +54,8 @@ template <class M> void added_volumes(std::span<const M> fusion, double max_me, 
 
 void redistribute_air(std::span<const double> pendular_volume, std::optional<std::span<const int>> fusion,
                       double pore_volume, double max_me, AirRedistribution& r) {
-  if (pendular_totals(pendular_volume, fusion ? fusion->size() : 0, fusion.has_value(), pore_volume, max_me, r))
+  if (pendular_totals(pendular_volume, fusion ? fusion->size() : 0, fusion.has_value(), pore_volume, max_me,
+                      r))
     added_volumes(*fusion, max_me, r);
 }
 

@@ -8,7 +8,6 @@
 #include "capillary/fusion_regularised.hpp"
 
 #include <numbers>
-
 #include <span>
 #include <vector>
 

@@ -1,8 +1,7 @@
 #include "capillary/fusion.hpp"
 
-#include "capillary/fusion_caps.hpp"
-
 #include "bridge/fast_math.hpp"
+#include "capillary/fusion_caps.hpp"
 #include "core/errors.hpp"
 #include "dem/deterministic_sum.hpp"
 

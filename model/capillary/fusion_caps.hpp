@@ -27,5 +27,4 @@ inline int caps_meet(double dot, double da, double dc, double cos_da, double sin
   return margin > 0.0 ? 1 : 0;
 }
 
-
 } // namespace wetdem::capillary::detail

@@ -179,7 +179,8 @@ void NetworkBuilder::build_forces(const bridge::BridgeLaw& law, std::span<const 
   const std::size_t nb = net.size();
   net.force.resize(nb);
   if (rule.uses_band()) {
-    regularised_.evaluate(radius.size(), net.ends, rule.measure, s.fusion_band, net.fusion, net.fusion_weight);
+    regularised_.evaluate(radius.size(), net.ends, rule.measure, s.fusion_band, net.fusion,
+                          net.fusion_weight);
     incidence_ = &regularised_.incidence();
     for (std::size_t k = 0; k < nb; ++k)
       net.force[k] = fused_force(rule.force, net.pendular_force[k], net.fusion_weight[k]);

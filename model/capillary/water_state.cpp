@@ -19,8 +19,9 @@ SuctionRecord record_suction_step(const BridgeNetwork& net, const PackingVolumes
   r.volumetric_water_content = water / vol.total_volume;
   r.capillary_stress = capillary_stress(net, vol.total_volume);
   r.suction_stress = r.capillary_stress.trace() / 3.0;
-  r.mean_fusion_number = net.fusion_weight.empty() ? mean_fusion_number(net.fusion)
-                                                    : mean_fusion_number(std::span<const double>(net.fusion_weight));
+  r.mean_fusion_number = net.fusion_weight.empty()
+                             ? mean_fusion_number(net.fusion)
+                             : mean_fusion_number(std::span<const double>(net.fusion_weight));
   r.bridges = net.size();
   r.porosity = vol.porosity();
   r.coordination = coordination;

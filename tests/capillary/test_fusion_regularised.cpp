@@ -56,7 +56,8 @@ TEST_CASE("the fusion-rule registry: one row per variant, parsed and named from 
   }
   CHECK(fusion_variant_names() == "none, binary, reduce, paper, smooth, hysteresis");
   CHECK_THROWS_WITH(parse_fusion_variant("soft"), Catch::Contains("none, binary, reduce, paper, smooth"));
-  // The paper's variant: eq. (6) force, the paper's count, eq. (5) (what network_builder used to special-case).
+  // The paper's variant: eq. (6) force, the paper's count, eq. (5) (what network_builder used to
+  // special-case).
   const FusionRule& paper = fusion_rule(FusionVariant::paper);
   CHECK(paper.force == FusedForce::reduced);
   CHECK(paper.measure == OverlapMeasure::count);
@@ -98,7 +99,8 @@ TEST_CASE("smooth rule on the simple cubic star: m_eff = 4 w(2 delta - 90 deg)",
   CHECK_THROWS_AS(evaluate(f, cubic_star(45 * deg), OverlapMeasure::ramp, 0.0), InputError);
 }
 
-TEST_CASE("hysteresis: fuse at +band, unfuse at -band, the previous state in between", "[capillary][fusion]") {
+TEST_CASE("hysteresis: fuse at +band, unfuse at -band, the previous state in between",
+          "[capillary][fusion]") {
   RegularisedFusion f;
   const double band = 2 * deg;
   // (filling angle, expected m_eff): margins +1, -1, -2, +1, +2 deg in this order
@@ -122,8 +124,8 @@ TEST_CASE("a band narrower than every margin gives the paper's network to the bi
   const auto law = bridge::make_bridge_law("toroidal");
   for (const double su : {3e2, 1e3, 3e3}) {
     CapillarySettings paper;
-    const CandidatePairs pairs = candidate_pairs(pk, bridge_search_range(*law, pk.particles.max_radius(), su, paper),
-                                                 paper.contact_tolerance);
+    const CandidatePairs pairs = candidate_pairs(
+        pk, bridge_search_range(*law, pk.particles.max_radius(), su, paper), paper.contact_tolerance);
     const double pore = pk.cell.volume() - pk.particles.solid_volume();
     CapillarySettings smooth = paper;
     smooth.variant = FusionVariant::smooth;
@@ -153,8 +155,8 @@ TEST_CASE("smooth fusion numbers do not depend on the thread count", "[capillary
   CapillarySettings s;
   s.variant = FusionVariant::smooth;
   s.fusion_band = 3 * deg;
-  const CandidatePairs pairs = candidate_pairs(pk, bridge_search_range(*law, pk.particles.max_radius(), 2e3, s),
-                                               s.contact_tolerance);
+  const CandidatePairs pairs =
+      candidate_pairs(pk, bridge_search_range(*law, pk.particles.max_radius(), 2e3, s), s.contact_tolerance);
   dem::parallel_min_items() = 0;
   omp_set_num_threads(1);
   const BridgeNetwork one = build_bridge_forces(*law, pk.particles.radius, pairs, 2e3, s);
