@@ -1,16 +1,18 @@
 #!/bin/sh
-# The convergence of one packing's smooth-rule curves to its paper-variant curve as the band halves: one CSV
-# row per band with the largest and the mean |dSr| and |d sigma_s| (Pa) over the suction steps, the mean
-# |dMe|, and the observed orders log2(e(2b) / e(b)) of the mean errors against the next wider band (empty for
-# the widest band, or where an error is 0). Columns found by name ('#' lines skipped); exits 1 when a run does
-# not share the paper run's suction steps (relative 1e-12).
+# The convergence of one packing's regularised-rule curves to its paper-variant curve as the band halves: one
+# CSV row per band with the largest and the mean |dSr| and |d sigma_s| (Pa) over the suction steps and the mean
+# |dMe| (OUT.csv); and the observed orders log2(e(2b) / e(b)) of the mean errors against the next wider band,
+# one row per band where both errors are nonzero (OUT-orders.csv, beside it). Columns found by name ('#' lines
+# skipped); exits 1 when a run does not share the paper run's suction steps (relative 1e-12).
 # Usage: convergence.sh OUT.csv PAPER.csv BAND_DEG=SMOOTH.csv ... (bands from the widest, each half the last)
 set -eu
 out=$1
 paper=$2
 shift 2
 tmp="$out.tmp"
-echo "band_deg,sr_max_abs,sr_mean_abs,suction_stress_max_abs_Pa,suction_stress_mean_abs_Pa,mean_fusion_number_mean_abs,sr_order,suction_stress_order" >"$tmp"
+orders="${out%.csv}-orders.csv"
+echo "band_deg,sr_max_abs,sr_mean_abs,suction_stress_max_abs_Pa,suction_stress_mean_abs_Pa,mean_fusion_number_mean_abs" >"$tmp"
+echo "band_deg,sr_order,suction_stress_order" >"$orders.tmp"
 prev_sr="" prev_ss=""
 for arg in "$@"; do
   band=${arg%%=*}
@@ -35,12 +37,16 @@ for arg in "$@"; do
     END { if (bad) exit 1
       if (nr != nb) { print "row count differs from the paper run" > "/dev/stderr"; exit 1 }
       mr = sumr / nr; mt = sumt / nr
-      printf "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%s,%s|%.17g|%.17g\n", band, dr + 0, mr, dt + 0, mt, summ / nr,
-        order(psr, mr), order(pss, mt), mr, mt }
+      printf "%s,%.17g,%.17g,%.17g,%.17g,%.17g|%s,%s,%s|%.17g|%.17g\n", band, dr + 0, mr, dt + 0, mt, summ / nr,
+        band, order(psr, mr), order(pss, mt), mr, mt }
   ' "$paper" "$file")
   echo "${row%%|*}" >>"$tmp"
   rest=${row#*|}
+  order_row=${rest%%|*}
+  case $order_row in *,, | *, | *,,*) ;; *) echo "$order_row" >>"$orders.tmp" ;; esac
+  rest=${rest#*|}
   prev_sr=${rest%%|*}
   prev_ss=${rest#*|}
 done
 mv "$tmp" "$out"
+mv "$orders.tmp" "$orders"
