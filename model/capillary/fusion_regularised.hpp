@@ -38,10 +38,11 @@
 
 namespace wetdem::capillary {
 
-// The default [fusion] band_deg, measured (docs/fusion.md "The default band"): the relaxed steps of the
-// speed/accuracy study at t = 1e-3 settle with it, and on fixed skeletons it moves Sr by less than 2e-3 (the
-// bound of the paper variant's unsettled states) from the paper variant.
-inline constexpr double default_fusion_band_deg = 2.0;
+// The default [fusion] band_deg, measured (docs/fusion.md "The default band"): the widest band whose fixed-
+// skeleton Sr stays within 2e-3 (the bound of the paper variant's unsettled states) of the paper variant's on
+// the 500-sphere random packing (max |dSr| 1.53e-3 at 1 deg, 2.74e-3 at 2 deg); settling measured no better at
+// 2 or 4 deg (the relaxed steps that settle with any band settle at 1 deg).
+inline constexpr double default_fusion_band_deg = 1.0;
 
 // The smooth rule's weight of one pair of caps with margin s (rad) for band b > 0 (rad).
 inline double ramp_weight(double margin, double band) {

@@ -3,7 +3,7 @@
 # as they are) under one fusion rule: PSD 1 packings of N spheres prepared once (seed 1, density scaling, as
 # speed-accuracy-study-full), table law, relaxed skeleton in a fixed periodic cell, tolerance t (unbalanced
 # force t, kinetic ratio t^2), drying path 0.5-100 kPa in 8 steps, max_steps per suction.
-#   sh settle.sh WETDEM OUT N RULE [band_deg] [t=1e-3] [max_steps=30000]
+#   sh fusion_settle.sh WETDEM OUT N RULE [band_deg] [t=1e-3] [max_steps=30000]
 # RULE: a [fusion] variant (paper, smooth, hysteresis, none); band_deg for smooth and hysteresis.
 # Writes OUT/nN/prepare.h5 (reused when its scene is unchanged), OUT/bridge-table.h5 (reused), and
 # OUT/nN/RULE[-bBAND]-t<t>.csv (wetdem run's curve: relaxation_steps, equilibrium, unbalanced_force per step)
