@@ -88,6 +88,7 @@ dem::Packing build_packing(const Scene& s, const RunOptions& options,
 capillary::SuctionTestSettings suction_settings(const Scene& s) {
   capillary::SuctionTestSettings t;
   t.capillary.variant = s.fusion.variant;
+  t.capillary.fusion_band = s.fusion.band;
   t.capillary.path = s.suction_test->path;
   t.capillary.contact_angle = s.bridges->contact_angle;
   t.capillary.surface_tension = s.bridges->surface_tension;
@@ -265,6 +266,10 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
       records.resize(first);
     }
     settings.first_step = first;
+    // The hysteresis rule's fused-pair state runs along the whole path and is not in the restart file.
+    require_input(first == 0 || s.fusion.variant != capillary::FusionVariant::hysteresis, "--resume",
+                  static_cast<double>(first),
+                  "a run with [fusion] variant = \"hysteresis\" cannot resume mid-path; run it again");
     if (relaxed && first > 0) {
       resume_sim.emplace(io::restart(resumed->snapshot));
       settings.resume_simulation = &*resume_sim;
