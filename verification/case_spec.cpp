@@ -3,6 +3,7 @@
 #include "core/errors.hpp"
 #include "csv.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <set>
@@ -178,19 +179,23 @@ void check_relative_path(const Reader& r, const std::string& key, const std::str
 }
 
 ColumnSpec read_column(const Reader& r) {
-  r.only({"name", "reference", "rel", "abs"});
+  r.only({"name", "reference", "rel", "abs", "k"});
   ColumnSpec c;
   c.name = r.string("name", true);
   c.reference_name = r.string("reference", false, c.name);
-  c.rel = r.non_negative("rel", true);
+  c.k = r.non_negative("k", false);
+  if (c.k > 0.0 && r.get("rel", false))
+    r.fail("rel", r.get("rel", false), "a band column (k) has no rel: its width is k sd with the abs floor");
+  c.rel = c.k > 0.0 ? 0.0 : r.non_negative("rel", true);
   c.abs = r.non_negative("abs", true);
-  if (c.rel == 0.0 && c.abs == 0.0)
+  if (c.rel == 0.0 && c.abs == 0.0 && c.k == 0.0)
     r.fail("rel", r.get("rel", false), "rel and abs are both 0: state a tolerance");
   return c;
 }
 
 ComparisonSpec read_comparison(const Reader& r) {
-  r.only({"result", "reference", "key", "reference_key", "key_tolerance", "gate", "columns"});
+  r.only({"result", "reference", "key", "reference_key", "key_tolerance", "gate", "bitwise", "band", "band_k",
+          "columns"});
   ComparisonSpec c;
   c.line = r.line();
   c.result = r.string("result", true);
@@ -201,8 +206,19 @@ ComparisonSpec read_comparison(const Reader& r) {
   c.reference_key = r.string("reference_key", false, c.key);
   c.key_tolerance = r.non_negative("key_tolerance", false, c.key_tolerance);
   c.gate = r.boolean("gate", true);
+  c.bitwise = r.boolean("bitwise", false);
+  c.band = r.string("band", false);
+  if (!c.band.empty()) check_relative_path(r, "band", c.band);
+  c.band_k = r.non_negative("band_k", !c.band.empty());
+  if (c.band.empty() && c.band_k > 0.0) r.fail("band_k", r.get("band_k", false), "needs band = \"<ensemble file>\"");
+  if (!c.band.empty() && c.band_k == 0.0) r.fail("band_k", r.get("band_k", false), "must be > 0");
   for (const Reader& col : r.tables("columns", true))
     c.columns.push_back(read_column(col));
+  const bool any_k = std::any_of(c.columns.begin(), c.columns.end(), [](const ColumnSpec& x) { return x.k > 0; });
+  const bool all_k = std::all_of(c.columns.begin(), c.columns.end(), [](const ColumnSpec& x) { return x.k > 0; });
+  if (any_k && !all_k)
+    r.fail("columns", r.get("columns", false), "either every column is a band column (k) or none is");
+  if (any_k && c.bitwise) r.fail("bitwise", r.get("bitwise", false), "a band comparison is never bitwise");
   std::set<std::string> seen;
   for (const auto& col : c.columns)
     if (!seen.insert(col.name).second)
@@ -263,7 +279,8 @@ CaseSpec parse_case_spec_text(const std::string& text, const std::string& path, 
                      ": TOML syntax: " + std::string(e.description()));
   }
   const Reader r(path, root, "");
-  r.only({"shows", "notes", "tier", "label", "seed", "run", "compare", "figure"});
+  r.only({"shows", "notes", "tier", "label", "seed", "ensemble_members", "ensemble_first_seed", "run", "compare",
+          "figure"});
   CaseSpec c;
   c.name = name;
   c.path = path;
@@ -278,6 +295,15 @@ CaseSpec parse_case_spec_text(const std::string& text, const std::string& path, 
   if (const toml::node* s = r.get("seed", false)) {
     if (!s->is_integer()) r.fail("seed", s, "must be an integer");
     c.seed = s->as_integer()->get();
+  }
+  if (const toml::node* m = r.get("ensemble_members", false)) {
+    if (!m->is_integer() || m->as_integer()->get() < 3 || m->as_integer()->get() > 1000)
+      r.fail("ensemble_members", m, "must be an integer in [3, 1000] (a band needs a standard deviation)");
+    c.ensemble_members = static_cast<int>(m->as_integer()->get());
+  }
+  if (const toml::node* f = r.get("ensemble_first_seed", false)) {
+    if (!f->is_integer() || f->as_integer()->get() < 0) r.fail("ensemble_first_seed", f, "must be an integer >= 0");
+    c.ensemble_first_seed = f->as_integer()->get();
   }
   c.run = r.commands("run");
   for (const Reader& cmp : r.tables("compare", true))

@@ -28,6 +28,9 @@ struct ColumnSpec {
   std::string reference_name; // column in the reference file (defaults to name)
   double rel = 0.0;           // relative tolerance
   double abs = 0.0;           // absolute floor: pass when |value - ref| <= max(rel |ref|, abs)
+  // Against a seed ensemble (a reference of kind ensemble): the band half-width in ensemble standard
+  // deviations; pass when |value - mean| <= max(k sd, abs). 0 for every other reference (docs/reproducibility.md).
+  double k = 0.0;
 };
 
 struct ComparisonSpec {
@@ -39,6 +42,13 @@ struct ComparisonSpec {
   bool gate = true;            // false: deviations are reported, never fail
   std::vector<ColumnSpec> columns;
   std::size_t line = 0; // where the comparison starts in case.toml
+  // A golden run of a random packing, exact only on the toolchain that recorded it (its `# toolchain:` and
+  // `# build:` lines): compared only there (ctest label bitwise), skipped with the reason elsewhere.
+  bool bitwise = false;
+  // Optional: a seed ensemble of this case's result (reference/ensemble/...), to state where the reference
+  // (a paper value) lies in the model's own scatter at this size: inside or outside mean +- band_k sd.
+  std::string band;
+  double band_k = 0.0;
 };
 
 enum class SeriesData { result, reference };
@@ -70,6 +80,11 @@ struct CaseSpec {
   Tier tier = Tier::fast;
   Label label = Label::verification;
   std::optional<std::int64_t> seed;
+  // The seed ensemble behind the case's bands (`wetdem reference update --case NAME --ensemble`): seeds
+  // ensemble_first_seed ... ensemble_first_seed + ensemble_members - 1, each the whole case with every scene's
+  // seed replaced. 0 members: the case has no ensemble.
+  int ensemble_members = 0;
+  std::int64_t ensemble_first_seed = 101;
   // Each command is an argument vector; placeholders {wetdem} {out} {case} {root} are substituted.
   std::vector<std::vector<std::string>> run;
   std::vector<ComparisonSpec> comparisons;

@@ -1,8 +1,12 @@
 #include "compare.hpp"
 
 #include "core/errors.hpp"
+#include "toolchain.hpp"
+
+#include <filesystem>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <optional>
 
@@ -16,6 +20,8 @@ std::string to_string(Status s) {
     return "fail";
   case Status::reported:
     return "reported";
+  case Status::skipped:
+    return "skipped";
   }
   return "?";
 }
@@ -46,16 +52,119 @@ std::optional<std::size_t> find_row(const CsvTable& result, std::size_t rkey, co
     if (keys_match(result.rows[i][rkey], as_number(result, i, rkey), key_text, key, rel)) return i;
   return std::nullopt;
 }
+std::string short_number(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4g", v);
+  return buf;
+}
+
+bool is_ensemble(const Reference& r) {
+  return r.provenance.kind == ReferenceKind::ensemble;
+}
+
+int members_of(const Reference& r) {
+  try {
+    return std::stoi(r.provenance.field("members"));
+  } catch (const std::exception&) {
+    throw InputError(r.table.path + ": provenance: an ensemble needs a '# members: N' line");
+  }
+}
+
+// The band of one ensemble row and column: mean, sd; nullopt when the key is not in the ensemble.
+struct BandCell {
+  double mean, sd;
+};
+std::optional<BandCell> band_cell(const Reference& band, const std::string& key_column, const std::string& key_text,
+                                  std::optional<double> key, double key_tolerance, const std::string& column) {
+  const CsvTable& t = band.table;
+  const std::size_t kc = t.column(key_column);
+  const auto row = find_row(t, kc, key_text, key, key_tolerance);
+  if (!row) return std::nullopt;
+  return BandCell{t.number(*row, t.column(column + "_mean")), t.number(*row, t.column(column + "_sd"))};
+}
 } // namespace
 
+bool comparison_selected(const ComparisonSpec& c, BitwiseMode mode) {
+  return mode == BitwiseMode::automatic || (mode == BitwiseMode::only) == c.bitwise;
+}
+
+LoadedReference load_reference(const std::string& root, const ComparisonSpec& c) {
+  namespace fs = std::filesystem;
+  LoadedReference l{read_reference((fs::path(root) / c.reference).string()), std::nullopt};
+  const CsvTable& t = l.reference.table;
+  t.column(c.reference_key);
+  const bool banded = c.columns.front().k > 0.0;
+  if (banded != is_ensemble(l.reference))
+    throw InputError(c.reference + ": a " + to_string(l.reference.provenance.kind) + " reference " +
+                     (banded ? "cannot take band columns (k): give rel and abs"
+                             : "is a seed ensemble: its columns need k (band half-width in sd) and abs"));
+  for (const auto& col : c.columns) {
+    if (!banded) {
+      t.column(col.reference_name);
+      continue;
+    }
+    t.column(col.reference_name + "_mean");
+    t.column(col.reference_name + "_sd");
+  }
+  if (banded) members_of(l.reference);
+  if (c.bitwise && (l.reference.provenance.field("toolchain").empty() || l.reference.provenance.field("build").empty()))
+    throw InputError(c.reference + ": a bitwise comparison needs the '# toolchain:' and '# build:' lines of the "
+                     "run that recorded it");
+  if (!c.band.empty()) {
+    l.band = read_reference((fs::path(root) / c.band).string());
+    if (!is_ensemble(*l.band)) throw InputError(c.band + ": band = must name a seed ensemble (kind: ensemble)");
+    members_of(*l.band);
+    l.band->table.column(c.key);
+    for (const auto& col : c.columns)
+      l.band->table.column(col.name + "_mean"), l.band->table.column(col.name + "_sd");
+  }
+  return l;
+}
+
+std::optional<ComparisonRow> bitwise_skip(const std::string& case_name, const ComparisonSpec& c,
+                                          const Reference& reference) {
+  if (!c.bitwise) return std::nullopt;
+  const ToolchainMatch m =
+      match_toolchain(reference.provenance.field("toolchain"), reference.provenance.field("build"));
+  if (m.matches) return std::nullopt;
+  ComparisonRow row;
+  row.case_name = case_name;
+  row.quantity = "bitwise golden " + c.reference;
+  row.result = c.result;
+  row.column = "(all)";
+  row.value = row.reference = row.deviation = row.tolerance = std::nan("");
+  row.source = c.reference + " (" + reference.provenance.summary() + ")";
+  row.gate = c.gate;
+  row.status = Status::skipped;
+  row.note = "bitwise golden skipped: " + m.reason;
+  return row;
+}
+
+std::string band_position(double value, double mean, double sd, double half_width, int members, double k) {
+  const bool inside = std::abs(value - mean) <= half_width;
+  std::string s = std::string(inside ? "inside" : "outside") + " the " + std::to_string(members) + "-seed band [" +
+                  short_number(mean - half_width) + ", " + short_number(mean + half_width) + "] (mean " +
+                  short_number(mean) + ", sd " + short_number(sd) + ", ";
+  s += k * sd >= half_width ? short_number(k) + " sd" : "abs floor";
+  s += ", width " + short_number(2.0 * half_width);
+  if (sd > 0.0) s += "; at " + std::string(value >= mean ? "+" : "") + short_number((value - mean) / sd) + " sd";
+  return s + ")";
+}
+
 std::vector<ComparisonRow> compare_tables(const std::string& case_name, const ComparisonSpec& spec,
-                                          const CsvTable& result, const Reference& reference) {
+                                          const CsvTable& result, const Reference& reference,
+                                          const Reference* band) {
   const CsvTable& ref = reference.table;
+  const bool ensemble = is_ensemble(reference);
+  const int members = ensemble ? members_of(reference) : 0;
   const std::size_t rkey = result.column(spec.key);
   const std::size_t fkey = ref.column(spec.reference_key);
   std::vector<std::pair<std::size_t, std::size_t>> cols; // (result, reference) column indices
-  for (const ColumnSpec& c : spec.columns)
-    cols.emplace_back(result.column(c.name), ref.column(c.reference_name));
+  std::vector<std::size_t> sd_cols;                      // ensemble: the <name>_sd columns
+  for (const ColumnSpec& c : spec.columns) {
+    cols.emplace_back(result.column(c.name), ref.column(ensemble ? c.reference_name + "_mean" : c.reference_name));
+    if (ensemble) sd_cols.push_back(ref.column(c.reference_name + "_sd"));
+  }
 
   for (std::size_t i = 0; i < ref.rows.size(); ++i)
     for (std::size_t k = 0; k < i; ++k)
@@ -80,7 +189,8 @@ std::vector<ComparisonRow> compare_tables(const std::string& case_name, const Co
       row.quantity = col.name + " @ " + spec.key + "=" + key_text + " in " + spec.result;
       row.reference = ref.number(i, cols[c].second);
       row.source = source;
-      row.tolerance = tolerance(col, row.reference);
+      const double sd = ensemble ? ref.number(i, sd_cols[c]) : 0.0;
+      row.tolerance = ensemble ? std::max(col.k * sd, col.abs) : tolerance(col, row.reference);
       row.gate = spec.gate;
       if (!match) {
         row.value = std::nan("");
@@ -95,6 +205,15 @@ std::vector<ComparisonRow> compare_tables(const std::string& case_name, const Co
         if (!v) row.note = "result cell '" + result.rows[*match][cols[c].first] + "' is not a number";
         row.status = spec.gate ? (row.within ? Status::pass : Status::fail) : Status::reported;
         if (!v) row.status = Status::fail;
+        if (v && ensemble) row.note = band_position(row.value, row.reference, sd, row.tolerance, members, col.k);
+        if (v && band) { // the reference (a paper value) against our seed band at this size
+          const auto cell = band_cell(*band, spec.key, result.rows[*match][rkey], as_number(result, *match, rkey),
+                                      spec.key_tolerance, col.name);
+          row.note = "reference " + short_number(row.reference) + ": " +
+                     (cell ? band_position(row.reference, cell->mean, cell->sd, spec.band_k * cell->sd,
+                                           members_of(*band), spec.band_k)
+                           : "no row of " + spec.band + " for this key");
+        }
       }
       rows.push_back(std::move(row));
     }

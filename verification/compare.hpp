@@ -1,16 +1,18 @@
 #pragma once
 // The comparator: every reference row is matched by its key to a result row, then each listed column is
-// checked as |value - ref| <= max(rel |ref|, abs). One row per compared quantity.
+// checked as |value - ref| <= max(rel |ref|, abs); against a seed ensemble (reference kind ensemble) as
+// |value - mean| <= max(k sd, abs), the band of docs/reproducibility.md. One row per compared quantity.
 #include "case_spec.hpp"
 #include "csv.hpp"
 #include "reference.hpp"
 
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace wetdem::verification {
 
-enum class Status { pass, fail, reported };
+enum class Status { pass, fail, reported, skipped };
 std::string to_string(Status s);
 
 struct ComparisonRow {
@@ -27,14 +29,37 @@ struct ComparisonRow {
   bool within = false;    // |deviation| <= tolerance (NaN never is)
   bool gate = true;
   Status status = Status::pass; // gated: pass | fail; not gated: reported (missing rows: fail)
-  std::string note;             // e.g. "no result row for this key"
+  std::string note;             // e.g. "no result row for this key"; where a value lies in a seed band
 };
+
+// Which comparisons a compare step makes: bitwise goldens only where the toolchain matches (automatic), none
+// of them (skip: the statistical and exact gates, ctest's case-compare), or only them (ctest label bitwise).
+enum class BitwiseMode { automatic, skip, only };
+bool comparison_selected(const ComparisonSpec& c, BitwiseMode mode);
+
+// A comparison's reference and, when it names one, the seed band its reference is set against; the named
+// columns are checked to exist (ensemble: <name>_mean and <name>_sd). InputError on a broken reference.
+struct LoadedReference {
+  Reference reference;
+  std::optional<Reference> band;
+};
+LoadedReference load_reference(const std::string& root, const ComparisonSpec& c);
+
+// A bitwise comparison on another toolchain than the one that recorded its golden: one skipped row saying so.
+std::optional<ComparisonRow> bitwise_skip(const std::string& case_name, const ComparisonSpec& c,
+                                          const Reference& reference);
+
+// "inside the 10-seed band [0.70, 0.74] (mean +- 4 sd, width 0.04; at +1.2 sd)"
+std::string band_position(double value, double mean, double sd, double half_width, int members, double k);
 
 // Compares one result table with one reference as `spec` says. Missing result rows become failed rows with
 // a note (also when not gated: a report must not silently drop numbers). InputError when a named column is
 // absent or a reference key appears twice.
+// With `band` (ComparisonSpec::band), each row also says where the reference value lies in the model's seed
+// band at this size.
 std::vector<ComparisonRow> compare_tables(const std::string& case_name, const ComparisonSpec& spec,
-                                          const CsvTable& result, const Reference& reference);
+                                          const CsvTable& result, const Reference& reference,
+                                          const Reference* band = nullptr);
 
 // max(rel |ref|, abs)
 double tolerance(const ColumnSpec& c, double reference);

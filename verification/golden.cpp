@@ -3,6 +3,7 @@
 #include "core/errors.hpp"
 #include "process.hpp"
 #include "reference.hpp"
+#include "toolchain.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -95,6 +96,9 @@ std::string reference_text_for(const CsvTable& result, const CaseSpec& spec, con
       header.push_back("command: " + command_line(cmd));
     header.push_back("version: wetdem " + version);
     if (spec.seed) header.push_back("seed: " + std::to_string(*spec.seed));
+    // What a bitwise comparison needs to know whether this build can reproduce the bits (toolchain.hpp).
+    header.push_back("toolchain: " + build_toolchain());
+    header.push_back("build: " + build_type());
     t.comments.insert(t.comments.begin(), header.begin(), header.end());
   }
   t.comments.push_back("date: " + date + " (written by: wetdem reference update --case " + spec.name + ")");
@@ -144,6 +148,10 @@ std::vector<UpdateLine> update_references(const RunContext& ctx, const CaseSpec&
   std::set<std::string> done;
   for (const ComparisonSpec& c : spec.comparisons) {
     if (!done.insert(c.reference).second) continue;
+    if (c.columns.front().k > 0.0) { // a seed band: only `reference update --ensemble` writes it
+      lines.push_back({c.reference, "skipped: a seed ensemble is written by --ensemble", false});
+      continue;
+    }
     const fs::path ref_path = fs::path(ctx.root) / c.reference;
     std::optional<CsvTable> old_table;
     ReferenceKind old_kind = ReferenceKind::golden;

@@ -13,7 +13,8 @@ ReferenceKind parse_reference_kind(const std::string& name, const std::string& w
   if (name == "closed-form") return ReferenceKind::closed_form;
   if (name == "data") return ReferenceKind::data;
   if (name == "golden") return ReferenceKind::golden;
-  throw InputError(where + ": kind = '" + name + "': allowed paper, closed-form, data, golden");
+  if (name == "ensemble") return ReferenceKind::ensemble;
+  throw InputError(where + ": kind = '" + name + "': allowed paper, closed-form, data, golden, ensemble");
 }
 
 std::string to_string(ReferenceKind k) {
@@ -26,6 +27,8 @@ std::string to_string(ReferenceKind k) {
     return "data";
   case ReferenceKind::golden:
     return "golden";
+  case ReferenceKind::ensemble:
+    return "ensemble";
   }
   return "?";
 }
@@ -41,7 +44,7 @@ std::string Provenance::field(const std::string& key) const {
 
 std::string Provenance::summary() const {
   std::string s = to_string(kind) + ", " + field("source");
-  for (const char* extra : {"section", "citation", "version"}) {
+  for (const char* extra : {"section", "citation", "version", "toolchain"}) {
     const std::string v = field(extra);
     if (!v.empty() && s.find(v) == std::string::npos) s += "; " + std::string(extra) + " " + v;
   }
@@ -59,6 +62,8 @@ std::vector<std::string> required_fields(ReferenceKind k) {
     return {"citation"};
   case ReferenceKind::golden:
     return {"command", "version", "date"};
+  case ReferenceKind::ensemble:
+    return {"command", "version", "date", "seeds", "toolchain"};
   }
   return {};
 }
@@ -90,7 +95,7 @@ Provenance parse_provenance(const CsvTable& table) {
     slot = slot.empty() ? value : slot + " " + value; // repeated keys continue the value
   }
   if (p.field("kind").empty())
-    throw InputError(table.path + ": provenance: no '# kind: ...' line (paper, closed-form, data or golden)");
+    throw InputError(table.path + ": provenance: no '# kind: ...' line (paper, closed-form, data, golden or ensemble)");
   p.kind = parse_reference_kind(p.field("kind"), table.path + ": provenance");
   if (p.field("source").empty()) throw InputError(table.path + ": provenance: no '# source: ...' line");
   for (const std::string& key : required_fields(p.kind))

@@ -73,7 +73,7 @@ TableLine line_of(const ComparisonRow& r, const std::string& quantity) {
           sci(r.deviation, 3),
           sci(rel, 3),
           sci(r.tolerance, 3),
-          std::isinf(ratio(r)) ? "∞" : sci(ratio(r), 3),
+          r.status == Status::skipped ? "—" : std::isinf(ratio(r)) ? "∞" : sci(ratio(r), 3),
           status_word(r) + (r.note.empty() ? "" : ": " + r.note)};
 }
 
@@ -123,7 +123,7 @@ std::vector<std::string> sources_of(const CaseOutcome& o) {
 }
 
 struct Counts {
-  int pass = 0, fail = 0, reported = 0, cases_failed = 0;
+  int pass = 0, fail = 0, reported = 0, skipped = 0, cases_failed = 0;
 };
 Counts count(const std::vector<CaseReport>& cases) {
   Counts c;
@@ -132,6 +132,7 @@ Counts count(const std::vector<CaseReport>& cases) {
       if (r.status == Status::pass) ++c.pass;
       if (r.status == Status::fail) ++c.fail;
       if (r.status == Status::reported) ++c.reported;
+      if (r.status == Status::skipped) ++c.skipped;
     }
     if (cr.outcome.failed()) ++c.cases_failed;
   }
@@ -148,6 +149,11 @@ const char* section_title(Label l) {
     return "Validation: against the paper's numbers and measured data";
   }
   return "";
+}
+
+std::string skipped_text(const Counts& c) {
+  return c.skipped ? ", " + std::to_string(c.skipped) + " bitwise goldens skipped (another toolchain recorded them)"
+                   : std::string();
 }
 
 const char* table_head[] = {"quantity",  "ours",      "reference", "deviation",
@@ -207,7 +213,8 @@ std::string summary_json(const std::vector<CaseReport>& cases, const ReportInfo&
   const Counts c = count(cases);
   const json j = {{"generated_by", "wetdem verify"}, {"version", info.version}, {"tier", info.tier},
                   {"passed", c.cases_failed == 0},   {"gated_pass", c.pass},    {"gated_fail", c.fail},
-                  {"reported", c.reported},          {"cases", list},           {"rows", rows}};
+                  {"reported", c.reported},          {"bitwise_skipped", c.skipped},
+                  {"cases", list},                   {"rows", rows}};
   return j.dump(2) + "\n";
 }
 
@@ -218,9 +225,11 @@ std::string report_markdown(const std::vector<CaseReport>& cases, const ReportIn
      << cases.size() << " cases: "
      << (c.cases_failed ? std::to_string(c.cases_failed) + " FAILED" : std::string("all passed")) << "; "
      << c.pass << " gated quantities pass, " << c.fail << " fail, " << c.reported
-     << " reported only (never gate).\n\nA quantity passes when |ours - reference| <= max(rel |reference|, "
-        "abs). "
-        "Reported rows say whether they fall within the stated tolerance but never fail the run.\n";
+     << " reported only (never gate)" << skipped_text(c)
+     << ".\n\nA quantity passes when |ours - reference| <= max(rel |reference|, abs); against an N-seed "
+        "ensemble of the case (random packings) when |ours - mean| <= max(k sd, abs), the band "
+        "(docs/reproducibility.md). Reported rows say whether they fall within the stated tolerance but never "
+        "fail the run.\n";
   for (Label label : all_labels) {
     md << "\n## " << section_title(label) << "\n";
     bool any = false;
@@ -285,9 +294,11 @@ std::string report_html(const std::vector<CaseReport>& cases, const ReportInfo& 
     << (c.cases_failed ? "FAIL" : "pass") << "\">"
     << (c.cases_failed ? std::to_string(c.cases_failed) + " FAILED" : std::string("all passed")) << "</b>; "
     << c.pass << " gated quantities pass, " << c.fail << " fail, " << c.reported
-    << " reported only (never gate).</p>\n<p>A quantity passes when |ours &minus; reference| &le; max(rel "
-       "|reference|,"
-       " abs). Reported rows say whether they fall within the stated tolerance but never fail the run.</p>\n";
+    << " reported only (never gate)" << escape_html(skipped_text(c))
+    << ".</p>\n<p>A quantity passes when |ours &minus; reference| &le; max(rel |reference|, abs); against an "
+       "N-seed ensemble of the case (random packings) when |ours &minus; mean| &le; max(k sd, abs), the band "
+       "(docs/reproducibility.md). Reported rows say whether they fall within the stated tolerance but never "
+       "fail the run.</p>\n";
   for (Label label : all_labels) {
     h << "<h2>" << section_title(label) << "</h2>\n";
     for (const auto& cr : cases) {
@@ -316,7 +327,7 @@ std::string report_html(const std::vector<CaseReport>& cases, const ReportInfo& 
         for (const auto& l : deviation_table(o)) {
           const std::string cls = l.status.rfind("fail", 0) == 0   ? "fail"
                                   : l.status.rfind("pass", 0) == 0 ? "pass"
-                                                                   : "reported";
+                                                                   : "reported"; // also skipped
           h << "<tr><td>" << escape_html(l.quantity) << "</td><td>" << l.value << "</td><td>" << l.reference
             << "</td><td>" << l.deviation << "</td><td>" << l.relative << "</td><td>" << l.tolerance
             << "</td><td>" << l.ratio << "</td><td class=\"" << cls << "\">" << escape_html(l.status)

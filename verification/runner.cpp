@@ -49,27 +49,30 @@ RunOutcome run_case(const RunContext& ctx, const CaseSpec& spec) {
   return o;
 }
 
-CaseOutcome compare_case(const RunContext& ctx, const CaseSpec& spec, const RunOutcome& run) {
+CaseOutcome compare_case(const RunContext& ctx, const CaseSpec& spec, const RunOutcome& run,
+                         BitwiseMode bitwise) {
   CaseOutcome o;
   o.name = spec.name;
   o.run = run;
   const fs::path dir = case_out_dir(ctx, spec.name);
   fs::create_directories(dir);
   for (const ComparisonSpec& c : spec.comparisons) {
+    if (!comparison_selected(c, bitwise)) continue;
     // The reference is input: a broken one (NaN, no provenance, unknown column) is an InputError.
-    const Reference ref = read_reference((fs::path(ctx.root) / c.reference).string());
-    ref.table.column(c.reference_key);
-    for (const auto& col : c.columns)
-      ref.table.column(col.reference_name);
+    const LoadedReference ref = load_reference(ctx.root, c);
+    if (auto skipped = bitwise_skip(spec.name, c, ref.reference)) {
+      o.rows.push_back(*skipped);
+      continue;
+    }
     try {
       const CsvTable result = read_csv((dir / c.result).string());
-      auto rows = compare_tables(spec.name, c, result, ref);
+      auto rows = compare_tables(spec.name, c, result, ref.reference, ref.band ? &*ref.band : nullptr);
       o.rows.insert(o.rows.end(), rows.begin(), rows.end());
     } catch (const InputError& e) { // the run did not produce what the case expects
       o.error += (o.error.empty() ? "" : "; ") + std::string(e.what());
     }
   }
-  o.figures = render_figures(spec, dir.string(), ctx.root);
+  if (bitwise != BitwiseMode::only) o.figures = render_figures(spec, dir.string(), ctx.root);
   return o;
 }
 
@@ -110,7 +113,10 @@ ComparisonRow row_from_json(const json& j) {
   r.within = j.at("within_tolerance");
   r.gate = j.at("gate");
   const std::string s = j.at("status");
-  r.status = s == "pass" ? Status::pass : s == "fail" ? Status::fail : Status::reported;
+  r.status = s == "pass"      ? Status::pass
+             : s == "fail"    ? Status::fail
+             : s == "skipped" ? Status::skipped
+                              : Status::reported;
   r.note = j.at("note");
   return r;
 }

@@ -39,7 +39,9 @@ std::string case_out_dir(const RunContext& ctx, const std::string& case_name);
 RunOutcome run_case(const RunContext& ctx, const CaseSpec& spec);
 // The compare step: all comparisons and figures. Bad references (NaN, provenance) throw InputError;
 // missing result files or columns are recorded in CaseOutcome::error.
-CaseOutcome compare_case(const RunContext& ctx, const CaseSpec& spec, const RunOutcome& run);
+// `bitwise` selects the comparisons (compare.hpp); with BitwiseMode::only no figures are drawn.
+CaseOutcome compare_case(const RunContext& ctx, const CaseSpec& spec, const RunOutcome& run,
+                         BitwiseMode bitwise = BitwiseMode::automatic);
 
 // outcome.json in the case folder: written by the compare step, read by the report step.
 void write_outcome(const RunContext& ctx, const CaseOutcome& outcome);

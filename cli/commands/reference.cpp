@@ -10,6 +10,7 @@
 #include "core/errors.hpp"
 #include "core/units.hpp"
 #include "core/version.hpp"
+#include "ensemble.hpp"
 #include "golden.hpp"
 #include "process.hpp"
 #include "root.hpp"
@@ -49,6 +50,7 @@ struct UpdateOptions {
   std::optional<std::string> root;
   std::string out;
   std::string from; // an earlier run's output folder (holding <case>/): take its results, do not rerun
+  bool ensemble = false; // the case's seed ensembles (bands) instead of its goldens
 };
 
 void write_table(const CsvTable& t, const std::string& out) {
@@ -122,9 +124,25 @@ std::string utc_now() {
   return buf;
 }
 
+// The seed ensembles of a case: its member runs stay in --out (default out/ensemble) so that a killed
+// generation resumes where it stopped.
+int run_update_ensemble(const UpdateOptions& o, const std::string& root, const CaseSpec& spec) {
+  const std::string out = std::filesystem::absolute(o.out.empty() ? "out/ensemble" : o.out).string();
+  const RunContext ctx{root, out, current_executable()};
+  std::cout << "wetdem reference update --ensemble: case " << spec.name << ", " << ensemble_seeds(spec).size()
+            << " seeds, member runs in " << out << '/' << spec.name << "-ensemble" << std::endl;
+  const auto lines = update_ensembles(ctx, spec, version_string, utc_now(),
+                                      [](const std::string& l) { std::cout << "  " << l << std::endl; });
+  for (const auto& l : lines)
+    std::cout << "updated " << l.reference << ": " << l.change << '\n';
+  std::cout << "logged in " << root << "/reference/CHANGELOG.md\n";
+  return 0;
+}
+
 int run_update(const UpdateOptions& o) {
   const std::string root = resolve_root(o.root, WETDEM_SOURCE_DIR);
   const CaseSpec spec = discover_cases(root, {o.case_name}, std::nullopt).front();
+  if (o.ensemble) return run_update_ensemble(o, root, spec);
   const bool earlier = !o.from.empty();
   const bool temporary = o.out.empty() && !earlier;
   const std::string out =
@@ -205,6 +223,11 @@ void add_reference_command(CLI::App& app, Action& action) {
                    "Do not rerun: take the results an earlier run left in DIR/<case>/ (`wetdem verify --case "
                    "NAME --out DIR`, or the case's commands run into that layout)")
       ->excludes(out_opt);
+  update->add_flag("--ensemble", u->ensemble,
+                   "Write the case's seed ensembles (reference/ensemble/: mean, sd, min, max per key over "
+                   "ensemble_members seeds) instead of its goldens; member runs kept in --out (default "
+                   "out/ensemble) and reused when rerun")
+      ->excludes("--from");
   update->callback([&action, u] { action = [u] { return run_update(*u); }; });
 }
 

@@ -28,7 +28,16 @@ struct VerifyOptions {
   std::string step = "all";
   int jobs = 1;
   bool list = false;
+  std::string bitwise = "auto";
 };
+
+BitwiseMode bitwise_mode(const std::string& s) {
+  return s == "skip" ? BitwiseMode::skip : s == "only" ? BitwiseMode::only : BitwiseMode::automatic;
+}
+
+// The exit code ctest reads as "skipped" (SKIP_RETURN_CODE): --bitwise only on a build whose toolchain did
+// not record the goldens.
+constexpr int skip_exit_code = 77;
 
 std::string counts(const CaseOutcome& o) {
   int pass = 0, fail = 0, reported = 0;
@@ -96,8 +105,8 @@ int run_verify(const VerifyOptions& o) {
     if (o.step == "report") {
       outcome = read_outcome(ctx, spec.name);
     } else {
-      outcome = compare_case(ctx, spec, run ? *run : read_run_outcome(ctx, spec.name));
-      write_outcome(ctx, outcome);
+      outcome = compare_case(ctx, spec, run ? *run : read_run_outcome(ctx, spec.name), bitwise_mode(o.bitwise));
+      if (o.bitwise != "only") write_outcome(ctx, outcome); // a bitwise check leaves the case's outcome alone
       progress(i, n, outcome);
     }
     failed = failed || outcome.failed();
@@ -128,6 +137,20 @@ int run_verify(const VerifyOptions& o) {
     }
   }
   if (o.step == "run") return failed ? 1 : 0;
+  if (o.bitwise == "only" && !failed) { // nothing compared: every bitwise golden is of another toolchain
+    bool any_compared = false;
+    for (const auto& r : reports)
+      for (const auto& row : r.outcome.rows)
+        any_compared = any_compared || row.status != Status::skipped;
+    if (!any_compared) {
+      std::cout << "SKIPPED: no bitwise golden of this build's toolchain ("
+                << (reports.empty() || reports.front().outcome.rows.empty() ? std::string("no bitwise comparisons")
+                                                                           : reports.front().outcome.rows.front().note)
+                << ")" << std::endl;
+      return skip_exit_code;
+    }
+  }
+  if (o.bitwise == "only") return failed ? 1 : 0;
   if (o.step == "all" || o.step == "report") {
     write_report(reports, {version_string, tier_label, root}, ctx.out);
     std::cout << "wetdem verify: " << (failed ? "FAILED" : "passed") << "; report in " << ctx.out
@@ -161,6 +184,12 @@ void add_verify_command(CLI::App& app, Action& action) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_flag("--list", o->list, "List the selected cases and exit");
+  sub->add_option("--bitwise", o->bitwise,
+                  "auto: bitwise goldens (random packings, ctest label bitwise) compared where this build's "
+                  "toolchain recorded them, skipped with the reason elsewhere; skip: never; only: nothing else "
+                  "(exit 77 when every one is of another toolchain; no report, no outcome written)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"auto", "skip", "only"}));
   sub->callback([&action, o] { action = [o] { return run_verify(*o); }; });
 }
 

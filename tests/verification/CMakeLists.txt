@@ -1,11 +1,14 @@
 # The verification harness: Catch2 unit tests of its parts, and every case of cases/ as two ctest tests,
 #   "case-run: NAME"      wetdem verify --step run     (fixture setup)
-#   "case-compare: NAME"  wetdem verify --step compare (requires the run; fails on a failed gated comparison)
+#   "case-compare: NAME"  wetdem verify --step compare (requires the run; fails on a failed gated comparison;
+#                         bands and exact goldens, the bitwise goldens left to the next)
+#   "case-bitwise: NAME"  the case's bitwise goldens (label bitwise; skipped, exit 77, on another toolchain)
 # labelled with the case's label (verification | validation | comparison), for tier = "full" or "study" heavy, and
 # for tier = "study" also study. Cases are found
 # at configure time (adding a case folder re-runs cmake's configure step on the next build).
 wetdem_add_catch_test(test_verification LABELS unit
   SOURCES test_csv_reference.cpp test_case_spec.cpp test_compare.cpp test_report.cpp test_golden.cpp
+          test_ensemble.cpp
   LIBS wetdem_verification)
 
 set(case_out ${CMAKE_BINARY_DIR}/verify-ctest)
@@ -32,10 +35,18 @@ foreach(case_file IN LISTS case_files)
   endif()
   set(verify $<TARGET_FILE:wetdem> verify --root ${PROJECT_SOURCE_DIR} --out ${case_out} --case ${case_name})
   add_test(NAME "case-run: ${case_name}" COMMAND ${verify} --step run)
-  add_test(NAME "case-compare: ${case_name}" COMMAND ${verify} --step compare)
+  add_test(NAME "case-compare: ${case_name}" COMMAND ${verify} --step compare --bitwise skip)
   set_tests_properties("case-run: ${case_name}" PROPERTIES FIXTURES_SETUP "case-${case_name}" LABELS "${case_labels}")
   set_tests_properties("case-compare: ${case_name}" PROPERTIES FIXTURES_REQUIRED "case-${case_name}"
                        LABELS "${case_labels}")
+  # The bitwise goldens of a random packing (compare bitwise = true): compared only on the toolchain that
+  # recorded them, skipped with the reason elsewhere (exit 77, SKIP_RETURN_CODE), never failed for that.
+  file(STRINGS ${case_file} bitwise_lines REGEX "^bitwise[ \t]*=[ \t]*true")
+  if(bitwise_lines)
+    add_test(NAME "case-bitwise: ${case_name}" COMMAND ${verify} --step compare --bitwise only)
+    set_tests_properties("case-bitwise: ${case_name}" PROPERTIES FIXTURES_REQUIRED "case-${case_name}"
+                         LABELS "bitwise;${case_labels}" SKIP_RETURN_CODE 77)
+  endif()
 endforeach()
 
 # The exit codes of `wetdem verify` end to end, on fixture roots in roots/ (check_command.cmake of tests/cli).

@@ -20,7 +20,7 @@ CsvTable result(const std::string& rows) {
 
 ComparisonSpec spec(bool gate = true) {
   // Built in one go: assigning short literals to its strings trips GCC 12's false -Wrestrict (PR 105651).
-  return ComparisonSpec{"r.csv", "reference/r.csv", "k", "k", 1e-9, gate, {{"v", "v", 1e-6, 1e-12}}, 0};
+  return ComparisonSpec{"r.csv", "reference/r.csv", "k", "k", 1e-9, gate, {{"v", "v", 1e-6, 1e-12}}, 0, false, "", 0.0};
 }
 } // namespace
 

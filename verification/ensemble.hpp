@@ -1,0 +1,49 @@
+#pragma once
+// Seed ensembles (issue #14, docs/reproducibility.md): a case on a random packing rerun over independent
+// seeds; per key the mean, sample standard deviation, min and max of every numeric result column. The fast
+// tier runs one seed and passes when each gated quantity lies in the band |value - mean| <= max(k sd, abs).
+// Written only by `wetdem reference update --case NAME --ensemble`.
+#include "golden.hpp"
+#include "runner.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace wetdem::verification {
+
+// The seeds of a case's ensemble: ensemble_first_seed, +1, ... (ensemble_members of them). InputError when
+// the case has no ensemble_members.
+std::vector<std::int64_t> ensemble_seeds(const CaseSpec& spec);
+
+// A scene or script text with every `seed = N` (TOML) or `seed=N` (sh) line set to `seed`; `count` is the
+// number of lines replaced.
+std::string with_seed(const std::string& text, std::int64_t seed, int& count);
+
+// Per key row of the members (one table per seed, the same keys in the same order; InputError naming the seed
+// otherwise): key, then <column>_mean, _sd (n - 1), _min, _max for every numeric column but the key.
+CsvTable ensemble_statistics(const std::vector<CsvTable>& members, const std::vector<std::int64_t>& seeds,
+                             const std::string& key);
+// The members in one table: a `seed` column, then the result's columns.
+CsvTable ensemble_members_table(const std::vector<CsvTable>& members, const std::vector<std::int64_t>& seeds);
+
+// The false-alarm check of a band comparison: each member against the band of the other members (mean and
+// sd without it), at the comparison's k and abs. Every (member, key, column) is one check.
+struct LeaveOneOut {
+  std::size_t checks = 0, outside = 0;
+  double worst_ratio = 0.0;       // max |x - mean_-j| / max(k sd_-j, abs)
+  std::string worst;              // where: "saturation @ suction_Pa=3490, seed 104"
+};
+LeaveOneOut leave_one_out(const std::vector<CsvTable>& members, const std::vector<std::int64_t>& seeds,
+                          const ComparisonSpec& band_comparison);
+
+// Runs the case once per seed (each member in ctx.out/<case>-ensemble/seed-<s>/, scenes copied with the seed
+// replaced; a member whose earlier run there succeeded with the same scenes is reused, so a killed generation
+// resumes), then writes every ensemble the case's comparisons name (band comparisons, band = ...) and its
+// members file, and appends the update to reference/CHANGELOG.md. `progress` gets one line per member.
+std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& spec, const std::string& version,
+                                         const std::string& date,
+                                         const std::function<void(const std::string&)>& progress);
+
+} // namespace wetdem::verification
