@@ -8,6 +8,8 @@
 # Environment: CASES="a b" to run only these cases (default: the fast tier); WORK (default build/mutants).
 # The copy lives in WORK/src and builds in WORK/src/build/release, the same relative layout as the tree's own
 # build, so that ccache (CCACHE_BASEDIR=/work) serves every object but the mutated one. Niced, 1 thread.
+# COMPARE_ONLY=1: no build, no run: compare the outputs an earlier run left in WORK/out/<fault>/ again (with the
+# tree's build/release/cli/wetdem), e.g. after the bands were regenerated.
 # Exit 0 when every fault is caught, 1 when one passes, 2 when a patch does not apply or a build fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -42,49 +44,47 @@ table=$work/mutations.md
   echo "|---|---|---|---|---|"
 } >"$table"
 status=0
+# compare_and_report OUT NAME PATCH WALL: the compare and report steps on OUT (the tree's references), one table row.
+compare_and_report() {
+  set +e
+  "$tree/build/release/cli/wetdem" verify --root "$tree" --out "$1" --bitwise skip --step compare \
+    "${select_args[@]}" >"$work/$2.compare.log" 2>&1
+  "$tree/build/release/cli/wetdem" verify --root "$tree" --out "$1" --step report "${select_args[@]}" \
+    >>"$work/$2.compare.log" 2>&1
+  local rc=$?
+  set -e
+  python3 "$tree/ci/mutation_row.py" "$1/summary.json" "$2" "$3" "$rc" "$4" >>"$table"
+  if [[ $rc -eq 0 ]]; then
+    echo "mutations: $2 passed the fast gate: a band too wide or a case too small" >&2
+    status=1
+  fi
+  echo "mutations: $2: verify exit $rc"
+}
+
 for p in "${patches[@]}"; do
   name=$(basename "$p" .patch)
+  out=$work/out/$name
+  if [[ -n ${COMPARE_ONLY:-} ]]; then
+    compare_and_report "$out" "$name" "$p" "compare only"
+    continue
+  fi
   if ! (cd "$src" && patch -p1 --quiet --forward <"$tree/$p"); then
     echo "mutations: $p does not apply to this tree (the code it mutates moved): update the patch" >&2
     exit 2
   fi
   start=$(date +%s)
   if ! nice -n 10 cmake --build "$src/build/release" --target wetdem >"$work/$name.build.log" 2>&1; then
+    restore "$p"
     echo "mutations: $name: build failed, see $work/$name.build.log" >&2
     exit 2
   fi
-  out=$work/out/$name
   rm -rf "$out"
-  set +e
-  nice -n 10 "$src/build/release/cli/wetdem" verify --root "$src" --out "$out" --bitwise skip "${select_args[@]}" \
-    >"$work/$name.verify.log" 2>&1
-  rc=$?
-  set -e
-  wall=$(( $(date +%s) - start ))
+  # The run step with the mutant (a failing command is a caught fault too: its case fails)...
+  nice -n 10 "$src/build/release/cli/wetdem" verify --root "$src" --out "$out" --step run "${select_args[@]}" \
+    >"$work/$name.run.log" 2>&1 || true
   restore "$p"
-  python3 - "$out/summary.json" "$name" "$p" "$rc" "$wall" >>"$table" <<'PY'
-import json, sys
-path, name, patch, rc, wall = sys.argv[1:]
-try:
-    s = json.load(open(path))
-except Exception as e:
-    print(f"| {name} | {patch} | no summary (verify exit {rc}: {e}) | | {wall} s |"); sys.exit(0)
-failing, bands = [], []
-for c in s["cases"]:
-    if c["status"] != "FAIL": continue
-    rows = [r for r in s["rows"] if r["case"] == c["case"] and r["status"] == "fail"]
-    failing.append(f'{c["case"]} ({len(rows)})' + (" run failed" if not c["run_ok"] else ""))
-    nb = [r for r in rows if r["source"].startswith("reference/ensemble/")]
-    if nb:
-        worst = max(nb, key=lambda r: abs(r["deviation"] or 0) / (r["tolerance"] or 1e-300))
-        bands.append(f'{c["case"]}: {len(nb)} (e.g. {worst["quantity"]}: {worst["note"]})')
-print(f"| {name} | {patch} | {', '.join(failing) or 'NONE: not caught'} | {'; '.join(bands) or '-'} | {wall} s |")
-PY
-  if [[ $rc -eq 0 ]]; then
-    echo "mutations: $name passed the fast gate: a band too wide or a case too small" >&2
-    status=1
-  fi
-  echo "mutations: $name: verify exit $rc (${wall} s)"
+  # ... then compare and report against the tree's bands.
+  compare_and_report "$out" "$name" "$p" "$(( $(date +%s) - start )) s"
 done
 echo "mutations: table in $table"
 cat "$table"
