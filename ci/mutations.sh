@@ -26,9 +26,21 @@ patched_files() { sed -n 's|^+++ b/\([^[:space:]]*\).*|\1|p' "$1"; }
 # Pristine again: the mutated files copied back from the tree with a new mtime, so that ninja rebuilds them.
 restore() { for f in $(patched_files "$1"); do cp "$tree/$f" "$src/$f"; done; }
 
-# A pristine copy of the tree's tracked and new files (the working state, not only the last commit).
+# A pristine copy of the tree's tracked and new files (the working state, not only the last commit). A file is
+# copied only when its content differs, and then with a new mtime: ninja must never see an older source than
+# the object built from another text.
 mkdir -p "$src"
-git ls-files -co --exclude-standard -z | tar --null -T - -cf - | tar -xf - -C "$src"
+stage=$work/stage
+rm -rf "$stage"
+mkdir -p "$stage"
+git ls-files -co --exclude-standard -z | tar --null -T - -cf - | tar -xf - -C "$stage"
+(cd "$stage" && find . -type f) | while read -r f; do
+  if ! cmp -s "$stage/$f" "$src/$f"; then
+    mkdir -p "$(dirname "$src/$f")"
+    cp "$stage/$f" "$src/$f"
+  fi
+done
+rm -rf "$stage"
 for p in ci/mutations/*.patch; do restore "$p"; done # an interrupted earlier run may have left a fault
 [[ -f $src/build/release/CMakeCache.txt ]] || (cd "$src" && cmake --preset release >/dev/null)
 

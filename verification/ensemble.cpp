@@ -215,7 +215,7 @@ void copy_with_seed(const CaseSpec& spec, const fs::path& to, std::int64_t seed)
 
 // Runs (or reuses) one member; returns the folder holding its results.
 fs::path run_member(const RunContext& ctx, const CaseSpec& spec, std::int64_t seed,
-                    const std::function<void(const std::string&)>& progress) {
+                    const std::function<void(const std::string&)>& progress, double& member_seconds) {
   const fs::path root = fs::path(ctx.out) / (spec.name + "-ensemble") / ("seed-" + std::to_string(seed));
   const fs::path scenes = root / "scenes";
   // A member is reused only when its scenes are what this case would write now and its run succeeded.
@@ -234,9 +234,13 @@ fs::path run_member(const RunContext& ctx, const CaseSpec& spec, std::int64_t se
   member.dir = scenes.string();
   const RunContext mctx{ctx.root, root.string(), ctx.wetdem};
   const fs::path run_json = fs::path(case_out_dir(mctx, spec.name)) / "run.json";
-  if (before == now && fs::exists(run_json) && read_run_outcome(mctx, spec.name).ok) {
-    progress("seed " + std::to_string(seed) + ": reused " + case_out_dir(mctx, spec.name));
-    return case_out_dir(mctx, spec.name);
+  if (before == now && fs::exists(run_json)) {
+    const RunOutcome earlier = read_run_outcome(mctx, spec.name);
+    if (earlier.ok) {
+      member_seconds = earlier.seconds;
+      progress("seed " + std::to_string(seed) + ": reused " + case_out_dir(mctx, spec.name));
+      return case_out_dir(mctx, spec.name);
+    }
   }
   fs::remove(stamp);
   const RunOutcome run = run_case(mctx, member);
@@ -245,6 +249,7 @@ fs::path run_member(const RunContext& ctx, const CaseSpec& spec, std::int64_t se
     throw CheckFailure("case " + spec.name + ", seed " + std::to_string(seed) + ": " + run.error +
                        "; nothing written (rerun to resume: finished members are reused)");
   io::write_text_atomically(stamp, now);
+  member_seconds = run.seconds;
   char secs[32];
   std::snprintf(secs, sizeof secs, "%.1f s", run.seconds);
   progress("seed " + std::to_string(seed) + ": ran in " + secs);
@@ -308,8 +313,12 @@ std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& 
   const std::vector<EnsembleTarget> targets = targets_of(spec);
   const auto start = std::chrono::steady_clock::now();
   std::vector<fs::path> dirs;
-  for (auto seed : seeds)
-    dirs.push_back(run_member(ctx, spec, seed, progress));
+  double member_seconds = 0.0; // the members' own run steps, also of those reused from an earlier invocation
+  for (auto seed : seeds) {
+    double m = 0.0;
+    dirs.push_back(run_member(ctx, spec, seed, progress, m));
+    member_seconds += m;
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::vector<UpdateLine> lines;
@@ -352,12 +361,12 @@ std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& 
     fs::create_directories(path.parent_path());
     io::write_text_atomically(path, text);
   }
-  char secs[32];
-  std::snprintf(secs, sizeof secs, "%.0f s", seconds);
+  char secs[96];
+  std::snprintf(secs, sizeof secs, "%.0f s wall summed over the members' runs, this invocation %.0f s",
+                member_seconds, seconds);
   std::string log;
   log += "\n## " + date + ": `wetdem reference update --case " + spec.name + " --ensemble` (wetdem " + version +
-         ", " + build_toolchain() + " " + build_type() + "; seeds " + seeds_text(seeds) + "; member runs " + secs +
-         " wall)\n\n";
+         ", " + build_toolchain() + " " + build_type() + "; seeds " + seeds_text(seeds) + "; member runs " + secs + ")\n\n";
   for (const auto& l : lines)
     log += "- `" + l.reference + "`: " + l.change + "\n";
   std::ofstream(fs::path(ctx.root) / "reference" / "CHANGELOG.md", std::ios::app) << log;
