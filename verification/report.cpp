@@ -43,7 +43,10 @@ std::string case_status(const CaseOutcome& o) {
   if (o.failed()) return "FAIL";
   for (const auto& r : o.rows)
     if (r.status == Status::pass) return "pass";
-  return o.rows.empty() ? "pass" : "reported";
+  const bool all_skipped = !o.rows.empty() && std::all_of(o.rows.begin(), o.rows.end(), [](const ComparisonRow& r) {
+    return r.status == Status::skipped;
+  });
+  return o.rows.empty() ? "pass" : all_skipped ? "skipped" : "reported";
 }
 
 namespace {

@@ -36,7 +36,7 @@ std::string report_html(const std::vector<CaseReport>& cases, const ReportInfo& 
 void write_report(const std::vector<CaseReport>& cases, const ReportInfo& info, const std::string& out);
 
 std::string base64(const std::string& bytes);
-// "pass", "FAIL" or "reported": the case's status word.
+// "pass", "FAIL", "reported" or "skipped" (only bitwise goldens of another toolchain): the case's status word.
 std::string case_status(const CaseOutcome& o);
 
 } // namespace wetdem::verification

@@ -40,14 +40,15 @@ BitwiseMode bitwise_mode(const std::string& s) {
 constexpr int skip_exit_code = 77;
 
 std::string counts(const CaseOutcome& o) {
-  int pass = 0, fail = 0, reported = 0;
+  int pass = 0, fail = 0, reported = 0, skipped = 0;
   for (const auto& r : o.rows) {
     pass += r.status == Status::pass;
     fail += r.status == Status::fail;
     reported += r.status == Status::reported;
+    skipped += r.status == Status::skipped;
   }
   return std::to_string(pass) + " pass, " + std::to_string(fail) + " fail, " + std::to_string(reported) +
-         " reported";
+         " reported" + (skipped ? ", " + std::to_string(skipped) + " bitwise skipped" : std::string());
 }
 
 void print_failures(const CaseOutcome& o) {

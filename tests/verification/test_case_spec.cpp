@@ -125,3 +125,66 @@ TEST_CASE("case spec: the three labels, and nothing else", "[verification][spec]
 TEST_CASE("case spec: a missing file is an InputError naming it", "[verification][spec]") {
   CHECK_THROWS_WITH(parse_case_spec("/nonexistent/case/case.toml"), Contains("/nonexistent/case/case.toml"));
 }
+
+TEST_CASE("case spec: band columns, bitwise goldens, a paper value against a band, the ensemble size",
+          "[verification][case_spec]") {
+  const std::string head = R"toml(shows = "s"
+tier = "fast"
+label = "validation"
+seed = 1
+ensemble_members = 8
+run = [["{wetdem}"]]
+)toml";
+  const std::string band = R"toml(
+[[compare]]
+result = "r.csv"
+reference = "reference/ensemble/x/r.csv"
+key = "s"
+gate = true
+columns = [{ name = "saturation", k = 6, abs = 1e-4 }]
+[[compare]]
+result = "r.csv"
+reference = "reference/golden/x/r.csv"
+key = "s"
+gate = true
+bitwise = true
+columns = [{ name = "saturation", rel = 1e-10, abs = 1e-15 }]
+[[compare]]
+result = "vg.csv"
+reference = "reference/paper/t.csv"
+key = "psd"
+gate = false
+band = "reference/ensemble/x/vg.csv"
+band_k = 2
+columns = [{ name = "n", rel = 0, abs = 0.005 }]
+)toml";
+  const CaseSpec c = parse(head + band);
+  CHECK(c.ensemble_members == 8);
+  CHECK(c.ensemble_first_seed == 101);
+  CHECK(c.comparisons[0].columns[0].k == 6.0);
+  CHECK(c.comparisons[0].columns[0].rel == 0.0);
+  CHECK_FALSE(c.comparisons[0].bitwise);
+  CHECK(c.comparisons[1].bitwise);
+  CHECK(c.comparisons[2].band == "reference/ensemble/x/vg.csv");
+  CHECK(c.comparisons[2].band_k == 2.0);
+
+  auto with = [&](const std::string& columns) {
+    return head + "[[compare]]\nresult = \"r.csv\"\nreference = \"reference/ensemble/x/r.csv\"\nkey = \"s\"\n" +
+           "gate = true\ncolumns = [" + columns + "]\n";
+  };
+  CHECK_THROWS_WITH(parse(with("{ name = \"a\", k = 6, rel = 1e-3, abs = 0 }")), Contains("has no rel"));
+  CHECK_THROWS_WITH(parse(with("{ name = \"a\", k = 6, abs = 0 }, { name = \"b\", rel = 1e-3, abs = 0 }")),
+                    Contains("every column is a band column"));
+  CHECK_THROWS_WITH(parse(head.substr(0, head.find("ensemble_members")) + "ensemble_members = 2\nrun = [[\"x\"]]\n" +
+                          band),
+                    Contains("ensemble_members") && Contains("[3, 1000]"));
+  const std::string paper_without_k = head + R"toml([[compare]]
+result = "vg.csv"
+reference = "reference/paper/t.csv"
+key = "psd"
+gate = false
+band = "reference/ensemble/x/vg.csv"
+columns = [{ name = "n", rel = 0, abs = 0.005 }]
+)toml";
+  CHECK_THROWS_WITH(parse(paper_without_k), Contains("band_k"));
+}
