@@ -279,8 +279,8 @@ CaseSpec parse_case_spec_text(const std::string& text, const std::string& path, 
                      ": TOML syntax: " + std::string(e.description()));
   }
   const Reader r(path, root, "");
-  r.only({"shows", "notes", "tier", "label", "seed", "ensemble_members", "ensemble_first_seed", "run", "compare",
-          "figure"});
+  r.only({"shows", "notes", "tier", "label", "seed", "ensemble_members", "ensemble_first_seed", "ensemble_exclude",
+          "run", "compare", "figure"});
   CaseSpec c;
   c.name = name;
   c.path = path;
@@ -304,6 +304,14 @@ CaseSpec parse_case_spec_text(const std::string& text, const std::string& path, 
   if (const toml::node* f = r.get("ensemble_first_seed", false)) {
     if (!f->is_integer() || f->as_integer()->get() < 0) r.fail("ensemble_first_seed", f, "must be an integer >= 0");
     c.ensemble_first_seed = f->as_integer()->get();
+  }
+  if (const toml::node* x = r.get("ensemble_exclude", false)) {
+    const toml::array* a = x->as_array();
+    if (!a) r.fail("ensemble_exclude", x, "must be an array of seeds (integers)");
+    for (const toml::node& e : *a) {
+      if (!e.is_integer()) r.fail("ensemble_exclude", &e, "must be an array of seeds (integers)");
+      c.ensemble_exclude.push_back(e.as_integer()->get());
+    }
   }
   c.run = r.commands("run");
   for (const Reader& cmp : r.tables("compare", true))

@@ -81,10 +81,13 @@ struct CaseSpec {
   Label label = Label::verification;
   std::optional<std::int64_t> seed;
   // The seed ensemble behind the case's bands (`wetdem reference update --case NAME --ensemble`): seeds
-  // ensemble_first_seed ... ensemble_first_seed + ensemble_members - 1, each the whole case with every scene's
-  // seed replaced. 0 members: the case has no ensemble.
+  // ensemble_first_seed, +1, ... (ensemble_members of them, skipping ensemble_exclude), each the whole case
+  // with every scene's seed replaced. 0 members: the case has no ensemble.
   int ensemble_members = 0;
   std::int64_t ensemble_first_seed = 101;
+  // Seeds left out of the ensemble (the next ones are taken instead), each with its reason in case.toml: a
+  // preparation that does not finish is a finding, not a member (leaving it out censors the ensemble, said).
+  std::vector<std::int64_t> ensemble_exclude;
   // Each command is an argument vector; placeholders {wetdem} {out} {case} {root} are substituted.
   std::vector<std::vector<std::string>> run;
   std::vector<ComparisonSpec> comparisons;

@@ -24,8 +24,9 @@ std::vector<std::int64_t> ensemble_seeds(const CaseSpec& spec) {
     throw InputError(spec.path + ": case " + spec.name +
                      " has no seed ensemble (set ensemble_members = N, N >= 3, in its case.toml)");
   std::vector<std::int64_t> s;
-  for (int i = 0; i < spec.ensemble_members; ++i)
-    s.push_back(spec.ensemble_first_seed + i);
+  for (std::int64_t seed = spec.ensemble_first_seed; static_cast<int>(s.size()) < spec.ensemble_members; ++seed)
+    if (std::find(spec.ensemble_exclude.begin(), spec.ensemble_exclude.end(), seed) == spec.ensemble_exclude.end())
+      s.push_back(seed);
   return s;
 }
 

@@ -85,6 +85,8 @@ TEST_CASE("ensemble: the seeds of a case", "[verification][ensemble]") {
   c.ensemble_members = 3;
   c.ensemble_first_seed = 101;
   CHECK(ensemble_seeds(c) == std::vector<std::int64_t>{101, 102, 103});
+  c.ensemble_exclude = {102};
+  CHECK(ensemble_seeds(c) == std::vector<std::int64_t>{101, 103, 104});
 }
 
 TEST_CASE("compare: a band is |value - mean| <= max(k sd, abs), and says where the value lies",
