@@ -11,6 +11,7 @@ packages=(
   libboost-dev                                  # quad-precision references in tests (Boost.Multiprecision)
   gnuplot-nox                                   # report figures
   hdf5-tools                                    # h5diff: the cross-compiler test compares HDF5 outputs
+  pybind11-dev python3-dev python3-numpy python3-matplotlib  # the Python module (python/), its example plot
   clang libclang-rt-14-dev libomp-dev            # the scene fuzzer (libFuzzer, sanitizers)
 )
 
