@@ -115,6 +115,7 @@ inline constexpr std::array scene_keys{
 
   SceneKey{"fusion", "variant", KeyType::choice, Unit::none, required, "\"paper\"", any(), "capillary::parse_fusion_variant()", "fusion rule of Wang & Li (2015) section 2.3"},
   SceneKey{"fusion", "max_me", KeyType::number, Unit::none, required, "\"auto\"", at_least(1), "a number >= 1 or \"auto\"", "MaxMe, the fusion number that takes all the air; auto: from the packing"},
+  SceneKey{"fusion", "band_deg", KeyType::number, Unit::deg, 1, "", open_closed(0, 30), "0 < band_deg <= 30 degrees (variants smooth, hysteresis)", "band of a regularised fusion rule: smooth ramps a cap pair's weight over it, hysteresis fuses at +band, unfuses at -band"},
 
   SceneKey{"suction_test", "path", KeyType::choice, Unit::none, required, "\"drying\"", any(), "drying, wetting", "drying (increasing suctions) or wetting (decreasing)"},
   SceneKey{"suction_test", "skeleton", KeyType::choice, Unit::none, required, "\"fixed\"", any(), "fixed, relaxed", "frozen spheres, or a mechanical relaxation at every suction ([contact])"},

@@ -144,17 +144,18 @@ void read_bridges(SectionReader r, BridgesSpec& b, const std::string& scene_file
   r.finish();
 }
 
-// [fusion] band_deg: only for a rule that takes a band (fusion_rules()), 0 < band_deg <= 30.
+// [fusion] band_deg (declared in keys.hpp): only for a rule that takes a band (fusion_rules()).
+static_assert(key("fusion", "band_deg").fallback == capillary::default_fusion_band_deg,
+              "the declared default band is the model's");
 void read_fusion_band(SectionReader& r, FusionSpec& f) {
-  const auto deg = r.optional_number("band_deg");
+  const auto deg = r.optional_number(key("fusion", "band_deg"));
   if (!deg) return;
   std::string with_band;
   for (const capillary::FusionRule& rule : capillary::fusion_rules())
     if (rule.uses_band()) with_band += (with_band.empty() ? "" : ", ") + std::string(rule.name);
   r.require(capillary::fusion_rule(f.variant).uses_band(), "band_deg",
             "only with a variant that takes a band (" + with_band + ")");
-  r.require(std::isfinite(*deg) && *deg > 0.0 && *deg <= 30.0, "band_deg", "0 < band_deg <= 30 degrees");
-  f.band = *deg * std::numbers::pi / 180.0;
+  f.band = to_si(Unit::deg, *deg); // x * pi / 180, as before
 }
 
 void read_fusion(SectionReader r, FusionSpec& f) {
