@@ -210,12 +210,15 @@ ComparisonSpec read_comparison(const Reader& r) {
   c.band = r.string("band", false);
   if (!c.band.empty()) check_relative_path(r, "band", c.band);
   c.band_k = r.non_negative("band_k", !c.band.empty());
-  if (c.band.empty() && c.band_k > 0.0) r.fail("band_k", r.get("band_k", false), "needs band = \"<ensemble file>\"");
+  if (c.band.empty() && c.band_k > 0.0)
+    r.fail("band_k", r.get("band_k", false), "needs band = \"<ensemble file>\"");
   if (!c.band.empty() && c.band_k == 0.0) r.fail("band_k", r.get("band_k", false), "must be > 0");
   for (const Reader& col : r.tables("columns", true))
     c.columns.push_back(read_column(col));
-  const bool any_k = std::any_of(c.columns.begin(), c.columns.end(), [](const ColumnSpec& x) { return x.k > 0; });
-  const bool all_k = std::all_of(c.columns.begin(), c.columns.end(), [](const ColumnSpec& x) { return x.k > 0; });
+  const bool any_k =
+      std::any_of(c.columns.begin(), c.columns.end(), [](const ColumnSpec& x) { return x.k > 0; });
+  const bool all_k =
+      std::all_of(c.columns.begin(), c.columns.end(), [](const ColumnSpec& x) { return x.k > 0; });
   if (any_k && !all_k)
     r.fail("columns", r.get("columns", false), "either every column is a band column (k) or none is");
   if (any_k && c.bitwise) r.fail("bitwise", r.get("bitwise", false), "a band comparison is never bitwise");
@@ -279,8 +282,8 @@ CaseSpec parse_case_spec_text(const std::string& text, const std::string& path, 
                      ": TOML syntax: " + std::string(e.description()));
   }
   const Reader r(path, root, "");
-  r.only({"shows", "notes", "tier", "label", "seed", "ensemble_members", "ensemble_first_seed", "ensemble_exclude",
-          "timeout_s", "run", "compare", "figure"});
+  r.only({"shows", "notes", "tier", "label", "seed", "ensemble_members", "ensemble_first_seed",
+          "ensemble_exclude", "timeout_s", "run", "compare", "figure"});
   CaseSpec c;
   c.name = name;
   c.path = path;
@@ -307,7 +310,8 @@ CaseSpec parse_case_spec_text(const std::string& text, const std::string& path, 
     c.ensemble_members = static_cast<int>(m->as_integer()->get());
   }
   if (const toml::node* f = r.get("ensemble_first_seed", false)) {
-    if (!f->is_integer() || f->as_integer()->get() < 0) r.fail("ensemble_first_seed", f, "must be an integer >= 0");
+    if (!f->is_integer() || f->as_integer()->get() < 0)
+      r.fail("ensemble_first_seed", f, "must be an integer >= 0");
     c.ensemble_first_seed = f->as_integer()->get();
   }
   if (const toml::node* x = r.get("ensemble_exclude", false)) {

@@ -126,7 +126,8 @@ TEST_CASE("the cosine form of the cap test agrees with the exact acos form", "[c
   for (int trial = 0; trial < 300; ++trial) {
     BridgeEnds b;
     for (int k = 0; k < 8; ++k) {
-      // Named draws in GCC's order (last argument first): argument evaluation order is unspecified (issue #21).
+      // Named draws in GCC's order (last argument first): argument evaluation order is unspecified (issue
+      // #21).
       const double a1 = a(rng), z = u(rng), y = u(rng), x = u(rng);
       b.push_back(0, k + 1, Eigen::Vector3d(x, y, z).normalized(), a1, 0.1);
     }

@@ -162,7 +162,8 @@ TEST_CASE("a fusion counter rebuilds its incidence when the bridges change", "[c
     while (b.size() < 300) {
       const int i = pick(rng), j = pick(rng);
       if (i == j) continue;
-      // Named draws in GCC's order (last argument first): argument evaluation order is unspecified (issue #21).
+      // Named draws in GCC's order (last argument first): argument evaluation order is unspecified (issue
+      // #21).
       const double a2 = a(rng), a1 = a(rng), z = u(rng), y = u(rng), x = u(rng);
       b.push_back(i, j, Eigen::Vector3d(x, y, z).normalized(), a1, a2);
     }

@@ -28,7 +28,8 @@ inline GasRun run_frictionless_gas(const PeriodicCell& cell, int steps) {
     for (int b = 0; b < 4; ++b)
       for (int c = 0; c < 4; ++c) {
         pk.particles.add(2.5e-3 * Vec3(a + 0.5, b + 0.5, c + 0.5), 8e-4 + 3e-4 * u(rng));
-        // Named draws in GCC's order (last argument first): argument evaluation order is unspecified (issue #21).
+        // Named draws in GCC's order (last argument first): argument evaluation order is unspecified (issue
+        // #21).
         const double vz = u(rng) - 0.5, vy = u(rng) - 0.5, vx = u(rng) - 0.5;
         pk.particles.velocity.back() = Vec3(vx, vy, vz);
       }
