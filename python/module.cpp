@@ -1,10 +1,12 @@
 // The compiled part of the Python module `wetdem` (python/wetdem/__init__.py is its front): the closed forms,
 // the bridge laws, scenes, the suction test, the SWCC fits and a reader of the HDF5 files wetdem writes.
 // SI units throughout (m, Pa, N/m, rad, m^3, N), as in the library. Errors: wetdem's InputError becomes
-// ValueError, CheckFailure RuntimeError, with the library's message (which names the value and what is allowed).
+// ValueError, CheckFailure RuntimeError, with the library's message (which names the value and what is
+// allowed).
 #include "bridge/law.hpp"
 #include "build_info.hpp"
 #include "closedform/lattice_state.hpp"
+#include "core/compiler.hpp"
 #include "core/errors.hpp"
 #include "core/version.hpp"
 #include "hydraulics/swcc_fit.hpp"
@@ -12,16 +14,14 @@
 #include "scene/parse.hpp"
 #include "scene/scene_runner.hpp"
 
+#include <cmath>
+#include <hdf5.h>
+#include <iostream>
+#include <memory>
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
-
-#include <hdf5.h>
-
-#include <cmath>
-#include <iostream>
-#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,19 +32,6 @@ namespace {
 
 using Doubles = py::array_t<double, py::array::c_style | py::array::forcecast>;
 
-std::string compiler_text() {
-#if defined(__clang__)
-  std::string v = "clang " __clang_version__; // ends in a blank
-  while (!v.empty() && v.back() == ' ')
-    v.pop_back();
-  return v;
-#elif defined(__GNUC__)
-  return "gcc " __VERSION__;
-#else
-  return "unknown compiler";
-#endif
-}
-
 closedform::Packing packing_from_name(const std::string& name) {
   // the scene's names and the closed form's (closedform::parse_packing): one vocabulary
   if (name == "simple_cubic" || name == "cubic") return closedform::Packing::simple_cubic;
@@ -53,8 +40,8 @@ closedform::Packing packing_from_name(const std::string& name) {
 }
 
 // Wang & Li (2015) eqs. (11)-(15) at every suction of `suction` (Pa): arrays of the same shape.
-py::dict closed_form(const std::string& packing, double diameter, const Doubles& suction, double surface_tension,
-                     const std::string& constants) {
+py::dict closed_form(const std::string& packing, double diameter, const Doubles& suction,
+                     double surface_tension, const std::string& constants) {
   const auto p = packing_from_name(packing);
   const auto c = closedform::parse_constants(constants);
   const auto n = static_cast<std::size_t>(suction.size());
@@ -100,8 +87,12 @@ public:
         throw InputError("bridge arrays differ in size (broadcast them to one shape)");
     std::vector<bridge::BridgeQuery> q(n);
     for (std::size_t i = 0; i < n; ++i)
-      q[i] = {r1.data()[i],      r2.data()[i],           gap.data()[i],
-              suction.data()[i], contact_angle.data()[i], surface_tension.data()[i]};
+      q[i] = {r1.data()[i],
+              r2.data()[i],
+              gap.data()[i],
+              suction.data()[i],
+              contact_angle.data()[i],
+              surface_tension.data()[i]};
     std::vector<bridge::BridgeState> out(n);
     {
       py::gil_scoped_release release;
@@ -130,7 +121,8 @@ public:
     return d;
   }
 
-  double rupture_gap(double r1, double r2, double suction, double contact_angle, double surface_tension) const {
+  double rupture_gap(double r1, double r2, double suction, double contact_angle,
+                     double surface_tension) const {
     return law_->rupture_gap(r1, r2, suction, contact_angle, surface_tension);
   }
 
@@ -165,7 +157,8 @@ py::dict records_dict(const std::vector<capillary::SuctionRecord>& records) {
   for (py::ssize_t i = 0; i < n; ++i)
     for (int a = 0; a < 3; ++a)
       for (int b = 0; b < 3; ++b)
-        stress.mutable_data()[i * 9 + a * 3 + b] = records[static_cast<std::size_t>(i)].capillary_stress(a, b);
+        stress.mutable_data()[i * 9 + a * 3 + b] =
+            records[static_cast<std::size_t>(i)].capillary_stress(a, b);
   d["capillary_stress_Pa"] = stress;
   return d;
 }
@@ -234,7 +227,8 @@ Doubles fit_water(const std::string& model, const py::dict& p, const Doubles& su
     if (m == RetentionModel::van_genuchten) {
       const double n = get("n");
       const double mm = p.contains("m") ? get("m") : 1.0 - 1.0 / n;
-      w = get("residual") + (get("saturated") - get("residual")) * vg_effective_saturation(s, get("alpha"), n, mm);
+      w = get("residual") +
+          (get("saturated") - get("residual")) * vg_effective_saturation(s, get("alpha"), n, mm);
     } else if (m == RetentionModel::brooks_corey) {
       w = get("residual") +
           (get("saturated") - get("residual")) * bc_effective_saturation(s, get("air_entry"), get("lambda"));
@@ -386,7 +380,7 @@ PYBIND11_MODULE(_wetdem, m) {
   py::register_exception<CheckFailure>(m, "CheckFailure", PyExc_RuntimeError);
   m.attr("__version__") = version_string;
   m.attr("build_commit") = build_commit;
-  m.attr("compiler") = compiler_text();
+  m.attr("compiler") = wetdem::compiler_text();
 
   m.def("closed_form", &closed_form, py::arg("packing"), py::arg("diameter"), py::arg("suction"),
         py::arg("surface_tension"), py::arg("constants"),
@@ -407,8 +401,10 @@ PYBIND11_MODULE(_wetdem, m) {
       .def_readonly("file", &scene::Scene::file)
       .def_readonly("text", &scene::Scene::text)
       .def_readonly("seed", &scene::Scene::seed)
-      .def("__repr__", [](const scene::Scene& s) { return "<wetdem.Scene '" + s.name + "' from " + s.file + ">"; });
-  m.def("load_scene", [](const std::string& f) { return scene::load_scene(f); }, py::arg("file"));
+      .def("__repr__",
+           [](const scene::Scene& s) { return "<wetdem.Scene '" + s.name + "' from " + s.file + ">"; });
+  m.def(
+      "load_scene", [](const std::string& f) { return scene::load_scene(f); }, py::arg("file"));
   m.def("parse_scene", &scene::parse_scene, py::arg("text"), py::arg("file_name"));
   m.def("run_scene", &run_scene, py::arg("scene"), py::arg("out_dir"), py::arg("vtk") = false,
         py::arg("quiet") = true);
