@@ -1,5 +1,6 @@
 #include "case_spec.hpp"
 
+#include "core/enum_names.hpp"
 #include "core/errors.hpp"
 #include "csv.hpp"
 
@@ -12,26 +13,27 @@
 
 namespace wetdem::verification {
 
+namespace {
+constexpr EnumNames<Tier, 3> tier_names{
+    "tier", {{{Tier::fast, "fast"}, {Tier::full, "full"}, {Tier::study, "study"}}}};
+constexpr EnumNames<Label, 3> label_names{"label",
+                                          {{{Label::verification, "verification"},
+                                            {Label::validation, "validation"},
+                                            {Label::comparison, "comparison"}}}};
+template <class Enum, std::size_t N> std::set<std::string> name_set(const EnumNames<Enum, N>& names) {
+  const auto v = names.names();
+  return {v.begin(), v.end()};
+}
+} // namespace
+
 std::string to_string(Tier t) {
-  return t == Tier::fast ? "fast" : t == Tier::full ? "full" : "study";
+  return std::string(tier_names.name(t));
 }
 std::string to_string(Label l) {
-  switch (l) {
-  case Label::verification:
-    return "verification";
-  case Label::validation:
-    return "validation";
-  case Label::comparison:
-    return "comparison";
-  }
-  return "verification";
+  return std::string(label_names.name(l));
 }
-
 Tier parse_tier(const std::string& name) {
-  if (name == "fast") return Tier::fast;
-  if (name == "full") return Tier::full;
-  if (name == "study") return Tier::study;
-  throw InputError("tier = '" + name + "': allowed fast, full, study");
+  return tier_names.parse(name);
 }
 
 namespace {
@@ -290,11 +292,8 @@ CaseSpec parse_case_spec_text(const std::string& text, const std::string& path, 
   c.dir = std::filesystem::path(path).parent_path().string();
   c.shows = r.string("shows", true);
   c.notes = r.string("notes", false);
-  c.tier = parse_tier(r.choice("tier", {"fast", "full", "study"}, true));
-  const std::string label = r.choice("label", {"verification", "validation", "comparison"}, true);
-  c.label = label == "verification" ? Label::verification
-            : label == "validation" ? Label::validation
-                                    : Label::comparison;
+  c.tier = tier_names.parse(r.choice("tier", name_set(tier_names), true));
+  c.label = label_names.parse(r.choice("label", name_set(label_names), true));
   if (const toml::node* s = r.get("seed", false)) {
     if (!s->is_integer()) r.fail("seed", s, "must be an integer");
     c.seed = s->as_integer()->get();

@@ -1,29 +1,22 @@
 #include "compare.hpp"
 
 #include "core/errors.hpp"
+#include "core/number_text.hpp"
 #include "toolchain.hpp"
 
-#include <filesystem>
-
 #include <algorithm>
-#include <cstdio>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
 #include <optional>
 
 namespace wetdem::verification {
 
 std::string to_string(Status s) {
-  switch (s) {
-  case Status::pass:
-    return "pass";
-  case Status::fail:
-    return "fail";
-  case Status::reported:
-    return "reported";
-  case Status::skipped:
-    return "skipped";
-  }
-  return "?";
+  return std::string(status_names.name(s));
+}
+Status parse_status(std::string_view name) {
+  return status_names.parse(name);
 }
 
 double tolerance(const ColumnSpec& c, double reference) {
@@ -52,12 +45,6 @@ std::optional<std::size_t> find_row(const CsvTable& result, std::size_t rkey, co
     if (keys_match(result.rows[i][rkey], as_number(result, i, rkey), key_text, key, rel)) return i;
   return std::nullopt;
 }
-std::string short_number(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
-
 bool is_ensemble(const Reference& r) {
   return r.provenance.kind == ReferenceKind::ensemble;
 }
@@ -74,8 +61,9 @@ int members_of(const Reference& r) {
 struct BandCell {
   double mean, sd;
 };
-std::optional<BandCell> band_cell(const Reference& band, const std::string& key_column, const std::string& key_text,
-                                  std::optional<double> key, double key_tolerance, const std::string& column) {
+std::optional<BandCell> band_cell(const Reference& band, const std::string& key_column,
+                                  const std::string& key_text, std::optional<double> key,
+                                  double key_tolerance, const std::string& column) {
   const CsvTable& t = band.table;
   const std::size_t kc = t.column(key_column);
   const auto row = find_row(t, kc, key_text, key, key_tolerance);
@@ -107,12 +95,15 @@ LoadedReference load_reference(const std::string& root, const ComparisonSpec& c)
     t.column(col.reference_name + "_sd");
   }
   if (banded) members_of(l.reference);
-  if (c.bitwise && (l.reference.provenance.field("toolchain").empty() || l.reference.provenance.field("build").empty()))
-    throw InputError(c.reference + ": a bitwise comparison needs the '# toolchain:' and '# build:' lines of the "
+  if (c.bitwise &&
+      (l.reference.provenance.field("toolchain").empty() || l.reference.provenance.field("build").empty()))
+    throw InputError(c.reference +
+                     ": a bitwise comparison needs the '# toolchain:' and '# build:' lines of the "
                      "run that recorded it");
   if (!c.band.empty()) {
     l.band = read_reference((fs::path(root) / c.band).string());
-    if (!is_ensemble(*l.band)) throw InputError(c.band + ": band = must name a seed ensemble (kind: ensemble)");
+    if (!is_ensemble(*l.band))
+      throw InputError(c.band + ": band = must name a seed ensemble (kind: ensemble)");
     members_of(*l.band);
     l.band->table.column(c.key);
     for (const auto& col : c.columns)
@@ -142,12 +133,14 @@ std::optional<ComparisonRow> bitwise_skip(const std::string& case_name, const Co
 
 std::string band_position(double value, double mean, double sd, double half_width, int members, double k) {
   const bool inside = std::abs(value - mean) <= half_width;
-  std::string s = std::string(inside ? "inside" : "outside") + " the " + std::to_string(members) + "-seed band [" +
-                  short_number(mean - half_width) + ", " + short_number(mean + half_width) + "] (mean " +
-                  short_number(mean) + ", sd " + short_number(sd) + ", ";
-  s += k * sd >= half_width ? short_number(k) + " sd" : "abs floor";
-  s += ", width " + short_number(2.0 * half_width);
-  if (sd > 0.0) s += "; at " + std::string(value >= mean ? "+" : "") + short_number((value - mean) / sd) + " sd";
+  std::string s = std::string(inside ? "inside" : "outside") + " the " + std::to_string(members) +
+                  "-seed band [" + number_text(mean - half_width, 4) + ", " +
+                  number_text(mean + half_width, 4) + "] (mean " + number_text(mean, 4) + ", sd " +
+                  number_text(sd, 4) + ", ";
+  s += k * sd >= half_width ? number_text(k, 4) + " sd" : "abs floor";
+  s += ", width " + number_text(2.0 * half_width, 4);
+  if (sd > 0.0)
+    s += "; at " + std::string(value >= mean ? "+" : "") + number_text((value - mean) / sd, 4) + " sd";
   return s + ")";
 }
 
@@ -162,7 +155,8 @@ std::vector<ComparisonRow> compare_tables(const std::string& case_name, const Co
   std::vector<std::pair<std::size_t, std::size_t>> cols; // (result, reference) column indices
   std::vector<std::size_t> sd_cols;                      // ensemble: the <name>_sd columns
   for (const ColumnSpec& c : spec.columns) {
-    cols.emplace_back(result.column(c.name), ref.column(ensemble ? c.reference_name + "_mean" : c.reference_name));
+    cols.emplace_back(result.column(c.name),
+                      ref.column(ensemble ? c.reference_name + "_mean" : c.reference_name));
     if (ensemble) sd_cols.push_back(ref.column(c.reference_name + "_sd"));
   }
 
@@ -205,11 +199,12 @@ std::vector<ComparisonRow> compare_tables(const std::string& case_name, const Co
         if (!v) row.note = "result cell '" + result.rows[*match][cols[c].first] + "' is not a number";
         row.status = spec.gate ? (row.within ? Status::pass : Status::fail) : Status::reported;
         if (!v) row.status = Status::fail;
-        if (v && ensemble) row.note = band_position(row.value, row.reference, sd, row.tolerance, members, col.k);
+        if (v && ensemble)
+          row.note = band_position(row.value, row.reference, sd, row.tolerance, members, col.k);
         if (v && band) { // the reference (a paper value) against our seed band at this size
-          const auto cell = band_cell(*band, spec.key, result.rows[*match][rkey], as_number(result, *match, rkey),
-                                      spec.key_tolerance, col.name);
-          row.note = "reference " + short_number(row.reference) + ": " +
+          const auto cell = band_cell(*band, spec.key, result.rows[*match][rkey],
+                                      as_number(result, *match, rkey), spec.key_tolerance, col.name);
+          row.note = "reference " + number_text(row.reference, 4) + ": " +
                      (cell ? band_position(row.reference, cell->mean, cell->sd, spec.band_k * cell->sd,
                                            members_of(*band), spec.band_k)
                            : "no row of " + spec.band + " for this key");

@@ -3,17 +3,26 @@
 // checked as |value - ref| <= max(rel |ref|, abs); against a seed ensemble (reference kind ensemble) as
 // |value - mean| <= max(k sd, abs), the band of docs/reproducibility.md. One row per compared quantity.
 #include "case_spec.hpp"
+#include "core/enum_names.hpp"
 #include "csv.hpp"
 #include "reference.hpp"
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace wetdem::verification {
 
 enum class Status { pass, fail, reported, skipped };
+inline constexpr EnumNames<Status, 4> status_names{"status",
+                                                   {{{Status::pass, "pass"},
+                                                     {Status::fail, "fail"},
+                                                     {Status::reported, "reported"},
+                                                     {Status::skipped, "skipped"}}}};
 std::string to_string(Status s);
+Status
+parse_status(std::string_view name); // InputError "status 'x': allowed are pass, fail, reported, skipped"
 
 struct ComparisonRow {
   std::string case_name;

@@ -1,6 +1,7 @@
 #include "golden.hpp"
 
 #include "core/errors.hpp"
+#include "core/number_text.hpp"
 #include "io/atomic_file.hpp"
 #include "process.hpp"
 #include "reference.hpp"
@@ -18,12 +19,6 @@ namespace wetdem::verification {
 namespace fs = std::filesystem;
 
 namespace {
-std::string sci(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
-
 // Data rows and column names only: the provenance lines (dates) do not count as a change.
 bool same_data(const CsvTable& a, const CsvTable& b) {
   return a.columns == b.columns && a.rows == b.rows;
@@ -78,7 +73,8 @@ std::string diff_summary(const std::optional<CsvTable>& old_table, const CsvTabl
       }
     }
     if (!at.empty())
-      s += "; " + c + ": max |change| " + sci(worst) + " (rel " + sci(worst_rel) + ") at " + at;
+      s += "; " + c + ": max |change| " + number_text(worst, 3) + " (rel " + number_text(worst_rel, 3) +
+           ") at " + at;
   }
   return s;
 }

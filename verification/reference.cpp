@@ -1,5 +1,6 @@
 #include "reference.hpp"
 
+#include "core/enum_names.hpp"
 #include "core/errors.hpp"
 
 #include <cctype>
@@ -8,29 +9,22 @@
 
 namespace wetdem::verification {
 
+namespace {
+constexpr EnumNames<ReferenceKind, 5> reference_kind_names{"kind",
+                                                           {{{ReferenceKind::paper, "paper"},
+                                                             {ReferenceKind::closed_form, "closed-form"},
+                                                             {ReferenceKind::data, "data"},
+                                                             {ReferenceKind::golden, "golden"},
+                                                             {ReferenceKind::ensemble, "ensemble"}}}};
+} // namespace
+
 ReferenceKind parse_reference_kind(const std::string& name, const std::string& where) {
-  if (name == "paper") return ReferenceKind::paper;
-  if (name == "closed-form") return ReferenceKind::closed_form;
-  if (name == "data") return ReferenceKind::data;
-  if (name == "golden") return ReferenceKind::golden;
-  if (name == "ensemble") return ReferenceKind::ensemble;
-  throw InputError(where + ": kind = '" + name + "': allowed paper, closed-form, data, golden, ensemble");
+  if (const auto k = reference_kind_names.find(name)) return *k;
+  throw InputError(where + ": kind = '" + name + "': allowed " + reference_kind_names.allowed());
 }
 
 std::string to_string(ReferenceKind k) {
-  switch (k) {
-  case ReferenceKind::paper:
-    return "paper";
-  case ReferenceKind::closed_form:
-    return "closed-form";
-  case ReferenceKind::data:
-    return "data";
-  case ReferenceKind::golden:
-    return "golden";
-  case ReferenceKind::ensemble:
-    return "ensemble";
-  }
-  return "?";
+  return std::string(reference_kind_names.name(k));
 }
 
 bool is_regenerable(ReferenceKind k) {
@@ -95,7 +89,8 @@ Provenance parse_provenance(const CsvTable& table) {
     slot = slot.empty() ? value : slot + " " + value; // repeated keys continue the value
   }
   if (p.field("kind").empty())
-    throw InputError(table.path + ": provenance: no '# kind: ...' line (paper, closed-form, data, golden or ensemble)");
+    throw InputError(table.path +
+                     ": provenance: no '# kind: ...' line (paper, closed-form, data, golden or ensemble)");
   p.kind = parse_reference_kind(p.field("kind"), table.path + ": provenance");
   if (p.field("source").empty()) throw InputError(table.path + ": provenance: no '# source: ...' line");
   for (const std::string& key : required_fields(p.kind))

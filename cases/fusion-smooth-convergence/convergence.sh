@@ -3,9 +3,11 @@
 # CSV row per band with the largest and the mean |dSr| and |d sigma_s| (Pa) over the suction steps and the mean
 # |dMe| (OUT.csv); and the observed orders log2(e(2b) / e(b)) of the mean errors against the next wider band,
 # one row per band where both errors are nonzero (OUT-orders.csv, beside it). Columns found by name ('#' lines
-# skipped); exits 1 when a run does not share the paper run's suction steps (relative 1e-12).
+# skipped); exits 1 when a run does not share the paper run's suction steps (relative 1e-12; the pairing is
+# ../scripts/paired_curves.awk).
 # Usage: convergence.sh OUT.csv PAPER.csv BAND_DEG=SMOOTH.csv ... (bands from the widest, each half the last)
 set -eu
+here=$(dirname "$0")
 out=$1
 paper=$2
 shift 2
@@ -17,26 +19,14 @@ prev_sr="" prev_ss=""
 for arg in "$@"; do
   band=${arg%%=*}
   file=${arg#*=}
-  row=$(awk -F, -v band="$band" -v psr="$prev_sr" -v pss="$prev_ss" '
-    function col(want,   i) { for (i = 1; i <= NF; i++) if ($i == want) return i; return 0 }
-    function abs(x) { return x < 0 ? -x : x }
+  row=$(awk -F, -v base_name="the paper run" -v band="$band" -v psr="$prev_sr" -v pss="$prev_ss" \
+    "$(cat "$here/../scripts/paired_curves.awk")"'
     function order(wide, e) { return (wide != "" && wide > 0 && e > 0) ? sprintf("%.6g", log(wide / e) / log(2)) : "" }
-    FNR == 1 { file++; header = 1; row = 0 }
-    /^#/ { next }
-    header { header = 0; cs = col("suction_Pa"); cr = col("saturation"); ct = col("suction_stress_Pa")
-      cm = col("mean_fusion_number")
-      if (!cs || !cr || !ct || !cm) { print FILENAME ": a column is missing" > "/dev/stderr"; bad = 1; exit 1 }
-      next }
-    file == 1 { row++; s[row] = $cs; r[row] = $cr; t[row] = $ct; m[row] = $cm; nb = row; next }
-    { row++
-      if (row > nb || abs($cs - s[row]) > 1e-12 * s[row]) {
-        print FILENAME ": suction steps differ from the paper run at row " row > "/dev/stderr"; bad = 1; exit 1 }
+    function paired(row,   d) {
       d = abs($cr - r[row]); if (d > dr) dr = d; sumr += d
       d = abs($ct - t[row]); if (d > dt) dt = d; sumt += d
-      summ += abs($cm - m[row]); nr = row }
-    END { if (bad) exit 1
-      if (nr != nb) { print "row count differs from the paper run" > "/dev/stderr"; exit 1 }
-      mr = sumr / nr; mt = sumt / nr
+      summ += abs($cm - m[row]) }
+    END { mr = sumr / nr; mt = sumt / nr
       printf "%s,%.17g,%.17g,%.17g,%.17g,%.17g|%s,%s,%s|%.17g|%.17g\n", band, dr + 0, mr, dt + 0, mt, summ / nr,
         band, order(psr, mr), order(pss, mt), mr, mt }
   ' "$paper" "$file")

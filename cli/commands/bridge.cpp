@@ -4,6 +4,7 @@
 #include "commands/registry.hpp"
 #include "commands/vocabulary.hpp"
 #include "core/errors.hpp"
+#include "core/number_text.hpp"
 #include "core/units.hpp"
 
 #include <algorithm>
@@ -15,12 +16,6 @@
 namespace wetdem::cli {
 
 namespace {
-std::string g6(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 struct BridgeOptions {
   bridge::BridgeQuery query{0.0, 0.0, 0.0, 0.0, 0.0, units::water_surface_tension};
   std::string law = "young-laplace";
@@ -40,8 +35,9 @@ void check_query(const bridge::BridgeQuery& q) {
   require_positive("--surface-tension", q.surface_tension);
   const double s = std::max(q.r1, q.r2) * q.suction / q.surface_tension;
   require_input(s <= max_dimensionless_suction, "--suction", q.suction,
-                "gives r Su / gamma = " + g6(s) + " on the larger sphere; the bridge laws hold up to " +
-                    g6(max_dimensionless_suction));
+                "gives r Su / gamma = " + number_text(s) +
+                    " on the larger sphere; the bridge laws hold up to " +
+                    number_text(max_dimensionless_suction));
 }
 
 int run_bridge(const BridgeOptions& o) {
@@ -51,8 +47,8 @@ int run_bridge(const BridgeOptions& o) {
   const auto law = bridge::make_bridge_law(o.law, opt);
   const bridge::BridgeState st = law->evaluate(o.query);
   if (st.exists && !(std::isfinite(st.volume) && st.volume >= 0.0 && std::isfinite(st.force)))
-    throw InputError("bridge law " + o.law + " gives volume " + g6(st.volume) + " m^3, force " +
-                     g6(st.force) + " N here: outside the range where it holds");
+    throw InputError("bridge law " + o.law + " gives volume " + number_text(st.volume) + " m^3, force " +
+                     number_text(st.force) + " N here: outside the range where it holds");
   const nlohmann::ordered_json out = {{"law", std::string(law->name())},
                                       {"exists", st.exists},
                                       {"volume", st.volume},
@@ -66,23 +62,23 @@ int run_bridge(const BridgeOptions& o) {
 }
 
 void add_bridge_command(CLI::App& app, Action& action) {
-  auto o = std::make_shared<BridgeOptions>();
-  CLI::App* sub =
-      app.add_subcommand("bridge", "Volume, force, filling angles and rupture gap of one liquid bridge "
-                                   "between two spheres at a given suction");
+  auto [sub, o] =
+      add_command<BridgeOptions>(app, action, run_bridge, "bridge",
+                                 "Volume, force, filling angles and rupture gap of one liquid bridge "
+                                 "between two spheres at a given suction");
   add_quantity(sub, "r1", o->query.r1, "Radius of sphere 1 (> 0)", "m", "mm", mm_to_m, true);
   add_quantity(sub, "r2", o->query.r2, "Radius of sphere 2 (> 0)", "m", "mm", mm_to_m, true);
   add_quantity(sub, "gap", o->query.gap, "Surface gap (>= 0)", "m", "mm", mm_to_m, true);
-  add_quantity(sub, "suction", o->query.suction, "Matric suction ua - uw (>= 0)", "Pa", "kPa", kpa_to_pa, true);
-  add_quantity(sub, "contact-angle", o->query.contact_angle, "Contact angle (>= 0, below a right angle)", "rad", "deg",
-               deg_to_rad, false, true);
+  add_quantity(sub, "suction", o->query.suction, "Matric suction ua - uw (>= 0)", "Pa", "kPa", kpa_to_pa,
+               true);
+  add_quantity(sub, "contact-angle", o->query.contact_angle, "Contact angle (>= 0, below a right angle)",
+               "rad", "deg", deg_to_rad, false, true);
   sub->add_option("--surface-tension", o->query.surface_tension, "Surface tension, N/m (> 0)")
       ->capture_default_str();
   sub->add_option("--law", o->law, "Bridge law: young-laplace, table, toroidal, willett, rabinovich, mikami")
       ->capture_default_str();
   sub->add_option("--table", o->table, "HDF5 table for --law table (written by `wetdem bridge-table`)");
   sub->add_flag("--json", o->json, "Print one JSON object (SI units)");
-  sub->callback([&action, o] { action = [o] { return run_bridge(*o); }; });
 }
 
 const Registrar registrar{"bridge", add_bridge_command};

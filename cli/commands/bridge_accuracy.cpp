@@ -72,16 +72,15 @@ int run_bridge_accuracy(const BridgeAccuracyOptions& o) {
 }
 
 void add_bridge_accuracy_command(CLI::App& app, Action& action) {
-  auto o = std::make_shared<BridgeAccuracyOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "bridge-accuracy", "Error of each bridge law against young-laplace over the pendular domain (CSV)");
+  auto [sub, o] = add_command<BridgeAccuracyOptions>(
+      app, action, run_bridge_accuracy, "bridge-accuracy",
+      "Error of each bridge law against young-laplace over the pendular domain (CSV)");
   sub->add_option("--out", o->out, "Output CSV file")->required();
   sub->add_option("--laws", o->laws, "Laws to measure")->capture_default_str();
   sub->add_option("--plot", o->plot, "Also write a gnuplot script (run: gnuplot FILE; makes FILE.png)");
   sub->add_option("--volume-law", o->volume_law,
                   "Volume law of the regression laws under suction control: toroidal or young-laplace")
       ->capture_default_str();
-  sub->callback([&action, o] { action = [o] { return run_bridge_accuracy(*o); }; });
 }
 
 const Registrar registrar{"bridge-accuracy", add_bridge_accuracy_command};

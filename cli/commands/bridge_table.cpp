@@ -38,9 +38,9 @@ int run_bridge_table(const BridgeTableOptions& o) {
 }
 
 void add_bridge_table_command(CLI::App& app, Action& action) {
-  auto o = std::make_shared<BridgeTableOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "bridge-table", "Generate the HDF5 table of the `table` bridge law from the exact Young-Laplace law");
+  auto [sub, o] = add_command<BridgeTableOptions>(
+      app, action, run_bridge_table, "bridge-table",
+      "Generate the HDF5 table of the `table` bridge law from the exact Young-Laplace law");
   sub->add_option("--out", o->out, "Output HDF5 file")->required();
   sub->add_option("--ratio-max", o->grid.ratio_max, "Largest radius ratio r_large / r_small (> 1)")
       ->capture_default_str();
@@ -60,7 +60,6 @@ void add_bridge_table_command(CLI::App& app, Action& action) {
   sub->add_option("--quadrature-tolerance", o->generator.quadrature_tolerance,
                   "Young-Laplace quadrature tolerance of the generator")
       ->capture_default_str();
-  sub->callback([&action, o] { action = [o] { return run_bridge_table(*o); }; });
 }
 
 const Registrar registrar{"bridge-table", add_bridge_table_command};

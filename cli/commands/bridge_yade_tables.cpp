@@ -22,8 +22,8 @@ int run_yade_tables(const YadeTablesOptions& o) {
 }
 
 void add_yade_tables_command(CLI::App& app, Action& action) {
-  auto o = std::make_shared<YadeTablesOptions>();
-  CLI::App* sub = app.add_subcommand("bridge-yade-tables",
+  auto [sub, o] =
+      add_command<YadeTablesOptions>(app, action, run_yade_tables, "bridge-yade-tables",
                                      "Write young-laplace bridges as Yade capillary-law tables M(r=...)");
   sub->add_option("--dir", o->dir, "Existing output directory")->required()->check(CLI::ExistingDirectory);
   sub->add_option("--ratios", o->grid.ratios, "Radius ratios R2/R1 >= 1, one file each")
@@ -37,7 +37,6 @@ void add_yade_tables_command(CLI::App& app, Action& action) {
       ->capture_default_str();
   sub->add_option("--contact-angle", o->grid.contact_angle, "Contact angle, rad, in [0, pi/2)")
       ->capture_default_str();
-  sub->callback([&action, o] { action = [o] { return run_yade_tables(*o); }; });
 }
 
 const Registrar registrar{"bridge-yade-tables", add_yade_tables_command};

@@ -22,8 +22,9 @@ struct ClosedFormOptions {
 
 int run_closed_form(const ClosedFormOptions& o) {
   using namespace closedform;
-  const LatticeState st = lattice_state(parse_packing(closed_form_packing(o.packing)), parse_constants(o.constants), o.diameter,
-                                        o.suction, o.surface_tension);
+  const LatticeState st =
+      lattice_state(parse_packing(closed_form_packing(o.packing)), parse_constants(o.constants), o.diameter,
+                    o.suction, o.surface_tension);
   nlohmann::json out = {{"packing", o.packing},
                         {"constants", o.constants},
                         {"dimensionless_suction", st.dimensionless_suction},
@@ -38,12 +39,12 @@ int run_closed_form(const ClosedFormOptions& o) {
 }
 
 void add_closed_form_command(CLI::App& app, Action& action) {
-  auto opts = std::make_shared<ClosedFormOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "closed-form",
+  auto [sub, opts] = add_command<ClosedFormOptions>(
+      app, action, run_closed_form, "closed-form",
       "Filling angle, saturation and suction stress of a regular packing (Wang & Li 2015, eqs. 11-15)");
-  sub->add_option("--packing", opts->packing,
-                  "Lattice: simple_cubic (alias cubic) or fcc (close-packed; alias tetrahedral, the paper's name)")
+  sub->add_option(
+         "--packing", opts->packing,
+         "Lattice: simple_cubic (alias cubic) or fcc (close-packed; alias tetrahedral, the paper's name)")
       ->required()
       ->check(CLI::IsMember(packing_names()));
   add_quantity(sub, "diameter", opts->diameter, "Sphere diameter (> 0)", "m", "mm", mm_to_m, true);
@@ -53,9 +54,8 @@ void add_closed_form_command(CLI::App& app, Action& action) {
   sub->add_option("--constants", opts->constants,
                   "geometry: constants derived from the lattice; paper: the printed 180/7 and 20/9")
       ->capture_default_str()
-      ->check(CLI::IsMember({"geometry", "paper"}));
+      ->check(CLI::IsMember(closedform::constants_names.names()));
   sub->add_flag("--json", opts->json, "Print one JSON object (SI units)");
-  sub->callback([&action, opts] { action = [opts] { return run_closed_form(*opts); }; });
 }
 
 const Registrar registrar{"closed-form", add_closed_form_command};

@@ -28,7 +28,7 @@ struct FitCommandOptions {
   bool main_drying = false;
   std::string vg_restriction = "mualem";
   bool json = false;
-  std::string curve;     // --curve: the fitted curve as CSV
+  std::string curve; // --curve: the fitted curve as CSV
   int curve_points = 201;
 };
 
@@ -138,16 +138,15 @@ int run_fit(const FitCommandOptions& o) {
   }
   if (!r.converged) {
     std::cerr << "wetdem: fit " << r.message << '\n'; // "not converged: <why>"
-    return 1; // no curve from a fit that did not converge
+    return 1;                                         // no curve from a fit that did not converge
   }
   if (!o.curve.empty()) io::write_text_atomically(o.curve, fitted_curve_csv(r, data, o.curve_points));
   return 0;
 }
 
 void add_fit_command(CLI::App& app, Action& action) {
-  auto o = std::make_shared<FitCommandOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "fit",
+  auto [sub, o] = add_command<FitCommandOptions>(
+      app, action, run_fit, "fit",
       "Fit a water retention model (van Genuchten, Brooks-Corey, Fredlund-Xing) to an SWCC in a CSV file");
   sub->add_option("--model", o->model,
                   "vg (van Genuchten, m = 1 - 1/n), bc (Brooks-Corey), fx (Fredlund-Xing)")
@@ -179,7 +178,6 @@ void add_fit_command(CLI::App& app, Action& action) {
   sub->add_option("--curve-points", o->curve_points, "Points of --curve, log-spaced over the data's suctions")
       ->capture_default_str()
       ->check(CLI::Range(2, 100000));
-  sub->callback([&action, o] { action = [o] { return run_fit(*o); }; });
 }
 
 const Registrar registrar{"fit", add_fit_command};

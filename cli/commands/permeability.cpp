@@ -66,9 +66,8 @@ int run_permeability(const PermeabilityOptions& o) {
 }
 
 void add_permeability_command(CLI::App& app, Action& action) {
-  auto o = std::make_shared<PermeabilityOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "permeability",
+  auto [sub, o] = add_command<PermeabilityOptions>(
+      app, action, run_permeability, "permeability",
       "k(psi) of an SWCC: VG fit + Mualem kr, Kozeny-Carman ks (eq. 15) from the scene's PSD");
   sub->add_option("curve", o->curve, "The SWCC of `wetdem run` (CSV with suction_Pa, saturation, porosity)")
       ->required()
@@ -79,7 +78,6 @@ void add_permeability_command(CLI::App& app, Action& action) {
   sub->add_option("--out", o->out,
                   "Write suction_Pa, relative_permeability, hydraulic_conductivity_m_per_s, ...");
   sub->add_flag("--json", o->json, "Print one JSON object (SI units)");
-  sub->callback([&action, o] { action = [o] { return run_permeability(*o); }; });
 }
 
 const Registrar registrar{"permeability", add_permeability_command};

@@ -1,6 +1,7 @@
-// wetdem plot: overlays the curves of one or more CSV results (`wetdem run`, `fit --curve`, references) in one
-// gnuplot figure, PNG or SVG by the output's extension. The script (with its data inline) is written beside
-// the figure as <out>.gp, so the figure can be restyled and redrawn with `gnuplot <out>.gp`. Plots never gate.
+// wetdem plot: overlays the curves of one or more CSV results (`wetdem run`, `fit --curve`, references) in
+// one gnuplot figure, PNG or SVG by the output's extension. The script (with its data inline) is written
+// beside the figure as <out>.gp, so the figure can be restyled and redrawn with `gnuplot <out>.gp`. Plots
+// never gate.
 #include "commands/registry.hpp"
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
@@ -86,7 +87,8 @@ std::string terminal_for(const std::filesystem::path& out) {
   const std::string ext = out.extension().string();
   if (ext == ".svg") return "set terminal svg size 900,620 dynamic font 'sans,12'\n";
   if (ext == ".png")
-    return "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n  set terminal pngcairo size 900,620 font ',11'\n"
+    return "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) {\n  set terminal pngcairo size 900,620 font "
+           "',11'\n"
            "} else {\n  set terminal png size 900,620\n}\n";
   throw InputError("--out " + out.string() + ": the extension says the format; allowed: .png, .svg");
 }
@@ -98,7 +100,8 @@ std::string plot_body(const PlotOptions& o) {
   for (std::size_t i = 0; i < o.files.size(); ++i) {
     const io::CsvTable t = io::CsvTable::read(o.files[i]);
     const std::vector<double> x = column_values(t, o.x);
-    const std::string name = i < o.labels.size() ? o.labels[i] : std::filesystem::path(o.files[i]).stem().string();
+    const std::string name =
+        i < o.labels.size() ? o.labels[i] : std::filesystem::path(o.files[i]).stem().string();
     for (const auto& ycol : o.y) {
       const std::vector<double> y = column_values(t, ycol);
       const std::string id = "$d" + std::to_string(++block);
@@ -146,7 +149,8 @@ int run_plot(const PlotOptions& o) {
   std::filesystem::remove(temporary.string() + ".gp");
   if (rc == 127) throw InputError("gnuplot not found on PATH (Debian: apt-get install gnuplot-nox)");
   if (rc != 0 || !std::filesystem::exists(temporary) || std::filesystem::file_size(temporary) == 0)
-    throw InputError("gnuplot failed on " + script.string() + " (exit " + std::to_string(rc) + "); see " + log);
+    throw InputError("gnuplot failed on " + script.string() + " (exit " + std::to_string(rc) + "); see " +
+                     log);
   target.commit();
   std::filesystem::remove(log);
   std::cout << "plot " << o.out << " (gnuplot script " << o.out << ".gp)\n";
@@ -154,9 +158,9 @@ int run_plot(const PlotOptions& o) {
 }
 
 void add_plot_command(CLI::App& app, Action& action) {
-  auto o = std::make_shared<PlotOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "plot", "Overlay the curves of CSV results (wetdem run, fit --curve, references) with gnuplot: PNG or SVG");
+  auto [sub, o] = add_command<PlotOptions>(
+      app, action, run_plot, "plot",
+      "Overlay the curves of CSV results (wetdem run, fit --curve, references) with gnuplot: PNG or SVG");
   sub->add_option("results", o->files, "CSV files with a header (columns by name), one series per file")
       ->required()
       ->check(CLI::ExistingFile);
@@ -171,9 +175,9 @@ void add_plot_command(CLI::App& app, Action& action) {
       ->required();
   sub->add_option("--label", o->labels, "Legend entry per file, in order (default: the file's stem)");
   sub->add_option("--title", o->title, "Figure title");
-  sub->add_flag("--linear-x", o->linear_x, "Linear x axis (default: logarithmic, points with x <= 0 left out)");
+  sub->add_flag("--linear-x", o->linear_x,
+                "Linear x axis (default: logarithmic, points with x <= 0 left out)");
   sub->add_flag("--log-y", o->log_y, "Logarithmic y axis");
-  sub->callback([&action, o] { action = [o] { return run_plot(*o); }; });
 }
 
 const Registrar registrar{"plot", add_plot_command};

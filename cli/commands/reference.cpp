@@ -6,8 +6,8 @@
 #include "closedform/lattice.hpp"
 #include "closedform_tables.hpp"
 #include "commands/registry.hpp"
-#include "commands/vocabulary.hpp"
 #include "commands/verify_common.hpp"
+#include "commands/vocabulary.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
 #include "core/version.hpp"
@@ -53,7 +53,7 @@ struct UpdateOptions {
   std::string case_name;
   std::optional<std::string> root;
   std::string out;
-  std::string from; // an earlier run's output folder (holding <case>/): take its results, do not rerun
+  std::string from;      // an earlier run's output folder (holding <case>/): take its results, do not rerun
   bool ensemble = false; // the case's seed ensembles (bands) instead of its goldens
 };
 
@@ -187,9 +187,9 @@ int run_update(const UpdateOptions& o) {
 }
 
 void add_curve(CLI::App& ref, Action& action) {
-  auto o = std::make_shared<CurveOptions>();
-  CLI::App* sub =
-      ref.add_subcommand("closed-form", "SWCC/SSCC curve of a lattice, eqs. (11)-(15), log-spaced suctions");
+  auto [sub, o] =
+      add_command<CurveOptions>(ref, action, run_curve, "closed-form",
+                                "SWCC/SSCC curve of a lattice, eqs. (11)-(15), log-spaced suctions");
   sub->add_option("--packing", o->packing, "simple_cubic (alias cubic) or fcc (alias tetrahedral)")
       ->required()
       ->check(CLI::IsMember(packing_names()))
@@ -201,17 +201,16 @@ void add_curve(CLI::App& ref, Action& action) {
   sub->add_option("--surface-tension", o->surface_tension, "N/m (> 0)")->capture_default_str();
   sub->add_option("--constants", o->constants, "geometry or paper")
       ->capture_default_str()
-      ->check(CLI::IsMember({"geometry", "paper"}));
+      ->check(CLI::IsMember(closedform::constants_names.names()));
   sub->add_option("--out", o->out, "CSV file to write (default: stdout)");
-  sub->callback([&action, o] { action = [o] { return run_curve(*o); }; });
 }
 
 void add_critical(CLI::App& ref, Action& action) {
-  auto o = std::make_shared<CriticalOptions>();
-  CLI::App* sub = ref.add_subcommand(
-      "critical",
+  auto [sub, o] = add_command<CriticalOptions>(
+      ref, action, run_critical, "critical",
       "State of a lattice at its critical filling angle (air entry), one row per packing and size");
-  sub->add_option("--packing", o->packings, "simple_cubic (alias cubic) or fcc (alias tetrahedral); repeatable")
+  sub->add_option("--packing", o->packings,
+                  "simple_cubic (alias cubic) or fcc (alias tetrahedral); repeatable")
       ->required()
       ->check(CLI::IsMember(packing_names()))
       ->transform(CLI::Transformer(packing_aliases()));
@@ -220,9 +219,8 @@ void add_critical(CLI::App& ref, Action& action) {
   sub->add_option("--surface-tension", o->surface_tension, "N/m (> 0)")->capture_default_str();
   sub->add_option("--constants", o->constants, "geometry or paper")
       ->capture_default_str()
-      ->check(CLI::IsMember({"geometry", "paper"}));
+      ->check(CLI::IsMember(closedform::constants_names.names()));
   sub->add_option("--out", o->out, "CSV file to write (default: stdout)");
-  sub->callback([&action, o] { action = [o] { return run_critical(*o); }; });
 }
 
 void add_reference_command(CLI::App& app, Action& action) {
@@ -232,16 +230,14 @@ void add_reference_command(CLI::App& app, Action& action) {
   add_curve(*ref, action);
   add_critical(*ref, action);
 
-  auto show_path = std::make_shared<std::string>();
-  CLI::App* show =
-      ref->add_subcommand("show", "Check a reference file (provenance, no NaN) and print its provenance");
+  auto [show, show_path] = add_command<std::string>(
+      *ref, action, run_show, "show", "Check a reference file (provenance, no NaN) and print its provenance");
   show->add_option("file", *show_path, "Reference CSV")->required();
-  show->callback([&action, show_path] { action = [show_path] { return run_show(*show_path); }; });
 
-  auto u = std::make_shared<UpdateOptions>();
-  CLI::App* update = ref->add_subcommand(
-      "update", "Rerun a case (or take an earlier run, --from) and replace its closed-form/golden "
-                "references; appends the changes to reference/CHANGELOG.md");
+  auto [update, u] = add_command<UpdateOptions>(
+      *ref, action, run_update, "update",
+      "Rerun a case (or take an earlier run, --from) and replace its closed-form/golden "
+      "references; appends the changes to reference/CHANGELOG.md");
   update->add_option("--case", u->case_name, "The case whose references to regenerate")->required();
   update->add_option("--root", u->root, "Repository root (as for verify)");
   auto* out_opt =
@@ -251,12 +247,12 @@ void add_reference_command(CLI::App& app, Action& action) {
                    "Do not rerun: take the results an earlier run left in DIR/<case>/ (`wetdem verify --case "
                    "NAME --out DIR`, or the case's commands run into that layout)")
       ->excludes(out_opt);
-  update->add_flag("--ensemble", u->ensemble,
-                   "Write the case's seed ensembles (reference/ensemble/: mean, sd, min, max per key over "
-                   "ensemble_members seeds) instead of its goldens; member runs kept in --out (default "
-                   "out/ensemble) and reused when rerun")
+  update
+      ->add_flag("--ensemble", u->ensemble,
+                 "Write the case's seed ensembles (reference/ensemble/: mean, sd, min, max per key over "
+                 "ensemble_members seeds) instead of its goldens; member runs kept in --out (default "
+                 "out/ensemble) and reused when rerun")
       ->excludes("--from");
-  update->callback([&action, u] { action = [u] { return run_update(*u); }; });
 }
 
 const Registrar registrar{"reference", add_reference_command};

@@ -8,7 +8,9 @@
 // anywhere (model included) becomes exit 2 with its message on stderr; CheckFailure becomes exit 1.
 #include <CLI/CLI.hpp>
 #include <functional>
+#include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wetdem::cli {
@@ -29,5 +31,18 @@ struct Registrar {
     command_registry().push_back({std::move(name), std::move(add)});
   }
 };
+
+// A subcommand of `parent` whose options fill one Options and which, once parsing succeeded, runs
+// run(options):
+//   auto [sub, o] = add_command<FitOptions>(app, action, run_fit, "fit", "Fit a water retention model ...");
+//   sub->add_option("--model", o->model, "...");
+template <class Options, class Run>
+std::pair<CLI::App*, std::shared_ptr<Options>> add_command(CLI::App& parent, Action& action, Run run,
+                                                           std::string name, std::string description) {
+  auto options = std::make_shared<Options>();
+  CLI::App* sub = parent.add_subcommand(std::move(name), std::move(description));
+  sub->callback([&action, options, run] { action = [options, run] { return run(*options); }; });
+  return {sub, options};
+}
 
 } // namespace wetdem::cli

@@ -52,9 +52,8 @@ int run_run(const RunCliOptions& o) {
 }
 
 void add_run_command(CLI::App& app, Action& action) {
-  auto o = std::make_shared<RunCliOptions>();
-  CLI::App* sub =
-      app.add_subcommand("run", "Run a scene file: packing, bridges, the suction-controlled test");
+  auto [sub, o] = add_command<RunCliOptions>(
+      app, action, run_run, "run", "Run a scene file: packing, bridges, the suction-controlled test");
   sub->add_option("scene", o->scene, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
   auto* out =
       sub->add_option("--out", o->out, "Output folder for <scene>.csv and <scene>.h5")->capture_default_str();
@@ -67,7 +66,6 @@ void add_run_command(CLI::App& app, Action& action) {
   sub->add_flag("--quiet", o->quiet, "No progress lines");
   sub->add_option("--timing", o->timing,
                   "Write the wall time per phase (packing, suction test; seconds) to this JSON file");
-  sub->callback([&action, o] { action = [o] { return run_run(*o); }; });
 }
 
 const Registrar registrar{"run", add_run_command};

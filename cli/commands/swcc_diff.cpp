@@ -1,6 +1,7 @@
 // wetdem swcc-diff: how far one curve (e.g. an SWCC from `wetdem run`) lies from another, rows matched by
 // the key column (suction_Pa), columns by name; max and RMS absolute and relative deviations per column.
 #include "commands/registry.hpp"
+#include "core/number_text.hpp"
 #include "io/curve_diff.hpp"
 
 #include <cstdio>
@@ -16,19 +17,15 @@ struct SwccDiffOptions {
   bool json = false;
 };
 
-std::string g17(double x) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
-
 void print_csv(const std::vector<io::ColumnDiff>& diffs, const std::string& key) {
   std::cout << "column,rows,max_abs,rms_abs,max_rel,rms_rel,relative_rows,zero_reference_mismatches," << key
             << "_at_max_abs\n";
   for (const io::ColumnDiff& d : diffs)
-    std::cout << d.column << ',' << d.rows << ',' << g17(d.max_abs) << ',' << g17(d.rms_abs) << ','
-              << g17(d.max_rel) << ',' << g17(d.rms_rel) << ',' << d.relative_rows << ','
-              << d.zero_reference_mismatches << ',' << g17(d.key_at_max_abs) << '\n';
+    std::cout << d.column << ',' << d.rows << ',' << number_text(d.max_abs, round_trip_digits) << ','
+              << number_text(d.rms_abs, round_trip_digits) << ',' << number_text(d.max_rel, round_trip_digits)
+              << ',' << number_text(d.rms_rel, round_trip_digits) << ',' << d.relative_rows << ','
+              << d.zero_reference_mismatches << ',' << number_text(d.key_at_max_abs, round_trip_digits)
+              << '\n';
 }
 
 void print_json(const std::vector<io::ColumnDiff>& diffs, const SwccDiffOptions& o) {
@@ -59,9 +56,9 @@ int run_swcc_diff(const SwccDiffOptions& o) {
 }
 
 void add_swcc_diff_command(CLI::App& app, Action& action) {
-  auto o = std::make_shared<SwccDiffOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "swcc-diff", "Deviation of a curve from a reference curve: rows by key, columns by name (max, RMS)");
+  auto [sub, o] = add_command<SwccDiffOptions>(
+      app, action, run_swcc_diff, "swcc-diff",
+      "Deviation of a curve from a reference curve: rows by key, columns by name (max, RMS)");
   sub->add_option("result", o->result, "The curve to judge (CSV with a header)")
       ->required()
       ->check(CLI::ExistingFile);
@@ -73,7 +70,6 @@ void add_swcc_diff_command(CLI::App& app, Action& action) {
   sub->add_option("--key-tolerance", o->diff.key_tolerance, "Relative tolerance of the key match (>= 0)")
       ->capture_default_str();
   sub->add_flag("--json", o->json, "Print one JSON object instead of CSV rows (one per column)");
-  sub->callback([&action, o] { action = [o] { return run_swcc_diff(*o); }; });
 }
 
 const Registrar registrar{"swcc-diff", add_swcc_diff_command};

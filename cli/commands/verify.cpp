@@ -128,7 +128,8 @@ int run_verify(const VerifyOptions& o) {
     if (o.step == "report") {
       outcome = read_outcome(ctx, spec.name);
     } else {
-      outcome = compare_case(ctx, spec, run ? *run : read_run_outcome(ctx, spec.name), bitwise_mode(o.bitwise));
+      outcome =
+          compare_case(ctx, spec, run ? *run : read_run_outcome(ctx, spec.name), bitwise_mode(o.bitwise));
       if (o.bitwise != "only") write_outcome(ctx, outcome); // a bitwise check leaves the case's outcome alone
       progress(i, n, outcome);
     }
@@ -167,8 +168,9 @@ int run_verify(const VerifyOptions& o) {
         any_compared = any_compared || row.status != Status::skipped;
     if (!any_compared) {
       std::cout << "SKIPPED: no bitwise golden of this build's toolchain ("
-                << (reports.empty() || reports.front().outcome.rows.empty() ? std::string("no bitwise comparisons")
-                                                                           : reports.front().outcome.rows.front().note)
+                << (reports.empty() || reports.front().outcome.rows.empty()
+                        ? std::string("no bitwise comparisons")
+                        : reports.front().outcome.rows.front().note)
                 << ")" << std::endl;
       return skip_exit_code;
     }
@@ -183,9 +185,8 @@ int run_verify(const VerifyOptions& o) {
 }
 
 void add_verify_command(CLI::App& app, Action& action) {
-  auto o = std::make_shared<VerifyOptions>();
-  CLI::App* sub =
-      app.add_subcommand("verify", "Run the verification and validation cases and write the report");
+  auto [sub, o] = add_command<VerifyOptions>(
+      app, action, run_verify, "verify", "Run the verification and validation cases and write the report");
   sub->add_option(
          "--tier", o->tier,
          "fast (CI, minutes), full (the paper's cases at its sizes; includes fast) or study (wetdem's "
@@ -208,13 +209,13 @@ void add_verify_command(CLI::App& app, Action& action) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_flag("--list", o->list, "List the selected cases and exit");
-  sub->add_option("--bitwise", o->bitwise,
-                  "auto: bitwise goldens (random packings, ctest label bitwise) compared where this build's "
-                  "toolchain recorded them, skipped with the reason elsewhere; skip: never; only: nothing else "
-                  "(exit 77 when every one is of another toolchain; no report, no outcome written)")
+  sub->add_option(
+         "--bitwise", o->bitwise,
+         "auto: bitwise goldens (random packings, ctest label bitwise) compared where this build's "
+         "toolchain recorded them, skipped with the reason elsewhere; skip: never; only: nothing else "
+         "(exit 77 when every one is of another toolchain; no report, no outcome written)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "skip", "only"}));
-  sub->callback([&action, o] { action = [o] { return run_verify(*o); }; });
 }
 
 const Registrar registrar{"verify", add_verify_command};

@@ -424,6 +424,20 @@ struct ScaledQueries {
   }
 };
 
+// The cached slice of the current run of batch queries at one suction: the cache is asked once a run, but a
+// miss asks again at every query (the count of misses is what builds the slice).
+struct SliceRun {
+  SliceCache& cache;
+  double s = std::nan("");
+  const SuctionSlice* slice = nullptr;
+  bool holds(double suction) const { return suction == s && slice; }
+  const SuctionSlice* find(const BridgeTable& t, std::uint64_t id, double suction) {
+    slice = cache.find(t, id, suction);
+    s = suction;
+    return slice;
+  }
+};
+
 // The full checks of evaluate(), in its order: they throw the InputError naming the first bad value.
 void check_query(const BridgeTable& t, const BridgeQuery& q) {
   check_rupture_inputs(q.r1, q.r2, q.suction, q.contact_angle, q.surface_tension);
@@ -449,31 +463,27 @@ BridgeState TableLaw::evaluate(const BridgeQuery& q) const {
 void TableLaw::evaluate_many(std::span<const BridgeQuery> queries, std::span<BridgeState> out) const {
   require_input(out.size() == queries.size(), "evaluate_many output size", static_cast<double>(out.size()),
                 "must equal the number of queries");
-  SliceCache& cache = *thread_cache();
   Block block;
   const auto flush = [&] {
     if (block.n > 0) finish_block(table_, block, out.data());
     block.n = 0;
   };
   ScaledQueries scaled;
-  double run_s = std::nan("");
-  const SuctionSlice* run_slice = nullptr;
+  SliceRun run{*thread_cache()};
   for (std::size_t i = 0; i < queries.size(); ++i) {
     const BridgeQuery& q = queries[i];
     if (!scaled.accept(table_, q)) [[unlikely]] {
       flush();
       out[i] = evaluate(q); // throws evaluate's InputError (the same checks failed)
-      run_slice = nullptr;  // (had it not thrown, its cache look-up might have replaced that slice)
+      run.slice = nullptr;  // (had it not thrown, its cache look-up might have replaced that slice)
       continue;
     }
     const auto [first_small, rs, rl, k, s] = scaled.pair;
-    // A run at one suction asks the cache once; a miss asks every time (its count builds the slice).
-    if (!(s == run_s && run_slice)) {
+    if (!run.holds(s)) {
       if (block.slice && block.slice->suction != s) flush(); // the cache may now rebuild that slice
-      run_slice = cache.find(table_, id_, s);
-      run_s = s;
+      run.find(table_, id_, s);
     }
-    const SuctionSlice* slice = run_slice;
+    const SuctionSlice* slice = run.slice;
     if (slice && k == 1.0) { // equal spheres at a cached slice: a short chain, no gain from a block
       out[i] = slice_lookup(*slice, {k, rs, q.gap, q.surface_tension, first_small});
       continue;
@@ -494,15 +504,13 @@ void TableLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<Br
                 "must equal the number of queries");
   require_input(memos.size() == queries.size(), "evaluate_pairs memo count",
                 static_cast<double>(memos.size()), "must equal the number of queries");
-  SliceCache& cache = *thread_cache();
   ScaledQueries scaled;
-  double run_s = std::nan("");
-  const SuctionSlice* run_slice = nullptr;
+  SliceRun run{*thread_cache()};
   for (std::size_t i = 0; i < queries.size(); ++i) {
     const BridgeQuery& q = queries[i];
     if (!scaled.accept(table_, q)) [[unlikely]] {
       out[i] = evaluate(q); // throws evaluate's InputError (the same checks failed)
-      run_slice = nullptr;
+      run.slice = nullptr;
       continue;
     }
     const auto [first_small, rs, rl, k, s] = scaled.pair;
@@ -516,11 +524,8 @@ void TableLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<Br
       m.key[1] = rl;
       m.key[2] = s;
     }
-    if (!(s == run_s && run_slice)) { // as evaluate_many: a miss asks every time (its count builds the slice)
-      run_slice = cache.find(table_, id_, s);
-      run_s = s;
-    }
-    out[i] = run_slice ? fill_memo_from_slice(*run_slice, m, query, !same_key)
+    if (!run.holds(s)) run.find(table_, id_, s);
+    out[i] = run.slice ? fill_memo_from_slice(*run.slice, m, query, !same_key)
                        : fill_memo_direct(table_, s, m, query, !same_key);
   }
 }

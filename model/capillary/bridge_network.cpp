@@ -2,6 +2,7 @@
 
 #include "capillary/network_builder.hpp"
 #include "closedform/toroidal_touching.hpp"
+#include "core/enum_names.hpp"
 #include "core/errors.hpp"
 #include "dem/deterministic_sum.hpp"
 
@@ -22,14 +23,14 @@ void CandidatePairs::push_back(int pi, int pj, const Eigen::Vector3d& l) {
   branch.push_back(l);
 }
 
+// One row a name (core/enum_names.hpp).
+constexpr EnumNames<WettingPath, 2> wetting_path_names{
+    "path", {{{WettingPath::drying, "drying"}, {WettingPath::wetting, "wetting"}}}};
 WettingPath parse_wetting_path(const std::string& name) {
-  if (name == "drying") return WettingPath::drying;
-  if (name == "wetting") return WettingPath::wetting;
-  throw InputError("path '" + name + "': allowed are drying, wetting");
+  return wetting_path_names.parse(name);
 }
-
 std::string to_string(WettingPath p) {
-  return p == WettingPath::drying ? "drying" : "wetting";
+  return std::string(wetting_path_names.name(p));
 }
 
 double bridge_search_range(const bridge::BridgeLaw& law, double largest_radius, double suction,

@@ -2,6 +2,7 @@
 
 #include "capillary/capillary_forces.hpp"
 #include "capillary/network_builder.hpp"
+#include "core/enum_names.hpp"
 #include "core/errors.hpp"
 #include "dem/neighbours.hpp"
 #include "dem/stress.hpp"
@@ -11,14 +12,14 @@
 
 namespace wetdem::capillary {
 
+// One row a name (core/enum_names.hpp).
+constexpr EnumNames<Skeleton, 2> skeleton_names{
+    "skeleton", {{{Skeleton::fixed, "fixed"}, {Skeleton::relaxed, "relaxed"}}}};
 Skeleton parse_skeleton(const std::string& name) {
-  if (name == "fixed") return Skeleton::fixed;
-  if (name == "relaxed") return Skeleton::relaxed;
-  throw InputError("skeleton '" + name + "': allowed are fixed, relaxed");
+  return skeleton_names.parse(name);
 }
-
 std::string to_string(Skeleton s) {
-  return s == Skeleton::fixed ? "fixed" : "relaxed";
+  return std::string(skeleton_names.name(s));
 }
 
 void validate_suction_program(const SuctionTestSettings& s) {

@@ -12,22 +12,16 @@ namespace wetdem::closedform {
 using std::numbers::pi;
 
 Packing parse_packing(const std::string& name) {
-  if (name == "cubic") return Packing::simple_cubic;
-  if (name == "tetrahedral") return Packing::tetrahedral;
-  throw InputError("packing '" + name + "': allowed are cubic, tetrahedral");
+  return packing_names.parse(name);
 }
-
 ConstantsSource parse_constants(const std::string& name) {
-  if (name == "geometry") return ConstantsSource::geometry;
-  if (name == "paper") return ConstantsSource::paper;
-  throw InputError("constants '" + name + "': allowed are geometry, paper");
+  return constants_names.parse(name);
 }
-
 std::string to_string(Packing p) {
-  return p == Packing::simple_cubic ? "cubic" : "tetrahedral";
+  return std::string(packing_names.name(p));
 }
 std::string to_string(ConstantsSource c) {
-  return c == ConstantsSource::geometry ? "geometry" : "paper";
+  return std::string(constants_names.name(c));
 }
 
 double Lattice::volume_per_sphere() const {

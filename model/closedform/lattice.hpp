@@ -1,6 +1,8 @@
 #pragma once
 // Regular packings of equal spheres of radius r and the constants of Wang & Li (2015) eqs. (12)-(15), derived
 // from the lattice itself (bridges per sphere, pore volume per sphere, Love-Weber stress) or as printed.
+#include "core/enum_names.hpp"
+
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -10,6 +12,10 @@ namespace wetdem::closedform {
 // "tetrahedral" is the paper's name for the close-packed (fcc) lattice: 12 contacts per sphere.
 enum class Packing { simple_cubic, tetrahedral };
 enum class ConstantsSource { geometry, paper };
+inline constexpr EnumNames<Packing, 2> packing_names{
+    "packing", {{{Packing::simple_cubic, "cubic"}, {Packing::tetrahedral, "tetrahedral"}}}};
+inline constexpr EnumNames<ConstantsSource, 2> constants_names{
+    "constants", {{{ConstantsSource::geometry, "geometry"}, {ConstantsSource::paper, "paper"}}}};
 
 Packing parse_packing(const std::string& name);           // "cubic" | "tetrahedral"; InputError otherwise
 ConstantsSource parse_constants(const std::string& name); // "geometry" | "paper"

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,10 +27,15 @@ template <class Enum, std::size_t N> struct EnumNames {
   std::string_view what; // what the names name, for messages: "boundary kind"
   std::array<EnumName<Enum>, N> rows;
 
-  // InputError "<what> '<name>': allowed are <names>" for a name not in the table.
-  Enum parse(std::string_view name) const {
+  // The value of `name`; nothing when the table has no such name (the caller writes its own message).
+  constexpr std::optional<Enum> find(std::string_view name) const {
     for (const auto& r : rows)
       if (r.name == name) return r.value;
+    return std::nullopt;
+  }
+  // InputError "<what> '<name>': allowed are <names>" for a name not in the table.
+  Enum parse(std::string_view name) const {
+    if (const auto v = find(name)) return *v;
     throw InputError(std::string(what) + " '" + std::string(name) + "': allowed are " + allowed());
   }
   constexpr std::string_view name(Enum value) const {

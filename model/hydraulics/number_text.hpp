@@ -1,14 +1,7 @@
 #pragma once
 // Numbers in messages: 6 significant digits ("%.6g"), so small and large values both read well.
-#include <cstdio>
-#include <string>
+#include "core/number_text.hpp"
 
 namespace wetdem::hydraulics {
-
-inline std::string number_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
+using wetdem::number_text;
 } // namespace wetdem::hydraulics

@@ -4,27 +4,43 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 namespace wetdem::hydraulics {
 
+namespace {
+// One row per model: its short name (CLI, CSV headers) and the name it is known by.
+struct RetentionModelRow {
+  RetentionModel model;
+  std::string_view short_name, long_name;
+};
+constexpr RetentionModelRow retention_model_rows[] = {
+    {RetentionModel::van_genuchten, "vg", "van Genuchten"},
+    {RetentionModel::brooks_corey, "bc", "Brooks-Corey"},
+    {RetentionModel::fredlund_xing, "fx", "Fredlund-Xing"},
+};
+const RetentionModelRow& row_of(RetentionModel model) {
+  for (const auto& r : retention_model_rows)
+    if (r.model == model) return r;
+  throw std::logic_error("retention model without a row");
+}
+} // namespace
+
 RetentionModel parse_retention_model(std::string_view name) {
-  if (name == "vg") return RetentionModel::van_genuchten;
-  if (name == "bc") return RetentionModel::brooks_corey;
-  if (name == "fx") return RetentionModel::fredlund_xing;
-  throw InputError("model = '" + std::string(name) +
-                   "': allowed are vg (van Genuchten), bc (Brooks-Corey), " + "fx (Fredlund-Xing)");
+  std::string allowed;
+  for (const auto& r : retention_model_rows) {
+    if (r.short_name == name) return r.model;
+    allowed +=
+        (allowed.empty() ? "" : ", ") + std::string(r.short_name) + " (" + std::string(r.long_name) + ")";
+  }
+  throw InputError("model = '" + std::string(name) + "': allowed are " + allowed);
 }
 
 std::string short_name(RetentionModel model) {
-  switch (model) {
-  case RetentionModel::van_genuchten:
-    return "vg";
-  case RetentionModel::brooks_corey:
-    return "bc";
-  case RetentionModel::fredlund_xing:
-    return "fx";
-  }
-  return "?";
+  return std::string(row_of(model).short_name);
+}
+std::string long_name(RetentionModel model) {
+  return std::string(row_of(model).long_name);
 }
 
 // Wang & Li (2015) eq. (14) (section 4.1); van Genuchten (1980) eq. (21). Written as exp(-m log1p(y^n)) so

@@ -20,6 +20,7 @@ inline double vg_m(double n, PoreModel restriction) {
 // "vg", "bc", "fx" <-> the model; parse throws InputError naming the allowed values.
 RetentionModel parse_retention_model(std::string_view name);
 std::string short_name(RetentionModel model);
+std::string long_name(RetentionModel model); // "van Genuchten", "Brooks-Corey", "Fredlund-Xing"
 
 // van Genuchten (1980); Wang & Li (2015) section 4.1 eq. (14): Se = [1 + (alpha psi)^n]^-m, m = 1 - 1/n
 // (Mualem's restriction, as the paper and RETC use it). alpha in 1/Pa, n > 1, 0 < m.
@@ -45,6 +46,11 @@ double fx_correction_factor(double suction, const FxCorrection& c);
 double fx_effective_saturation(double suction, double a, double n, double m,
                                const std::optional<FxCorrection>& correction = std::nullopt);
 
+// water(psi) = residual + (saturated - residual) Se(psi), the same for every model below.
+template <class Model> double water_from_se(const Model& model, double suction) {
+  return model.residual + (model.saturated - model.residual) * model.effective_saturation(suction);
+}
+
 struct VanGenuchten {
   double alpha = 0.0; // 1/Pa
   double n = 0.0;
@@ -55,9 +61,7 @@ struct VanGenuchten {
   double effective_saturation(double suction) const {
     return vg_effective_saturation(suction, alpha, n, m());
   }
-  double water(double suction) const {
-    return residual + (saturated - residual) * effective_saturation(suction);
-  }
+  double water(double suction) const { return water_from_se(*this, suction); }
 };
 
 struct BrooksCorey {
@@ -68,9 +72,7 @@ struct BrooksCorey {
   double effective_saturation(double suction) const {
     return bc_effective_saturation(suction, air_entry, lambda);
   }
-  double water(double suction) const {
-    return residual + (saturated - residual) * effective_saturation(suction);
-  }
+  double water(double suction) const { return water_from_se(*this, suction); }
 };
 
 struct FredlundXing {
@@ -83,9 +85,7 @@ struct FredlundXing {
   double effective_saturation(double suction) const {
     return fx_effective_saturation(suction, a, n, m, correction);
   }
-  double water(double suction) const {
-    return residual + (saturated - residual) * effective_saturation(suction);
-  }
+  double water(double suction) const { return water_from_se(*this, suction); }
 };
 
 } // namespace wetdem::hydraulics

@@ -22,15 +22,7 @@ struct WaterRange {
 };
 
 std::string model_label(RetentionModel model) {
-  switch (model) {
-  case RetentionModel::van_genuchten:
-    return "van Genuchten fit";
-  case RetentionModel::brooks_corey:
-    return "Brooks-Corey fit";
-  case RetentionModel::fredlund_xing:
-    return "Fredlund-Xing fit";
-  }
-  return "fit";
+  return long_name(model) + " fit";
 }
 
 WaterRange validate(RetentionModel model, std::span<const double> suction, std::span<const double> water,

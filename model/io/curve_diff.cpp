@@ -1,6 +1,7 @@
 #include "io/curve_diff.hpp"
 
 #include "core/errors.hpp"
+#include "core/number_text.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -8,12 +9,6 @@
 namespace wetdem::io {
 
 namespace {
-std::string g(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", x);
-  return buf;
-}
-
 // For every reference row the index of its result row (within the relative key tolerance).
 std::vector<std::size_t> match_rows(const CsvTable& result, const CsvTable& reference,
                                     const CurveDiffOptions& o) {
@@ -28,9 +23,10 @@ std::vector<std::size_t> match_rows(const CsvTable& result, const CsvTable& refe
         ++count;
       }
     if (count != 1)
-      throw InputError(reference.where(i, o.key) + ": " + g(kf[i]) + " matches " + std::to_string(count) +
-                       " rows of " + result.source() + " (exactly one needed, relative key tolerance " +
-                       g(o.key_tolerance) + ")");
+      throw InputError(reference.where(i, o.key) + ": " + number_text(kf[i], 10) + " matches " +
+                       std::to_string(count) + " rows of " + result.source() +
+                       " (exactly one needed, relative key tolerance " + number_text(o.key_tolerance, 10) +
+                       ")");
     match.push_back(found);
   }
   return match;

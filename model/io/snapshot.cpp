@@ -4,6 +4,7 @@
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
 #include "io/hdf5_reader.hpp"
+#include "core/number_text.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -150,12 +151,6 @@ template <class Fill> void write_atomically(const std::filesystem::path& path, F
 // crashed the neighbour search; a 1 cm sphere in a 0.32 mm cell ran away). Positions lie within one cell
 // length of the cell (a periodic state is wrapped at every neighbour-list rebuild, a box holds its
 // particles), no sphere is wider than the cell, velocities are finite, flags are 0 or 1.
-std::string g6(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 void validate_packing(const std::filesystem::path& file, const dem::Packing& pk) {
   const auto bad = [&](const std::string& what) {
     throw InputError(file.string() + ": damaged or invalid snapshot: " + what);
@@ -169,9 +164,9 @@ void validate_packing(const std::filesystem::path& file, const dem::Packing& pk)
   for (std::size_t i = 0; i < p.size(); ++i) {
     const std::string at = " of particle " + std::to_string(i);
     const double r = p.radius[i];
-    if (!(std::isnormal(r) && r > 0.0)) bad("radius" + at + " = " + g6(r) + ", must be > 0");
+    if (!(std::isnormal(r) && r > 0.0)) bad("radius" + at + " = " + number_text(r) + ", must be > 0");
     if (r > 0.5 * smallest * (1.0 + 1e-9))
-      bad("radius" + at + " = " + g6(r) + " m exceeds half the smallest cell length (" + g6(smallest) +
+      bad("radius" + at + " = " + number_text(r) + " m exceeds half the smallest cell length (" + number_text(smallest) +
           " m)");
     if (!p.position[i].allFinite()) bad("/particles/position" + at + " is not finite");
     for (int k = 0; k < 3; ++k)

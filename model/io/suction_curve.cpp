@@ -1,6 +1,7 @@
 #include "io/suction_curve.hpp"
 
 #include "core/errors.hpp"
+#include "core/number_text.hpp"
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
 #include "io/hdf5_reader.hpp"
@@ -11,24 +12,19 @@
 
 namespace wetdem::io {
 
-namespace {
-std::string format_double(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.17g", x); // round-trip precision: golden numbers compare to round-off
-  return buf;
-}
-} // namespace
-
 std::string suction_curve_csv(const std::vector<capillary::SuctionRecord>& records) {
   std::ostringstream out;
   out << suction_curve_columns << '\n';
   for (const auto& r : records)
-    out << format_double(r.suction) << ',' << format_double(r.saturation) << ','
-        << format_double(r.water_content) << ',' << format_double(r.volumetric_water_content) << ','
-        << format_double(r.suction_stress) << ',' << format_double(r.mean_fusion_number) << ',' << r.bridges
-        << ',' << format_double(r.porosity) << ',' << r.relaxation_steps << ',' << (r.equilibrium ? 1 : 0)
-        << ',' << format_double(r.unbalanced_force) << ',' << format_double(r.min_unbalanced_force) << ','
-        << format_double(r.kinetic_ratio) << '\n';
+    out << number_text(r.suction, round_trip_digits) << ',' << number_text(r.saturation, round_trip_digits)
+        << ',' << number_text(r.water_content, round_trip_digits) << ','
+        << number_text(r.volumetric_water_content, round_trip_digits) << ','
+        << number_text(r.suction_stress, round_trip_digits) << ','
+        << number_text(r.mean_fusion_number, round_trip_digits) << ',' << r.bridges << ','
+        << number_text(r.porosity, round_trip_digits) << ',' << r.relaxation_steps << ','
+        << (r.equilibrium ? 1 : 0) << ',' << number_text(r.unbalanced_force, round_trip_digits) << ','
+        << number_text(r.min_unbalanced_force, round_trip_digits) << ','
+        << number_text(r.kinetic_ratio, round_trip_digits) << '\n';
   return out.str();
 }
 

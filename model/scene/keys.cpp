@@ -1,6 +1,7 @@
 #include "scene/keys.hpp"
 
 #include "bridge/law.hpp"
+#include "core/number_text.hpp"
 #include "dem/cell.hpp"
 
 #include <cstdio>
@@ -36,9 +37,7 @@ std::string allowed_text(const SceneKey& k) {
 std::string default_text(const SceneKey& k) {
   if (!k.has_default()) return std::string(k.default_doc);
   if (k.type == KeyType::boolean) return k.fallback != 0.0 ? "true" : "false";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", k.fallback);
-  return buf;
+  return number_text(k.fallback, 10);
 }
 
 // Markdown table cells may not hold '|'.

@@ -12,6 +12,7 @@
 #include "io/suction_curve.hpp"
 #include "io/vtkhdf.hpp"
 #include "scene/size_distribution.hpp"
+#include "core/number_text.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -23,12 +24,6 @@
 namespace wetdem::scene {
 
 namespace {
-std::string g6(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 // kind = "random": loose packing, radius expansion, consolidations, working friction
 // (dem/sample_preparation).
 std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions& options) {
@@ -143,10 +138,10 @@ void check_suction_range(const Scene& s, const dem::Packing& packing) {
   const double r_max = packing.particles.max_radius(), gamma = s.bridges->surface_tension;
   for (double su : s.suction_test->suctions)
     if (!(r_max * su / gamma <= max_dimensionless_suction))
-      throw InputError(s.file + ": [suction_test] suction " + g6(su) + " Pa gives r Su / gamma = " +
-                       g6(r_max * su / gamma) + " on the largest sphere (r = " + g6(r_max) +
-                       " m); the bridge laws hold up to " + g6(max_dimensionless_suction) +
-                       " (suction <= " + g6(max_dimensionless_suction * gamma / r_max) + " Pa here)");
+      throw InputError(s.file + ": [suction_test] suction " + number_text(su) + " Pa gives r Su / gamma = " +
+                       number_text(r_max * su / gamma) + " on the largest sphere (r = " + number_text(r_max) +
+                       " m); the bridge laws hold up to " + number_text(max_dimensionless_suction) +
+                       " (suction <= " + number_text(max_dimensionless_suction * gamma / r_max) + " Pa here)");
 }
 
 // Spheres the scene will hold, known before anything is built (a snapshot's count is its file's).
@@ -211,7 +206,7 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
   // Before any work: the output folder is writable, the memory the scene needs is there.
   io::require_writable_folder(options.out_dir, "--out");
   io::require_memory(planned_particles(s) * io::bytes_per_particle,
-                     "[packing] of " + s.file + " (" + g6(planned_particles(s)) + " spheres)");
+                     "[packing] of " + s.file + " (" + number_text(planned_particles(s)) + " spheres)");
   const std::filesystem::path restart = restart_file(options.out_dir, s);
   std::optional<RestartState> resumed;
   if (options.resume) {

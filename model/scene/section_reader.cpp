@@ -155,20 +155,22 @@ std::optional<std::vector<double>> SectionReader::optional_number_array(const st
   return out;
 }
 
-const toml::table* SectionReader::optional_table(const std::string& key) {
+const toml::node* SectionReader::optional_node(const std::string& key, toml::node_type type,
+                                               const char* what) {
   known_.push_back(key);
   const toml::node* n = table_.get(key);
-  if (!n) return nullptr;
-  if (!n->is_table()) fail(n->source(), key + ": must be a table");
-  return n->as_table();
+  if (n && n->type() != type) fail(n->source(), key + ": must be " + what);
+  return n;
+}
+
+const toml::table* SectionReader::optional_table(const std::string& key) {
+  const toml::node* n = optional_node(key, toml::node_type::table, "a table");
+  return n ? n->as_table() : nullptr;
 }
 
 const toml::array* SectionReader::optional_array(const std::string& key) {
-  known_.push_back(key);
-  const toml::node* n = table_.get(key);
-  if (!n) return nullptr;
-  if (!n->is_array()) fail(n->source(), key + ": must be an array");
-  return n->as_array();
+  const toml::node* n = optional_node(key, toml::node_type::array, "an array");
+  return n ? n->as_array() : nullptr;
 }
 
 void SectionReader::finish() const {

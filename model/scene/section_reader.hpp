@@ -60,6 +60,8 @@ public:
 
 private:
   const toml::node& at(const std::string& key, const char* type) const;
+  // The key's node (marked as read) or nullptr; InputError "must be <what>" when it is not of `type`.
+  const toml::node* optional_node(const std::string& key, toml::node_type type, const char* what);
   [[noreturn]] void fail(const toml::source_region& where, const std::string& what) const;
 
   const toml::table& table_;

@@ -8,9 +8,11 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 using namespace wetdem::bridge;
+using wetdem::bridge::test::check_close;
 using wetdem::bridge::test::rel;
 
 namespace {
@@ -61,12 +63,10 @@ TEST_CASE("swapping the spheres swaps the filling angles and nothing else", "[br
       const BridgeState b = law->evaluate({c.r2, 1.0, c.gap, c.s, c.theta, 1.0});
       INFO(name << " r2 " << c.r2 << " gap " << c.gap << " s " << c.s);
       REQUIRE(a.exists == b.exists);
-      CHECK(rel(b.volume, a.volume) <= 1e-12);
-      CHECK(rel(b.force, a.force) <= 1e-12);
-      CHECK(rel(b.filling_angle_1, a.filling_angle_2) <= 1e-12);
-      CHECK(rel(b.filling_angle_2, a.filling_angle_1) <= 1e-12);
+      BridgeState a_swapped = a;
+      std::swap(a_swapped.filling_angle_1, a_swapped.filling_angle_2);
+      check_close(b, a_swapped, 1e-12);
       CHECK(rel(b.neck_radius, a.neck_radius) <= 1e-12);
-      CHECK(rel(b.rupture_gap, a.rupture_gap) <= 1e-12);
     }
   }
 }

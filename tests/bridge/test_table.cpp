@@ -15,6 +15,7 @@
 
 using namespace wetdem;
 using namespace wetdem::bridge;
+using wetdem::bridge::test::check_close;
 using wetdem::bridge::test::rel;
 using wetdem::bridge::test::small_table;
 
@@ -40,11 +41,7 @@ TEST_CASE("table reproduces young-laplace at its nodes", "[bridge][table]") {
         const ScaledState tab = interpolate_bridge(t, k, gap, s, 0.3);
         INFO("k " << k << " s " << s << " w " << w);
         REQUIRE(tab.exists);
-        CHECK(rel(tab.volume, ref.volume) <= 1e-12);
-        CHECK(rel(tab.force, ref.force) <= 1e-12);
-        CHECK(rel(tab.filling_angle_1, ref.filling_angle_1) <= 1e-12);
-        CHECK(rel(tab.filling_angle_2, ref.filling_angle_2) <= 1e-12);
-        CHECK(rel(tab.rupture_gap, ref.rupture_gap) <= 1e-12);
+        check_close(tab, ref, 1e-12);
       }
 }
 

@@ -3,6 +3,7 @@
 #include "bridge/table.hpp"
 
 #include <algorithm>
+#include <catch2/catch.hpp>
 #include <cmath>
 #include <map>
 #include <mutex>
@@ -11,6 +12,16 @@ namespace wetdem::bridge::test {
 // |a - b| / |b| (b != 0 in every use: the references are physical, positive quantities).
 inline double rel(double a, double b) {
   return std::abs(a - b) / std::max(std::abs(b), 1e-300);
+}
+
+// Volume, force, both filling angles and the rupture gap of `got` within `tolerance` (relative) of `want`
+// (BridgeState or ScaledState; the neck radius, which the table does not store, is checked apart).
+template <class State> void check_close(const State& got, const State& want, double tolerance) {
+  CHECK(rel(got.volume, want.volume) <= tolerance);
+  CHECK(rel(got.force, want.force) <= tolerance);
+  CHECK(rel(got.filling_angle_1, want.filling_angle_1) <= tolerance);
+  CHECK(rel(got.filling_angle_2, want.filling_angle_2) <= tolerance);
+  CHECK(rel(got.rupture_gap, want.rupture_gap) <= tolerance);
 }
 
 // A small table over ratio 1-3, r Su / gamma suction_min-100, theta_c = 0.3: generated in well under a

@@ -3,6 +3,7 @@
 #include "capillary/fusion.hpp"
 #include "core/errors.hpp"
 #include "dem/deterministic_sum.hpp"
+#include "fusion_configurations.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -12,18 +13,8 @@
 
 using namespace wetdem::capillary;
 using std::numbers::pi;
-namespace {
-constexpr double deg = pi / 180.0;
-
-// Particle 0 at the centre with the six simple cubic neighbours 1..6; every filling angle delta.
-BridgeEnds cubic_star(double delta) {
-  BridgeEnds b;
-  const Eigen::Vector3d dirs[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  for (int k = 0; k < 6; ++k)
-    b.push_back(0, k + 1, dirs[k], delta, delta);
-  return b;
-}
-} // namespace
+using testing::cubic_star;
+using testing::deg;
 
 TEST_CASE("simple cubic star: caps meet at 45 deg, the opposite bridge at 90 deg", "[capillary][fusion]") {
   for (int m : fusion_numbers(7, cubic_star(44.9 * deg)))

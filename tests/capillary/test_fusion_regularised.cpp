@@ -9,6 +9,7 @@
 #include "capillary/water_state.hpp"
 #include "core/errors.hpp"
 #include "dem/deterministic_sum.hpp"
+#include "fusion_configurations.hpp"
 #include "scene/parse.hpp"
 #include "small_random_packing.hpp"
 
@@ -20,18 +21,10 @@
 using namespace wetdem;
 using namespace wetdem::capillary;
 using std::numbers::pi;
+using testing::cubic_star;
+using testing::deg;
 
 namespace {
-constexpr double deg = pi / 180.0;
-
-// Particle 0 at the centre with the six simple cubic neighbours 1..6; every filling angle delta.
-BridgeEnds cubic_star(double delta) {
-  BridgeEnds b;
-  const Eigen::Vector3d dirs[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-  for (int k = 0; k < 6; ++k)
-    b.push_back(0, k + 1, dirs[k], delta, delta);
-  return b;
-}
 
 struct Evaluated {
   std::vector<int> m;

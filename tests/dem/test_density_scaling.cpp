@@ -5,6 +5,7 @@
 #include "dem/packing_random.hpp"
 #include "dem/preparation.hpp"
 #include "dem/simulation.hpp"
+#include "same_state.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -134,10 +135,5 @@ TEST_CASE("density-scaled radius expansion: 1 and 2 threads bitwise identical", 
   REQUIRE(a.stats().contacts > 0); // the packing is loaded: forces act
   CHECK(a.timestep() == b.timestep());
   CHECK(a.stats().inertial_kinetic_energy == b.stats().inertial_kinetic_energy);
-  bool same = true;
-  for (std::size_t i = 0; i < a.particles().size(); ++i)
-    same = same && a.particles().position[i] == b.particles().position[i] &&
-           a.particles().velocity[i] == b.particles().velocity[i] &&
-           a.particles().radius[i] == b.particles().radius[i];
-  CHECK(same);
+  CHECK(testing::same_particles(a.particles(), b.particles()));
 }

@@ -2,6 +2,7 @@
 #include "dem/deterministic_sum.hpp"
 #include "dem/packing_random.hpp"
 #include "dem/preparation.hpp"
+#include "same_state.hpp"
 
 #include <catch2/catch.hpp>
 #include <omp.h>
@@ -38,11 +39,6 @@ TEST_CASE("1 and 2 threads give bitwise identical quasi-static runs", "[dem][thr
   REQUIRE(one.stats().contacts > 0);
   CHECK(one.stats().stress == two.stats().stress);
   CHECK(one.cell().lengths() == two.cell().lengths());
-  bool same = true;
-  for (std::size_t i = 0; i < one.particles().size(); ++i)
-    same = same && one.particles().position[i] == two.particles().position[i] &&
-           one.particles().velocity[i] == two.particles().velocity[i] &&
-           one.particles().radius[i] == two.particles().radius[i];
-  CHECK(same);
+  CHECK(testing::same_particles(one.particles(), two.particles()));
   CHECK(one.pair_state().shear_force == two.pair_state().shear_force);
 }

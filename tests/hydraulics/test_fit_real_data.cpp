@@ -57,6 +57,16 @@ void check_against_swrcfit(const FitResult& r, const std::string& ours, double p
   INFO(ours << ": wetdem " << v << " +- " << se << ", SWRC Fit " << published);
   CHECK(std::abs(v - published) <= k * se);
 }
+
+// What every model shares: the water range (gnuplot names it tr, ts) and the cost at the minimum.
+void check_water_range_against_gnuplot(const FitResult& r, const GnuplotFit& g) {
+  check_water_range_against_gnuplot(r, g);
+}
+// SWRC Fit's qs and qr, within `k` standard errors.
+void check_water_range_against_swrcfit(const FitResult& r, double qs, double qr, double k) {
+  check_against_swrcfit(r, "saturated", qs, 1.0, k);
+  check_against_swrcfit(r, "residual", qr, 1.0, k);
+}
 } // namespace
 
 TEST_CASE("Toyoura sand: van Genuchten against gnuplot and SWRC Fit", "[hydraulics][validation]") {
@@ -73,15 +83,12 @@ TEST_CASE("Toyoura sand: van Genuchten against gnuplot and SWRC Fit", "[hydrauli
                                    {{"ts", 0.39}, {"tr", 0.05}, {"a", 0.02}, {"n", 10.0}}, "toyoura_vg");
   check_against_gnuplot(r, g, "alpha", "a", pascal_per_cm_head); // 1/Pa -> 1/cm
   check_against_gnuplot(r, g, "n", "n", 1.0);
-  check_against_gnuplot(r, g, "residual", "tr", 1.0);
-  check_against_gnuplot(r, g, "saturated", "ts", 1.0);
-  check_sum_of_squares(r, g);
+  check_water_range_against_gnuplot(r, g);
   // SWRC Fit (Octave leasqr, its default stopping tolerance, 5 printed digits): qs 0.38671, qr 0.055302,
   // alpha 0.021563 cm^-1, n 15.913, R2 0.99247. Its minimum is the same to within 0.2 SE (alpha: 0.17 SE);
   // accepted 0.25 SE. R^2 to 1e-5 (half a unit of the 5th printed decimal, 5e-6, plus the stopping
   // tolerance).
-  check_against_swrcfit(r, "saturated", 0.38671, 1.0, 0.25);
-  check_against_swrcfit(r, "residual", 0.055302, 1.0, 0.25);
+  check_water_range_against_swrcfit(r, 0.38671, 0.055302, 0.25);
   check_against_swrcfit(r, "alpha", 0.021563, pascal_per_cm_head, 0.25);
   check_against_swrcfit(r, "n", 15.913, 1.0, 0.25);
   CHECK(r.r_squared == Approx(0.99247).margin(1e-5));
@@ -102,15 +109,12 @@ TEST_CASE("Toyoura sand: Brooks-Corey and Fredlund-Xing against gnuplot and SWRC
                                     {{"ts", 0.39}, {"tr", 0.05}, {"hb", 40.0}, {"l", 5.0}}, "toyoura_bc");
   check_against_gnuplot(bc, gb, "air_entry", "hb", 1.0 / pascal_per_cm_head); // Pa -> cm
   check_against_gnuplot(bc, gb, "lambda", "l", 1.0);
-  check_against_gnuplot(bc, gb, "residual", "tr", 1.0);
-  check_against_gnuplot(bc, gb, "saturated", "ts", 1.0);
-  check_sum_of_squares(bc, gb);
+  check_water_range_against_gnuplot(bc, gb);
   // SWRC Fit BC: qs 0.38316, qr 0.047638, hb 41.704 cm, lambda 7.0104, R2 0.99279. The BC cost has kinks
   // where a point crosses hb; SWRC Fit stopped at another point of lower R^2 (0.99279 < wetdem's and
   // gnuplot's 0.99284), 0.56 SE away in hb. Accepted: within 1 SE, and R^2 not below SWRC Fit's (less half a
   // printed unit).
-  check_against_swrcfit(bc, "saturated", 0.38316, 1.0, 1.0);
-  check_against_swrcfit(bc, "residual", 0.047638, 1.0, 1.0);
+  check_water_range_against_swrcfit(bc, 0.38316, 0.047638, 1.0);
   check_against_swrcfit(bc, "air_entry", 41.704, 1.0 / pascal_per_cm_head, 1.0);
   check_against_swrcfit(bc, "lambda", 7.0104, 1.0, 1.0);
   CHECK(bc.r_squared >= 0.99279 - 5e-6);
@@ -123,12 +127,9 @@ TEST_CASE("Toyoura sand: Brooks-Corey and Fredlund-Xing against gnuplot and SWRC
   check_against_gnuplot(fx, gf, "a", "a", 1.0 / pascal_per_cm_head);
   check_against_gnuplot(fx, gf, "n", "n", 1.0);
   check_against_gnuplot(fx, gf, "m", "m", 1.0);
-  check_against_gnuplot(fx, gf, "residual", "tr", 1.0);
-  check_against_gnuplot(fx, gf, "saturated", "ts", 1.0);
-  check_sum_of_squares(fx, gf);
+  check_water_range_against_gnuplot(fx, gf);
   // SWRC Fit FX (C = 1): qs 0.38442, qr 0.034417, a 44.142 cm, m 1.1128, n 24.028, R2 0.99414; as for VG.
-  check_against_swrcfit(fx, "saturated", 0.38442, 1.0, 0.25);
-  check_against_swrcfit(fx, "residual", 0.034417, 1.0, 0.25);
+  check_water_range_against_swrcfit(fx, 0.38442, 0.034417, 0.25);
   check_against_swrcfit(fx, "a", 44.142, 1.0 / pascal_per_cm_head, 0.25);
   check_against_swrcfit(fx, "m", 1.1128, 1.0, 0.25);
   check_against_swrcfit(fx, "n", 24.028, 1.0, 0.25);
@@ -171,9 +172,7 @@ TEST_CASE("Hostun sand main drying: van Genuchten, Brooks-Corey, Fredlund-Xing a
                                    {{"ts", 1.0}, {"tr", 0.05}, {"a", 0.5}, {"n", 4.0}}, "hostun_vg");
   check_against_gnuplot(vg, g, "alpha", "a", 1e3); // 1/Pa -> 1/kPa
   check_against_gnuplot(vg, g, "n", "n", 1.0);
-  check_against_gnuplot(vg, g, "residual", "tr", 1.0);
-  check_against_gnuplot(vg, g, "saturated", "ts", 1.0);
-  check_sum_of_squares(vg, g);
+  check_water_range_against_gnuplot(vg, g);
 
   const FitResult bc = fit_brooks_corey(d.suction_Pa, d.water);
   REQUIRE(bc.converged);
