@@ -16,6 +16,7 @@
 #include <nlohmann/json.hpp>
 #include <sys/file.h>
 #include <unistd.h>
+#include <utility>
 
 namespace wetdem::verification {
 
@@ -106,101 +107,113 @@ CaseOutcome compare_case(const RunContext& ctx, const CaseSpec& spec, const RunO
   return o;
 }
 
-json to_json(const ComparisonRow& r) {
-  auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
-  const double rel = r.reference != 0.0 ? r.deviation / std::abs(r.reference) : std::nan("");
-  return {{"case", r.case_name},
-          {"quantity", r.quantity},
-          {"result", r.result},
-          {"column", r.column},
-          {"key", r.key},
-          {"value", num(r.value)},
-          {"reference", num(r.reference)},
-          {"source", r.source},
-          {"deviation", num(r.deviation)},
-          {"relative_deviation", num(rel)},
-          {"tolerance", num(r.tolerance)},
-          {"within_tolerance", r.within},
-          {"gate", r.gate},
-          {"status", to_string(r.status)},
-          {"note", r.note}};
+// outcome.json and run.json through nlohmann's typed mapping (to_json/from_json found by ADL). Numbers that
+// may be NaN (a missing result row) are written as null and read back as NaN; a status that is not one of
+// status_names is rejected (InputError), never read as another status.
+namespace {
+json number_or_null(double v) {
+  return std::isfinite(v) ? json(v) : json(nullptr);
+}
+double number_or_nan(const json& v) {
+  return v.is_null() ? std::nan("") : v.get<double>();
+}
+} // namespace
+
+void to_json(json& j, Status s) {
+  j = to_string(s);
+}
+void from_json(const json& j, Status& s) {
+  s = parse_status(j.get<std::string>());
 }
 
 namespace {
-ComparisonRow row_from_json(const json& j) {
-  auto num = [](const json& v) { return v.is_null() ? std::nan("") : v.get<double>(); };
-  ComparisonRow r;
-  r.case_name = j.at("case");
-  r.quantity = j.at("quantity");
-  r.result = j.at("result");
-  r.column = j.at("column");
-  r.key = j.at("key");
-  r.value = num(j.at("value"));
-  r.reference = num(j.at("reference"));
-  r.source = j.at("source");
-  r.deviation = num(j.at("deviation"));
-  r.tolerance = num(j.at("tolerance"));
-  r.within = j.at("within_tolerance");
-  r.gate = j.at("gate");
-  const std::string s = j.at("status");
-  r.status = s == "pass"      ? Status::pass
-             : s == "fail"    ? Status::fail
-             : s == "skipped" ? Status::skipped
-                              : Status::reported;
-  r.note = j.at("note");
+// Each field of a row and its key, once for both directions.
+template <class T> using RowField = std::pair<const char*, T ComparisonRow::*>;
+constexpr RowField<std::string> row_texts[] = {
+    {"case", &ComparisonRow::case_name}, {"quantity", &ComparisonRow::quantity},
+    {"result", &ComparisonRow::result},  {"column", &ComparisonRow::column},
+    {"key", &ComparisonRow::key},        {"source", &ComparisonRow::source},
+    {"note", &ComparisonRow::note}};
+constexpr RowField<double> row_numbers[] = {{"value", &ComparisonRow::value},
+                                            {"reference", &ComparisonRow::reference},
+                                            {"deviation", &ComparisonRow::deviation},
+                                            {"tolerance", &ComparisonRow::tolerance}};
+constexpr RowField<bool> row_flags[] = {{"within_tolerance", &ComparisonRow::within},
+                                        {"gate", &ComparisonRow::gate}};
+} // namespace
+
+void to_json(json& j, const ComparisonRow& r) {
+  j = json::object();
+  for (const auto& [key, field] : row_texts)
+    j[key] = r.*field;
+  for (const auto& [key, field] : row_numbers)
+    j[key] = number_or_null(r.*field);
+  for (const auto& [key, field] : row_flags)
+    j[key] = r.*field;
+  j["status"] = r.status;
+  // For the reader of the file only (not read back): deviation / |reference|.
+  j["relative_deviation"] =
+      number_or_null(r.reference != 0.0 ? r.deviation / std::abs(r.reference) : std::nan(""));
+}
+void from_json(const json& j, ComparisonRow& r) {
+  for (const auto& [key, field] : row_texts)
+    j.at(key).get_to(r.*field);
+  for (const auto& [key, field] : row_numbers)
+    r.*field = number_or_nan(j.at(key));
+  for (const auto& [key, field] : row_flags)
+    j.at(key).get_to(r.*field);
+  j.at("status").get_to(r.status);
+}
+json to_json(const ComparisonRow& r) {
   return r;
 }
 
-json read_json(const fs::path& p, const std::string& what) {
+// run.json's and a figure's keys are the members' names.
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RunOutcome, ok, error, seconds)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(FigureOutcome, name, title, png, script, message)
+
+void to_json(json& j, const CaseOutcome& o) {
+  j = {{"case", o.name},       {"run", o.run},   {"error", o.error},
+       {"failed", o.failed()}, {"rows", o.rows}, {"figures", o.figures}};
+}
+void from_json(const json& j, CaseOutcome& o) {
+  j.at("case").get_to(o.name);
+  j.at("run").get_to(o.run);
+  j.at("error").get_to(o.error);
+  j.at("rows").get_to(o.rows);
+  j.at("figures").get_to(o.figures);
+}
+
+namespace {
+// The record in `p` as a T: InputError naming the file when it is absent, not JSON, or not a T.
+template <class T> T read_json_record(const fs::path& p, const std::string& what) {
   std::ifstream f(p);
   if (!f) throw InputError(p.string() + ": no " + what + " (run the earlier step first)");
   try {
-    return json::parse(f);
+    return json::parse(f).get<T>();
   } catch (const json::exception& e) {
     throw InputError(p.string() + ": damaged " + what + " (" + e.what() + "); run the earlier step again");
+  } catch (const InputError& e) {
+    throw InputError(p.string() + ": damaged " + what + " (" + e.what() + "); run the earlier step again");
   }
-}
-
-json run_json(const RunOutcome& run) {
-  return {{"ok", run.ok}, {"error", run.error}, {"seconds", run.seconds}};
-}
-RunOutcome run_from_json(const json& j) {
-  return {j.at("ok"), j.at("error"), j.at("seconds")};
 }
 } // namespace
 
 void write_run_outcome(const RunContext& ctx, const std::string& case_name, const RunOutcome& run) {
-  io::write_text_atomically(fs::path(case_out_dir(ctx, case_name)) / "run.json",
-                            run_json(run).dump(2) + "\n");
+  io::write_text_atomically(fs::path(case_out_dir(ctx, case_name)) / "run.json", json(run).dump(2) + "\n");
 }
 
 RunOutcome read_run_outcome(const RunContext& ctx, const std::string& case_name) {
-  return run_from_json(read_json(fs::path(case_out_dir(ctx, case_name)) / "run.json", "run step record"));
+  return read_json_record<RunOutcome>(fs::path(case_out_dir(ctx, case_name)) / "run.json", "run step record");
 }
 
 void write_outcome(const RunContext& ctx, const CaseOutcome& o) {
-  json rows = json::array(), figures = json::array();
-  for (const auto& r : o.rows)
-    rows.push_back(to_json(r));
-  for (const auto& f : o.figures)
-    figures.push_back(
-        {{"name", f.name}, {"title", f.title}, {"png", f.png}, {"script", f.script}, {"message", f.message}});
-  const json j = {{"case", o.name},       {"run", run_json(o.run)}, {"error", o.error},
-                  {"failed", o.failed()}, {"rows", rows},           {"figures", figures}};
-  io::write_text_atomically(fs::path(case_out_dir(ctx, o.name)) / "outcome.json", j.dump(2) + "\n");
+  io::write_text_atomically(fs::path(case_out_dir(ctx, o.name)) / "outcome.json", json(o).dump(2) + "\n");
 }
 
 CaseOutcome read_outcome(const RunContext& ctx, const std::string& case_name) {
-  const json j = read_json(fs::path(case_out_dir(ctx, case_name)) / "outcome.json", "case outcome");
-  CaseOutcome o;
-  o.name = j.at("case");
-  o.run = run_from_json(j.at("run"));
-  o.error = j.at("error");
-  for (const auto& r : j.at("rows"))
-    o.rows.push_back(row_from_json(r));
-  for (const auto& f : j.at("figures"))
-    o.figures.push_back({f.at("name"), f.at("title"), f.at("png"), f.at("script"), f.at("message")});
-  return o;
+  return read_json_record<CaseOutcome>(fs::path(case_out_dir(ctx, case_name)) / "outcome.json",
+                                       "case outcome");
 }
 
 OutputLock::OutputLock(const std::string& file, bool exclusive, const std::string& what) {

@@ -72,6 +72,15 @@ CaseOutcome read_outcome(const RunContext& ctx, const std::string& case_name); /
 void write_run_outcome(const RunContext& ctx, const std::string& case_name, const RunOutcome& run);
 RunOutcome read_run_outcome(const RunContext& ctx, const std::string& case_name); // InputError when absent
 
+// The JSON of outcome.json (nlohmann's to_json/from_json, found by ADL; run.json's in runner.cpp). from_json
+// throws InputError for a status not in status_names and nlohmann::json::exception for a missing or mistyped
+// field.
 nlohmann::json to_json(const ComparisonRow& row);
+void to_json(nlohmann::json& j, Status s);
+void from_json(const nlohmann::json& j, Status& s);
+void to_json(nlohmann::json& j, const ComparisonRow& row);
+void from_json(const nlohmann::json& j, ComparisonRow& row);
+void to_json(nlohmann::json& j, const CaseOutcome& outcome);
+void from_json(const nlohmann::json& j, CaseOutcome& outcome);
 
 } // namespace wetdem::verification
