@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
+#include "io/csv_table.hpp"
 
 #include <charconv>
 #include <cmath>
@@ -11,23 +12,6 @@
 namespace wetdem::verification {
 
 namespace {
-std::string trim(const std::string& s) {
-  const auto b = s.find_first_not_of(" \t\r");
-  if (b == std::string::npos) return "";
-  const auto e = s.find_last_not_of(" \t\r");
-  return s.substr(b, e - b + 1);
-}
-
-std::vector<std::string> split_cells(const std::string& line) {
-  std::vector<std::string> cells;
-  std::string cell;
-  std::istringstream in(line);
-  while (std::getline(in, cell, ','))
-    cells.push_back(trim(cell));
-  if (!line.empty() && line.back() == ',') cells.emplace_back();
-  return cells;
-}
-
 std::string where(const std::string& path, std::size_t line) {
   return (path.empty() ? std::string("<csv>") : path) + ":" + std::to_string(line);
 }
@@ -75,44 +59,13 @@ std::vector<double> CsvTable::numbers(const std::string& name) const {
 }
 
 CsvTable parse_csv(const std::string& text, const std::string& path) {
+  io::CsvText read = io::parse_csv_text(text, path.empty() ? std::string("<csv>") : path);
   CsvTable t;
   t.path = path;
-  std::istringstream in(text);
-  std::string line;
-  std::size_t line_no = 0;
-  bool have_header = false;
-  while (std::getline(in, line)) {
-    ++line_no;
-    const std::string s = trim(line);
-    if (s.empty()) continue;
-    if (s[0] == '#') {
-      std::string c = s.substr(1);
-      if (!c.empty() && c[0] == ' ') c.erase(0, 1);
-      t.comments.push_back(c);
-      continue;
-    }
-    std::vector<std::string> cells = split_cells(s);
-    if (!have_header) {
-      for (std::size_t j = 0; j < cells.size(); ++j) {
-        if (cells[j].empty())
-          throw InputError(where(path, line_no) + ": header: column " + std::to_string(j + 1) +
-                           " has no name");
-        for (std::size_t k = 0; k < j; ++k)
-          if (cells[k] == cells[j])
-            throw InputError(where(path, line_no) + ": header: column '" + cells[j] + "' appears twice");
-      }
-      t.columns = std::move(cells);
-      have_header = true;
-      continue;
-    }
-    if (cells.size() != t.columns.size())
-      throw InputError(where(path, line_no) + ": " + std::to_string(cells.size()) +
-                       " cells, the header has " + std::to_string(t.columns.size()));
-    t.rows.push_back(std::move(cells));
-    t.row_lines.push_back(line_no);
-  }
-  if (!have_header)
-    throw InputError((path.empty() ? std::string("<csv>") : path) + ": no header line (column names)");
+  t.comments = std::move(read.comments);
+  t.columns = std::move(read.columns);
+  t.rows = std::move(read.rows);
+  t.row_lines = std::move(read.lines);
   return t;
 }
 
@@ -138,11 +91,8 @@ std::string to_csv_text(const CsvTable& table) {
     if (c.empty()) out << "#\n";
   }
   auto write_row = [&out, &table](const std::vector<std::string>& cells) {
-    for (std::size_t j = 0; j < cells.size(); ++j) {
-      if (cells[j].find_first_of(",\"\n") != std::string::npos)
-        throw InputError(table.path + ": CSV cell '" + cells[j] + "' contains a comma, quote or newline");
-      out << (j ? "," : "") << cells[j];
-    }
+    for (std::size_t j = 0; j < cells.size(); ++j)
+      out << (j ? "," : "") << io::csv_cell_text(cells[j], table.path);
     out << '\n';
   };
   write_row(table.columns);

@@ -1,9 +1,8 @@
 #pragma once
-// A small CSV table for the harness: '#' comment lines (kept, in order), one header line of column names,
-// then rows of comma-separated cells. No quoting: a cell may not contain a comma or a quote (the writer
-// refuses). Cells are kept as text; numbers are parsed on request, with an error that names file, line and
-// column. (The model's io/csv_table.hpp covers the same ground for run output; the lead unifies the two
-// later.)
+// The harness's CSV table: comments (kept, in order), a header of column names, rows of cells kept as text;
+// numbers are parsed on request, with an error that names file, line and column. Read and written by the
+// one CSV rule of io/csv_table.hpp (quoted cells, '#' comments); the writer quotes a cell where the rule
+// needs it and refuses a cell with a line break.
 #include <cstddef>
 #include <optional>
 #include <string>

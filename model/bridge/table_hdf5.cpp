@@ -3,11 +3,11 @@
 #include "bridge/table.hpp"
 #include "core/errors.hpp"
 #include "io/atomic_file.hpp"
+#include "io/hdf5_reader.hpp"
 #include "io/hdf5_writer.hpp"
 #include "io/memory_budget.hpp"
 
 #include <cmath>
-#include <hdf5.h>
 #include <iterator>
 #include <string>
 #include <vector>
@@ -15,82 +15,70 @@
 namespace wetdem::bridge {
 
 namespace {
-// Owns one HDF5 identifier and closes it with the matching function.
-class Handle {
+// The table's own messages over io::Hdf5Reader (the one HDF5 reading wrapper): "bridge table '<file>': ...".
+class TableFile {
 public:
-  Handle(hid_t id, herr_t (*close)(hid_t)) : id_(id), close_(close) {}
-  Handle(const Handle&) = delete;
-  Handle& operator=(const Handle&) = delete;
-  ~Handle() {
-    if (id_ >= 0) close_(id_);
+  explicit TableFile(const std::string& path) : path_(path), reader_(open(path)) {}
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError("bridge table '" + path_ + "': " + what);
   }
-  hid_t get() const { return id_; }
-  bool ok() const { return id_ >= 0; }
+
+  double attribute(const char* name) const {
+    if (!reader_.has_attribute("/", name)) fail(std::string("attribute '") + name + "' missing");
+    double v = 0;
+    try {
+      v = reader_.attribute_double("/", name);
+    } catch (const InputError&) {
+      fail(std::string("attribute '") + name + "' unreadable or not finite");
+    }
+    if (!std::isfinite(v)) fail(std::string("attribute '") + name + "' unreadable or not finite");
+    return v;
+  }
+
+  // Empty when absent.
+  std::string text_attribute(const char* name) const {
+    return reader_.has_attribute("/", name) ? reader_.attribute_string("/", name) : std::string();
+  }
+
+  bool has(const char* name) const { return reader_.exists(name); }
+
+  // The dataset, refused unless it has exactly the shape `dims` (checked before it is read) and finite
+  // values.
+  std::vector<double> dataset(const char* name, const std::vector<std::uint64_t>& dims) const {
+    if (!has(name)) fail(std::string("dataset '") + name + "' missing");
+    if (reader_.shape(name) != dims)
+      fail(std::string("dataset '") + name + "' has the wrong shape for the grid");
+    std::vector<std::uint64_t> have;
+    std::vector<double> v;
+    try {
+      v = reader_.doubles(name, have);
+    } catch (const InputError&) {
+      fail(std::string("dataset '") + name +
+           "' cannot be read: the file is damaged (checksum or storage error)");
+    }
+    for (std::size_t i = 0; i < v.size(); ++i)
+      if (!std::isfinite(v[i]))
+        fail(std::string("dataset '") + name + "' holds a non-finite value at " + std::to_string(i) +
+             " (damaged or badly generated; regenerate it with `wetdem bridge-table`)");
+    return v;
+  }
 
 private:
-  hid_t id_;
-  herr_t (*close_)(hid_t);
-};
-
-// Silences HDF5's own error printing while a file is probed (we report errors ourselves); restores it after.
-class QuietErrors {
-public:
-  QuietErrors() {
-    H5Eget_auto2(H5E_DEFAULT, &func_, &data_);
-    H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  static io::Hdf5Reader open(const std::string& path) {
+    if (path.empty())
+      throw InputError("table law: no table file given (generate one with `wetdem bridge-table`)");
+    try {
+      return io::Hdf5Reader(path);
+    } catch (const InputError&) {
+      throw InputError("bridge table '" + path + "': not an HDF5 file or missing");
+    }
   }
-  QuietErrors(const QuietErrors&) = delete;
-  QuietErrors& operator=(const QuietErrors&) = delete;
-  ~QuietErrors() { H5Eset_auto2(H5E_DEFAULT, func_, data_); }
 
-private:
-  H5E_auto2_t func_ = nullptr;
-  void* data_ = nullptr;
+  std::string path_;
+  io::Hdf5Reader reader_;
 };
 
-double read_attr(hid_t loc, const char* name, const std::string& file) {
-  if (H5Aexists(loc, name) <= 0)
-    throw InputError("bridge table '" + file + "': attribute '" + name + "' missing");
-  Handle attr(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
-  double v = 0;
-  if (!attr.ok() || H5Aread(attr.get(), H5T_NATIVE_DOUBLE, &v) < 0 || !std::isfinite(v))
-    throw InputError("bridge table '" + file + "': attribute '" + name + "' unreadable or not finite");
-  return v;
-}
-
-std::string read_string_attr(hid_t loc, const char* name) {
-  if (H5Aexists(loc, name) <= 0) return {};
-  Handle attr(H5Aopen(loc, name, H5P_DEFAULT), H5Aclose);
-  Handle type(H5Aget_type(attr.get()), H5Tclose);
-  std::vector<char> buf(H5Tget_size(type.get()) + 1, '\0');
-  H5Aread(attr.get(), type.get(), buf.data());
-  return std::string(buf.data());
-}
-
-std::vector<double> read_dataset(hid_t file, const char* name, const std::vector<hsize_t>& dims,
-                                 const std::string& path) {
-  if (H5Lexists(file, name, H5P_DEFAULT) <= 0)
-    throw InputError("bridge table '" + path + "': dataset '" + name + "' missing");
-  Handle set(H5Dopen2(file, name, H5P_DEFAULT), H5Dclose);
-  Handle space(H5Dget_space(set.get()), H5Sclose);
-  std::vector<hsize_t> have(dims.size());
-  if (H5Sget_simple_extent_ndims(space.get()) != static_cast<int>(dims.size()) ||
-      H5Sget_simple_extent_dims(space.get(), have.data(), nullptr) < 0 || have != dims)
-    throw InputError("bridge table '" + path + "': dataset '" + name + "' has the wrong shape for the grid");
-  std::size_t n = 1;
-  for (auto d : dims)
-    n *= d;
-  std::vector<double> v(n);
-  if (H5Dread(set.get(), H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0)
-    throw InputError("bridge table '" + path + "': dataset '" + name +
-                     "' cannot be read: the file is damaged (checksum or storage error)");
-  for (std::size_t i = 0; i < n; ++i)
-    if (!std::isfinite(v[i]))
-      throw InputError("bridge table '" + path + "': dataset '" + name + "' holds a non-finite value at " +
-                       std::to_string(i) +
-                       " (damaged or badly generated; regenerate it with `wetdem bridge-table`)");
-  return v;
-}
 // Files written since issue #17 add the dataset "grid" (checksummed like every dataset) to format 2: the grid
 // attributes must equal it, so a patched attribute is refused instead of silently moving every node. A file
 // without it (written before) is read as before.
@@ -111,11 +99,11 @@ std::vector<double> grid_record(const BridgeTableGrid& g) {
 }
 
 // An attribute that must hold a whole number of nodes in [lo, hi].
-int read_count(hid_t f, const char* name, const std::string& path, int lo, int hi) {
-  const double v = read_attr(f, name, path);
+int read_count(const TableFile& f, const char* name, int lo, int hi) {
+  const double v = f.attribute(name);
   if (!(v >= lo && v <= hi) || v != std::floor(v))
-    throw InputError("bridge table '" + path + "': attribute '" + name + "' = " + std::to_string(v) +
-                     ", must be a whole number in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    f.fail(std::string("attribute '") + name + "' = " + std::to_string(v) + ", must be a whole number in [" +
+           std::to_string(lo) + ", " + std::to_string(hi) + "]");
   return static_cast<int>(v);
 }
 
@@ -169,54 +157,43 @@ void write_bridge_table(const BridgeTable& t, const std::string& path) {
 }
 
 BridgeTable read_bridge_table(const std::string& path) {
-  if (path.empty())
-    throw InputError("table law: no table file given (generate one with `wetdem bridge-table`)");
-  const QuietErrors quiet;
-  if (H5Fis_hdf5(path.c_str()) <= 0)
-    throw InputError("bridge table '" + path + "': not an HDF5 file or missing");
-  Handle file(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
-  if (!file.ok()) throw InputError("bridge table '" + path + "': cannot open");
-  const hid_t f = file.get();
+  const TableFile f(path);
   // Another layout or field set could have the same shapes: refuse any format but this one.
-  const std::string format = read_string_attr(f, "format");
+  const std::string format = f.text_attribute("format");
   if (format != format_name)
-    throw InputError("bridge table '" + path + "': format '" + format + "', this wetdem reads '" +
-                     format_name + "' (regenerate it with `wetdem bridge-table`)");
+    f.fail("format '" + format + "', this wetdem reads '" + format_name +
+           "' (regenerate it with `wetdem bridge-table`)");
   BridgeTableGrid g;
-  g.ratio_max = read_attr(f, "ratio_max", path);
+  g.ratio_max = f.attribute("ratio_max");
   constexpr int max_nodes = 1 << 16;
-  g.ratio_nodes = read_count(f, "ratio_nodes", path, 4, max_nodes);
-  g.suction_min = read_attr(f, "suction_min", path);
-  g.suction_max = read_attr(f, "suction_max", path);
-  g.suction_nodes = read_count(f, "suction_nodes", path, 4, max_nodes);
-  g.gap_nodes = read_count(f, "gap_nodes", path, 4, max_nodes);
-  g.rupture_refinement = read_count(f, "rupture_refinement", path, 1, 64);
-  g.contact_angle = read_attr(f, "contact_angle_rad", path);
+  g.ratio_nodes = read_count(f, "ratio_nodes", 4, max_nodes);
+  g.suction_min = f.attribute("suction_min");
+  g.suction_max = f.attribute("suction_max");
+  g.suction_nodes = read_count(f, "suction_nodes", 4, max_nodes);
+  g.gap_nodes = read_count(f, "gap_nodes", 4, max_nodes);
+  g.rupture_refinement = read_count(f, "rupture_refinement", 1, 64);
+  g.contact_angle = f.attribute("contact_angle_rad");
   BridgeTable t;
   t.grid = g;
-  t.generator.quadrature_tolerance = read_attr(f, "generator_quadrature_tolerance", path);
-  t.generator.root_tolerance = read_attr(f, "generator_root_tolerance", path);
-  t.generated_by = read_string_attr(f, "generated_by");
+  t.generator.quadrature_tolerance = f.attribute("generator_quadrature_tolerance");
+  t.generator.root_tolerance = f.attribute("generator_root_tolerance");
+  t.generated_by = f.text_attribute("generated_by");
   if (g.ratio_nodes < 4 || g.suction_nodes < 4 || g.gap_nodes < 4 || g.rupture_refinement < 1 ||
       !(g.ratio_max > 1.0) || !(g.suction_max > g.suction_min) || !(g.suction_min > 0.0))
-    throw InputError("bridge table '" + path + "': malformed grid attributes");
-  if (H5Lexists(f, "grid", H5P_DEFAULT) > 0 &&
-      read_dataset(f, "grid", {std::size(grid_keys)}, path) != grid_record(g))
-    throw InputError(
-        "bridge table '" + path +
-        "': the grid attributes differ from the checksummed dataset 'grid' (the file was altered; "
-        "regenerate it with `wetdem bridge-table`)");
+    f.fail("malformed grid attributes");
+  if (f.has("grid") && f.dataset("grid", {std::size(grid_keys)}) != grid_record(g))
+    f.fail("the grid attributes differ from the checksummed dataset 'grid' (the file was altered; regenerate "
+           "it with `wetdem bridge-table`)");
   io::require_memory(2.0 * 8.0 * BridgeTable::fields * g.ratio_nodes * static_cast<double>(g.suction_nodes) *
                          g.gap_nodes,
                      "bridge table '" + path + "'");
   set_table_axes(t);
-  const auto nk = static_cast<hsize_t>(g.ratio_nodes), ns = static_cast<hsize_t>(g.suction_nodes),
-             nw = static_cast<hsize_t>(g.gap_nodes);
+  const auto nk = static_cast<std::uint64_t>(g.ratio_nodes), ns = static_cast<std::uint64_t>(g.suction_nodes),
+             nw = static_cast<std::uint64_t>(g.gap_nodes);
   t.nodes = reorder_nodes(
-      t, read_dataset(f, "nodes", {nk, ns, static_cast<hsize_t>(BridgeTable::fields), nw}, path), false);
-  t.ln_rupture = read_dataset(
-      f, "ln_rupture_gap",
-      {static_cast<hsize_t>(t.rupture_ln_ratio.n), static_cast<hsize_t>(t.rupture_ln_suction.n)}, path);
+      t, f.dataset("nodes", {nk, ns, static_cast<std::uint64_t>(BridgeTable::fields), nw}), false);
+  t.ln_rupture = f.dataset("ln_rupture_gap", {static_cast<std::uint64_t>(t.rupture_ln_ratio.n),
+                                              static_cast<std::uint64_t>(t.rupture_ln_suction.n)});
   set_table_rupture(t);
   return t;
 }

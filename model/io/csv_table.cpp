@@ -85,9 +85,8 @@ CsvTable CsvTable::read(const std::string& path) {
   return parse(buffer.str(), path);
 }
 
-CsvTable CsvTable::parse(std::string_view text, std::string source) {
-  CsvTable t;
-  t.source_ = std::move(source);
+CsvText parse_csv_text(std::string_view text, const std::string& source) {
+  CsvText t;
   bool have_header = false;
   std::size_t line_no = 0;
   std::size_t pos = 0;
@@ -100,40 +99,63 @@ CsvTable CsvTable::parse(std::string_view text, std::string source) {
     const std::string_view line = trim(raw);
     if (line.empty()) continue;
     if (line.front() == '#') {
-      t.comments_.emplace_back(trim(line.substr(1)));
+      std::string_view c = line.substr(1);
+      if (!c.empty() && c.front() == ' ') c.remove_prefix(1);
+      t.comments.emplace_back(c);
       continue;
     }
-    auto fields = split_fields(line, t.source_, line_no);
+    auto fields = split_fields(line, source, line_no);
     if (!have_header) {
       for (std::size_t c = 0; c < fields.size(); ++c) {
         if (fields[c].empty())
-          fail(t.source_, line_no, "header column " + std::to_string(c + 1) + " has no name");
+          fail(source, line_no, "header column " + std::to_string(c + 1) + " has no name");
         if (std::count(fields.begin(), fields.end(), fields[c]) > 1)
-          fail(t.source_, line_no, "header names column '" + fields[c] + "' more than once");
+          fail(source, line_no, "header names column '" + fields[c] + "' more than once");
       }
-      t.columns_ = std::move(fields);
+      t.columns = std::move(fields);
       have_header = true;
       continue;
     }
-    if (fields.size() != t.columns_.size())
-      fail(t.source_, line_no,
-           std::to_string(fields.size()) + " fields, the header has " + std::to_string(t.columns_.size()));
-    t.cells_.push_back(std::move(fields));
-    t.lines_.push_back(line_no);
+    if (fields.size() != t.columns.size())
+      fail(source, line_no,
+           std::to_string(fields.size()) + " cells, the header has " + std::to_string(t.columns.size()));
+    t.rows.push_back(std::move(fields));
+    t.lines.push_back(line_no);
   }
-  if (!have_header) throw InputError(t.source_ + ": no header line (only comments or nothing)");
+  if (!have_header) throw InputError(source + ": no header line (column names)");
+  return t;
+}
+
+std::string csv_cell_text(const std::string& cell, const std::string& source) {
+  if (cell.find_first_of("\r\n") != std::string::npos)
+    throw InputError(source + ": CSV cell '" + cell + "' contains a line break");
+  const bool blank_end =
+      !cell.empty() && (std::string_view(" \t").find(cell.front()) != std::string_view::npos ||
+                        std::string_view(" \t").find(cell.back()) != std::string_view::npos);
+  if (cell.find_first_of(",\"") == std::string::npos && !blank_end) return cell;
+  std::string quoted = "\"";
+  for (const char c : cell)
+    quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return quoted + '"';
+}
+
+CsvTable CsvTable::parse(std::string_view text, std::string source) {
+  CsvTable t;
+  t.source_ = std::move(source);
+  t.text_ = parse_csv_text(text, t.source_);
   return t;
 }
 
 bool CsvTable::has_column(std::string_view name) const {
-  return std::find(columns_.begin(), columns_.end(), name) != columns_.end();
+  return std::find(text_.columns.begin(), text_.columns.end(), name) != text_.columns.end();
 }
 
 std::size_t CsvTable::column_index(std::string_view name) const {
-  const auto it = std::find(columns_.begin(), columns_.end(), name);
-  if (it != columns_.end()) return static_cast<std::size_t>(it - columns_.begin());
+  const auto& columns = text_.columns;
+  const auto it = std::find(columns.begin(), columns.end(), name);
+  if (it != columns.end()) return static_cast<std::size_t>(it - columns.begin());
   std::string present;
-  for (const auto& c : columns_)
+  for (const auto& c : columns)
     present += (present.empty() ? "" : ", ") + c;
   throw InputError(source_ + ": no column '" + std::string(name) + "' (columns: " + present + ")");
 }
@@ -144,7 +166,7 @@ std::string CsvTable::first_present(std::initializer_list<std::string_view> cand
   std::string wanted, present;
   for (const auto c : candidates)
     wanted += (wanted.empty() ? "" : ", ") + std::string(c);
-  for (const auto& c : columns_)
+  for (const auto& c : text_.columns)
     present += (present.empty() ? "" : ", ") + c;
   throw InputError(source_ + ": needs one of the columns " + wanted + " (columns: " + present + ")");
 }
@@ -157,8 +179,8 @@ std::vector<double> CsvTable::numbers(std::string_view column) const {
   const std::size_t c = column_index(column);
   std::vector<double> values(rows());
   for (std::size_t r = 0; r < rows(); ++r)
-    if (!parse_finite(cells_[r][c], values[r]))
-      throw InputError(where(r, column) + ": '" + cells_[r][c] + "' is not a finite number");
+    if (!parse_finite(text_.rows[r][c], values[r]))
+      throw InputError(where(r, column) + ": '" + text_.rows[r][c] + "' is not a finite number");
   return values;
 }
 

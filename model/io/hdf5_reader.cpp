@@ -29,18 +29,27 @@ private:
   throw InputError(file.string() + ": " + what);
 }
 
-template <class T>
-std::vector<T> read_dataset(hid_t fid, const std::filesystem::path& file, const std::string& path, hid_t type,
-                            std::vector<std::uint64_t>& dims) {
-  const Quiet quiet;
-  const hid_t set = H5Dopen2(fid, path.c_str(), defaults);
-  if (set < 0) fail(file, "dataset " + path + " is missing");
+std::vector<std::uint64_t> dataset_shape(hid_t set) {
   const hid_t space = H5Dget_space(set);
   const int rank = H5Sget_simple_extent_ndims(space);
   std::vector<hsize_t> d(static_cast<std::size_t>(rank > 0 ? rank : 0));
   if (rank > 0) H5Sget_simple_extent_dims(space, d.data(), nullptr);
   H5Sclose(space);
-  dims.assign(d.begin(), d.end());
+  return {d.begin(), d.end()};
+}
+
+hid_t open_dataset(hid_t fid, const std::filesystem::path& file, const std::string& path) {
+  const hid_t set = H5Dopen2(fid, path.c_str(), defaults);
+  if (set < 0) fail(file, "dataset " + path + " is missing");
+  return set;
+}
+
+template <class T>
+std::vector<T> read_dataset(hid_t fid, const std::filesystem::path& file, const std::string& path, hid_t type,
+                            std::vector<std::uint64_t>& dims) {
+  const Quiet quiet;
+  const hid_t set = open_dataset(fid, file, path);
+  dims = dataset_shape(set);
   std::uint64_t n = 1;
   for (auto x : dims)
     n *= x;
@@ -84,6 +93,14 @@ bool Hdf5Reader::exists(const std::string& path) const {
 bool Hdf5Reader::has_attribute(const std::string& object, const std::string& name) const {
   const Quiet quiet;
   return H5Aexists_by_name(id_, object.c_str(), name.c_str(), defaults) > 0;
+}
+
+std::vector<std::uint64_t> Hdf5Reader::shape(const std::string& path) const {
+  const Quiet quiet;
+  const hid_t set = open_dataset(id_, file_, path);
+  auto dims = dataset_shape(set);
+  H5Dclose(set);
+  return dims;
 }
 
 std::vector<double> Hdf5Reader::doubles(const std::string& path, std::vector<std::uint64_t>& dims) const {

@@ -17,6 +17,8 @@ public:
 
   bool exists(const std::string& path) const; // a group or dataset, e.g. "/dynamics"
   bool has_attribute(const std::string& object, const std::string& name) const;
+  // The dataset's shape, without reading it; InputError when it is missing.
+  std::vector<std::uint64_t> shape(const std::string& path) const;
   // dims receives the dataset's shape.
   std::vector<double> doubles(const std::string& path, std::vector<std::uint64_t>& dims) const;
   std::vector<std::int64_t> integers(const std::string& path, std::vector<std::uint64_t>& dims) const;
