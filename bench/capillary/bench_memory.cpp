@@ -121,6 +121,15 @@ struct Sample {
          dem_grown = 0, hook_grown = 0, hook_peak = 0;
 };
 
+// The bytes a bridge should cost by the accounting above: per candidate (or Verlet pair) and per bridge, the
+// builder's per-particle share, less the room of the candidates that hold no bridge (never written).
+double accounted_per_bridge(double candidate_bytes, double candidates, double per_bridge_bytes,
+                            double bridges, double particles) {
+  return (candidate_bytes * candidates + per_bridge_bytes * bridges + builder_particle_bytes * particles -
+          unwritten_room_bytes * (candidates - bridges)) /
+         bridges;
+}
+
 void fixed_skeleton(int n, double extra, const char* name, const bridge::BridgeLaw& law, Sample& out) {
   capillary::CapillarySettings s;
   s.variant = capillary::FusionVariant::paper;
@@ -149,10 +158,8 @@ void fixed_skeleton(int n, double extra, const char* name, const bridge::BridgeL
   out.bridges = static_cast<double>(net.size());
   out.network_grown = p.grown();
   out.network_peak = p.peak();
-  const double accounted =
-      (builder_candidate_bytes * out.candidates + swcc_bridge_bytes * out.bridges +
-       builder_particle_bytes * out.particles - unwritten_room_bytes * (out.candidates - out.bridges)) /
-      out.bridges;
+  const double accounted = accounted_per_bridge(builder_candidate_bytes, out.candidates, swcc_bridge_bytes,
+                                                out.bridges, out.particles);
   print(n, name, {"network (builder), 1st build", out.bridges, p.grown(), p.peak(), accounted, "bridge"});
   Probe again;
   builder.build(law, packing->particles.radius, *pairs, suction, s, 8.0, pore, net);
@@ -195,9 +202,7 @@ void relaxed_skeleton(int n, double skin, const char* name, const bridge::Bridge
   out.hook_grown = p.grown();
   out.hook_peak = p.peak();
   const double accounted =
-      (hook_pair_bytes * out.verlet + bridge_bytes * out.hook_bridges +
-       builder_particle_bytes * out.particles - unwritten_room_bytes * (out.verlet - out.hook_bridges)) /
-      out.hook_bridges;
+      accounted_per_bridge(hook_pair_bytes, out.verlet, bridge_bytes, out.hook_bridges, out.particles);
   print(n, name,
         {"CapillaryPairForces, 3 steps", out.hook_bridges, p.grown(), p.peak(), accounted, "bridge"});
 }

@@ -8,6 +8,12 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+// The state's JSON keys are its members' names (SI units).
+namespace wetdem::closedform {
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(LatticeState, dimensionless_suction, filling_angle, saturation,
+                                   suction_stress, fused, critical_filling_angle, critical_suction)
+} // namespace wetdem::closedform
+
 namespace wetdem::cli {
 
 namespace {
@@ -25,15 +31,9 @@ int run_closed_form(const ClosedFormOptions& o) {
   const LatticeState st =
       lattice_state(parse_packing(closed_form_packing(o.packing)), parse_constants(o.constants), o.diameter,
                     o.suction, o.surface_tension);
-  nlohmann::json out = {{"packing", o.packing},
-                        {"constants", o.constants},
-                        {"dimensionless_suction", st.dimensionless_suction},
-                        {"filling_angle", st.filling_angle},
-                        {"saturation", st.saturation},
-                        {"suction_stress", st.suction_stress},
-                        {"fused", st.fused},
-                        {"critical_filling_angle", st.critical_filling_angle},
-                        {"critical_suction", st.critical_suction}};
+  nlohmann::json out = st;
+  out["packing"] = o.packing;
+  out["constants"] = o.constants;
   print_result(out, o.json);
   return 0;
 }

@@ -15,6 +15,11 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 
+// The fit's summary keys are its members' names; the numbers are added by fit_json.
+namespace wetdem::hydraulics {
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(FitResult, converged, points, iterations, message)
+} // namespace wetdem::hydraulics
+
 namespace wetdem::cli {
 
 namespace {
@@ -37,13 +42,10 @@ nlohmann::json optional_number(const std::optional<double>& v) {
 }
 
 nlohmann::json fit_json(const hydraulics::FitResult& r, const hydraulics::SwccData& d) {
-  nlohmann::json out = {{"model", hydraulics::short_name(r.model)},
-                        {"converged", r.converged},
-                        {"points", r.points},
-                        {"iterations", r.iterations},
-                        {"message", r.message},
-                        {"suction_column", d.suction_column},
-                        {"water_column", d.water_column}};
+  nlohmann::json out = r; // converged, points, iterations, message
+  out["model"] = hydraulics::short_name(r.model);
+  out["suction_column"] = d.suction_column;
+  out["water_column"] = d.water_column;
   if (!r.converged) return out; // no numbers from a fit that did not converge
   nlohmann::json params = nlohmann::json::object(), errors = nlohmann::json::object();
   nlohmann::json fixed = nlohmann::json::array(), at_bound = nlohmann::json::array();

@@ -186,41 +186,35 @@ int run_update(const UpdateOptions& o) {
   return 0;
 }
 
+// What the closed-form reference commands share: surface tension, the constants' source and the output file.
+template <class Options> void add_lattice_output_options(CLI::App* sub, Options& o) {
+  sub->add_option("--surface-tension", o.surface_tension, "N/m (> 0)")->capture_default_str();
+  sub->add_option("--constants", o.constants, "geometry or paper")
+      ->capture_default_str()
+      ->check(CLI::IsMember(closedform::constants_names.names()));
+  sub->add_option("--out", o.out, "CSV file to write (default: stdout)");
+}
+
 void add_curve(CLI::App& ref, Action& action) {
   auto [sub, o] =
       add_command<CurveOptions>(ref, action, run_curve, "closed-form",
                                 "SWCC/SSCC curve of a lattice, eqs. (11)-(15), log-spaced suctions");
-  sub->add_option("--packing", o->packing, "simple_cubic (alias cubic) or fcc (alias tetrahedral)")
-      ->required()
-      ->check(CLI::IsMember(packing_names()))
-      ->transform(CLI::Transformer(packing_aliases()));
+  add_packing_option(sub, o->packing, "simple_cubic (alias cubic) or fcc (alias tetrahedral)");
   sub->add_option("--diameter", o->diameter, "Sphere diameter, m (> 0)")->required();
   sub->add_option("--suction-min", o->suction_min, "Smallest suction, Pa (> 0)")->required();
   sub->add_option("--suction-max", o->suction_max, "Largest suction, Pa (> suction-min)")->required();
   sub->add_option("--points", o->points, "Number of suctions, log-spaced, ends included (>= 2)")->required();
-  sub->add_option("--surface-tension", o->surface_tension, "N/m (> 0)")->capture_default_str();
-  sub->add_option("--constants", o->constants, "geometry or paper")
-      ->capture_default_str()
-      ->check(CLI::IsMember(closedform::constants_names.names()));
-  sub->add_option("--out", o->out, "CSV file to write (default: stdout)");
+  add_lattice_output_options(sub, *o);
 }
 
 void add_critical(CLI::App& ref, Action& action) {
   auto [sub, o] = add_command<CriticalOptions>(
       ref, action, run_critical, "critical",
       "State of a lattice at its critical filling angle (air entry), one row per packing and size");
-  sub->add_option("--packing", o->packings,
-                  "simple_cubic (alias cubic) or fcc (alias tetrahedral); repeatable")
-      ->required()
-      ->check(CLI::IsMember(packing_names()))
-      ->transform(CLI::Transformer(packing_aliases()));
+  add_packing_option(sub, o->packings, "simple_cubic (alias cubic) or fcc (alias tetrahedral); repeatable");
   sub->add_option("--diameter", o->diameters, "Sphere diameter, m (repeatable)");
   sub->add_option("--radius", o->radii, "Sphere radius, m (repeatable; instead of --diameter)");
-  sub->add_option("--surface-tension", o->surface_tension, "N/m (> 0)")->capture_default_str();
-  sub->add_option("--constants", o->constants, "geometry or paper")
-      ->capture_default_str()
-      ->check(CLI::IsMember(closedform::constants_names.names()));
-  sub->add_option("--out", o->out, "CSV file to write (default: stdout)");
+  add_lattice_output_options(sub, *o);
 }
 
 void add_reference_command(CLI::App& app, Action& action) {

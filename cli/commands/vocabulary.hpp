@@ -1,7 +1,7 @@
 #pragma once
 // One vocabulary for the command line and the scene files: the CLI takes the scenes' packing names
-// (simple_cubic, fcc) beside its older ones (cubic, tetrahedral), and each quantity in SI (--diameter, m) or in
-// the scene's unit (--diameter-mm), never both at once.
+// (simple_cubic, fcc) beside its older ones (cubic, tetrahedral), and each quantity in SI (--diameter, m) or
+// in the scene's unit (--diameter-mm), never both at once.
 #include "core/units.hpp"
 
 #include <CLI/CLI.hpp>
@@ -32,16 +32,32 @@ inline const std::map<std::string, std::string>& packing_aliases() {
   return aliases;
 }
 
-// The scene parser's own conversions (model/scene/parse.cpp), so --diameter-mm X is bitwise diameter_mm = X.
-inline double mm_to_m(double v) { return v * units::mm; }
-inline double kpa_to_pa(double v) { return v * units::kPa; }
-inline double deg_to_rad(double v) { return v * std::numbers::pi / 180.0; }
+// --packing, required, one of packing_names(), stored under the closed form's name (cubic, tetrahedral).
+template <class Target>
+CLI::Option* add_packing_option(CLI::App* sub, Target& target, const std::string& what) {
+  return sub->add_option("--packing", target, what)
+      ->required()
+      ->check(CLI::IsMember(packing_names()))
+      ->transform(CLI::Transformer(packing_aliases()));
+}
 
-// Adds --<name> in the SI unit and --<name>-<unit> in the scene's unit (converted by to_si), mutually exclusive;
-// when `required`, exactly one of them must be given. Returns the group (its name is the quantity's).
-inline CLI::App* add_quantity(CLI::App* sub, const std::string& name, double& si_value, const std::string& what,
-                              const std::string& si_unit, const std::string& unit, double (*to_si)(double), bool required,
-                              bool show_default = false) {
+// The scene parser's own conversions (model/scene/parse.cpp), so --diameter-mm X is bitwise diameter_mm = X.
+inline double mm_to_m(double v) {
+  return v * units::mm;
+}
+inline double kpa_to_pa(double v) {
+  return v * units::kPa;
+}
+inline double deg_to_rad(double v) {
+  return v * std::numbers::pi / 180.0;
+}
+
+// Adds --<name> in the SI unit and --<name>-<unit> in the scene's unit (converted by to_si), mutually
+// exclusive; when `required`, exactly one of them must be given. Returns the group (its name is the
+// quantity's).
+inline CLI::App* add_quantity(CLI::App* sub, const std::string& name, double& si_value,
+                              const std::string& what, const std::string& si_unit, const std::string& unit,
+                              double (*to_si)(double), bool required, bool show_default = false) {
   CLI::App* group = sub->add_option_group(name);
   CLI::Option* si = group->add_option("--" + name, si_value, what + ", " + si_unit);
   if (show_default) si->capture_default_str();

@@ -32,14 +32,13 @@ inline const BridgeTable& small_table(double suction_min = 1.0) {
   const std::lock_guard<std::mutex> lock(guard);
   auto it = tables.find(suction_min);
   if (it == tables.end()) {
-    BridgeTableGrid g;
-    g.ratio_max = 3.0;
-    g.ratio_nodes = 10;
-    g.suction_min = suction_min;
-    g.suction_max = 100.0;
-    g.suction_nodes = 33;
-    g.gap_nodes = 33;
-    g.contact_angle = 0.3;
+    const BridgeTableGrid g{.ratio_max = 3.0,
+                            .ratio_nodes = 10,
+                            .suction_min = suction_min,
+                            .suction_max = 100.0,
+                            .suction_nodes = 33,
+                            .gap_nodes = 33,
+                            .contact_angle = 0.3};
     it = tables.emplace(suction_min, generate_bridge_table(g)).first;
   }
   return it->second;

@@ -1,5 +1,6 @@
 // Regenerating references: the diff summary, the golden provenance header, and `reference update` on a
 // temporary root (regenerable references rewritten and logged, paper references never touched).
+#include "case_text.hpp"
 #include "core/errors.hpp"
 #include "golden.hpp"
 #include "process.hpp"
@@ -23,17 +24,12 @@ std::string slurp(const fs::path& p) {
 }
 
 // Case g: one command writing r.csv (k = 1, v = 2), gated against the golden reference/golden/g.csv.
-const char* const case_g_golden = R"(shows = "g"
+const std::string case_g_golden = R"(shows = "g"
 tier = "fast"
 label = "verification"
 run = [["sh", "-c", "printf 'k,v\n1,2\n' > {out}/r.csv"]]
-[[compare]]
-result = "r.csv"
-reference = "reference/golden/g.csv"
-key = "k"
-gate = true
-columns = [{ name = "v", rel = 0, abs = 1e-12 }]
-)";
+)" + testing::compare_toml("r.csv", "reference/golden/g.csv", true,
+                           R"({ name = "v", rel = 0, abs = 1e-12 })");
 
 struct TempRoot {
   fs::path dir = fs::temp_directory_path() / ("wetdem-test-golden-" + std::to_string(getpid()));
@@ -86,13 +82,9 @@ TEST_CASE("golden: reference update rewrites golden references, never paper ones
           "[verification][golden]") {
   TempRoot t;
   std::ofstream(t.dir / "reference" / "paper.csv") << "# kind: paper\n# source: p\n# section: 1\nk,v\n1,5\n";
-  std::ofstream(t.dir / "cases" / "g" / "case.toml") << case_g_golden << R"([[compare]]
-result = "r.csv"
-reference = "reference/paper.csv"
-key = "k"
-gate = false
-columns = [{ name = "v", rel = 0, abs = 1 }]
-)";
+  std::ofstream(t.dir / "cases" / "g" / "case.toml")
+      << case_g_golden
+      << testing::compare_toml("r.csv", "reference/paper.csv", false, R"({ name = "v", rel = 0, abs = 1 })");
   auto lines = t.update_case_g("2026-01-01 00:00 UTC");
   REQUIRE(lines.size() == 2);
   CHECK(lines[0].written);
@@ -146,13 +138,7 @@ TEST_CASE("golden: a model run compared with a closed form never overwrites the 
 tier = "fast"
 label = "comparison"
 run = [["sh", "-c", "printf 'k,v\n1,2\n' > {out}/run.csv; printf '# kind: closed-form\n# source: eq. 1\n# command: gen\nk,v\n1,6\n' > {out}/cf.csv"]]
-[[compare]]
-result = "run.csv"
-reference = "reference/closed.csv"
-key = "k"
-gate = false
-columns = [{ name = "v", rel = 0, abs = 1 }]
-)";
+)" << testing::compare_toml("run.csv", "reference/closed.csv", false, R"({ name = "v", rel = 0, abs = 1 })");
   auto lines = t.update_case_g("2026-01-01 00:00 UTC");
   REQUIRE(lines.size() == 1);
   CHECK_FALSE(lines[0].written);
