@@ -1,11 +1,14 @@
 #include "case_spec.hpp"
 
+#include "case_expansion.hpp"
+#include "case_reader.hpp"
 #include "core/enum_names.hpp"
 #include "core/errors.hpp"
 #include "csv.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
 #include <filesystem>
 #include <set>
 #include <sstream>
@@ -38,149 +41,7 @@ Tier parse_tier(const std::string& name) {
 
 namespace {
 
-// Reads one TOML table of a case file, naming file, line and key in every error.
-class Reader {
-public:
-  Reader(const std::string& path, const toml::table& table, std::string prefix)
-      : path_(path), table_(table), prefix_(std::move(prefix)) {}
-
-  [[noreturn]] void fail(const std::string& key, const toml::node* node, const std::string& what) const {
-    const auto line = node ? node->source().begin.line : table_.source().begin.line;
-    throw InputError(path_ + ":" + std::to_string(line) + ": key '" + prefix_ + key + "': " + what);
-  }
-
-  // Unknown keys are errors: a misspelt 'gate' must not silently leave the default.
-  void only(const std::set<std::string>& allowed) const {
-    for (const auto& [k, v] : table_) {
-      const std::string key(k.str());
-      if (!allowed.count(key)) {
-        std::string list;
-        for (const auto& a : allowed)
-          list += (list.empty() ? "" : ", ") + a;
-        fail(key, &v, "unknown key (allowed: " + list + ")");
-      }
-    }
-  }
-
-  const toml::node* get(const std::string& key, bool required) const {
-    const toml::node* n = table_.get(key);
-    if (!n && required) fail(key, nullptr, "missing (required)");
-    return n;
-  }
-
-  std::string string(const std::string& key, bool required, const std::string& fallback = "") const {
-    const toml::node* n = get(key, required);
-    if (!n) return fallback;
-    if (!n->is_string()) fail(key, n, "must be a string");
-    std::string s = n->as_string()->get();
-    if (required && s.empty()) fail(key, n, "must not be empty");
-    return s;
-  }
-
-  std::string choice(const std::string& key, const std::set<std::string>& allowed, bool required,
-                     const std::string& fallback = "") const {
-    const std::string s = string(key, required, fallback);
-    if (!allowed.count(s)) {
-      std::string list;
-      for (const auto& a : allowed)
-        list += (list.empty() ? "" : ", ") + a;
-      fail(key, get(key, false), "'" + s + "': allowed " + list);
-    }
-    return s;
-  }
-
-  double number(const std::string& key, bool required, double fallback = 0.0) const {
-    const toml::node* n = get(key, required);
-    if (!n) return fallback;
-    if (!n->is_number()) fail(key, n, "must be a number");
-    const double v =
-        n->is_integer() ? static_cast<double>(n->as_integer()->get()) : n->as_floating_point()->get();
-    if (!std::isfinite(v)) fail(key, n, "must be finite");
-    return v;
-  }
-
-  double non_negative(const std::string& key, bool required, double fallback = 0.0) const {
-    const double v = number(key, required, fallback);
-    if (v < 0.0) fail(key, get(key, false), format_number(v) + ": must be >= 0");
-    return v;
-  }
-
-  bool boolean(const std::string& key, bool required, bool fallback = false) const {
-    const toml::node* n = get(key, required);
-    if (!n) return fallback;
-    if (!n->is_boolean()) fail(key, n, "must be true or false");
-    return n->as_boolean()->get();
-  }
-
-  std::optional<std::pair<double, double>> range(const std::string& key) const {
-    const toml::node* n = get(key, false);
-    if (!n) return std::nullopt;
-    const toml::array* a = n->as_array();
-    if (!a || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
-      fail(key, n, "must be [min, max], two numbers");
-    auto num = [](const toml::node& x) {
-      return x.is_integer() ? static_cast<double>(x.as_integer()->get()) : x.as_floating_point()->get();
-    };
-    const double lo = num((*a)[0]), hi = num((*a)[1]);
-    if (!(lo < hi)) fail(key, n, "min must be < max");
-    return std::make_pair(lo, hi);
-  }
-
-  // An array of tables (TOML [[key]] or key = [{...}, ...]); each element gets its own Reader.
-  std::vector<Reader> tables(const std::string& key, bool required) const {
-    std::vector<Reader> out;
-    const toml::node* n = get(key, required);
-    if (!n) return out;
-    const toml::array* a = n->as_array();
-    if (!a) fail(key, n, "must be an array of tables");
-    if (required && a->empty()) fail(key, n, "must not be empty");
-    std::size_t i = 0;
-    for (const toml::node& el : *a) {
-      if (!el.is_table()) fail(key, &el, "element " + std::to_string(i + 1) + " must be a table");
-      out.emplace_back(path_, *el.as_table(), prefix_ + key + "[" + std::to_string(i + 1) + "].");
-      ++i;
-    }
-    return out;
-  }
-
-  std::vector<std::vector<std::string>> commands(const std::string& key) const {
-    std::vector<std::vector<std::string>> out;
-    const toml::node* n = get(key, true);
-    const toml::array* a = n->as_array();
-    if (!a || a->empty()) fail(key, n, "must be a non-empty array of commands, each an array of strings");
-    for (const toml::node& cmd : *a) {
-      const toml::array* args = cmd.as_array();
-      if (!args || args->empty()) fail(key, &cmd, "each command must be a non-empty array of strings");
-      std::vector<std::string> argv;
-      for (const toml::node& arg : *args) {
-        if (!arg.is_string()) fail(key, &arg, "command arguments must be strings");
-        argv.push_back(arg.as_string()->get());
-      }
-      out.push_back(std::move(argv));
-    }
-    return out;
-  }
-
-  std::size_t line() const { return table_.source().begin.line; }
-  const std::string& path() const { return path_; }
-
-private:
-  const std::string& path_;
-  const toml::table& table_;
-  std::string prefix_;
-};
-
-// A file named in the spec stays inside its folder: no absolute paths, no '..'.
-void check_relative_path(const Reader& r, const std::string& key, const std::string& value) {
-  const std::filesystem::path p(value);
-  bool up = false;
-  for (const auto& part : p)
-    if (part == "..") up = true;
-  if (p.is_absolute() || up)
-    r.fail(key, r.get(key, false), "'" + value + "': must be a relative path without '..'");
-}
-
-ColumnSpec read_column(const Reader& r) {
+ColumnSpec read_column(const CaseReader& r) {
   r.only({"name", "reference", "rel", "abs", "k"});
   ColumnSpec c;
   c.name = r.string("name", true);
@@ -195,7 +56,7 @@ ColumnSpec read_column(const Reader& r) {
   return c;
 }
 
-ComparisonSpec read_comparison(const Reader& r) {
+ComparisonSpec read_comparison(const CaseReader& r) {
   r.only({"result", "reference", "key", "reference_key", "key_tolerance", "gate", "bitwise", "band", "band_k",
           "columns"});
   ComparisonSpec c;
@@ -215,7 +76,7 @@ ComparisonSpec read_comparison(const Reader& r) {
   if (c.band.empty() && c.band_k > 0.0)
     r.fail("band_k", r.get("band_k", false), "needs band = \"<ensemble file>\"");
   if (!c.band.empty() && c.band_k == 0.0) r.fail("band_k", r.get("band_k", false), "must be > 0");
-  for (const Reader& col : r.tables("columns", true))
+  for (const CaseReader& col : r.tables("columns", true))
     c.columns.push_back(read_column(col));
   const bool any_k =
       std::any_of(c.columns.begin(), c.columns.end(), [](const ColumnSpec& x) { return x.k > 0; });
@@ -231,7 +92,7 @@ ComparisonSpec read_comparison(const Reader& r) {
   return c;
 }
 
-SeriesSpec read_series(const Reader& r) {
+SeriesSpec read_series(const CaseReader& r) {
   r.only({"data", "file", "x", "y", "x_scale", "y_scale", "title", "style", "color"});
   SeriesSpec s;
   s.data = r.choice("data", {"result", "reference"}, true) == "result" ? SeriesData::result
@@ -253,7 +114,7 @@ SeriesSpec read_series(const Reader& r) {
   return s;
 }
 
-FigureSpec read_figure(const Reader& r) {
+FigureSpec read_figure(const CaseReader& r) {
   r.only({"name", "title", "xlabel", "ylabel", "logx", "logy", "xrange", "yrange", "series"});
   FigureSpec f;
   f.name = r.string("name", true);
@@ -268,7 +129,7 @@ FigureSpec read_figure(const Reader& r) {
   f.logy = r.boolean("logy", false);
   f.xrange = r.range("xrange");
   f.yrange = r.range("yrange");
-  for (const Reader& s : r.tables("series", true))
+  for (const CaseReader& s : r.tables("series", true))
     f.series.push_back(read_series(s));
   return f;
 }
@@ -283,9 +144,9 @@ CaseSpec parse_case_spec_text(const std::string& text, const std::string& path, 
     throw InputError(path + ":" + std::to_string(e.source().begin.line) +
                      ": TOML syntax: " + std::string(e.description()));
   }
-  const Reader r(path, root, "");
+  const CaseReader r(path, root, "");
   r.only({"shows", "notes", "tier", "label", "seed", "ensemble_members", "ensemble_first_seed",
-          "ensemble_exclude", "timeout_s", "run", "compare", "figure"});
+          "ensemble_exclude", "timeout_s", "for", "scene", "run", "compare_defaults", "compare", "figure"});
   CaseSpec c;
   c.name = name;
   c.path = path;
@@ -321,10 +182,15 @@ CaseSpec parse_case_spec_text(const std::string& text, const std::string& path, 
       c.ensemble_exclude.push_back(e.as_integer()->get());
     }
   }
-  c.run = r.commands("run");
-  for (const Reader& cmp : r.tables("compare", true))
-    c.comparisons.push_back(read_comparison(cmp));
-  for (const Reader& fig : r.tables("figure", false))
+  const Variables vars = read_variables(r);
+  c.run = expanded_commands(r, vars);
+  c.scenes = expanded_scenes(r, vars);
+  std::deque<toml::table> copies; // stable addresses for the Readers
+  const std::vector<CompareBlock> blocks = expanded_compare_blocks(r, vars, copies);
+  for (std::size_t i = 0; i < blocks.size(); ++i)
+    c.comparisons.push_back(read_comparison(
+        CaseReader(path, *blocks[i].table, "compare[" + std::to_string(i + 1) + "].", blocks[i].line)));
+  for (const CaseReader& fig : r.tables("figure", false))
     c.figures.push_back(read_figure(fig));
   std::set<std::string> names;
   for (const auto& f : c.figures)

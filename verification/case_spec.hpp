@@ -3,6 +3,7 @@
 // the comparisons against stored references and the figures drawn beside them. See cases/README.md for the
 // format; every key is checked (unknown keys are errors, so a typo cannot switch a comparison off).
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,7 +30,8 @@ struct ColumnSpec {
   double rel = 0.0;           // relative tolerance
   double abs = 0.0;           // absolute floor: pass when |value - ref| <= max(rel |ref|, abs)
   // Against a seed ensemble (a reference of kind ensemble): the band half-width in ensemble standard
-  // deviations; pass when |value - mean| <= max(k sd, abs). 0 for every other reference (docs/reproducibility.md).
+  // deviations; pass when |value - mean| <= max(k sd, abs). 0 for every other reference
+  // (docs/reproducibility.md).
   double k = 0.0;
 };
 
@@ -71,6 +73,18 @@ struct FigureSpec {
   std::vector<SeriesSpec> series;
 };
 
+// A scene the run step writes from a template (case.toml [[scene]]): the template's text with the case's
+// variables substituted, as <out>/<file>, before the first command runs.
+struct SceneFromTemplate {
+  std::string template_file;                 // relative to the case folder
+  std::string file;                          // the scene's file name in the output folder (expanded)
+  std::map<std::string, std::string> values; // variable -> value, e.g. d_mm -> 0.2
+};
+
+// "{name}" -> value for each variable in `values`; every other brace is left as it is (TOML inline tables,
+// the run step's own placeholders {wetdem} {out} {case} {root}).
+std::string expand_variables(const std::string& text, const std::map<std::string, std::string>& values);
+
 struct CaseSpec {
   std::string name;  // the folder name
   std::string path;  // .../cases/<name>/case.toml
@@ -91,11 +105,17 @@ struct CaseSpec {
   std::vector<std::int64_t> ensemble_exclude;
   // Each command is an argument vector; placeholders {wetdem} {out} {case} {root} are substituted.
   std::vector<std::vector<std::string>> run;
+  std::vector<SceneFromTemplate> scenes;
   std::vector<ComparisonSpec> comparisons;
   std::vector<FigureSpec> figures;
 };
 
-// Parses and checks a case file; the case name is the name of its folder. InputError "<file>:<line>: key
+// Parses and checks a case file; the case name is the name of its folder. Copies are expanded here (docs/
+// extending.md): `for = { name = [values...], ... }` declares the case's variables; a run command, a
+// [[compare]] block or a [[scene]] that mentions {name} stands for one copy per combination of the
+// variables it mentions (the variables in alphabetical order, the last one varying fastest; values in the
+// order written), and [compare_defaults] gives every [[compare]] block the keys it does not set. InputError
+// "<file>:<line>: key
 // '<key>': <what is wrong>" on TOML syntax errors, missing or unknown keys, wrong types, bad values.
 CaseSpec parse_case_spec(const std::string& path);
 CaseSpec parse_case_spec_text(const std::string& text, const std::string& path, const std::string& name);

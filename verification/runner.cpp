@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <sys/file.h>
 #include <unistd.h>
 #include <utility>
@@ -57,6 +58,18 @@ RunOutcome run_case(const RunContext& ctx, const CaseSpec& spec) {
   RunOutcome o;
   const auto start = std::chrono::steady_clock::now();
   const double limit = case_timeout_s(spec);
+  for (const SceneFromTemplate& scene : spec.scenes) { // case.toml [[scene]]: written before any command
+    const fs::path from = fs::path(spec.dir) / scene.template_file;
+    std::ifstream in(from);
+    std::ostringstream text;
+    text << in.rdbuf();
+    if (!in) {
+      o.ok = false;
+      o.error = "scene template " + from.string() + ": cannot read it";
+      return o;
+    }
+    io::write_text_atomically(dir / scene.file, expand_variables(text.str(), scene.values));
+  }
   for (const auto& command : spec.run) {
     std::vector<std::string> argv;
     for (const auto& arg : command)
