@@ -6,9 +6,11 @@ include(CMakePackageConfigHelpers)
 install(TARGETS wetdem_model EXPORT wetdemTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wetdem)
+        INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The public headers under include/wetdem/<component>/; the scene parser's TOML reader is private (it alone
+# includes toml++, which the package does not require).
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/model/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wetdem
-        FILES_MATCHING PATTERN "*.hpp")
+        FILES_MATCHING PATTERN "*.hpp" PATTERN "section_reader.hpp" EXCLUDE)
 set_target_properties(wetdem PROPERTIES INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
 # The cases and references, so that an installed `wetdem verify` runs without the source tree.
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/cases ${PROJECT_SOURCE_DIR}/reference DESTINATION ${CMAKE_INSTALL_DATADIR}/wetdem)

@@ -13,9 +13,13 @@ add_library(wetdem::model ALIAS wetdem_model)
 # SOVERSION major.minor: before 1.0 a minor release may change the ABI (the package's SameMinorVersion).
 set_target_properties(wetdem_model PROPERTIES OUTPUT_NAME wetdem EXPORT_NAME model VERSION ${PROJECT_VERSION}
                                               SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+# Installed, the headers live under include/wetdem/<component>/ and a consumer writes
+# #include <wetdem/closedform/lattice_state.hpp>; include/wetdem is on the path too because the headers
+# include each other by component ("core/errors.hpp"), as in the source tree.
 target_include_directories(wetdem_model PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/wetdem>)
 target_link_libraries(wetdem_model
   PUBLIC Eigen3::Eigen
@@ -23,7 +27,7 @@ target_link_libraries(wetdem_model
 target_compile_features(wetdem_model PUBLIC cxx_std_20)
 
 configure_file(core/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.hpp @ONLY)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.hpp DESTINATION include/wetdem/core)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/core/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/wetdem/core)
 
 # Each component folder with a CMakeLists.txt adds its sources (the order is only for readability).
 foreach(component core closedform bridge dem scene capillary hydraulics io)

@@ -1,8 +1,8 @@
-// A downstream project using the installed model library.
-#include <closedform/lattice_state.hpp>
-#include <core/version.hpp>
+// A downstream project using the installed model library: headers as <wetdem/<component>/...>.
 #include <iomanip>
 #include <iostream>
+#include <wetdem/closedform/lattice_state.hpp>
+#include <wetdem/core/version.hpp>
 
 int main() {
   using namespace wetdem::closedform;
