@@ -132,6 +132,34 @@ std::vector<SceneFromTemplate> expanded_scenes(const CaseReader& root, const Var
 // The [[compare]] blocks as the case means them: [compare_defaults] filled in, each block once per
 // combination of the variables it mentions. A block that neither takes a default nor mentions a variable is
 // the file's own table; a copy (toml++ copies carry no source) is named by its block's line.
+namespace {
+// One [[compare]] as written: its table with the defaults filled in (a copy when it takes one), its line and
+// the variables it mentions.
+struct WrittenBlock {
+  const toml::table* table;
+  std::size_t line;
+  std::vector<std::string> names;
+};
+
+WrittenBlock written_block(const toml::table& block, const toml::table* defaults, const Variables& vars,
+                           std::deque<toml::table>& copies) {
+  bool takes_default = false;
+  if (defaults)
+    for (const auto& [k, v] : *defaults)
+      takes_default = takes_default || !block.contains(k.str());
+  const toml::table* full = &block;
+  if (takes_default) {
+    copies.push_back(block);
+    for (const auto& [k, v] : *defaults)
+      if (!copies.back().contains(k.str())) copies.back().insert(k, v);
+    full = &copies.back();
+  }
+  std::vector<std::string> texts;
+  collect_strings(*full, texts);
+  return {full, block.source().begin.line, mentioned(vars, texts)};
+}
+} // namespace
+
 std::vector<CompareBlock> expanded_compare_blocks(const CaseReader& r, const Variables& vars,
                                                   std::deque<toml::table>& copies) {
   const toml::table* defaults = nullptr;
@@ -142,40 +170,35 @@ std::vector<CompareBlock> expanded_compare_blocks(const CaseReader& r, const Var
         .only({"reference", "key", "reference_key", "key_tolerance", "gate", "bitwise", "band", "band_k",
                "columns"});
   }
-  std::vector<CompareBlock> out;
   const toml::node* n = r.get("compare", true);
   const toml::array* a = n->as_array();
   if (!a) r.fail("compare", n, "must be an array of tables");
   if (a->empty()) r.fail("compare", n, "must not be empty");
-  std::size_t i = 0;
+  std::vector<WrittenBlock> written;
   for (const toml::node& el : *a) {
-    ++i;
-    const toml::table* block = el.as_table();
-    if (!block) r.fail("compare", &el, "element " + std::to_string(i) + " must be a table");
-    const std::size_t line = block->source().begin.line;
-    bool takes_default = false;
-    if (defaults)
-      for (const auto& [k, v] : *defaults)
-        takes_default = takes_default || !block->contains(k.str());
-    toml::table merged;
-    if (takes_default) {
-      merged = *block;
-      for (const auto& [k, v] : *defaults)
-        if (!merged.contains(k.str())) merged.insert(k, v);
-    }
-    const toml::table& full = takes_default ? merged : *block;
-    std::vector<std::string> texts;
-    collect_strings(full, texts);
-    const std::vector<std::string> names = mentioned(vars, texts);
-    if (names.empty() && !takes_default) {
-      out.push_back({block, line});
-      continue;
-    }
-    for (const Assignment& values : combinations(vars, names)) {
-      copies.push_back(full);
-      expand_strings(copies.back(), values);
-      out.push_back({&copies.back(), line});
-    }
+    if (!el.is_table())
+      r.fail("compare", &el, "element " + std::to_string(written.size() + 1) + " must be a table");
+    written.push_back(written_block(*el.as_table(), defaults, vars, copies));
+  }
+  // A run of consecutive blocks over the same variables repeats as a group, one combination after the other
+  // (d = 0.2: blocks 1, 2, 3; d = 0.1: blocks 1, 2, 3; ...), so the comparisons keep the order of the copies
+  // they replace.
+  std::vector<CompareBlock> out;
+  for (std::size_t first = 0; first < written.size();) {
+    std::size_t last = first + 1;
+    while (last < written.size() && written[last].names == written[first].names)
+      ++last;
+    for (const Assignment& values : combinations(vars, written[first].names))
+      for (std::size_t b = first; b < last; ++b) {
+        if (values.empty()) {
+          out.push_back({written[b].table, written[b].line});
+          continue;
+        }
+        copies.push_back(*written[b].table);
+        expand_strings(copies.back(), values);
+        out.push_back({&copies.back(), written[b].line});
+      }
+    first = last;
   }
   return out;
 }

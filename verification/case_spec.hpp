@@ -114,7 +114,8 @@ struct CaseSpec {
 // extending.md): `for = { name = [values...], ... }` declares the case's variables; a run command, a
 // [[compare]] block or a [[scene]] that mentions {name} stands for one copy per combination of the
 // variables it mentions (the variables in alphabetical order, the last one varying fastest; values in the
-// order written), and [compare_defaults] gives every [[compare]] block the keys it does not set. InputError
+// order written; consecutive [[compare]] blocks over the same variables repeat as a group, one combination
+// after the other), and [compare_defaults] gives every [[compare]] block the keys it does not set. InputError
 // "<file>:<line>: key
 // '<key>': <what is wrong>" on TOML syntax errors, missing or unknown keys, wrong types, bad values.
 CaseSpec parse_case_spec(const std::string& path);

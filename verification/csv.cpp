@@ -91,8 +91,10 @@ std::string to_csv_text(const CsvTable& table) {
     if (c.empty()) out << "#\n";
   }
   auto write_row = [&out, &table](const std::vector<std::string>& cells) {
-    for (std::size_t j = 0; j < cells.size(); ++j)
-      out << (j ? "," : "") << io::csv_cell_text(cells[j], table.path);
+    for (std::size_t j = 0; j < cells.size(); ++j) {
+      io::require_plain_csv_cell(cells[j], table.path);
+      out << (j ? "," : "") << cells[j];
+    }
     out << '\n';
   };
   write_row(table.columns);

@@ -1,8 +1,8 @@
 #pragma once
 // The harness's CSV table: comments (kept, in order), a header of column names, rows of cells kept as text;
 // numbers are parsed on request, with an error that names file, line and column. Read and written by the
-// one CSV rule of io/csv_table.hpp (quoted cells, '#' comments); the writer quotes a cell where the rule
-// needs it and refuses a cell with a line break.
+// one CSV rule of io/csv_table.hpp (quoted cells, '#' comments); the writer writes plain cells only and
+// refuses a cell with a comma, a quote or a line break.
 #include <cstddef>
 #include <optional>
 #include <string>

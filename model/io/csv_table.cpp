@@ -126,17 +126,9 @@ CsvText parse_csv_text(std::string_view text, const std::string& source) {
   return t;
 }
 
-std::string csv_cell_text(const std::string& cell, const std::string& source) {
-  if (cell.find_first_of("\r\n") != std::string::npos)
-    throw InputError(source + ": CSV cell '" + cell + "' contains a line break");
-  const bool blank_end =
-      !cell.empty() && (std::string_view(" \t").find(cell.front()) != std::string_view::npos ||
-                        std::string_view(" \t").find(cell.back()) != std::string_view::npos);
-  if (cell.find_first_of(",\"") == std::string::npos && !blank_end) return cell;
-  std::string quoted = "\"";
-  for (const char c : cell)
-    quoted += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return quoted + '"';
+void require_plain_csv_cell(const std::string& cell, const std::string& source) {
+  if (cell.find_first_of(",\"\r\n") != std::string::npos)
+    throw InputError(source + ": CSV cell '" + cell + "' contains a comma, quote or newline");
 }
 
 CsvTable CsvTable::parse(std::string_view text, std::string source) {

@@ -27,9 +27,9 @@ struct CsvText {
 };
 // Parses `text` by the rule above; `source` names it in the errors.
 CsvText parse_csv_text(std::string_view text, const std::string& source);
-// `cell` as the rule reads it back: quoted when it holds a comma, a quote or blanks at either end.
-// InputError naming `source` for a cell with a line break (no cell spans lines).
-std::string csv_cell_text(const std::string& cell, const std::string& source);
+// wetdem writes plain cells only (no quoting needed, every file reads the same with any CSV reader):
+// InputError naming `source` for a cell with a comma, a quote or a line break.
+void require_plain_csv_cell(const std::string& cell, const std::string& source);
 
 class CsvTable {
 public:

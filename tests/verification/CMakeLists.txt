@@ -8,7 +8,7 @@
 # at configure time (adding a case folder re-runs cmake's configure step on the next build).
 wetdem_add_catch_test(test_verification LABELS unit
   SOURCES test_csv_reference.cpp test_case_spec.cpp test_compare.cpp test_report.cpp test_golden.cpp
-          test_ensemble.cpp test_outcome_json.cpp
+          test_ensemble.cpp test_outcome_json.cpp test_case_expansion.cpp
   LIBS wetdem_verification)
 
 set(case_out ${CMAKE_BINARY_DIR}/verify-ctest)
