@@ -123,9 +123,9 @@ struct Sample {
 
 // The bytes a bridge should cost by the accounting above: per candidate (or Verlet pair) and per bridge, the
 // builder's per-particle share, less the room of the candidates that hold no bridge (never written).
-double accounted_per_bridge(double candidate_bytes, double candidates, double per_bridge_bytes,
+double accounted_per_bridge(double per_candidate_bytes, double candidates, double per_bridge_bytes,
                             double bridges, double particles) {
-  return (candidate_bytes * candidates + per_bridge_bytes * bridges + builder_particle_bytes * particles -
+  return (per_candidate_bytes * candidates + per_bridge_bytes * bridges + builder_particle_bytes * particles -
           unwritten_room_bytes * (candidates - bridges)) /
          bridges;
 }

@@ -60,7 +60,9 @@ void check_against_swrcfit(const FitResult& r, const std::string& ours, double p
 
 // What every model shares: the water range (gnuplot names it tr, ts) and the cost at the minimum.
 void check_water_range_against_gnuplot(const FitResult& r, const GnuplotFit& g) {
-  check_water_range_against_gnuplot(r, g);
+  check_against_gnuplot(r, g, "residual", "tr", 1.0);
+  check_against_gnuplot(r, g, "saturated", "ts", 1.0);
+  check_sum_of_squares(r, g);
 }
 // SWRC Fit's qs and qr, within `k` standard errors.
 void check_water_range_against_swrcfit(const FitResult& r, double qs, double qr, double k) {
