@@ -1,6 +1,6 @@
 # The `wetdem` executable: one subcommand per file in commands/, each registering itself (commands/registry.hpp).
 file(GLOB command_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-add_executable(wetdem main.cpp signals.cpp ${command_sources})
+add_executable(wetdem main.cpp signals.cpp openmp_wait_policy.cpp ${command_sources})
 target_include_directories(wetdem PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/generated)
 # The git commit for `wetdem --version` (cli/version_text.hpp), refreshed on every build, rewritten if changed.
 add_custom_target(wetdem_build_info

@@ -7,6 +7,7 @@
 #include "core/version.hpp"
 #include "io/hdf5_writer.hpp"
 #include "io/memory_budget.hpp"
+#include "openmp_wait_policy.hpp"
 #include "process.hpp"
 #include "signals.hpp"
 
@@ -24,6 +25,7 @@ std::vector<Command>& command_registry() {
 } // namespace wetdem::cli
 
 int main(int argc, char** argv) {
+  wetdem::cli::use_passive_openmp_wait_policy(argv); // before anything else: it may re-execute the process
   wetdem::io::set_hdf5_diagnostics(false); // before any HDF5 call (hdf5_writer.hpp); --debug-hdf5 below
   CLI::App app{
       "wetdem: wet granular DEM with capillary bridges and the Wang & Li (2015) verification harness"};

@@ -29,3 +29,9 @@ wetdem_cli_test(permeability RC 0 OUT "\"saturated_hydraulic_conductivity_m_per_
 wetdem_cli_test(permeability-no-porosity RC 2 ERR "porosity"
   ARGS permeability ${PROJECT_SOURCE_DIR}/reference/data/toyoura-sand-swrc.csv
        --scene ${PROJECT_SOURCE_DIR}/cases/psd-study-small/psd1-n500.toml --json)
+
+# OpenMP wait policy: PASSIVE unless the user set one (cli/openmp_wait_policy.hpp), as the runtime reports it.
+add_test(NAME "cli: OpenMP wait policy passive unless set"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/openmp_wait_policy.sh $<TARGET_FILE:wetdem>
+          ${PROJECT_SOURCE_DIR}/examples/lattice-simple-cubic.toml ${CMAKE_CURRENT_BINARY_DIR}/openmp_wait_policy)
+set_tests_properties("cli: OpenMP wait policy passive unless set" PROPERTIES LABELS unit)
