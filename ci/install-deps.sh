@@ -13,6 +13,7 @@ packages=(
   hdf5-tools                                    # h5diff: the cross-compiler test compares HDF5 outputs
   pybind11-dev python3-dev python3-numpy python3-matplotlib  # the Python module (python/), its example plot
   clang libclang-rt-14-dev libomp-dev            # the scene fuzzer (libFuzzer, sanitizers)
+  yade                                          # Yade 2023.02a: cross-checks against the paper's platform (tests/yade)
 )
 
 missing=()

@@ -11,7 +11,8 @@ namespace {
 
 // GCC's OpenMP runtime: the variable is read at load time, so it must be in the environment of a new image.
 constexpr bool runtime_reads_environment_at_load() {
-#if defined(__GNUC__) && !defined(__clang__) // GCC builds link libgomp (model/CMakeLists.txt: OpenMP::OpenMP_CXX)
+#if defined(__GNUC__) &&                                                                                     \
+    !defined(__clang__) // GCC builds link libgomp (model/CMakeLists.txt: OpenMP::OpenMP_CXX)
   return true;
 #else
   return false;

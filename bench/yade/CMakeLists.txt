@@ -1,5 +1,5 @@
 # The wetdem/Yade capillary benchmark (bench/yade/run.sh; README "Yade"). Not a ctest test.
-add_library(wetdem_yade_bench STATIC packing_text.cpp yade_tables.cpp)
+add_library(wetdem_yade_bench STATIC packing_text.cpp)
 target_include_directories(wetdem_yade_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wetdem_yade_bench PUBLIC wetdem::model PRIVATE wetdem_warnings)
 

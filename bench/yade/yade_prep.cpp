@@ -4,12 +4,12 @@
 //   FILE yade_prep tables --law toroidal --dir DIR [--distances 80 --pressures 350 --p-max 1e4]
 // `tables` writes Yade's M(r=1) ... M(r=10) from a wetdem bridge law (format: bench/yade/README.md).
 #include "bridge/law.hpp"
+#include "bridge/yade_tables.hpp"
 #include "core/errors.hpp"
 #include "dem/packing_lattice.hpp"
 #include "dem/packing_random.hpp"
 #include "dem/psd.hpp"
 #include "packing_text.hpp"
-#include "yade_tables.hpp"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
   double radius = 1e-4, r_min = 5e-5, r_max = 1e-4, fraction = 0.3;
   std::uint64_t seed = 1;
   std::string out, dir, law_name = "toroidal", table_file;
-  bench::YadeTableGrid grid;
+  bridge::YadeTableGrid grid;
 
   auto* lattice = app.add_subcommand("lattice", "simple cubic n^3 lattice of touching spheres");
   lattice->add_option("--n", n, "spheres per edge")->required();
@@ -67,7 +67,7 @@ int main(int argc, char** argv) {
     } else {
       std::filesystem::create_directories(dir);
       const auto law = bridge::make_bridge_law(law_name, {table_file});
-      const bench::YadeTableReport rep = bench::write_yade_tables(*law, dir, grid);
+      const bridge::YadeTableReport rep = bridge::write_yade_tables(*law, dir, grid);
       std::printf("yade_prep: wrote %s/M(r=1) ... M(r=10) from law %s: %ld rows, %ld grid points out of the "
                   "law's range left out\n",
                   dir.c_str(), law_name.c_str(), rep.rows, rep.out_of_range);

@@ -1,4 +1,6 @@
-// wetdem bridge-yade-tables: the exact (young-laplace) bridge tabulated in Yade's "M(r=...)" text format.
+// wetdem bridge-yade-tables: a bridge law tabulated as the M(r=1) ... M(r=10) files Yade 2023.02a's capillary
+// law reads (format: model/bridge/yade_tables.hpp), for side-by-side runs with Yade (bench/yade, issue #15).
+#include "bridge/law.hpp"
 #include "bridge/yade_tables.hpp"
 #include "commands/registry.hpp"
 #include "io/atomic_file.hpp"
@@ -11,30 +13,39 @@ namespace wetdem::cli {
 namespace {
 struct YadeTablesOptions {
   std::string dir;
+  std::string law = "young-laplace";
+  std::string table;
   bridge::YadeTableGrid grid;
 };
 
 int run_yade_tables(const YadeTablesOptions& o) {
   io::require_writable_folder(o.dir, "--dir");
-  for (const auto& path : bridge::write_yade_tables(o.dir, o.grid))
+  const auto law = bridge::make_bridge_law(o.law, {o.table});
+  const bridge::YadeTableReport rep = bridge::write_yade_tables(*law, o.dir, o.grid);
+  for (const auto& path : rep.paths)
     std::cout << "wrote " << path << '\n';
+  std::cout << rep.rows << " rows from law " << o.law << "; " << rep.out_of_range
+            << " grid points outside the law's range left out (Yade interpolates over them)\n";
   return 0;
 }
 
 void add_yade_tables_command(CLI::App& app, Action& action) {
   auto o = std::make_shared<YadeTablesOptions>();
-  CLI::App* sub = app.add_subcommand("bridge-yade-tables",
-                                     "Write young-laplace bridges as Yade capillary-law tables M(r=...)");
+  CLI::App* sub =
+      app.add_subcommand("bridge-yade-tables",
+                         "Write a bridge law as Yade's capillary-law tables M(r=1) ... M(r=10) (8 columns, "
+                         "groups scaled by the larger radius: D/R2, Su R2/gamma, V/R2^3, F/(2 pi gamma R2))");
   sub->add_option("--dir", o->dir, "Existing output directory")->required()->check(CLI::ExistingDirectory);
-  sub->add_option("--ratios", o->grid.ratios, "Radius ratios R2/R1 >= 1, one file each")
+  sub->add_option("--law", o->law, "Bridge law (young-laplace, table, toroidal, ...)")->capture_default_str();
+  sub->add_option("--table", o->table, "HDF5 table for --law table (written by `wetdem bridge-table`)");
+  sub->add_option("--distances", o->grid.distances, "D* blocks per file, from 0 to the largest rupture gap")
       ->capture_default_str();
-  sub->add_option("--suction-min", o->grid.suction_min, "Smallest Su R2 / gamma (> 0)")
+  sub->add_flag("--quadratic-distances", o->grid.quadratic_distances,
+                "Space the D* blocks quadratically (dense at small gaps) instead of linearly");
+  sub->add_option("--pressures", o->grid.pressures, "P* = Su R2 / gamma values per block: 0, then geometric")
       ->capture_default_str();
-  sub->add_option("--suction-max", o->grid.suction_max, "Largest Su R2 / gamma")->capture_default_str();
-  sub->add_option("--suction-nodes", o->grid.suction_nodes, "Suctions per gap block (log-spaced)")
-      ->capture_default_str();
-  sub->add_option("--gap-nodes", o->grid.gap_nodes, "Gap blocks, uniform in D / R2 up to rupture")
-      ->capture_default_str();
+  sub->add_option("--p-min", o->grid.p_min, "First positive P* (> 0)")->capture_default_str();
+  sub->add_option("--p-max", o->grid.p_max, "Last P*")->capture_default_str();
   sub->add_option("--contact-angle", o->grid.contact_angle, "Contact angle, rad, in [0, pi/2)")
       ->capture_default_str();
   sub->callback([&action, o] { action = [o] { return run_yade_tables(*o); }; });

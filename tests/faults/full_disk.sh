@@ -31,7 +31,7 @@ expect 2 "$disk_full" -- "$W" bridge-table --out $out/t.h5 --ratio-max 2 --ratio
 expect 2 "$disk_full" -- "$W" bridge-accuracy --out $out/e.csv --laws toroidal
 expect 2 "$disk_full" -- "$W" reference closed-form --packing cubic --diameter 2e-4 --suction-min 100 \
   --suction-max 1e5 --points 2000 --out $out/c.csv
-expect 2 "$disk_full" -- "$W" bridge-yade-tables --dir $out --ratios 1 --suction-nodes 40 --gap-nodes 10
+expect 2 "$disk_full" -- "$W" bridge-yade-tables --dir $out --law toroidal --distances 10 --pressures 40
 dd if=/dev/zero of=mnt/fill2 bs=1024 2>/dev/null # now not a byte free
 expect 2 "$disk_full" -- "$W" verify --root mnt/root --out $out/verify
 expect 2 "$disk_full" -- "$W" reference update --root mnt/root --case c --out "$WORK/update"
