@@ -10,7 +10,8 @@
 
 int main(int argc, char** argv) {
   const bool check = argc == 3 && std::string(argv[1]) == "--check";
-  if (argc != 2 && !check) {
+  // A lone option (e.g. --help) is not a file name: writing the table into "./--help" happened once.
+  if ((argc != 2 && !check) || (argc == 2 && argv[1][0] == '-')) {
     std::cerr << "usage: scene_keys_doc [--check] docs/scene-keys.md\n";
     return 2;
   }
