@@ -133,13 +133,12 @@ TEST_CASE("table law: outside the table is an InputError naming the value", "[br
 
 TEST_CASE("table generation does not depend on the thread count", "[bridge][table]") {
   // Every node is computed on its own, so 1 and 2 threads give the same table bit for bit.
-  BridgeTableGrid g;
-  g.ratio_max = 2.0;
-  g.ratio_nodes = 4;
-  g.suction_min = 1.0;
-  g.suction_max = 10.0;
-  g.suction_nodes = 6;
-  g.gap_nodes = 5;
+  const BridgeTableGrid g{.ratio_max = 2.0,
+                          .ratio_nodes = 4,
+                          .suction_min = 1.0,
+                          .suction_max = 10.0,
+                          .suction_nodes = 6,
+                          .gap_nodes = 5};
   const int before = omp_get_max_threads();
   omp_set_num_threads(1);
   const BridgeTable one = generate_bridge_table(g);

@@ -2,6 +2,7 @@
 // [compare_defaults]; the run step writes the scenes; errors still name the file, the block's line and the
 // key.
 #include "case_spec.hpp"
+#include "case_text.hpp"
 #include "core/errors.hpp"
 #include "runner.hpp"
 
@@ -31,19 +32,17 @@ key = "suction_Pa"
 key_tolerance = 1e-12
 )toml";
 
-const std::string blocks = R"toml(
-[[compare]]
-result = "c-d{d_mm}mm-paper.csv"
-gate = true
-columns = [{ name = "saturation", rel = 1e-10, abs = 1e-14 }]
+// A [[compare]] block that takes reference and key from [compare_defaults].
+std::string defaulted_block(const std::string& result, bool gate, const std::string& columns) {
+  return "\n[[compare]]\nresult = \"" + result + "\"\ngate = " + (gate ? "true" : "false") + "\ncolumns = [" +
+         columns + "]\n";
+}
 
-[[compare]]
-result = "fixed.csv"
-reference = "reference/closedform/fixed.csv"
-key = "k"
-gate = false
-columns = [{ name = "v", rel = 0, abs = 1 }]
-)toml";
+const std::string blocks =
+    defaulted_block("c-d{d_mm}mm-paper.csv", true, R"({ name = "saturation", rel = 1e-10, abs = 1e-14 })") +
+    "\n" +
+    testing::compare_toml("fixed.csv", "reference/closedform/fixed.csv", false,
+                          R"({ name = "v", rel = 0, abs = 1 })");
 
 CaseSpec parse(const std::string& text) {
   return parse_case_spec_text(text, "cases/t/case.toml", "t");
@@ -76,16 +75,11 @@ TEST_CASE("case expansion: commands, scenes and comparisons over the variables t
   CHECK(c.comparisons[2].key_tolerance == 1e-12); // the one default it does not set
   CHECK_FALSE(c.comparisons[2].gate);
   // Consecutive blocks over the same variables repeat as a group: the order of the copies they replace.
-  const CaseSpec g = parse(head + R"toml(
-[[compare]]
-result = "c-d{d_mm}mm-paper.csv"
-gate = true
-columns = [{ name = "saturation", rel = 1e-10, abs = 1e-14 }]
-[[compare]]
-result = "c-d{d_mm}mm-binary.csv"
-gate = false
-columns = [{ name = "suction_stress_Pa", rel = 1e-10, abs = 1e-9 }]
-)toml");
+  const CaseSpec g = parse(
+      head +
+      defaulted_block("c-d{d_mm}mm-paper.csv", true, R"({ name = "saturation", rel = 1e-10, abs = 1e-14 })") +
+      defaulted_block("c-d{d_mm}mm-binary.csv", false,
+                      R"({ name = "suction_stress_Pa", rel = 1e-10, abs = 1e-9 })"));
   REQUIRE(g.comparisons.size() == 4);
   CHECK(g.comparisons[0].result == "c-d0.2mm-paper.csv");
   CHECK(g.comparisons[1].result == "c-d0.2mm-binary.csv");
@@ -131,14 +125,7 @@ run = [["sh", "-c", "cat {out}/s-{d_mm}.toml > {out}/copy-{d_mm}.txt"]]
 [[scene]]
 template = "lattice.toml.in"
 file = "s-{d_mm}.toml"
-
-[[compare]]
-result = "r.csv"
-reference = "reference/r.csv"
-key = "k"
-gate = false
-columns = [{ name = "v", rel = 0, abs = 1 }]
-)toml";
+)toml" << testing::compare_toml("r.csv", "reference/r.csv", false, R"({ name = "v", rel = 0, abs = 1 })");
   const CaseSpec spec = parse_case_spec((root / "cases" / "t" / "case.toml").string());
   const RunContext ctx{root.string(), (root / "out").string(), "wetdem"};
   const RunOutcome run = run_case(ctx, spec);
