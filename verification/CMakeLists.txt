@@ -10,6 +10,7 @@
 #   toolchain        the compiler and build type, for the bitwise goldens
 add_library(wetdem_verification STATIC
   csv.cpp reference.cpp case_spec.cpp compare.cpp process.cpp root.cpp figures.cpp runner.cpp report.cpp
+  report_model.cpp report_markdown.cpp report_html.cpp
   golden.cpp closedform_tables.cpp parallel.cpp ensemble.cpp toolchain.cpp)
 target_include_directories(wetdem_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wetdem_verification

@@ -252,7 +252,7 @@ SeriesSpec read_series(const Reader& r) {
 }
 
 FigureSpec read_figure(const Reader& r) {
-  r.only({"name", "title", "xlabel", "ylabel", "logx", "logy", "xrange", "yrange", "series"});
+  r.only({"name", "title", "xlabel", "ylabel", "logx", "logy", "xrange", "yrange", "legend", "series"});
   FigureSpec f;
   f.name = r.string("name", true);
   for (char ch : f.name)
@@ -266,6 +266,8 @@ FigureSpec read_figure(const Reader& r) {
   f.logy = r.boolean("logy", false);
   f.xrange = r.range("xrange");
   f.yrange = r.range("yrange");
+  f.legend = r.choice("legend", {"top left", "top right", "bottom left", "bottom right", "outside", "off"},
+                      false, "outside");
   for (const Reader& s : r.tables("series", true))
     f.series.push_back(read_series(s));
   return f;

@@ -29,7 +29,8 @@ struct ColumnSpec {
   double rel = 0.0;           // relative tolerance
   double abs = 0.0;           // absolute floor: pass when |value - ref| <= max(rel |ref|, abs)
   // Against a seed ensemble (a reference of kind ensemble): the band half-width in ensemble standard
-  // deviations; pass when |value - mean| <= max(k sd, abs). 0 for every other reference (docs/reproducibility.md).
+  // deviations; pass when |value - mean| <= max(k sd, abs). 0 for every other reference
+  // (docs/reproducibility.md).
   double k = 0.0;
 };
 
@@ -68,6 +69,9 @@ struct FigureSpec {
   std::string xlabel, ylabel;
   bool logx = false, logy = false;
   std::optional<std::pair<double, double>> xrange, yrange;
+  // Where the key goes: "top left" | "top right" | "bottom left" | "bottom right" (inside the axes),
+  // "outside" (below the axes, never over data; the default) | "off".
+  std::string legend = "outside";
   std::vector<SeriesSpec> series;
 };
 

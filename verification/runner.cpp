@@ -117,13 +117,15 @@ json to_json(const ComparisonRow& r) {
           {"value", num(r.value)},
           {"reference", num(r.reference)},
           {"source", r.source},
+          {"reference_kind", to_string(r.reference_kind)},
           {"deviation", num(r.deviation)},
           {"relative_deviation", num(rel)},
           {"tolerance", num(r.tolerance)},
           {"within_tolerance", r.within},
           {"gate", r.gate},
           {"status", to_string(r.status)},
-          {"note", r.note}};
+          {"note", r.note},
+          {"reference_in_band", r.reference_in_band ? json(*r.reference_in_band) : json(nullptr)}};
 }
 
 namespace {
@@ -138,6 +140,7 @@ ComparisonRow row_from_json(const json& j) {
   r.value = num(j.at("value"));
   r.reference = num(j.at("reference"));
   r.source = j.at("source");
+  r.reference_kind = parse_reference_kind(j.at("reference_kind"), "outcome.json: reference_kind");
   r.deviation = num(j.at("deviation"));
   r.tolerance = num(j.at("tolerance"));
   r.within = j.at("within_tolerance");
@@ -148,6 +151,7 @@ ComparisonRow row_from_json(const json& j) {
              : s == "skipped" ? Status::skipped
                               : Status::reported;
   r.note = j.at("note");
+  if (const json& b = j.at("reference_in_band"); !b.is_null()) r.reference_in_band = b.get<bool>();
   return r;
 }
 
@@ -183,8 +187,12 @@ void write_outcome(const RunContext& ctx, const CaseOutcome& o) {
   for (const auto& r : o.rows)
     rows.push_back(to_json(r));
   for (const auto& f : o.figures)
-    figures.push_back(
-        {{"name", f.name}, {"title", f.title}, {"png", f.png}, {"script", f.script}, {"message", f.message}});
+    figures.push_back({{"name", f.name},
+                       {"title", f.title},
+                       {"png", f.png},
+                       {"svg", f.svg},
+                       {"script", f.script},
+                       {"message", f.message}});
   const json j = {{"case", o.name},       {"run", run_json(o.run)}, {"error", o.error},
                   {"failed", o.failed()}, {"rows", rows},           {"figures", figures}};
   io::write_text_atomically(fs::path(case_out_dir(ctx, o.name)) / "outcome.json", j.dump(2) + "\n");
@@ -199,7 +207,8 @@ CaseOutcome read_outcome(const RunContext& ctx, const std::string& case_name) {
   for (const auto& r : j.at("rows"))
     o.rows.push_back(row_from_json(r));
   for (const auto& f : j.at("figures"))
-    o.figures.push_back({f.at("name"), f.at("title"), f.at("png"), f.at("script"), f.at("message")});
+    o.figures.push_back(
+        {f.at("name"), f.at("title"), f.at("png"), f.at("svg"), f.at("script"), f.at("message")});
   return o;
 }
 

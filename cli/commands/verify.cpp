@@ -2,8 +2,10 @@
 // DIR/summary.json, DIR/report.md and DIR/report.html (issue 7). Each case's commands are processes of their
 // own; with --step a case's run and compare steps, and the report, can be spread over processes or machines
 // (ctest -j, a job array): see cases/README.md.
+#include "build_info.hpp"
 #include "commands/registry.hpp"
 #include "commands/verify_common.hpp"
+#include "core/compiler.hpp"
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
 #include "parallel.hpp"
@@ -11,12 +13,15 @@
 #include "root.hpp"
 #include "runner.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <unistd.h>
 
 namespace wetdem::cli {
 
@@ -100,7 +105,20 @@ std::vector<std::unique_ptr<OutputLock>> lock_output(const RunContext& ctx, cons
   return locks;
 }
 
+// The report's header (report_model.hpp): when, built from what, by which compiler, where, how long.
+ReportInfo report_info(const std::string& tier, const std::string& root,
+                       std::chrono::steady_clock::time_point start) {
+  char date[64] = "unknown", host[256] = "unknown";
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  if (gmtime_r(&now, &utc)) std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", &utc);
+  if (gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "unknown");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return {version_string, tier, root, date, build_commit, compiler_text(), host, wall};
+}
+
 int run_verify(const VerifyOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
   const std::string root = resolve_root(o.root, WETDEM_SOURCE_DIR);
   const std::vector<CaseSpec> cases = discover_cases(root, o.cases, parse_tier(o.tier));
   if (o.list) return list_cases(cases);
@@ -128,7 +146,8 @@ int run_verify(const VerifyOptions& o) {
     if (o.step == "report") {
       outcome = read_outcome(ctx, spec.name);
     } else {
-      outcome = compare_case(ctx, spec, run ? *run : read_run_outcome(ctx, spec.name), bitwise_mode(o.bitwise));
+      outcome =
+          compare_case(ctx, spec, run ? *run : read_run_outcome(ctx, spec.name), bitwise_mode(o.bitwise));
       if (o.bitwise != "only") write_outcome(ctx, outcome); // a bitwise check leaves the case's outcome alone
       progress(i, n, outcome);
     }
@@ -167,15 +186,16 @@ int run_verify(const VerifyOptions& o) {
         any_compared = any_compared || row.status != Status::skipped;
     if (!any_compared) {
       std::cout << "SKIPPED: no bitwise golden of this build's toolchain ("
-                << (reports.empty() || reports.front().outcome.rows.empty() ? std::string("no bitwise comparisons")
-                                                                           : reports.front().outcome.rows.front().note)
+                << (reports.empty() || reports.front().outcome.rows.empty()
+                        ? std::string("no bitwise comparisons")
+                        : reports.front().outcome.rows.front().note)
                 << ")" << std::endl;
       return skip_exit_code;
     }
   }
   if (o.bitwise == "only") return failed ? 1 : 0;
   if (o.step == "all" || o.step == "report") {
-    write_report(reports, {version_string, tier_label, root}, ctx.out);
+    write_report(reports, report_info(tier_label, root, start), ctx.out);
     std::cout << "wetdem verify: " << (failed ? "FAILED" : "passed") << "; report in " << ctx.out
               << "/report.html (report.md, summary.json)" << std::endl;
   }
@@ -208,10 +228,11 @@ void add_verify_command(CLI::App& app, Action& action) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_flag("--list", o->list, "List the selected cases and exit");
-  sub->add_option("--bitwise", o->bitwise,
-                  "auto: bitwise goldens (random packings, ctest label bitwise) compared where this build's "
-                  "toolchain recorded them, skipped with the reason elsewhere; skip: never; only: nothing else "
-                  "(exit 77 when every one is of another toolchain; no report, no outcome written)")
+  sub->add_option(
+         "--bitwise", o->bitwise,
+         "auto: bitwise goldens (random packings, ctest label bitwise) compared where this build's "
+         "toolchain recorded them, skipped with the reason elsewhere; skip: never; only: nothing else "
+         "(exit 77 when every one is of another toolchain; no report, no outcome written)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "skip", "only"}));
   sub->callback([&action, o] { action = [o] { return run_verify(*o); }; });

@@ -7,7 +7,7 @@
 # for tier = "study" also study. Cases are found
 # at configure time (adding a case folder re-runs cmake's configure step on the next build).
 wetdem_add_catch_test(test_verification LABELS unit
-  SOURCES test_csv_reference.cpp test_case_spec.cpp test_compare.cpp test_report.cpp test_golden.cpp
+  SOURCES test_csv_reference.cpp test_case_spec.cpp test_compare.cpp test_report.cpp test_report_model.cpp test_golden.cpp
           test_ensemble.cpp
   LIBS wetdem_verification)
 

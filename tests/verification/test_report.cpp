@@ -57,6 +57,8 @@ std::vector<FigureOutcome> render_one(const fs::path& out, const std::string& y_
   return render_figures(spec, out.string(), out.string());
 }
 
+const ReportInfo test_info{"0.1.0", "fast", "/r", "", "", "", "", -1.0};
+
 fs::path temp_dir(const std::string& tag) {
   const fs::path p = fs::temp_directory_path() / ("wetdem-test-" + tag + "-" + std::to_string(getpid()));
   fs::remove_all(p);
@@ -79,7 +81,7 @@ TEST_CASE("report: summary.json holds one row per compared quantity", "[verifica
   const std::vector<CaseReport> cases = {
       make_case("a", Label::verification, {row("a", "1", 1.0, 1.05, Status::pass)}),
       make_case("b", Label::validation, {row("b", "2", 2.0, 1.0, Status::reported)})};
-  const auto j = nlohmann::json::parse(summary_json(cases, {"0.1.0", "fast", "/r"}));
+  const auto j = nlohmann::json::parse(summary_json(cases, test_info));
   REQUIRE(j.at("rows").size() == 2);
   const auto& r = j.at("rows")[1];
   for (const char* field :
@@ -97,13 +99,13 @@ TEST_CASE("report: verification and validation in separate sections, failures vi
   const std::vector<CaseReport> cases = {
       make_case("val", Label::validation, {row("val", "1", 3.0, 1.0, Status::reported)}),
       make_case("ver", Label::verification, {row("ver", "1", 3.0, 1.0, Status::fail)})};
-  const std::string md = report_markdown(cases, {"0.1.0", "fast", "/r"});
+  const std::string md = report_markdown(cases, test_info);
   const auto ver = md.find("## Verification"), val = md.find("## Validation");
   REQUIRE(ver != std::string::npos);
   REQUIRE(val != std::string::npos);
   CHECK(md.find("### ver — FAIL") > ver);
   CHECK(md.find("### ver — FAIL") < val);
-  CHECK(md.find("### val — reported") > val);
+  CHECK(md.find("### val — none (gate), validation outside") > val);
   CHECK_THAT(md, Contains("1 FAILED") && Contains("reported (outside)") &&
                      Contains("reference/r.csv (paper, test)"));
 }
@@ -114,7 +116,7 @@ TEST_CASE("report: model comparison is a section of its own, between verificatio
       make_case("val", Label::validation, {row("val", "1", 3.0, 1.0, Status::reported)}),
       make_case("cmp", Label::comparison, {row("cmp", "1", 1.1, 1.0, Status::reported)}),
       make_case("ver", Label::verification, {row("ver", "1", 1.0, 1.0, Status::pass)})};
-  const std::string md = report_markdown(cases, {"0.1.0", "fast", "/r"});
+  const std::string md = report_markdown(cases, test_info);
   const auto ver = md.find("## Verification"), cmp = md.find("## Model comparison"),
              val = md.find("## Validation");
   REQUIRE(ver != std::string::npos);
@@ -122,11 +124,11 @@ TEST_CASE("report: model comparison is a section of its own, between verificatio
   REQUIRE(val != std::string::npos);
   CHECK(ver < cmp);
   CHECK(cmp < val);
-  const auto at = md.find("### cmp — reported");
+  const auto at = md.find("### cmp — none (gate)");
   CHECK(at > cmp);
   CHECK(at < val);
   CHECK(md.find("### ver") < cmp); // a verification case never lands in the comparison section
-  const auto j = nlohmann::json::parse(summary_json(cases, {"0.1.0", "fast", "/r"}));
+  const auto j = nlohmann::json::parse(summary_json(cases, test_info));
   CHECK(j.at("cases")[1].at("label") == "comparison");
 }
 
@@ -147,8 +149,8 @@ TEST_CASE("report: the html embeds figures as base64 PNG", "[verification][repor
   std::ofstream(out / "c" / "figures" / "f.png", std::ios::binary)
       << "foobar"; // content only needs to round-trip
   CaseReport c = make_case("c", Label::verification, {row("c", "1", 1.0, 1.0, Status::pass)});
-  c.outcome.figures.push_back({"f", "Fig. 6: test", "figures/f.png", "figures/f.gp", ""});
-  write_report({c}, {"0.1.0", "fast", "/r"}, out.string());
+  c.outcome.figures.push_back({"f", "Fig. 6: test", "figures/f.png", "figures/f.svg", "figures/f.gp", ""});
+  write_report({c}, test_info, out.string());
   std::ifstream html(out / "report.html");
   const std::string text((std::istreambuf_iterator<char>(html)), std::istreambuf_iterator<char>());
   CHECK_THAT(text, Contains("data:image/png;base64,Zm9vYmFy") && Contains("Fig. 6: test"));

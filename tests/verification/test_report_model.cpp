@@ -1,0 +1,260 @@
+// The report model (report_model.hpp) and its two renderers (report_render.hpp): the gate and the validation
+// verdict are decided once, in the model, from the comparison rows; Markdown and HTML only format it.
+#include "case_spec.hpp"
+#include "core/errors.hpp"
+#include "figures.hpp"
+#include "report.hpp"
+
+#include <catch2/catch.hpp>
+#include <cmath>
+
+using namespace wetdem::verification;
+using Catch::Matchers::Contains;
+
+namespace {
+ComparisonRow row(ReferenceKind kind, bool gate, double value, double ref, double tol = 0.1) {
+  ComparisonRow r;
+  r.case_name = "c";
+  r.result = "r.csv";
+  r.column = "v";
+  r.key = "1";
+  r.quantity = "v @ k=1 in r.csv";
+  r.value = value;
+  r.reference = ref;
+  r.reference_kind = kind;
+  r.source = "reference/r.csv (" + to_string(kind) + ", test)";
+  r.deviation = value - ref;
+  r.tolerance = tol;
+  r.within = std::abs(r.deviation) <= tol;
+  r.gate = gate;
+  r.status = gate ? (r.within ? Status::pass : Status::fail) : Status::reported;
+  return r;
+}
+
+CaseReport make_case(const std::string& name, Label label, std::vector<ComparisonRow> rows) {
+  CaseReport c;
+  c.spec.name = name;
+  c.spec.label = label;
+  c.spec.shows = name + " shows something.";
+  c.outcome.name = name;
+  c.outcome.rows = std::move(rows);
+  return c;
+}
+
+// The golden passes and the paper does not: the toyoura / Table 1 situation.
+CaseReport golden_pass_paper_outside() {
+  return make_case("paper-off", Label::validation,
+                   {row(ReferenceKind::golden, true, 1.0, 1.0), row(ReferenceKind::paper, false, 3.0, 1.0),
+                    row(ReferenceKind::paper, false, 1.05, 1.0)});
+}
+
+const std::vector<Cell>& summary_of(const ReportModel& m, const std::string& name) {
+  for (const auto& r : m.summary.rows)
+    if (r.at(0).text == name) return r;
+  FAIL("no summary row for " << name);
+  return m.summary.rows.front();
+}
+} // namespace
+
+TEST_CASE("report model: a paper comparison outside its tolerance says outside, never pass",
+          "[verification][report][model]") {
+  const CaseReport c = golden_pass_paper_outside();
+  const Gate g = regression_gate(c.outcome);
+  CHECK(g.word == "pass"); // the golden holds
+  const Verdict v = validation_verdict(Label::validation, c.outcome);
+  CHECK(v.word == VerdictWord::outside);
+  CHECK(v.compared == 2);
+  CHECK(v.outside == 1);
+  CHECK_THAT(v.detail(), Contains("1 of 2 outside the paper/data tolerance"));
+
+  const ReportModel m = build_report_model({c}, {"0.1.0", "fast", "/r", "", "", "", "", -1.0});
+  const auto& s = summary_of(m, "paper-off");
+  CHECK(s.at(2).text == "pass");
+  CHECK(s.at(3).text == "outside");
+  CHECK(s.at(3).tone == Tone::fail);
+  CHECK(s.at(0).link == "case-paper-off");
+  // Both documents carry the verdict in their summary table, before the first section.
+  const std::string md = render_markdown(m), html = render_html(m, [](const std::string&) { return ""; });
+  const auto md_summary = md.find("## Summary"), md_first = md.find("## Verification");
+  REQUIRE(md_summary < md_first);
+  CHECK(md.find("| **outside** (1 of 2 outside", md_summary) < md_first);
+  const auto html_summary = html.find("id=\"summary\""),
+             html_first = html.find("id=\"section-verification\"");
+  REQUIRE(html_summary < html_first);
+  CHECK(html.find("<span class=\"fail\">outside</span>", html_summary) < html_first);
+  CHECK_THAT(md, Contains("### paper-off — pass (gate), validation outside"));
+}
+
+TEST_CASE("report model: the verdict reads the paper and data rows only", "[verification][report][model]") {
+  SECTION("all within: inside, whether gated or reported") {
+    const auto o =
+        make_case("x", Label::validation,
+                  {row(ReferenceKind::paper, true, 1.0, 1.0), row(ReferenceKind::data, false, 1.05, 1.0)})
+            .outcome;
+    const Verdict v = validation_verdict(Label::validation, o);
+    CHECK(v.word == VerdictWord::inside);
+    CHECK(v.basis == "paper/data");
+    CHECK(v.text() == "inside");
+  }
+  SECTION("a measured data row outside makes it outside") {
+    const auto o = make_case("x", Label::validation, {row(ReferenceKind::data, false, 2.0, 1.0)}).outcome;
+    CHECK(validation_verdict(Label::validation, o).word == VerdictWord::outside);
+  }
+  SECTION("a missing value is outside") {
+    auto r = row(ReferenceKind::paper, false, std::nan(""), 1.0);
+    r.status = Status::fail;
+    CHECK(validation_verdict(Label::validation, make_case("x", Label::validation, {r}).outcome).word ==
+          VerdictWord::outside);
+  }
+  SECTION("pure verification: n/a, also with reported closed-form rows outside") {
+    const auto o =
+        make_case("x", Label::verification,
+                  {row(ReferenceKind::closed_form, true, 1.0, 1.0),
+                   row(ReferenceKind::closed_form, false, 5.0, 1.0), row(ReferenceKind::golden, true, 1, 1)})
+            .outcome;
+    const Verdict v = validation_verdict(Label::verification, o);
+    CHECK(v.word == VerdictWord::not_applicable);
+    CHECK(v.text() == "n/a");
+  }
+  SECTION("skipped bitwise goldens never count") {
+    auto r = row(ReferenceKind::paper, true, std::nan(""), std::nan(""));
+    r.status = Status::skipped;
+    CHECK(validation_verdict(Label::validation, make_case("x", Label::validation, {r}).outcome).word ==
+          VerdictWord::not_applicable);
+  }
+  SECTION("a model comparison is judged by its reported rows against the other model") {
+    const auto o = make_case("x", Label::comparison,
+                             {row(ReferenceKind::closed_form, false, 1.5, 1.0),
+                              row(ReferenceKind::closed_form, true, 1, 1)})
+                       .outcome;
+    const Verdict v = validation_verdict(Label::comparison, o);
+    CHECK(v.word == VerdictWord::outside);
+    CHECK(v.basis == "other model");
+    CHECK(v.compared == 1);
+  }
+  SECTION("the seed-band reading is counted beside the tolerance, never instead of it") {
+    auto a = row(ReferenceKind::paper, false, 3.0, 1.0), b = row(ReferenceKind::paper, false, 3.0, 1.0);
+    a.reference_in_band = true;
+    b.reference_in_band = false;
+    const Verdict v =
+        validation_verdict(Label::validation, make_case("x", Label::validation, {a, b}).outcome);
+    CHECK(v.word == VerdictWord::outside); // inside the band does not make a deviation inside the tolerance
+    CHECK(v.banded == 2);
+    CHECK(v.outside_band == 1);
+    CHECK_THAT(v.detail(), Contains("1 of 2 references outside our seed band"));
+  }
+}
+
+TEST_CASE("report model: the gate word", "[verification][report][model]") {
+  CHECK(regression_gate(make_case("x", Label::verification, {row(ReferenceKind::golden, true, 2, 1)}).outcome)
+            .word == "FAIL");
+  CHECK(regression_gate(make_case("x", Label::validation, {row(ReferenceKind::paper, false, 2, 1)}).outcome)
+            .word == "none");
+  auto skipped = row(ReferenceKind::golden, true, 1, 1);
+  skipped.status = Status::skipped;
+  const Gate g = regression_gate(make_case("x", Label::validation, {skipped}).outcome);
+  CHECK(g.word == "skipped");
+  CHECK(g.counts() == "0 pass, 0 fail, 1 skipped");
+}
+
+TEST_CASE("report model: both renderers format the one model", "[verification][report][model]") {
+  ReportModel m = build_report_model(
+      {golden_pass_paper_outside(),
+       make_case("ver", Label::verification, {row(ReferenceKind::golden, true, 1, 1)})},
+      {"0.1.0", "fast", "/r", "2026-12-23 14:00:00 UTC", "abc123", "gcc 12", "host-1", 75.5});
+  // Whatever the model says is what both documents print: change it, and both follow.
+  m.sections.back().cases.front().heading = "HEADING-FROM-THE-MODEL";
+  m.summary.rows.front().at(3).detail = "DETAIL-FROM-THE-MODEL";
+  m.header.emplace_back("extra", "HEADER-FROM-THE-MODEL");
+  const std::string md = render_markdown(m), html = render_html(m, [](const std::string&) { return ""; });
+  for (const char* s : {"HEADING-FROM-THE-MODEL", "DETAIL-FROM-THE-MODEL", "HEADER-FROM-THE-MODEL",
+                        "2026-12-23 14:00:00 UTC", "abc123", "gcc 12", "host-1", "75.5 s (1 min 16 s)"}) {
+    CHECK_THAT(md, Contains(s));
+    CHECK_THAT(html, Contains(s));
+  }
+  // The contents link every case in both.
+  for (const auto& sec : m.sections)
+    for (const auto& c : sec.cases) {
+      CHECK_THAT(md, Contains("](#" + c.anchor + ")") && Contains("<a id=\"" + c.anchor + "\">"));
+      CHECK_THAT(html, Contains("href=\"#" + c.anchor + "\"") && Contains("id=\"" + c.anchor + "\""));
+    }
+}
+
+TEST_CASE("report model: numbers are short and round-trip", "[verification][report][model]") {
+  CHECK(display_number(0.025) == "0.025");
+  CHECK(display_number(1e-12) == "1e-12");
+  CHECK(display_number(1078.7314999999999) == "1078.731");
+  CHECK(display_number(1078.7314999999999, 10) == "1078.7315");
+  CHECK(display_number(0.1 + 0.2) == "0.3");
+  CHECK(display_number(std::nan("")) == "—");
+  // A reference key with float noise is shown short in the deviation table.
+  CaseOutcome o;
+  auto r = row(ReferenceKind::data, false, 0.33, 0.372, 0.026);
+  r.key = "1078.7314999999999";
+  r.quantity = "volumetric_water_content @ suction_Pa=1078.7314999999999 in t.csv";
+  o.rows = {r};
+  const auto lines = deviation_table(o);
+  REQUIRE(lines.size() == 1);
+  CHECK(lines[0].quantity == "volumetric_water_content @ suction_Pa=1078.7315 in t.csv");
+  CHECK(lines[0].deviation == "-0.042");
+}
+
+TEST_CASE("figures: legend position, tick formats, wrapped titles and an SVG beside the PNG",
+          "[verification][figures]") {
+  FigureSpec f;
+  f.name = "k";
+  f.title =
+      "Fig. 12: permeability against suction, four PSDs (10,000 spheres; VG-Mualem, Kozeny-Carman eq. 15)";
+  f.xlabel = "suction (kPa)";
+  f.ylabel = "k (m/s)";
+  f.logx = f.logy = true;
+  f.series = {{SeriesData::result, "a.csv", "x", "y", 1.0, 1.0, "PSD 1", "linespoints", ""},
+              {SeriesData::result, "b.csv", "x", "y", 1.0, 1.0, "PSD 4", "linespoints", ""}};
+  const std::vector<SeriesExtent> extents = {{200, 0.5, 100, 1e-12, 1e-6}, {10, 0.5, 100, 1e-12, 1e-6}};
+  std::string g = gnuplot_script(f, extents);
+  CHECK_THAT(g, Contains("set key noenhanced below")); // default: outside the axes
+  CHECK_THAT(g, Contains("set format y '10^{%L}'") && Contains("set format x '%g'"));
+  CHECK_THAT(g,
+             Contains("pt 7 ps 0.8 lw 1.5 pi 10") && Contains("pt 5 ps 0.8 lw 1.5 pi 1")); // distinct markers
+  CHECK_THAT(g, Contains("set output 'k.svg'") && Contains("set terminal svg"));
+  CHECK_THAT(g, Contains("set title 'Fig. 12: permeability against suction, four PSDs (10,000 spheres; "
+                         "VG-Mualem,'.\"\\n\".'Kozeny-Carman eq. 15)' noenhanced"));
+  f.legend = "top left";
+  CHECK_THAT(gnuplot_script(f, extents), Contains("set key noenhanced inside top left"));
+  f.legend = "off";
+  CHECK_THAT(gnuplot_script(f, extents), Contains("unset key"));
+
+  CHECK(tick_format(false, 1e-6, 2e-6) == "%g");
+  CHECK(tick_format(true, 0.5, 100) == "%g");
+  CHECK(tick_format(true, 1e-12, 1e-6) == "10^{%L}");
+  const auto lines = wrap_title(f.title, 80);
+  REQUIRE(lines.size() == 2);
+  for (const auto& l : lines)
+    CHECK(l.size() <= 80);
+  CHECK(wrap_title("short") == std::vector<std::string>{"short"});
+}
+
+TEST_CASE("case spec: a figure's legend position is checked", "[verification][case_spec]") {
+  const std::string base = R"(shows = "t"
+tier = "fast"
+label = "verification"
+run = [["true"]]
+[[compare]]
+result = "o.csv"
+reference = "reference/r.csv"
+key = "x"
+gate = true
+columns = [{ name = "y", rel = 0, abs = 1 }]
+[[figure]]
+name = "f"
+title = "t"
+xlabel = "x"
+ylabel = "y"
+series = [{ data = "result", file = "o.csv", x = "x", y = "y" }]
+)";
+  CHECK(parse_case_spec_text(base, "case.toml", "t").figures.at(0).legend == "outside");
+  CHECK(parse_case_spec_text(base + "legend = \"bottom right\"\n", "case.toml", "t").figures.at(0).legend ==
+        "bottom right");
+  CHECK_THROWS_WITH(parse_case_spec_text(base + "legend = \"left\"\n", "case.toml", "t"),
+                    Contains("legend") && Contains("'left': allowed"));
+}
