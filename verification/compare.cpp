@@ -3,10 +3,11 @@
 #include "core/errors.hpp"
 #include "toolchain.hpp"
 
-#include <algorithm>
-#include <cmath>
-#include <cstdio>
 #include <filesystem>
+
+#include <algorithm>
+#include <cstdio>
+#include <cmath>
 #include <optional>
 
 namespace wetdem::verification {
@@ -73,9 +74,8 @@ int members_of(const Reference& r) {
 struct BandCell {
   double mean, sd;
 };
-std::optional<BandCell> band_cell(const Reference& band, const std::string& key_column,
-                                  const std::string& key_text, std::optional<double> key,
-                                  double key_tolerance, const std::string& column) {
+std::optional<BandCell> band_cell(const Reference& band, const std::string& key_column, const std::string& key_text,
+                                  std::optional<double> key, double key_tolerance, const std::string& column) {
   const CsvTable& t = band.table;
   const std::size_t kc = t.column(key_column);
   const auto row = find_row(t, kc, key_text, key, key_tolerance);
@@ -107,15 +107,12 @@ LoadedReference load_reference(const std::string& root, const ComparisonSpec& c)
     t.column(col.reference_name + "_sd");
   }
   if (banded) members_of(l.reference);
-  if (c.bitwise &&
-      (l.reference.provenance.field("toolchain").empty() || l.reference.provenance.field("build").empty()))
-    throw InputError(c.reference +
-                     ": a bitwise comparison needs the '# toolchain:' and '# build:' lines of the "
+  if (c.bitwise && (l.reference.provenance.field("toolchain").empty() || l.reference.provenance.field("build").empty()))
+    throw InputError(c.reference + ": a bitwise comparison needs the '# toolchain:' and '# build:' lines of the "
                      "run that recorded it");
   if (!c.band.empty()) {
     l.band = read_reference((fs::path(root) / c.band).string());
-    if (!is_ensemble(*l.band))
-      throw InputError(c.band + ": band = must name a seed ensemble (kind: ensemble)");
+    if (!is_ensemble(*l.band)) throw InputError(c.band + ": band = must name a seed ensemble (kind: ensemble)");
     members_of(*l.band);
     l.band->table.column(c.key);
     for (const auto& col : c.columns)
@@ -146,13 +143,12 @@ std::optional<ComparisonRow> bitwise_skip(const std::string& case_name, const Co
 
 std::string band_position(double value, double mean, double sd, double half_width, int members, double k) {
   const bool inside = std::abs(value - mean) <= half_width;
-  std::string s = std::string(inside ? "inside" : "outside") + " the " + std::to_string(members) +
-                  "-seed band [" + short_number(mean - half_width) + ", " + short_number(mean + half_width) +
-                  "] (mean " + short_number(mean) + ", sd " + short_number(sd) + ", ";
+  std::string s = std::string(inside ? "inside" : "outside") + " the " + std::to_string(members) + "-seed band [" +
+                  short_number(mean - half_width) + ", " + short_number(mean + half_width) + "] (mean " +
+                  short_number(mean) + ", sd " + short_number(sd) + ", ";
   s += k * sd >= half_width ? short_number(k) + " sd" : "abs floor";
   s += ", width " + short_number(2.0 * half_width);
-  if (sd > 0.0)
-    s += "; at " + std::string(value >= mean ? "+" : "") + short_number((value - mean) / sd) + " sd";
+  if (sd > 0.0) s += "; at " + std::string(value >= mean ? "+" : "") + short_number((value - mean) / sd) + " sd";
   return s + ")";
 }
 
@@ -167,8 +163,7 @@ std::vector<ComparisonRow> compare_tables(const std::string& case_name, const Co
   std::vector<std::pair<std::size_t, std::size_t>> cols; // (result, reference) column indices
   std::vector<std::size_t> sd_cols;                      // ensemble: the <name>_sd columns
   for (const ColumnSpec& c : spec.columns) {
-    cols.emplace_back(result.column(c.name),
-                      ref.column(ensemble ? c.reference_name + "_mean" : c.reference_name));
+    cols.emplace_back(result.column(c.name), ref.column(ensemble ? c.reference_name + "_mean" : c.reference_name));
     if (ensemble) sd_cols.push_back(ref.column(c.reference_name + "_sd"));
   }
 
@@ -212,11 +207,10 @@ std::vector<ComparisonRow> compare_tables(const std::string& case_name, const Co
         if (!v) row.note = "result cell '" + result.rows[*match][cols[c].first] + "' is not a number";
         row.status = spec.gate ? (row.within ? Status::pass : Status::fail) : Status::reported;
         if (!v) row.status = Status::fail;
-        if (v && ensemble)
-          row.note = band_position(row.value, row.reference, sd, row.tolerance, members, col.k);
+        if (v && ensemble) row.note = band_position(row.value, row.reference, sd, row.tolerance, members, col.k);
         if (v && band) { // the reference (a paper value) against our seed band at this size
-          const auto cell = band_cell(*band, spec.key, result.rows[*match][rkey],
-                                      as_number(result, *match, rkey), spec.key_tolerance, col.name);
+          const auto cell = band_cell(*band, spec.key, result.rows[*match][rkey], as_number(result, *match, rkey),
+                                      spec.key_tolerance, col.name);
           if (cell) row.reference_in_band = std::abs(row.reference - cell->mean) <= spec.band_k * cell->sd;
           row.note = "reference " + short_number(row.reference) + ": " +
                      (cell ? band_position(row.reference, cell->mean, cell->sd, spec.band_k * cell->sd,

@@ -23,11 +23,11 @@ struct ComparisonRow {
   std::string key;      // the key value as written in the reference
   double value = 0.0;   // ours (NaN when the result row is missing)
   double reference = 0.0;
-  std::string source;                                  // reference file and its provenance summary
-  ReferenceKind reference_kind = ReferenceKind::paper; // of the reference file: paper and data rows validate
-  double deviation = 0.0;                              // value - reference
-  double tolerance = 0.0;                              // max(rel |ref|, abs)
-  bool within = false;                                 // |deviation| <= tolerance (NaN never is)
+  std::string source;     // reference file and its provenance summary
+  ReferenceKind reference_kind = ReferenceKind::paper; // of that file: paper and data rows validate
+  double deviation = 0.0; // value - reference
+  double tolerance = 0.0; // max(rel |ref|, abs)
+  bool within = false;    // |deviation| <= tolerance (NaN never is)
   bool gate = true;
   Status status = Status::pass; // gated: pass | fail; not gated: reported (missing rows: fail)
   std::string note;             // e.g. "no result row for this key"; where a value lies in a seed band
