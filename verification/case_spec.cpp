@@ -243,7 +243,7 @@ SeriesSpec read_series(const Reader& r) {
   if (s.x_scale == 0.0 || s.y_scale == 0.0)
     r.fail("x_scale", r.get("x_scale", false), "scales must be non-zero");
   s.title = r.string("title", false, s.y);
-  s.style = r.choice("style", {"lines", "points", "linespoints"}, false,
+  s.style = r.choice("style", {"lines", "dashed", "points", "linespoints"}, false,
                      s.data == SeriesData::reference ? "lines" : "points");
   s.color = r.string("color", false);
   for (char ch : s.color)

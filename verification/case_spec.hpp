@@ -58,7 +58,7 @@ struct SeriesSpec {
   std::string x, y; // column names
   double x_scale = 1.0, y_scale = 1.0; // plotted value = column * scale (e.g. Pa -> kPa: 1e-3)
   std::string title;
-  std::string style; // lines | points | linespoints
+  std::string style; // lines | dashed | points | linespoints
   std::string color; // optional gnuplot colour ("#1f77b4", "dark-red"); empty: gnuplot's cycle
 };
 

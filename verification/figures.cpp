@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -32,6 +33,12 @@ std::string quoted_lines(const std::vector<std::string>& lines) {
   return out;
 }
 
+std::string display_tic(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
 // Point types by the series' index among the results (or among the references), so that curves of the same
 // shape stay apart: results filled (circle, square, triangles, diamond, pentagon), references open and drawn
 // larger, so results on top of them stay visible.
@@ -52,6 +59,7 @@ std::string style(const FigureSpec& f, std::size_t i, std::size_t points) {
   if (s.style == "linespoints") // about 20 markers on a long curve
     return "with linespoints" + pt + " ps 0.8 lw 1.5 pi " +
            std::to_string(std::max<std::size_t>(1, points / 20));
+  if (s.style == "dashed") return "with lines lw 2 dt 2";
   return "with lines lw 2";
 }
 
@@ -93,6 +101,22 @@ std::pair<double, double> axis_range(const std::optional<std::pair<double, doubl
   return {lo, hi};
 }
 
+// A log axis of less than two decades has one or two labelled decade tics: label 1-2-5 (under one decade
+// 1-9) of each decade as well.
+std::string log_tics(bool log, double lo, double hi) {
+  if (!log || !(lo > 0.0) || !std::isfinite(hi) || hi / lo >= 100.0) return "";
+  const bool fine = hi / lo < 10.0;
+  std::string tics;
+  for (int e = static_cast<int>(std::floor(std::log10(lo))); e <= static_cast<int>(std::ceil(std::log10(hi)));
+       ++e)
+    for (int m = 1; m <= 9; ++m) {
+      const double v = m * std::pow(10.0, e);
+      if ((fine || m == 1 || m == 2 || m == 5) && v >= lo * (1 - 1e-12) && v <= hi * (1 + 1e-12))
+        tics += (tics.empty() ? "" : ", ") + display_tic(v);
+    }
+  return tics;
+}
+
 void axis_commands(std::ostream& g, char axis, bool log,
                    const std::optional<std::pair<double, double>>& range,
                    const std::vector<SeriesExtent>& extents) {
@@ -102,6 +126,8 @@ void axis_commands(std::ostream& g, char axis, bool log,
       << "]\n";
   const auto [lo, hi] = axis_range(range, extents, axis == 'x');
   g << "set format " << axis << " " << quoted(tick_format(log, lo, hi)) << "\n";
+  if (const std::string tics = log_tics(log, lo, hi); !tics.empty())
+    g << "set " << axis << "tics add (" << tics << ")\n";
 }
 } // namespace
 

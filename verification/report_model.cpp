@@ -69,7 +69,7 @@ std::string Verdict::text() const {
 std::string Verdict::detail() const {
   if (word == VerdictWord::not_applicable) return "no comparison with the paper or data";
   std::string s =
-      std::to_string(outside) + " of " + std::to_string(compared) + " outside the " + basis + " tolerance";
+      std::to_string(outside) + " of " + std::to_string(compared) + " outside tolerance (" + basis + ")";
   if (banded)
     s += "; " + std::to_string(outside_band) + " of " + std::to_string(banded) +
          " references outside our seed band";

@@ -65,7 +65,7 @@ TEST_CASE("report model: a paper comparison outside its tolerance says outside, 
   CHECK(v.word == VerdictWord::outside);
   CHECK(v.compared == 2);
   CHECK(v.outside == 1);
-  CHECK_THAT(v.detail(), Contains("1 of 2 outside the paper/data tolerance"));
+  CHECK_THAT(v.detail(), Contains("1 of 2 outside tolerance (paper/data)"));
 
   const ReportModel m = build_report_model({c}, {"0.1.0", "fast", "/r", "", "", "", "", -1.0});
   const auto& s = summary_of(m, "paper-off");
@@ -227,6 +227,10 @@ TEST_CASE("figures: legend position, tick formats, wrapped titles and an SVG bes
   CHECK(tick_format(false, 1e-6, 2e-6) == "%g");
   CHECK(tick_format(true, 0.5, 100) == "%g");
   CHECK(tick_format(true, 1e-12, 1e-6) == "10^{%L}");
+  f.xrange = std::make_pair(0.4, 3.0); // under a decade: every 1-9 of it labelled
+  CHECK_THAT(gnuplot_script(f, extents), Contains("set xtics add (0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1, 2, 3)"));
+  f.xrange = std::make_pair(0.5, 40.0);
+  CHECK_THAT(gnuplot_script(f, extents), Contains("set xtics add (0.5, 1, 2, 5, 10, 20)"));
   const auto lines = wrap_title(f.title, 80);
   REQUIRE(lines.size() == 2);
   for (const auto& l : lines)
