@@ -101,10 +101,10 @@ std::pair<double, double> axis_range(const std::optional<std::pair<double, doubl
   return {lo, hi};
 }
 
-// A log axis of less than two decades has one or two labelled decade tics: label 1-2-5 (under one decade
+// A log axis of less than three decades has few labelled decade tics: label 1-2-5 (under one decade
 // 1-9) of each decade as well.
 std::string log_tics(bool log, double lo, double hi) {
-  if (!log || !(lo > 0.0) || !std::isfinite(hi) || hi / lo >= 100.0) return "";
+  if (!log || !(lo > 0.0) || !std::isfinite(hi) || hi / lo >= 1000.0) return "";
   const bool fine = hi / lo < 10.0;
   std::string tics;
   for (int e = static_cast<int>(std::floor(std::log10(lo))); e <= static_cast<int>(std::ceil(std::log10(hi)));

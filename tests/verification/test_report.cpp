@@ -2,6 +2,7 @@
 // steps.
 #include "core/errors.hpp"
 #include "report.hpp"
+#include "report_fixture.hpp"
 #include "runner.hpp"
 
 #include <catch2/catch.hpp>
@@ -11,6 +12,7 @@
 #include <unistd.h>
 
 using namespace wetdem::verification;
+using wetdem::verification::testing::make_case;
 using Catch::Matchers::Contains;
 namespace fs = std::filesystem;
 
@@ -31,16 +33,6 @@ ComparisonRow row(const std::string& case_name, const std::string& key, double v
   r.gate = s != Status::reported;
   r.status = s;
   return r;
-}
-
-CaseReport make_case(const std::string& name, Label label, std::vector<ComparisonRow> rows) {
-  CaseReport c;
-  c.spec.name = name;
-  c.spec.label = label;
-  c.spec.shows = name + " shows something.";
-  c.outcome.name = name;
-  c.outcome.rows = std::move(rows);
-  return c;
 }
 
 // A case with one figure of one result series (o.csv, columns x and y_column) rendered in `out`.

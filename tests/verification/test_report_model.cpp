@@ -4,11 +4,13 @@
 #include "core/errors.hpp"
 #include "figures.hpp"
 #include "report.hpp"
+#include "report_fixture.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
 
 using namespace wetdem::verification;
+using wetdem::verification::testing::make_case;
 using Catch::Matchers::Contains;
 
 namespace {
@@ -29,16 +31,6 @@ ComparisonRow row(ReferenceKind kind, bool gate, double value, double ref, doubl
   r.gate = gate;
   r.status = gate ? (r.within ? Status::pass : Status::fail) : Status::reported;
   return r;
-}
-
-CaseReport make_case(const std::string& name, Label label, std::vector<ComparisonRow> rows) {
-  CaseReport c;
-  c.spec.name = name;
-  c.spec.label = label;
-  c.spec.shows = name + " shows something.";
-  c.outcome.name = name;
-  c.outcome.rows = std::move(rows);
-  return c;
 }
 
 // The golden passes and the paper does not: the toyoura / Table 1 situation.
