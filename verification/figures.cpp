@@ -65,7 +65,8 @@ std::string style(const FigureSpec& f, std::size_t i, std::size_t points) {
 
 std::string key_command(const std::string& legend) {
   if (legend == "off") return "unset key";
-  if (legend == "outside") return "set key noenhanced below center horizontal";
+  if (legend == "outside")
+    return "set key noenhanced below center horizontal height 1.5"; // clear of the xlabel
   return "set key noenhanced inside " + legend + " opaque box";
 }
 
@@ -132,7 +133,7 @@ void axis_commands(std::ostream& g, char axis, bool log,
 } // namespace
 
 std::string tick_format(bool log, double lo, double hi) {
-  return log && lo > 0.0 && std::isfinite(hi) && hi / lo >= 1e3 ? "10^{%L}" : "%g";
+  return log && lo > 0.0 && std::isfinite(hi) && (lo < 1e-3 || hi > 1e5) ? "10^{%L}" : "%g";
 }
 
 std::vector<std::string> wrap_title(const std::string& title, std::size_t width) {

@@ -29,8 +29,8 @@ struct SeriesExtent {
 // <f.name>.png and <f.name>.svg. `extents` (one per series, may be empty) refines marker spacing and ticks.
 std::string gnuplot_script(const FigureSpec& f, const std::vector<SeriesExtent>& extents = {});
 
-// gnuplot tick format of an axis over [lo, hi]: "10^{%L}" on a log axis spanning three decades or more,
-// "%g" otherwise (never gnuplot's fixed "0.0000010").
+// gnuplot tick format of an axis over [lo, hi]: "10^{%L}" on a log axis reaching below 1e-3 or above 1e5,
+// "%g" otherwise (0.1, 1, 10, 100; never gnuplot's fixed "0.0000010").
 std::string tick_format(bool log, double lo, double hi);
 
 // A title over lines of at most `width` characters, broken after ", ", ": " or before " (" (so gnuplot

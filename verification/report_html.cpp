@@ -57,6 +57,8 @@ const char* css_class(Tone t) {
     return "pass";
   case Tone::fail:
     return "fail";
+  case Tone::outside:
+    return "outside";
   case Tone::muted:
     return "muted";
   case Tone::plain:
@@ -134,7 +136,8 @@ constexpr const char* style =
     "table{border-collapse:collapse;margin:.8em 0;font-size:.9em}td,th{border:1px solid #bbb;padding:.25em "
     ".5em;"
     "text-align:right;vertical-align:top}td:first-child,th:first-child,td:last-child{text-align:left}"
-    "th{background:#eee}.pass{color:#176117}.fail{color:#b00;font-weight:bold}.muted{color:#666}"
+    "th{background:#eee}.pass{color:#176117}.fail{color:#b00;font-weight:bold}.outside{color:#b35900;font-"
+    "weight:bold}.muted{color:#666}"
     "small{color:#555}section.case{border-top:1px solid #ccc;margin-top:1.5em}"
     "h2{margin-top:2em;border-bottom:3px solid #444}dl.header{display:grid;grid-template-columns:max-content "
     "auto;"

@@ -15,7 +15,7 @@ std::string escape_md(const std::string& s) {
 
 std::string cell_md(const Cell& c) {
   std::string t = escape_md(c.text);
-  if (c.tone == Tone::fail) t = "**" + t + "**";
+  if (c.tone == Tone::fail || c.tone == Tone::outside) t = "**" + t + "**";
   if (!c.link.empty()) t = "[" + t + "](#" + c.link + ")";
   if (!c.detail.empty()) t += " (" + escape_md(c.detail) + ")";
   return t;

@@ -69,7 +69,7 @@ std::string Verdict::text() const {
 std::string Verdict::detail() const {
   if (word == VerdictWord::not_applicable) return "no comparison with the paper or data";
   std::string s =
-      std::to_string(outside) + " of " + std::to_string(compared) + " outside tolerance (" + basis + ")";
+      std::to_string(outside) + " of " + std::to_string(compared) + " outside tolerance against " + basis;
   if (banded)
     s += "; " + std::to_string(outside_band) + " of " + std::to_string(banded) +
          " references outside our seed band";
@@ -82,7 +82,7 @@ Verdict validation_verdict(Label label, const CaseOutcome& o) {
   });
   Verdict v;
   if (!external && label != Label::comparison) return v;
-  v.basis = external ? "paper/data" : "other model";
+  v.basis = external ? "the paper or data" : "the other model";
   for (const auto& r : o.rows) {
     const bool counted =
         external ? validates(r) && r.status != Status::skipped : !r.gate && r.status != Status::skipped;
@@ -147,14 +147,17 @@ TableLine line_of(const ComparisonRow& r, const std::string& quantity) {
 }
 
 Tone tone_of_status(const std::string& status) {
-  return status.rfind("fail", 0) == 0 ? Tone::fail : status.rfind("pass", 0) == 0 ? Tone::pass : Tone::muted;
+  if (status.rfind("fail", 0) == 0) return Tone::fail;
+  if (status.rfind("pass", 0) == 0) return Tone::pass;
+  return status.rfind("reported (within", 0) == 0 || status.rfind("skipped", 0) == 0 ? Tone::muted
+                                                                                     : Tone::outside;
 }
 
 Tone tone_of(const Gate& g) {
   return g.word == "FAIL" ? Tone::fail : g.word == "pass" ? Tone::pass : Tone::muted;
 }
 Tone tone_of(const Verdict& v) {
-  return v.word == VerdictWord::outside  ? Tone::fail
+  return v.word == VerdictWord::outside  ? Tone::outside
          : v.word == VerdictWord::inside ? Tone::pass
                                          : Tone::muted;
 }

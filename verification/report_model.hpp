@@ -61,7 +61,7 @@ struct Verdict {
 Verdict validation_verdict(Label label, const CaseOutcome& o);
 
 // The tone of a cell, which a renderer shows as colour or emphasis; never more than that.
-enum class Tone { plain, pass, fail, muted };
+enum class Tone { plain, pass, fail, outside, muted }; // outside: a validation verdict or reported row
 
 struct Cell {
   Cell() = default;

@@ -12,8 +12,8 @@
 #include <unistd.h>
 
 using namespace wetdem::verification;
-using wetdem::verification::testing::make_case;
 using Catch::Matchers::Contains;
+using wetdem::verification::testing::make_case;
 namespace fs = std::filesystem;
 
 namespace {

@@ -10,8 +10,8 @@
 #include <cmath>
 
 using namespace wetdem::verification;
-using wetdem::verification::testing::make_case;
 using Catch::Matchers::Contains;
+using wetdem::verification::testing::make_case;
 
 namespace {
 ComparisonRow row(ReferenceKind kind, bool gate, double value, double ref, double tol = 0.1) {
@@ -57,13 +57,13 @@ TEST_CASE("report model: a paper comparison outside its tolerance says outside, 
   CHECK(v.word == VerdictWord::outside);
   CHECK(v.compared == 2);
   CHECK(v.outside == 1);
-  CHECK_THAT(v.detail(), Contains("1 of 2 outside tolerance (paper/data)"));
+  CHECK_THAT(v.detail(), Contains("1 of 2 outside tolerance against the paper or data"));
 
   const ReportModel m = build_report_model({c}, {"0.1.0", "fast", "/r", "", "", "", "", -1.0});
   const auto& s = summary_of(m, "paper-off");
   CHECK(s.at(2).text == "pass");
   CHECK(s.at(3).text == "outside");
-  CHECK(s.at(3).tone == Tone::fail);
+  CHECK(s.at(3).tone == Tone::outside);
   CHECK(s.at(0).link == "case-paper-off");
   // Both documents carry the verdict in their summary table, before the first section.
   const std::string md = render_markdown(m), html = render_html(m, [](const std::string&) { return ""; });
@@ -73,7 +73,7 @@ TEST_CASE("report model: a paper comparison outside its tolerance says outside, 
   const auto html_summary = html.find("id=\"summary\""),
              html_first = html.find("id=\"section-verification\"");
   REQUIRE(html_summary < html_first);
-  CHECK(html.find("<span class=\"fail\">outside</span>", html_summary) < html_first);
+  CHECK(html.find("<span class=\"outside\">outside</span>", html_summary) < html_first);
   CHECK_THAT(md, Contains("### paper-off — pass (gate), validation outside"));
 }
 
@@ -85,7 +85,7 @@ TEST_CASE("report model: the verdict reads the paper and data rows only", "[veri
             .outcome;
     const Verdict v = validation_verdict(Label::validation, o);
     CHECK(v.word == VerdictWord::inside);
-    CHECK(v.basis == "paper/data");
+    CHECK(v.basis == "the paper or data");
     CHECK(v.text() == "inside");
   }
   SECTION("a measured data row outside makes it outside") {
@@ -121,7 +121,7 @@ TEST_CASE("report model: the verdict reads the paper and data rows only", "[veri
                        .outcome;
     const Verdict v = validation_verdict(Label::comparison, o);
     CHECK(v.word == VerdictWord::outside);
-    CHECK(v.basis == "other model");
+    CHECK(v.basis == "the other model");
     CHECK(v.compared == 1);
   }
   SECTION("the seed-band reading is counted beside the tolerance, never instead of it") {
@@ -204,7 +204,8 @@ TEST_CASE("figures: legend position, tick formats, wrapped titles and an SVG bes
               {SeriesData::result, "b.csv", "x", "y", 1.0, 1.0, "PSD 4", "linespoints", ""}};
   const std::vector<SeriesExtent> extents = {{200, 0.5, 100, 1e-12, 1e-6}, {10, 0.5, 100, 1e-12, 1e-6}};
   std::string g = gnuplot_script(f, extents);
-  CHECK_THAT(g, Contains("set key noenhanced below")); // default: outside the axes
+  CHECK_THAT(g, Contains("set key noenhanced below"));
+  CHECK(tick_format(true, 0.1, 100) == "%g"); // default: outside the axes
   CHECK_THAT(g, Contains("set format y '10^{%L}'") && Contains("set format x '%g'"));
   CHECK_THAT(g,
              Contains("pt 7 ps 0.8 lw 1.5 pi 10") && Contains("pt 5 ps 0.8 lw 1.5 pi 1")); // distinct markers
