@@ -106,7 +106,7 @@ SeriesSpec read_series(const CaseReader& r) {
   if (s.x_scale == 0.0 || s.y_scale == 0.0)
     r.fail("x_scale", r.get("x_scale", false), "scales must be non-zero");
   s.title = r.string("title", false, s.y);
-  s.style = r.choice("style", {"lines", "points", "linespoints"}, false,
+  s.style = r.choice("style", {"lines", "dashed", "points", "linespoints"}, false,
                      s.data == SeriesData::reference ? "lines" : "points");
   s.color = r.string("color", false);
   for (char ch : s.color)
@@ -115,7 +115,7 @@ SeriesSpec read_series(const CaseReader& r) {
 }
 
 FigureSpec read_figure(const CaseReader& r) {
-  r.only({"name", "title", "xlabel", "ylabel", "logx", "logy", "xrange", "yrange", "series"});
+  r.only({"name", "title", "xlabel", "ylabel", "logx", "logy", "xrange", "yrange", "legend", "series"});
   FigureSpec f;
   f.name = r.string("name", true);
   for (char ch : f.name)
@@ -129,6 +129,8 @@ FigureSpec read_figure(const CaseReader& r) {
   f.logy = r.boolean("logy", false);
   f.xrange = r.range("xrange");
   f.yrange = r.range("yrange");
+  f.legend = r.choice("legend", {"top left", "top right", "bottom left", "bottom right", "outside", "off"},
+                      false, "outside");
   for (const CaseReader& s : r.tables("series", true))
     f.series.push_back(read_series(s));
   return f;

@@ -60,7 +60,7 @@ struct SeriesSpec {
   std::string x, y; // column names
   double x_scale = 1.0, y_scale = 1.0; // plotted value = column * scale (e.g. Pa -> kPa: 1e-3)
   std::string title;
-  std::string style; // lines | points | linespoints
+  std::string style; // lines | dashed | points | linespoints
   std::string color; // optional gnuplot colour ("#1f77b4", "dark-red"); empty: gnuplot's cycle
 };
 
@@ -70,6 +70,9 @@ struct FigureSpec {
   std::string xlabel, ylabel;
   bool logx = false, logy = false;
   std::optional<std::pair<double, double>> xrange, yrange;
+  // Where the key goes: "top left" | "top right" | "bottom left" | "bottom right" (inside the axes),
+  // "outside" (below the axes, never over data; the default) | "off".
+  std::string legend = "outside";
   std::vector<SeriesSpec> series;
 };
 

@@ -125,6 +125,7 @@ std::optional<ComparisonRow> bitwise_skip(const std::string& case_name, const Co
   row.column = "(all)";
   row.value = row.reference = row.deviation = row.tolerance = std::nan("");
   row.source = c.reference + " (" + reference.provenance.summary() + ")";
+  row.reference_kind = reference.provenance.kind;
   row.gate = c.gate;
   row.status = Status::skipped;
   row.note = "bitwise golden skipped: " + m.reason;
@@ -183,6 +184,7 @@ std::vector<ComparisonRow> compare_tables(const std::string& case_name, const Co
       row.quantity = col.name + " @ " + spec.key + "=" + key_text + " in " + spec.result;
       row.reference = ref.number(i, cols[c].second);
       row.source = source;
+      row.reference_kind = reference.provenance.kind;
       const double sd = ensemble ? ref.number(i, sd_cols[c]) : 0.0;
       row.tolerance = ensemble ? std::max(col.k * sd, col.abs) : tolerance(col, row.reference);
       row.gate = spec.gate;
@@ -204,6 +206,7 @@ std::vector<ComparisonRow> compare_tables(const std::string& case_name, const Co
         if (v && band) { // the reference (a paper value) against our seed band at this size
           const auto cell = band_cell(*band, spec.key, result.rows[*match][rkey],
                                       as_number(result, *match, rkey), spec.key_tolerance, col.name);
+          if (cell) row.reference_in_band = std::abs(row.reference - cell->mean) <= spec.band_k * cell->sd;
           row.note = "reference " + number_text(row.reference, 4) + ": " +
                      (cell ? band_position(row.reference, cell->mean, cell->sd, spec.band_k * cell->sd,
                                            members_of(*band), spec.band_k)
