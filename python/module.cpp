@@ -163,11 +163,35 @@ py::dict records_dict(const std::vector<capillary::SuctionRecord>& records) {
   return d;
 }
 
+// The final packing (as the result .h5 stores it, docs/h5-layout.md): position (N, 3) folded into the cell,
+// radius (N,), cell_lengths and cell_origin (3,), m.
+void add_packing(py::dict& d, const dem::Packing& pk) {
+  const auto n = static_cast<py::ssize_t>(pk.particles.size());
+  py::array_t<double> position({n, py::ssize_t{3}}), radius(n), lengths(3), origin(3);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const dem::Vec3 x = pk.cell.wrap(pk.particles.position[static_cast<std::size_t>(i)]);
+    for (int a = 0; a < 3; ++a)
+      position.mutable_data()[3 * i + a] = x[a];
+    radius.mutable_data()[i] = pk.particles.radius[static_cast<std::size_t>(i)];
+  }
+  for (int a = 0; a < 3; ++a) {
+    lengths.mutable_data()[a] = pk.cell.lengths()[a];
+    origin.mutable_data()[a] = pk.cell.origin()[a];
+  }
+  d["position"] = position;
+  d["radius"] = radius;
+  d["cell_lengths"] = lengths;
+  d["cell_origin"] = origin;
+}
+
 py::dict run_scene(const scene::Scene& s, const std::string& out_dir, bool vtk, bool quiet) {
   scene::RunOptions options;
   options.out_dir = out_dir;
   options.vtk = vtk;
-  if (!quiet) options.progress = [](const std::string& line) { std::cerr << line << '\n'; };
+  if (!quiet) {
+    options.progress = [](const std::string& line) { std::cerr << line << '\n'; };
+    options.status = [](const scene::ProgressStatus& st) { std::cerr << scene::status_line(st) << '\n'; };
+  }
   scene::RunSummary summary;
   {
     py::gil_scoped_release release;
@@ -181,6 +205,7 @@ py::dict run_scene(const scene::Scene& s, const std::string& out_dir, bool vtk, 
   for (const auto& p : summary.written)
     written.push_back(p.string());
   d["written"] = written;
+  add_packing(d, summary.packing);
   d["packing_seconds"] = summary.packing_seconds;
   d["suction_test_seconds"] = summary.suction_test_seconds;
   return d;

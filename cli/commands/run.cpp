@@ -5,8 +5,13 @@
 #include "scene/scene_runner.hpp"
 #include "signals.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <iostream>
+#include <memory>
 #include <nlohmann/json.hpp>
+#include <sys/ioctl.h>
+#include <unistd.h>
 
 namespace wetdem::cli {
 
@@ -16,8 +21,51 @@ struct RunCliOptions {
   std::string out = ".";
   bool vtk = false;
   bool quiet = false;
-  std::string timing; // JSON file for the wall time per phase (empty: none)
-  std::string resume; // the output folder of a killed run to continue (empty: a new run)
+  std::string timing;              // JSON file for the wall time per phase (empty: none)
+  std::string resume;              // the output folder of a killed run to continue (empty: a new run)
+  std::string progress = "lines";  // lines | bar | none
+  double progress_interval = -1.0; // s between reports; < 0: 2 s for lines, 0.2 s for a bar
+};
+
+// Progress on stderr (--progress): plain lines (every ~2 s within a long phase), or on a terminal a bar
+// redrawn in place with carriage returns; the permanent lines (stages, suction steps) print above it. A
+// stderr that is not a terminal always gets plain lines.
+class ProgressPrinter {
+public:
+  explicit ProgressPrinter(bool bar) : bar_(bar) {}
+  void line(const std::string& text) {
+    if (drawn_) std::cerr << "\r\033[K";
+    drawn_ = false;
+    std::cerr << text << '\n';
+  }
+  void status(const scene::ProgressStatus& s) {
+    if (!bar_) {
+      std::cerr << scene::status_line(s) << '\n';
+      return;
+    }
+    constexpr int width = 24;
+    const int filled = static_cast<int>(std::lround(std::clamp(s.fraction, 0.0, 1.0) * width));
+    std::string text = "[" + std::string(static_cast<std::size_t>(filled), '#') +
+                       std::string(static_cast<std::size_t>(width - filled), '.') + "] " +
+                       scene::status_line(s);
+    const std::size_t columns = terminal_columns();
+    if (text.size() >= columns) text.resize(columns - 1);
+    std::cerr << "\r\033[K" << text << std::flush;
+    drawn_ = true;
+  }
+  void finish() {
+    if (drawn_) std::cerr << "\r\033[K" << std::flush;
+    drawn_ = false;
+  }
+
+private:
+  static std::size_t terminal_columns() {
+    winsize w{};
+    if (ioctl(STDERR_FILENO, TIOCGWINSZ, &w) == 0 && w.ws_col > 20) return w.ws_col;
+    return 100;
+  }
+  bool bar_;
+  bool drawn_ = false;
 };
 
 // Wall-clock seconds per phase, apart from the results (machine-dependent, so never in the curve files).
@@ -42,8 +90,17 @@ int run_run(const RunCliOptions& o) {
                                                     "; continue with: wetdem run " + o.scene + " --resume " +
                                                     opts.out_dir.string());
   opts.steps_done = [](std::size_t done, std::size_t) { set_interrupt_count(static_cast<long>(done)); };
-  if (!o.quiet) opts.progress = [](const std::string& line) { std::cerr << line << '\n'; };
+  const std::string mode = o.quiet ? "none" : o.progress;
+  std::shared_ptr<ProgressPrinter> printer;
+  if (mode != "none") {
+    const bool bar = mode == "bar" && isatty(STDERR_FILENO) != 0; // a pipe or file: plain lines
+    printer = std::make_shared<ProgressPrinter>(bar);
+    opts.progress = [printer](const std::string& line) { printer->line(line); };
+    opts.status = [printer](const scene::ProgressStatus& st) { printer->status(st); };
+    opts.status_interval = o.progress_interval >= 0.0 ? o.progress_interval : bar ? 0.2 : 2.0;
+  }
   const scene::RunSummary r = scene::run_scene(s, opts);
+  if (printer) printer->finish();
   std::cout << "scene " << s.name << ": " << r.particles << " particles, porosity " << r.porosity << '\n';
   for (const auto& f : r.written)
     std::cout << "wrote " << f.string() << '\n';
@@ -64,7 +121,18 @@ void add_run_command(CLI::App& app, Action& action) {
          "files equal an uninterrupted run's")
       ->excludes(out);
   sub->add_flag("--vtk", o->vtk, "Also write per-step particles and bridges (VTKHDF) for ParaView");
-  sub->add_flag("--quiet", o->quiet, "No progress lines");
+  sub->add_flag("--quiet", o->quiet, "No progress lines (as --progress none)");
+  sub->add_option("--progress", o->progress,
+                  "Progress on stderr: lines (a line every ~2 s within the long phases: phase, step, the "
+                  "criterion against its target, ETA), bar (redrawn in place on a terminal; plain lines "
+                  "otherwise) or none")
+      ->check(CLI::IsMember({"lines", "bar", "none"}))
+      ->capture_default_str();
+  sub->add_option(
+         "--progress-interval", o->progress_interval,
+         "Seconds between progress reports within a phase (default 2 for lines, 0.2 for a bar; 0: at "
+         "every equilibrium check)")
+      ->check(CLI::Range(0.0, 3600.0));
   sub->add_option("--timing", o->timing,
                   "Write the wall time per phase (packing, suction test; seconds) to this JSON file");
   sub->callback([&action, o] { action = [o] { return run_run(*o); }; });

@@ -107,6 +107,7 @@ std::vector<SuctionRecord> run_relaxed_skeleton(dem::Packing& packing, const bri
       CapillaryPairForces bridges(law, s.capillary, su, sim.particles().max_radius());
       bridges.builder().fusion_history() = std::move(history);
       sim.set_extra_forces(&bridges);
+      if (s.observe_relaxation) sim.set_relax_observer(s.observe_relaxation(step));
       relaxed = sim.relax(m.criterion, m.max_steps);
       sim.set_extra_forces(nullptr);
       history = std::move(bridges.builder().fusion_history());

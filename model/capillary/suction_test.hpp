@@ -40,6 +40,8 @@ struct SuctionTestSettings {
   double resume_max_me = 0.0;
   // Relaxed skeleton: called after each step with the simulation as it stands (a restart snapshot).
   std::function<void(std::size_t step, const dem::Simulation&)> checkpoint;
+  // Relaxed skeleton, progress (optional): the observer of step's relaxation (it only reads).
+  std::function<dem::RelaxObserver(std::size_t step)> observe_relaxation;
 };
 
 // Called after each suction step, e.g. to write per-step output (VTK, HDF5).

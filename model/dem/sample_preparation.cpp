@@ -37,18 +37,30 @@ PreparedSample prepare_sample(const SizeDistribution& psd, const SamplePreparati
   generation.friction_angle = plan.generation_friction_angle;
   generation.validate();
   PreparedSample out;
+  if (progress)
+    progress("generation: " + std::to_string(plan.packing.count) + " spheres, random sequential addition");
   out.sim =
       std::make_unique<Simulation>(random_loose_packing(psd, plan.packing), generation, plan.integration);
   Simulation& sim = *out.sim;
+  const auto observe = [&](const std::string& stage) {
+    if (plan.observe_stage) sim.set_relax_observer(plan.observe_stage(stage));
+  };
   const double r0 = sim.particles().radius[0];
+  observe("radius expansion");
   out.expansion = expand_radii_to_stress(sim, plan.confining_stress, plan.criterion, plan.max_steps);
   check_stage("radius expansion", out.expansion, progress);
   out.radius_factor = sim.particles().radius[0] / r0; // every radius grew by this factor
   if (plan.restore_sizes) sim.scale_geometry(1.0 / out.radius_factor);
-  for (double target : plan.consolidation) {
-    out.consolidations.push_back(consolidate_to_stress(sim, target, plan.criterion, plan.max_steps));
-    check_stage("consolidation", out.consolidations.back(), progress);
+  for (std::size_t k = 0; k < plan.consolidation.size(); ++k) {
+    std::ostringstream stage;
+    stage << "consolidation " << k + 1 << "/" << plan.consolidation.size() << " ("
+          << plan.consolidation[k] * 1e-3 << " kPa)";
+    observe(stage.str());
+    out.consolidations.push_back(
+        consolidate_to_stress(sim, plan.consolidation[k], plan.criterion, plan.max_steps));
+    check_stage(stage.str(), out.consolidations.back(), progress);
   }
+  sim.set_relax_observer({});
   sim.set_law(plan.law);
   out.sampled = packing_gradation(sim.particles());
   out.target = psd.gradation();

@@ -26,6 +26,9 @@ struct SamplePreparation {
   std::vector<double> consolidation; // Pa, applied in order after the expansion (cell servo)
   EquilibriumCriterion criterion;
   std::int64_t max_steps = 2000000; // per stage
+  // Progress (optional): the observer of each stage's relaxation ("radius expansion", "consolidation 1/2
+  // (100 kPa)"); it only reads, the sample is the same bit for bit with or without it.
+  std::function<RelaxObserver(const std::string& stage)> observe_stage;
 };
 
 struct PreparedSample {
@@ -38,7 +41,7 @@ struct PreparedSample {
 };
 
 // Throws InputError on invalid input and CheckFailure when a stage does not reach equilibrium in max_steps.
-// `progress` (optional) receives one line per stage.
+// `progress` (optional) receives one line per stage (and one for the loose packing's generation).
 PreparedSample prepare_sample(const SizeDistribution& psd, const SamplePreparation& plan,
                               const std::function<void(const std::string&)>& progress = {});
 

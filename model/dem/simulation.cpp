@@ -379,6 +379,7 @@ RelaxResult Simulation::relax(const EquilibriumCriterion& c, std::int64_t max_st
     r.min_unbalanced_force =
         checked ? std::min(r.min_unbalanced_force, stats_.unbalanced_force) : stats_.unbalanced_force;
     checked = true;
+    if (relax_observer_) relax_observer_(relax_progress(*this, c, r.steps, max_steps));
     if (at_equilibrium(c)) {
       r.converged = true;
       break;

@@ -22,6 +22,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -94,6 +95,23 @@ struct RelaxResult {
   double min_unbalanced_force = 0.0; // = unbalanced_force when no check was reached
 };
 
+// Where a relaxation stands, at each check of relax() (for progress reports): the step, the criterion's
+// values and the criterion itself. stress_error: max over the controlled axes of |stress - target| / target
+// (0 without a servo); kinetic_ratio: 0 without elastic energy (the criterion then ignores it).
+struct RelaxProgress {
+  std::int64_t steps = 0, max_steps = 0;
+  double unbalanced_force = 0.0, kinetic_ratio = 0.0, stress_error = 0.0;
+  bool servo = false;
+  const EquilibriumCriterion* criterion = nullptr;
+};
+// Called at every check of relax() when set (none: one test per check, no other cost). It only reads: a
+// relaxation is the same bit for bit with and without an observer.
+using RelaxObserver = std::function<void(const RelaxProgress&)>;
+class Simulation;
+// The progress of `sim` after `steps` of a relaxation towards `c` (dem/relax_progress.cpp).
+RelaxProgress relax_progress(const Simulation& sim, const EquilibriumCriterion& c, std::int64_t steps,
+                             std::int64_t max_steps);
+
 class Simulation {
 public:
   // Throws InputError on invalid law/params or an empty packing.
@@ -124,6 +142,7 @@ public:
   // Steps until the criterion holds at a check, or max_steps.
   RelaxResult relax(const EquilibriumCriterion& c, std::int64_t max_steps);
   bool at_equilibrium(const EquilibriumCriterion& c) const;
+  void set_relax_observer(RelaxObserver observer) { relax_observer_ = std::move(observer); }
 
   const StepStats& stats() const { return stats_; } // of the last step
   // The stress the servo controls and the equilibrium criterion checks, per axis: the Love-Weber diagonal
@@ -168,6 +187,7 @@ private:
   IntegrationParams params_;
   StressServo servo_;
   ExtraPairForces* extra_ = nullptr;
+  RelaxObserver relax_observer_; // progress reports (optional)
   PairState state_;
   // Per pair, this step: force on j, torque on i, torque on j.
   std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;

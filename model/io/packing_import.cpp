@@ -28,7 +28,9 @@ std::vector<std::string_view> fields_of(std::string_view line) {
   return f;
 }
 
-std::string at(const std::string& source, std::size_t line) { return source + ":" + std::to_string(line); }
+std::string at(const std::string& source, std::size_t line) {
+  return source + ":" + std::to_string(line);
+}
 
 double number(std::string_view text, const std::string& where, const char* what) {
   double v = 0.0;
@@ -38,10 +40,12 @@ double number(std::string_view text, const std::string& where, const char* what)
   return v;
 }
 
-void add_sphere(ImportedPacking& p, double x, double y, double z, double r, const std::string& where) {
+void add_sphere(ImportedPacking& p, double x, double y, double z, double r, const std::string& where,
+                std::size_t line) {
   if (!(r > 0.0)) throw InputError(where + ": radius " + std::to_string(r) + ": allowed: a radius > 0");
   p.centre.push_back({x, y, z});
   p.radius.push_back(r);
+  p.line.push_back(line);
 }
 
 std::vector<std::string_view> lines_of(std::string_view text) {
@@ -63,9 +67,10 @@ ImportedPacking parse_xyzr(std::string_view text, const std::string& source) {
     const auto f = fields_of(lines[k]);
     if (f.empty()) continue;
     const std::string where = at(source, k + 1);
-    if (f.size() < 4) throw InputError(where + ": " + std::to_string(f.size()) + " numbers: allowed: x y z r");
+    if (f.size() < 4)
+      throw InputError(where + ": " + std::to_string(f.size()) + " numbers: allowed: x y z r");
     add_sphere(p, number(f[0], where, "x"), number(f[1], where, "y"), number(f[2], where, "z"),
-               number(f[3], where, "r"), where);
+               number(f[3], where, "r"), where, k + 1);
   }
   if (p.radius.empty()) throw InputError(source + ": no spheres (expected lines 'x y z r')");
   return p;
@@ -96,7 +101,7 @@ ImportedPacking parse_lammps(std::string_view text, const std::string& source) {
       // write_data names the style in the comment: "Atoms # sphere"
       const auto hash = lines[k].find('#');
       const auto style = hash == std::string_view::npos ? std::vector<std::string_view>{}
-                                                          : fields_of(lines[k].substr(hash + 1));
+                                                        : fields_of(lines[k].substr(hash + 1));
       if (!style.empty() && style[0] != "sphere")
         throw InputError(where + ": Atoms # " + std::string(style[0]) + ": allowed: atom_style sphere");
       ++k;
@@ -106,23 +111,25 @@ ImportedPacking parse_lammps(std::string_view text, const std::string& source) {
       continue;
     }
   }
-  if (atoms < 0) throw InputError(source + ": no 'N atoms' header line (a LAMMPS data file, atom_style sphere)");
+  if (atoms < 0)
+    throw InputError(source + ": no 'N atoms' header line (a LAMMPS data file, atom_style sphere)");
   for (; k < lines.size() && static_cast<long long>(p.radius.size()) < atoms; ++k) {
     const auto f = fields_of(lines[k]);
     if (f.empty()) continue;
     const std::string where = at(source, k + 1);
     if (std::isalpha(static_cast<unsigned char>(f[0][0])) != 0) break; // the next section
     if (f.size() < 7)
-      throw InputError(where + ": " + std::to_string(f.size()) +
-                       " columns: allowed: atom_style sphere rows 'id type diameter density x y z [ix iy iz]'");
+      throw InputError(
+          where + ": " + std::to_string(f.size()) +
+          " columns: allowed: atom_style sphere rows 'id type diameter density x y z [ix iy iz]'");
     const double diameter = number(f[2], where, "diameter");
-    add_sphere(p, number(f[4], where, "x"), number(f[5], where, "y"), number(f[6], where, "z"), diameter / 2.0,
-               where);
+    add_sphere(p, number(f[4], where, "x"), number(f[5], where, "y"), number(f[6], where, "z"),
+               diameter / 2.0, where, k + 1);
     p.density.push_back(number(f[3], where, "density"));
   }
   if (static_cast<long long>(p.radius.size()) != atoms)
-    throw InputError(source + ": the header says " + std::to_string(atoms) + " atoms, the Atoms section has " +
-                     std::to_string(p.radius.size()));
+    throw InputError(source + ": the header says " + std::to_string(atoms) +
+                     " atoms, the Atoms section has " + std::to_string(p.radius.size()));
   if (atoms == 0) throw InputError(source + ": no spheres (0 atoms)");
   if (have_box[0] && have_box[1] && have_box[2]) {
     p.box_lo = lo;

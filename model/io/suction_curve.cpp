@@ -6,7 +6,9 @@
 #include "io/hdf5_reader.hpp"
 #include "io/hdf5_writer.hpp"
 
+#include <array>
 #include <cstdio>
+#include <span>
 #include <sstream>
 
 namespace wetdem::io {
@@ -33,8 +35,33 @@ std::string suction_curve_csv(const std::vector<capillary::SuctionRecord>& recor
 }
 
 namespace {
+// The packing after the last step: centres folded into the periodic cell (as ParaView draws them), radii,
+// the cell (issue #18: a run reopened in Python or ParaView).
+void write_final_packing(Hdf5Writer& h5, const dem::Packing& pk, std::size_t steps) {
+  const dem::Particles& p = pk.particles;
+  std::vector<double> xyz;
+  xyz.reserve(3 * p.size());
+  for (const dem::Vec3& x : p.position) {
+    const dem::Vec3 w = pk.cell.wrap(x);
+    xyz.insert(xyz.end(), {w.x(), w.y(), w.z()});
+  }
+  const auto n = static_cast<std::uint64_t>(p.size());
+  h5.group("/particles");
+  h5.dataset("/particles/position", xyz, {n, 3});
+  h5.dataset("/particles/radius", p.radius, {n});
+  const std::int64_t after = static_cast<std::int64_t>(steps);
+  h5.attribute("/particles", "after_step", std::span<const std::int64_t>(&after, 1));
+  h5.attribute("/particles", "density", p.density);
+  h5.group("/cell");
+  h5.attribute("/cell", "boundary", std::string(dem::to_string(pk.cell.boundary())));
+  const dem::Vec3 &L = pk.cell.lengths(), &o = pk.cell.origin();
+  const std::array<double, 3> lengths{L.x(), L.y(), L.z()}, origin{o.x(), o.y(), o.z()};
+  h5.dataset("/cell/lengths", lengths, {3});
+  h5.dataset("/cell/origin", origin, {3});
+}
+
 void write_curve_h5(const std::filesystem::path& file, const RunMetadata& meta,
-                    const std::vector<capillary::SuctionRecord>& records) {
+                    const std::vector<capillary::SuctionRecord>& records, const dem::Packing* packing) {
   Hdf5Writer h5(file);
   const auto n = static_cast<std::uint64_t>(records.size());
   const auto column = [&](const std::string& name, auto field) {
@@ -75,15 +102,16 @@ void write_curve_h5(const std::filesystem::path& file, const RunMetadata& meta,
   h5.attribute("/", "path", meta.path);
   h5.attribute("/", "skeleton", meta.skeleton);
   h5.attribute("/", "max_me", meta.max_me);
+  if (packing) write_final_packing(h5, *packing, records.size());
   h5.close();
 }
 } // namespace
 
 void write_suction_curve(const std::filesystem::path& dir, const RunMetadata& meta,
-                         const std::vector<capillary::SuctionRecord>& records) {
+                         const std::vector<capillary::SuctionRecord>& records, const dem::Packing* packing) {
   std::filesystem::create_directories(dir);
   AtomicFile h5(dir / (meta.scene_name + ".h5"));
-  write_curve_h5(h5.temporary(), meta, records);
+  write_curve_h5(h5.temporary(), meta, records, packing);
   write_text_atomically(dir / (meta.scene_name + ".csv"), suction_curve_csv(records));
   h5.commit();
 }

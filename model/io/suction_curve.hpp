@@ -2,6 +2,7 @@
 // Output of the suction-controlled test: the CSV curve (columns in the documented order, SI units) and the
 // HDF5 file with the curve, every per-step record, the scene text and the wetdem version.
 #include "capillary/water_state.hpp"
+#include "dem/packing.hpp"
 
 #include <filesystem>
 #include <string>
@@ -29,9 +30,12 @@ struct RunMetadata {
 };
 
 // Writes both files atomically: <dir>/<scene>.csv and <dir>/<scene>.h5. `wetdem run` calls it after every
-// finished suction step (the files then hold the steps done so far) and once at the end.
+// finished suction step (the files then hold the steps done so far) and once at the end. `packing` (if
+// given: the packing at the end of the last record's step) adds /particles/position (folded into the cell),
+// /particles/radius and /cell to the .h5 (docs/h5-layout.md).
 void write_suction_curve(const std::filesystem::path& dir, const RunMetadata& meta,
-                         const std::vector<capillary::SuctionRecord>& records);
+                         const std::vector<capillary::SuctionRecord>& records,
+                         const dem::Packing* packing = nullptr);
 
 // The records of a curve .h5 written above, every field the file holds, bitwise (a resumed run rewrites
 // them unchanged). InputError naming the file when it is missing, damaged or not a wetdem curve.

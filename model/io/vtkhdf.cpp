@@ -4,6 +4,7 @@
 #include "io/hdf5_writer.hpp"
 
 #include <array>
+#include <cstdio>
 
 namespace wetdem::io {
 
@@ -35,6 +36,15 @@ void write_grid(Hdf5Writer& h5, const std::vector<double>& points, std::uint8_t 
   h5.dataset("/VTKHDF/Types", types, {static_cast<std::uint64_t>(n_cells)});
 }
 
+// FieldData: the step's suction (Pa) and index, one value each.
+void write_field_data(Hdf5Writer& h5, const VtkStep& at) {
+  h5.group("/VTKHDF/FieldData");
+  const std::array<double, 1> suction{at.suction};
+  const std::array<std::int64_t, 1> step{static_cast<std::int64_t>(at.step)};
+  h5.dataset("/VTKHDF/FieldData/suction_Pa", suction, {1});
+  h5.dataset("/VTKHDF/FieldData/step", step, {1});
+}
+
 template <class Write> void write_atomically(const std::filesystem::path& file, Write write) {
   AtomicFile out(file);
   {
@@ -47,7 +57,7 @@ template <class Write> void write_atomically(const std::filesystem::path& file, 
 } // namespace
 
 void write_particles_vtkhdf(const std::filesystem::path& file, const dem::Packing& packing,
-                            const capillary::BridgeNetwork& bridges) {
+                            const capillary::BridgeNetwork& bridges, const VtkStep& at) {
   const auto& p = packing.particles;
   std::vector<double> points, radius(p.radius), fixed, fused(p.size(), 0.0);
   for (const auto& x : p.position)
@@ -66,11 +76,12 @@ void write_particles_vtkhdf(const std::filesystem::path& file, const dem::Packin
     h5.dataset("/VTKHDF/PointData/radius", radius, {n});
     h5.dataset("/VTKHDF/PointData/fixed", fixed, {n});
     h5.dataset("/VTKHDF/PointData/fused_bridges", fused, {n});
+    write_field_data(h5, at);
   });
 }
 
 void write_bridges_vtkhdf(const std::filesystem::path& file, const dem::Packing& packing,
-                          const capillary::BridgeNetwork& bridges) {
+                          const capillary::BridgeNetwork& bridges, const VtkStep& at) {
   std::vector<double> points, volume, force, fusion;
   for (std::size_t k = 0; k < bridges.size(); ++k) {
     const Eigen::Vector3d& xi = packing.particles.position[static_cast<std::size_t>(bridges.ends.i[k])];
@@ -87,7 +98,31 @@ void write_bridges_vtkhdf(const std::filesystem::path& file, const dem::Packing&
     h5.dataset("/VTKHDF/CellData/volume", volume, {n});
     h5.dataset("/VTKHDF/CellData/force", force, {n});
     h5.dataset("/VTKHDF/CellData/fusion_number", fusion, {n});
+    write_field_data(h5, at);
   });
+}
+
+std::string vtkhdf_step_name(const std::string& scene, const std::string& what, std::size_t step) {
+  char tag[32];
+  std::snprintf(tag, sizeof tag, "-%04zu.hdf", step);
+  return scene + "-" + what + tag;
+}
+
+std::string vtkhdf_series_name(const std::string& scene, const std::string& what) {
+  return scene + "-" + what + ".hdf.series";
+}
+
+void write_vtkhdf_series(const std::filesystem::path& file,
+                         const std::vector<std::pair<std::string, double>>& files) {
+  std::string json = "{\n  \"file-series-version\": \"1.0\",\n  \"files\": [\n";
+  for (std::size_t k = 0; k < files.size(); ++k) {
+    char time[32];
+    std::snprintf(time, sizeof time, "%.17g", files[k].second);
+    json += "    {\"name\": \"" + files[k].first + "\", \"time\": " + time + "}" +
+            (k + 1 < files.size() ? ",\n" : "\n");
+  }
+  json += "  ]\n}\n";
+  write_text_atomically(file, json);
 }
 
 } // namespace wetdem::io

@@ -84,12 +84,50 @@ void read_packing_snapshot(SectionReader& r, PackingSpec& p) {
             "an existing snapshot file (looked for " + p.snapshot_file + ")");
 }
 
+std::optional<std::array<double, 3>> read_triple(SectionReader& r, const SceneKey& k) {
+  if (!r.has(k.name)) return std::nullopt;
+  const std::vector<double> v = r.si_numbers(k);
+  r.require(v.size() == 3, std::string(k.name), std::string(k.allowed));
+  return std::array<double, 3>{v[0], v[1], v[2]};
+}
+
+// kind = "file": the packing file (relative to the scene file, which must exist), its format and unit, the
+// cell; the spheres are read and checked when the scene runs (scene/packing_file.hpp).
+void read_packing_file_keys(SectionReader& r, PackingSpec& p) {
+  PackingFileSpec& f = p.from_file;
+  const std::optional<std::string> file = r.optional_string("file");
+  r.require(
+      file && !file->empty(), "file",
+      "kind = \"file\" needs file = \"PATH\" (x y z r text or a LAMMPS data file, relative to the scene "
+      "file)");
+  const std::filesystem::path fp(*file);
+  f.path = fp.is_absolute() ? fp.string() : (std::filesystem::path(r.file()).parent_path() / fp).string();
+  r.require(std::filesystem::is_regular_file(f.path), "file",
+            "an existing packing file (looked for " + f.path + ")");
+  f.format =
+      r.has("format") ? choice(r, "format", "", io::parse_packing_format) : io::packing_format_of(f.path);
+  f.unit = r.si_number(key("packing", "file_unit_mm"));
+  f.cell = read_triple(r, key("packing", "cell_mm"));
+  f.origin = read_triple(r, key("packing", "cell_origin_mm"));
+  r.require(f.cell || f.format == io::PackingFormat::lammps, "cell_mm",
+            "an x y z r file carries no cell: give cell_mm = [lx, ly, lz] (the periodic cell's edges, mm)");
+  f.overlap_tolerance = r.number(key("packing", "overlap_tolerance"));
+  f.wrap = r.boolean(key("packing", "wrap"));
+}
+
 void read_packing(SectionReader r, PackingSpec& p) {
   const std::string kind = r.optional_string("kind").value_or("");
   if (kind == "snapshot") {
     p.kind = PackingSpec::Kind::snapshot;
     read_packing_snapshot(r, p);
     r.finish(); // density, count, cells: the snapshot's own
+    return;
+  }
+  if (kind == "file") {
+    p.kind = PackingSpec::Kind::file;
+    read_packing_file_keys(r, p);
+    p.density = r.si_number(key("packing", "density"));
+    r.finish();
     return;
   }
   if (kind == "simple_cubic")
@@ -99,7 +137,7 @@ void read_packing(SectionReader r, PackingSpec& p) {
   else if (kind == "random")
     p.kind = PackingSpec::Kind::random;
   else
-    r.reject("kind", "allowed are simple_cubic, fcc (alias tetrahedral), random, snapshot");
+    r.reject("kind", "allowed are simple_cubic, fcc (alias tetrahedral), random, snapshot, file");
   if (p.kind == PackingSpec::Kind::random) {
     p.count = static_cast<std::size_t>(r.integer(key("packing", "count")));
     p.initial_solid_fraction = r.number(key("packing", "initial_solid_fraction"));

@@ -5,8 +5,10 @@
 // default is declared once in scene/keys.hpp; the defaults below are taken from there (in SI).
 #include "capillary/suction_test.hpp"
 #include "dem/cell.hpp"
+#include "io/packing_import.hpp"
 #include "scene/keys.hpp"
 
+#include <array>
 #include <cstdint>
 #include <numbers>
 #include <optional>
@@ -16,9 +18,20 @@
 
 namespace wetdem::scene {
 
+// [packing] kind = "file": spheres of a packing made elsewhere (scene/packing_file.hpp), validated when read
+struct PackingFileSpec {
+  std::string path;                                   // key file, relative to the scene file
+  io::PackingFormat format = io::PackingFormat::xyzr; // key format, default from the extension
+  double unit = 0.0;                                  // m per length unit of the file (key file_unit_mm)
+  std::optional<std::array<double, 3>> cell;          // m (key cell_mm); none: the LAMMPS box
+  std::optional<std::array<double, 3>> origin;        // m (key cell_origin_mm); none: the box's lo, else 0
+  double overlap_tolerance = key("packing", "overlap_tolerance").si_default(); // of the smaller radius
+  bool wrap = false; // fold centres outside the cell into it
+};
+
 // [packing]
 struct PackingSpec {
-  enum class Kind { simple_cubic, fcc, random, snapshot };
+  enum class Kind { simple_cubic, fcc, random, snapshot, file };
   Kind kind = Kind::simple_cubic;
   int cells = 1;         // lattice cells per edge: n^3 spheres (simple cubic), 4 n^3 (fcc)
   double diameter = 0.0; // m
@@ -32,6 +45,7 @@ struct PackingSpec {
   // kind = "snapshot": the packing (positions, radii, velocities, cell, density) of a snapshot written by a
   // mechanics-only scene (io/snapshot.hpp), key file, relative to the scene file; prepared once, reused
   std::string snapshot_file;
+  PackingFileSpec from_file; // kind = "file"
 };
 
 // [preparation]: radius expansion of a random packing (Wang & Li 2015 section 4), then consolidations

@@ -11,6 +11,7 @@
 #include "io/snapshot.hpp"
 #include "io/suction_curve.hpp"
 #include "io/vtkhdf.hpp"
+#include "scene/packing_file.hpp"
 #include "scene/size_distribution.hpp"
 
 #include <chrono>
@@ -54,6 +55,10 @@ std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions
     plan.criterion.kinetic_ratio = s.relaxation->kinetic_ratio;
     plan.criterion.stress_tolerance = s.relaxation->stress_tolerance;
   }
+  if (options.status)
+    plan.observe_stage = [&options](const std::string& stage) {
+      return relax_reporter(stage, options.status_interval, options.status);
+    };
   const dem::SizeDistribution psd = size_distribution(p);
   dem::PreparedSample prep = dem::prepare_sample(psd, plan, options.progress);
   if (options.progress) {
@@ -76,6 +81,8 @@ dem::Packing build_packing(const Scene& s, const RunOptions& options,
     packing = prepared->packing();
   } else if (p.kind == PackingSpec::Kind::snapshot) {
     packing = io::read_snapshot(p.snapshot_file).packing; // the state a prepared scene ended in, bitwise
+  } else if (p.kind == PackingSpec::Kind::file) {
+    packing = packing_from_file(p, s.file);
   } else {
     packing = p.kind == PackingSpec::Kind::simple_cubic
                   ? dem::simple_cubic_lattice(p.cells, 0.5 * p.diameter, p.density)
@@ -153,7 +160,7 @@ void check_suction_range(const Scene& s, const dem::Packing& packing) {
 double planned_particles(const Scene& s) {
   const PackingSpec& p = s.packing;
   if (p.kind == PackingSpec::Kind::random) return static_cast<double>(p.count);
-  if (p.kind == PackingSpec::Kind::snapshot) return 0.0;
+  if (p.kind == PackingSpec::Kind::snapshot || p.kind == PackingSpec::Kind::file) return 0.0; // the file's
   const double n3 = static_cast<double>(p.cells) * p.cells * p.cells;
   return p.kind == PackingSpec::Kind::simple_cubic ? n3 : 4.0 * n3;
 }
@@ -176,6 +183,22 @@ void write_restart(const std::filesystem::path& file, const Scene& s, const dem:
   } else {
     const ContactSpec c = s.contact.value_or(ContactSpec{50e6, 0.4, 30.0 * std::numbers::pi / 180.0});
     io::write_packing_snapshot(file, *packing, {c.modulus, c.stiffness_ratio, c.friction_angle}, info, extra);
+  }
+}
+
+// --vtk: the step's particles and bridges (io/vtkhdf.hpp) and the two series over the steps so far, each
+// step's suction its time value (step k is the file NNNN = k; a resumed run's records hold the earlier ones).
+void write_vtk_step(const std::filesystem::path& dir, const std::string& scene, std::size_t step,
+                    const std::vector<capillary::SuctionRecord>& records, const dem::Packing& pk,
+                    const capillary::BridgeNetwork& net) {
+  const io::VtkStep at{step, records.back().suction};
+  io::write_particles_vtkhdf(dir / io::vtkhdf_step_name(scene, "particles", step), pk, net, at);
+  io::write_bridges_vtkhdf(dir / io::vtkhdf_step_name(scene, "bridges", step), pk, net, at);
+  for (const char* what : {"particles", "bridges"}) {
+    std::vector<std::pair<std::string, double>> files;
+    for (std::size_t k = 0; k < records.size(); ++k)
+      files.emplace_back(io::vtkhdf_step_name(scene, what, k), records[k].suction);
+    io::write_vtkhdf_series(dir / io::vtkhdf_series_name(scene, what), files);
   }
 }
 
@@ -231,6 +254,7 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
       io::write_snapshot(file, *prepared, {s.name, s.text});
       summary.written.push_back(file);
     }
+    summary.packing = packing;
     return summary;
   }
   check_suction_range(s, packing);
@@ -282,21 +306,22 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
   if (!relaxed) meta.max_me = capillary::resolve_max_me(packing, original); // the skeleton does not move
   if (options.steps_done) options.steps_done(records.size(), steps);
 
+  if (relaxed && options.status)
+    settings.observe_relaxation = [&](std::size_t step) {
+      return relax_reporter("relaxation " + std::to_string(step + 1) + "/" + std::to_string(steps) + " (" +
+                                g6(settings.suctions[step] * 1e-3) + " kPa)",
+                            options.status_interval, options.status);
+    };
   const dem::Simulation* checkpoint_sim = nullptr;
   if (relaxed) settings.checkpoint = [&](std::size_t, const dem::Simulation& sim) { checkpoint_sim = &sim; };
   const capillary::StepObserver observe = [&](std::size_t step, const capillary::SuctionRecord& r,
                                               const capillary::BridgeNetwork& net, const dem::Packing& pk) {
-    if (vtk) {
-      char tag[32];
-      std::snprintf(tag, sizeof tag, "-%04zu.vtkhdf", step);
-      io::write_particles_vtkhdf(options.out_dir / (s.name + "-particles" + tag), pk, net);
-      io::write_bridges_vtkhdf(options.out_dir / (s.name + "-bridges" + tag), pk, net);
-    }
     // The finished step on disk: the curve first, then the state the next step needs (a kill between the
     // two redoes this step from the previous restart state, with the same result).
     records.push_back(r);
+    if (vtk) write_vtk_step(options.out_dir, s.name, step, records, pk, net);
     if (relaxed) meta.max_me = capillary::resolve_max_me(pk, original);
-    io::write_suction_curve(options.out_dir, meta, records);
+    io::write_suction_curve(options.out_dir, meta, records, &pk);
     if (relaxed && checkpoint_sim)
       write_restart(restart, s, nullptr, checkpoint_sim, step + 1, initial_max_me);
     if (options.steps_done) options.steps_done(records.size(), steps);
@@ -310,6 +335,7 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
   capillary::run_suction_test(packing, *law, settings, observe);
   summary.suction_test_seconds = seconds_since(start);
   summary.records = records;
+  summary.packing = packing;
   std::error_code ec;
   std::filesystem::remove(restart, ec); // the run is complete: its curve files are final
   summary.written = {curve_file(options.out_dir, s, ".csv"), curve_file(options.out_dir, s, ".h5")};

@@ -2,6 +2,8 @@
 // Runs a scene: builds what it declares (packing, bridges, the suction-controlled test) and writes its
 // output.
 #include "capillary/water_state.hpp"
+#include "dem/packing.hpp"
+#include "scene/progress.hpp"
 #include "scene/scene.hpp"
 
 #include <filesystem>
@@ -15,6 +17,10 @@ struct RunOptions {
   std::filesystem::path out_dir = ".";
   bool vtk = false;                                 // also per-step VTKHDF (or the scene's [output] vtk)
   std::function<void(const std::string&)> progress; // one line per suction step on long runs
+  // Progress within the long phases (scene/progress.hpp: radius expansion, consolidations, each relaxed
+  // step), at most once per status_interval seconds; none: no report and no clock read.
+  StatusSink status;
+  double status_interval = 2.0;
   // Continue the run a kill interrupted in out_dir, from its restart file <scene>.restart.h5 (below).
   bool resume = false;
   // Called with the number of finished suction steps (kept on disk) as the run proceeds.
@@ -33,6 +39,7 @@ struct RunSummary {
   double porosity = 0.0;
   std::vector<capillary::SuctionRecord> records; // empty without [suction_test]
   std::vector<std::filesystem::path> written;
+  dem::Packing packing; // at the end: after the last suction step, or the prepared sample
   // Wall-clock seconds per phase (machine-dependent: reported, never part of the results): building the
   // packing (lattice, radius expansion or snapshot read) and the suction test (bridge law set-up included).
   double packing_seconds = 0.0;

@@ -18,6 +18,14 @@ double specific_surface(const PackingSpec& p) {
   if (p.kind == PackingSpec::Kind::snapshot)
     throw InputError("[packing] kind = \"snapshot\" (" + p.snapshot_file +
                      "): the specific surface needs the PSD; give the scene that prepared the snapshot");
+  if (p.kind == PackingSpec::Kind::file) { // the file's spheres: surface / volume = 3 sum r^2 / sum r^3
+    double r2 = 0.0, r3 = 0.0;
+    for (double r : io::read_packing_file(p.from_file.path, p.from_file.format).radius) {
+      r2 += r * r;
+      r3 += r * r * r;
+    }
+    return 3.0 * r2 / (r3 * p.from_file.unit);
+  }
   if (p.kind != PackingSpec::Kind::random) return 6.0 / p.diameter;
   const dem::SizeDistribution psd = size_distribution(p);
   constexpr int fractions = 64;

@@ -166,12 +166,22 @@ def read_h5(path):
 def read_result(path):
     """The curve of a `wetdem run` result (.h5): {column: array} for every /curve dataset (suction_Pa,
     saturation, ..., capillary_stress_Pa n x 3 x 3) plus the root attributes (scene_name, scene_text,
-    bridge_law, fusion_variant, path, skeleton, max_me, wetdem_version)."""
+    bridge_law, fusion_variant, path, skeleton, max_me, wetdem_version) and, in files that store it, the
+    packing after the last step: position (N x 3, m, folded into the cell), radius (N, m), cell_lengths and
+    cell_origin (3, m), boundary, after_step (the steps done when it was written)."""
     h5 = read_h5(path)
-    curve = {k[len("/curve/"):]: v for k, v in h5["datasets"].items() if k.startswith("/curve/")}
+    data = h5["datasets"]
+    curve = {k[len("/curve/"):]: v for k, v in data.items() if k.startswith("/curve/")}
     if not curve:
         raise ValueError(f"{path}: no /curve group: not a result of `wetdem run` with a [suction_test]")
     curve.update(h5["attributes"].get("/", {}))
+    if "/particles/position" in data:
+        curve["position"] = data["/particles/position"]
+        curve["radius"] = data["/particles/radius"]
+        curve["cell_lengths"] = data["/cell/lengths"]
+        curve["cell_origin"] = data["/cell/origin"]
+        curve["boundary"] = h5["attributes"]["/cell"]["boundary"]
+        curve["after_step"] = int(np.asarray(h5["attributes"]["/particles"]["after_step"]).reshape(-1)[0])
     return curve
 
 

@@ -16,6 +16,14 @@ else()
   message(STATUS "VTK's Python module not found: the VTKHDF read-back test is not registered")
 endif()
 
+# The same files opened by ParaView (pvpython) by their extensions, the suctions as time values; skipped
+# (exit 77) where pvpython is absent.
+add_test(NAME "io: ParaView opens the VTKHDF series with the suctions as time"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_paraview.sh $<TARGET_FILE:wetdem>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/sc-d0.2.toml ${CMAKE_CURRENT_BINARY_DIR}/paraview 64 192)
+set_tests_properties("io: ParaView opens the VTKHDF series with the suctions as time" PROPERTIES LABELS unit
+                     SKIP_RETURN_CODE 77)
+
 # wetdem swcc-diff (cli/commands/swcc_diff.cpp) on hand-made curves: exact binary fractions, so the printed
 # deviations are exact (saturation 0.0625 at 10 kPa, suction stress 50 Pa = 25 % at 1 kPa).
 set(d ${CMAKE_CURRENT_SOURCE_DIR}/data)

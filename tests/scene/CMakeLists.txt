@@ -5,3 +5,7 @@ add_executable(scene_keys_doc scene_keys_doc.cpp)
 target_link_libraries(scene_keys_doc PRIVATE wetdem::model wetdem_warnings)
 add_test(NAME scene-keys-doc COMMAND scene_keys_doc --check ${PROJECT_SOURCE_DIR}/docs/scene-keys.md)
 set_tests_properties(scene-keys-doc PROPERTIES LABELS unit)
+
+# [packing] kind = "file" (examples/packing-file.*, tests/scene/data) and the progress reports.
+wetdem_add_catch_test(test_scene_files LABELS unit SOURCES test_packing_file.cpp test_progress.cpp)
+target_compile_definitions(test_scene_files PRIVATE WETDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
