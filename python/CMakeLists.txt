@@ -48,7 +48,7 @@ if(no_numpy)
 endif()
 execute_process(COMMAND ${Python_EXECUTABLE} -c "import pytest" RESULT_VARIABLE no_pytest OUTPUT_QUIET ERROR_QUIET)
 set(cli_out ${CMAKE_CURRENT_BINARY_DIR}/cli-runs)
-foreach(scene random-psd1 lattice-simple-cubic)
+foreach(scene random-psd1 lattice-simple-cubic packing-file)
   add_test(NAME "python: cli run ${scene}"
            COMMAND $<TARGET_FILE:wetdem> run ${PROJECT_SOURCE_DIR}/examples/${scene}.toml --out ${cli_out} --quiet)
   set_tests_properties("python: cli run ${scene}" PROPERTIES LABELS unit FIXTURES_SETUP wetdem_python_cli_runs)

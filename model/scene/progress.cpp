@@ -8,7 +8,8 @@
 namespace wetdem::scene {
 
 namespace {
-constexpr double window_seconds = 10.0; // the checks the trend is fitted over
+constexpr double window_seconds = 10.0;      // the checks the trend is fitted over
+constexpr std::size_t min_trend_samples = 8; // checks needed for a trend
 
 std::string duration_text(double s) {
   char buf[48];
@@ -106,10 +107,11 @@ ProgressStatus RelaxProgressReporter::status(const dem::RelaxProgress& p, double
     const double e = q.log_ratio - (my + slope * (q.step - mx));
     ssr += e * e;
   }
-  const double se = samples_.size() > 2 ? std::sqrt(ssr / (n - 2.0) / sxx) : std::abs(slope);
-  if (!(slope < 0.0 && slope + 2.0 * se < 0.0)) return s; // no trend: ETA unknown
-  const double now = my + slope * (last.step - mx);       // the fitted ln(ratio) at the last check
-  const double steps_left = std::max(0.0, now / -slope);
+  const double se = std::sqrt(ssr / (n - 2.0) / sxx);
+  // No trend (ETA unknown): too few checks, a slope not below zero by twice its error, or a criterion
+  // already under its target (another one, or the check itself, is what remains).
+  if (samples_.size() < min_trend_samples || !(slope + 2.0 * se < 0.0) || !(last.log_ratio > 0.0)) return s;
+  const double steps_left = last.log_ratio / -slope;
   const double eta = steps_left / rate;
   s.eta_is_max_steps = s.max_steps_seconds < eta;
   s.eta_seconds = std::min(eta, s.max_steps_seconds);

@@ -5,9 +5,10 @@
 // a run is the same bit for bit with and without them.
 //
 // ETA: from the trend of the blocking criterion's ratio to its target, fitted (least squares of its log
-// against the step) over the last `window` seconds of checks, when the fitted slope is negative by more
-// than twice its standard error; then steps to reach the target / the step rate, or the time to max_steps
-// when that comes first. Without such a trend: unknown (the time to max_steps is still said).
+// against the step) over the last 10 s of checks (at least 8), when the fitted slope is negative by more
+// than twice its standard error; then ln(ratio now) / -slope steps to reach the target, over the step rate,
+// or the time to max_steps when that comes first. Without such a trend: unknown (the time to max_steps is
+// still said).
 #include "dem/simulation.hpp"
 
 #include <chrono>

@@ -39,10 +39,20 @@ def assert_same_curve(result, csv, what):
         assert np.array_equal(a, b), f"{what}: {c}: max |diff| {np.max(np.abs(a - b))} (expected 0)"
 
 
+_runs = {}
+
+
+def run_example(name):
+    """The module's run of examples/NAME.toml, once per test session."""
+    if name not in _runs:
+        _runs[name] = wetdem.run_scene(example(name + ".toml"))
+    return _runs[name]
+
+
 def test_swcc_of_a_random_scene_equals_the_cli():
     # the SWCC of examples/random-psd1.toml (300 spheres, radius expansion, fixed skeleton) run from Python
     # against `wetdem run` of the same file: same seed, same library, so bitwise the same curve
-    result = wetdem.run_scene(example("random-psd1.toml"))
+    result = run_example("random-psd1")
     cli = wetdem.read_csv(os.path.join(CLI_OUT, "random-psd1.csv"))
     assert result["particles"] == 300
     assert len(result["suction_Pa"]) == 31
@@ -127,6 +137,37 @@ def test_fit_equals_the_cli_and_its_curve():
     vg = p["residual"] + (p["saturated"] - p["residual"]) * (1 + (p["alpha"] * s) ** p["n"]) ** (-m)
     assert np.allclose(py["curve_water"], vg, rtol=1e-13, atol=0)
     assert math.isclose(s[0], csv["suction_Pa"].min(), rel_tol=1e-15)
+
+
+def test_the_final_packing_of_the_result_h5_equals_the_run():
+    # the packing stored in the CLI's result .h5 (/particles, /cell) against the module's run of the same
+    # scene: the same doubles (tolerance 0); centres inside the cell, radii as prepared
+    for name, count in (("random-psd1", 300), ("lattice-simple-cubic", 64)):
+        run = run_example(name)
+        h5 = wetdem.read_result(os.path.join(CLI_OUT, name + ".h5"))
+        assert h5["position"].shape == (count, 3) and h5["radius"].shape == (count,)
+        for key in ("position", "radius", "cell_lengths", "cell_origin"):
+            assert np.array_equal(h5[key], run[key]), f"{name}: {key} differs from the module's run"
+        assert h5["after_step"] == len(h5["suction_Pa"]) and h5["boundary"] == "periodic"
+        assert np.all(h5["position"] >= 0) and np.all(h5["position"] < h5["cell_lengths"])
+
+
+def test_a_packing_file_scene_equals_the_cli_and_the_lattice_it_holds():
+    # examples/packing-file.toml reads examples/packing-file.xyzr (the 4^3 simple cubic lattice of
+    # lattice-simple-cubic.toml, in mm): the module's run equals the CLI's bitwise; the stored centres are the
+    # file's numbers times the unit (1 mm = 1e-3 m, the same product as the library's); the SWCC equals the
+    # lattice scene's to 1e-12 relative (centres differ by the decimal rounding of the file, a few ulp)
+    run = run_example("packing-file")
+    cli = wetdem.read_csv(os.path.join(CLI_OUT, "packing-file.csv"))
+    assert_same_curve(run, cli, "packing-file")
+    h5 = wetdem.read_result(os.path.join(CLI_OUT, "packing-file.h5"))
+    spheres = wetdem.read_packing(example("packing-file.xyzr"))
+    assert np.array_equal(h5["position"], spheres["centre"] * 1e-3)
+    assert np.array_equal(h5["radius"], spheres["radius"] * 1e-3)
+    assert np.array_equal(h5["cell_lengths"], run["cell_lengths"]) and np.allclose(h5["cell_lengths"], 0.8e-3)
+    lattice = wetdem.read_csv(os.path.join(CLI_OUT, "lattice-simple-cubic.csv"))
+    for c in ("saturation", "suction_stress_Pa"):
+        assert np.allclose(run[c], lattice[c], rtol=1e-12, atol=0), c
 
 
 def test_packing_files_read_as_written():

@@ -9,3 +9,7 @@ set_tests_properties(scene-keys-doc PROPERTIES LABELS unit)
 # [packing] kind = "file" (examples/packing-file.*, tests/scene/data) and the progress reports.
 wetdem_add_catch_test(test_scene_files LABELS unit SOURCES test_packing_file.cpp test_progress.cpp)
 target_compile_definitions(test_scene_files PRIVATE WETDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_test(NAME "cli: run progress lines leave the files unchanged"
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_progress.sh $<TARGET_FILE:wetdem>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/progress-relaxed.toml ${CMAKE_CURRENT_BINARY_DIR}/progress)
+set_tests_properties("cli: run progress lines leave the files unchanged" PROPERTIES LABELS unit)
