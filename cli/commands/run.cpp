@@ -46,8 +46,8 @@ public:
     constexpr int width = 24;
     const int filled = static_cast<int>(std::lround(std::clamp(s.fraction, 0.0, 1.0) * width));
     std::string text = "[" + std::string(static_cast<std::size_t>(filled), '#') +
-                       std::string(static_cast<std::size_t>(width - filled), '.') + "] " +
-                       scene::status_line(s);
+                       std::string(static_cast<std::size_t>(width - filled), '.') + "] " + s.phase + ", " +
+                       scene::eta_text(s) + " | " + scene::step_text(s); // cut at the right edge
     const std::size_t columns = terminal_columns();
     if (text.size() >= columns) text.resize(columns - 1);
     std::cerr << "\r\033[K" << text << std::flush;

@@ -40,20 +40,23 @@ Blocking blocking_criterion(const dem::RelaxProgress& p) {
 }
 } // namespace
 
+std::string step_text(const ProgressStatus& s) {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "step %lld/%lld, %s %.2g -> %.2g", static_cast<long long>(s.step),
+                static_cast<long long>(s.max_steps), s.criterion.c_str(), s.value, s.target);
+  return buf;
+}
+
+std::string eta_text(const ProgressStatus& s) {
+  if (!std::isnan(s.eta_seconds))
+    return "ETA " + duration_text(s.eta_seconds) + (s.eta_is_max_steps ? " (reaches max_steps first)" : "");
+  std::string text = "ETA unknown (no trend";
+  if (!std::isnan(s.max_steps_seconds)) text += "; max_steps in " + duration_text(s.max_steps_seconds);
+  return text + ")";
+}
+
 std::string status_line(const ProgressStatus& s) {
-  char buf[256];
-  std::snprintf(buf, sizeof buf, "%s: step %lld/%lld, %s %.2g -> %.2g, ", s.phase.c_str(),
-                static_cast<long long>(s.step), static_cast<long long>(s.max_steps), s.criterion.c_str(),
-                s.value, s.target);
-  std::string line = buf;
-  if (std::isnan(s.eta_seconds)) {
-    line += "ETA unknown (no trend";
-    if (!std::isnan(s.max_steps_seconds)) line += "; max_steps in " + duration_text(s.max_steps_seconds);
-    line += ")";
-  } else {
-    line += "ETA " + duration_text(s.eta_seconds) + (s.eta_is_max_steps ? " (reaches max_steps first)" : "");
-  }
-  return line;
+  return s.phase + ": " + step_text(s) + ", " + eta_text(s);
 }
 
 RelaxProgressReporter::RelaxProgressReporter(std::string phase, double interval, StatusSink sink)

@@ -32,8 +32,12 @@ struct ProgressStatus {
   double max_steps_seconds = unknown; // time to max_steps at the current step rate
 };
 
-// "radius expansion: step 12350/2000000, unbalanced force 3.2e-02 -> 1e-02, ETA 41 s"
+// "radius expansion: step 12350/2000000, unbalanced force 0.032 -> 0.01, ETA 41 s": the phase, step_text
+// ("step 12350/2000000, unbalanced force 0.032 -> 0.01") and eta_text ("ETA 41 s", "ETA unknown (no trend;
+// max_steps in 6 min 10 s)").
 std::string status_line(const ProgressStatus& s);
+std::string step_text(const ProgressStatus& s);
+std::string eta_text(const ProgressStatus& s);
 
 using StatusSink = std::function<void(const ProgressStatus&)>;
 
