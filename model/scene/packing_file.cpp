@@ -2,19 +2,15 @@
 
 #include "core/errors.hpp"
 #include "dem/neighbours.hpp"
+#include "hydraulics/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 namespace wetdem::scene {
 
 namespace {
-std::string g6(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
+const auto g6 = hydraulics::number_text; // "%.6g"
 
 std::string where(const PackingFileSpec& f, std::size_t line) {
   return f.path + ":" + std::to_string(line);

@@ -4,6 +4,7 @@
 #include "scene/progress.hpp"
 #include "scene/scene_runner.hpp"
 
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstring>
@@ -14,33 +15,10 @@ using namespace wetdem;
 using Catch::Contains;
 
 namespace {
-// 60 spheres: radius expansion, one consolidation, then a relaxed skeleton at two suctions (a few seconds).
-const std::string relaxed_scene = R"([scene]
-seed = 3
-[packing]
-kind = "random"
-count = 60
-[packing.psd]
-type = "beta"
-d_min_mm = 0.16
-d_max_mm = 0.24
-a = 1
-b = 1
-[particles]
-fixed = false
-[contact]
-friction_deg = 30
-[preparation]
-confining_stress_kPa = 10
-consolidate_kPa = [20]
-[bridges]
-law = "toroidal"
-[relaxation]
-max_steps = 3000
-[suction_test]
-skeleton = "relaxed"
-suctions_kPa = [2, 10]
-)";
+// 60 spheres: radius expansion, one consolidation, then a relaxed skeleton at two suctions (a few seconds);
+// the scene of the CLI's progress test too.
+const std::filesystem::path relaxed_scene =
+    std::filesystem::path(WETDEM_SOURCE_DIR) / "tests" / "scene" / "progress-relaxed.toml";
 
 bool same_bits(double a, double b) {
   return std::memcmp(&a, &b, sizeof a) == 0;
@@ -50,7 +28,7 @@ bool same_bits(double a, double b) {
 TEST_CASE("progress reports at every check leave the run bitwise unchanged", "[scene][progress]") {
   const auto dir =
       std::filesystem::temp_directory_path() / ("wetdem_test_progress_" + std::to_string(::getpid()));
-  const scene::Scene s = scene::parse_scene(relaxed_scene, "progress.toml");
+  const scene::Scene s = scene::load_scene(relaxed_scene);
   scene::RunOptions quiet;
   quiet.out_dir = dir / "quiet";
   const scene::RunSummary a = scene::run_scene(s, quiet);
