@@ -8,9 +8,10 @@
 #   golden, closedform_tables   regenerating references (`wetdem reference ...`)
 #   ensemble         seed ensembles: member runs, mean/sd/min/max per key, leave-one-out check of the bands
 #   toolchain        the compiler and build type, for the bitwise goldens
+#   slurm            independent runs as one Slurm job array: task list, sbatch script, submit, wait (squeue)
 add_library(wetdem_verification STATIC
   csv.cpp reference.cpp case_spec.cpp compare.cpp process.cpp root.cpp figures.cpp runner.cpp report.cpp
-  golden.cpp closedform_tables.cpp parallel.cpp ensemble.cpp toolchain.cpp)
+  golden.cpp closedform_tables.cpp parallel.cpp ensemble.cpp toolchain.cpp slurm.cpp)
 target_include_directories(wetdem_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wetdem_verification
   PUBLIC wetdem::model nlohmann_json::nlohmann_json

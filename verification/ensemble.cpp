@@ -217,7 +217,7 @@ void copy_with_seed(const CaseSpec& spec, const fs::path& to, std::int64_t seed)
 // Runs (or reuses) one member; returns the folder holding its results.
 fs::path run_member(const RunContext& ctx, const CaseSpec& spec, std::int64_t seed,
                     const std::function<void(const std::string&)>& progress, double& member_seconds) {
-  const fs::path root = fs::path(ctx.out) / (spec.name + "-ensemble") / ("seed-" + std::to_string(seed));
+  const fs::path root = ensemble_member_out(ctx, spec, seed);
   const fs::path scenes = root / "scenes";
   // A member is reused only when its scenes are what this case would write now and its run succeeded.
   const fs::path stamp = root / "scenes.stamp";
@@ -372,6 +372,20 @@ std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& 
     log += "- `" + l.reference + "`: " + l.change + "\n";
   std::ofstream(fs::path(ctx.root) / "reference" / "CHANGELOG.md", std::ios::app) << log;
   return lines;
+}
+
+std::string ensemble_member_out(const RunContext& ctx, const CaseSpec& spec, std::int64_t seed) {
+  return (fs::path(ctx.out) / (spec.name + "-ensemble") / ("seed-" + std::to_string(seed))).string();
+}
+
+void run_ensemble_member(const RunContext& ctx, const CaseSpec& spec, std::int64_t seed,
+                         const std::function<void(const std::string&)>& progress) {
+  const auto seeds = ensemble_seeds(spec);
+  if (std::find(seeds.begin(), seeds.end(), seed) == seeds.end())
+    throw InputError("--member " + std::to_string(seed) + ": not a seed of case " + spec.name + "'s ensemble (" +
+                     seeds_text(seeds) + ")");
+  double seconds = 0.0;
+  run_member(ctx, spec, seed, progress, seconds);
 }
 
 } // namespace wetdem::verification

@@ -42,6 +42,13 @@ LeaveOneOut leave_one_out(const std::vector<CsvTable>& members, const std::vecto
 // replaced; a member whose earlier run there succeeded with the same scenes is reused, so a killed generation
 // resumes), then writes every ensemble the case's comparisons name (band comparisons, band = ...) and its
 // members file, and appends the update to reference/CHANGELOG.md. `progress` gets one line per member.
+// The output folder of one member's run (its RunContext::out): ctx.out/<case>-ensemble/seed-<seed>/.
+std::string ensemble_member_out(const RunContext& ctx, const CaseSpec& spec, std::int64_t seed);
+// Runs (or reuses) one member as update_ensembles does, and nothing else: a task of a job array. InputError
+// when `seed` is not one of the case's; CheckFailure when its run fails.
+void run_ensemble_member(const RunContext& ctx, const CaseSpec& spec, std::int64_t seed,
+                         const std::function<void(const std::string&)>& progress);
+
 std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& spec, const std::string& version,
                                          const std::string& date,
                                          const std::function<void(const std::string&)>& progress);

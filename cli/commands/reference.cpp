@@ -7,6 +7,7 @@
 #include "closedform_tables.hpp"
 #include "commands/registry.hpp"
 #include "commands/vocabulary.hpp"
+#include "commands/slurm_submit.hpp"
 #include "commands/verify_common.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
@@ -55,6 +56,8 @@ struct UpdateOptions {
   std::string out;
   std::string from; // an earlier run's output folder (holding <case>/): take its results, do not rerun
   bool ensemble = false; // the case's seed ensembles (bands) instead of its goldens
+  std::optional<std::int64_t> member; // --member SEED: only that member's run (a task of a job array)
+  SchedulerOptions scheduler;         // --scheduler slurm: the members as a job array
 };
 
 void write_table(const CsvTable& t, const std::string& out) {
@@ -153,10 +156,20 @@ std::string utc_now() {
 int run_update_ensemble(const UpdateOptions& o, const std::string& root, const CaseSpec& spec) {
   const std::string out = std::filesystem::absolute(o.out.empty() ? "out/ensemble" : o.out).string();
   const RunContext ctx{root, out, current_executable()};
+  auto print = [](const std::string& l) { std::cout << "  " << l << std::endl; };
+  if (o.member) {
+    run_ensemble_member(ctx, spec, *o.member, print);
+    return 0;
+  }
+  if (o.scheduler.is_slurm()) {
+    const std::string again = "wetdem reference update --root " + shell_quote(root) + " --case " +
+                              shell_quote(spec.name) + " --ensemble --out " + shell_quote(out) +
+                              " (reuses the members that ran)";
+    if (!submit_ensemble_array(ctx, spec, o.scheduler, again)) return 0;
+  }
   std::cout << "wetdem reference update --ensemble: case " << spec.name << ", " << ensemble_seeds(spec).size()
             << " seeds, member runs in " << out << '/' << spec.name << "-ensemble" << std::endl;
-  const auto lines = update_ensembles(ctx, spec, version_string, utc_now(),
-                                      [](const std::string& l) { std::cout << "  " << l << std::endl; });
+  const auto lines = update_ensembles(ctx, spec, version_string, utc_now(), print);
   for (const auto& l : lines)
     std::cout << "updated " << l.reference << ": " << l.change << '\n';
   std::cout << "logged in " << root << "/reference/CHANGELOG.md\n";
@@ -164,6 +177,9 @@ int run_update_ensemble(const UpdateOptions& o, const std::string& root, const C
 }
 
 int run_update(const UpdateOptions& o) {
+  check_scheduler_options(o.scheduler);
+  if ((o.scheduler.is_slurm() || o.member) && !o.ensemble)
+    throw InputError(std::string(o.member ? "--member" : "--scheduler slurm") + " needs --ensemble");
   const std::string root = resolve_root(o.root, WETDEM_SOURCE_DIR);
   const CaseSpec spec = discover_cases(root, {o.case_name}, std::nullopt).front();
   if (o.ensemble) return run_update_ensemble(o, root, spec);
@@ -256,6 +272,10 @@ void add_reference_command(CLI::App& app, Action& action) {
                    "ensemble_members seeds) instead of its goldens; member runs kept in --out (default "
                    "out/ensemble) and reused when rerun")
       ->excludes("--from");
+  update->add_option("--member", u->member,
+                     "With --ensemble: run only the member of this seed into --out and write nothing else (a "
+                     "task of --scheduler slurm)");
+  add_scheduler_options(*update, u->scheduler, "seed");
   update->callback([&action, u] { action = [u] { return run_update(*u); }; });
 }
 

@@ -3,7 +3,9 @@
 // own; with --step a case's run and compare steps, and the report, can be spread over processes or machines
 // (ctest -j, a job array): see cases/README.md.
 #include "commands/registry.hpp"
+#include "commands/slurm_submit.hpp"
 #include "commands/verify_common.hpp"
+#include "core/errors.hpp"
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
 #include "parallel.hpp"
@@ -32,6 +34,7 @@ struct VerifyOptions {
   int jobs = 1;
   bool list = false;
   std::string bitwise = "auto";
+  SchedulerOptions scheduler; // --scheduler slurm: the cases as a job array (commands/slurm_submit.hpp)
 };
 
 BitwiseMode bitwise_mode(const std::string& s) {
@@ -91,26 +94,60 @@ std::vector<std::unique_ptr<OutputLock>> lock_output(const RunContext& ctx, cons
   if (const char* held = std::getenv("WETDEM_VERIFY_LOCK_HELD"); held && std::string(held) == "1")
     return locks;
   const std::string what = "--out " + ctx.out;
-  const bool whole = o.cases.empty() && (o.step == "all" || o.step == "report");
+  // A Slurm submission holds --out shared while it waits: its tasks take the case locks.
+  const bool slurm = o.scheduler.is_slurm() && o.step == "all";
+  const bool whole = !slurm && o.cases.empty() && (o.step == "all" || o.step == "report");
   locks.push_back(std::make_unique<OutputLock>(ctx.out + "/.wetdem-verify.lock", whole, what));
-  if (!whole)
+  if (!whole && !slurm)
     for (const auto& c : cases)
       locks.push_back(std::make_unique<OutputLock>(ctx.out + "/.locks/" + c.name + ".lock", true,
                                                    what + " (case " + c.name + ")"));
   return locks;
 }
 
+// The same selection, collected by a later report step (for --scheduler slurm --no-wait).
+std::string collect_command(const RunContext& ctx, const VerifyOptions& o) {
+  std::string c =
+      "wetdem verify --step report --root " + shell_quote(ctx.root) + " --out " + shell_quote(ctx.out);
+  for (const auto& name : o.cases)
+    c += " --case " + shell_quote(name);
+  return o.cases.empty() ? c + " --tier " + o.tier : c;
+}
+
+void check_scheduler(const VerifyOptions& o) {
+  check_scheduler_options(o.scheduler);
+  if (!o.scheduler.is_slurm()) return;
+  if (o.step != "all" && o.step != "report")
+    throw InputError("--scheduler slurm runs the run and compare steps as array tasks: give --step all (the "
+                     "default) or report, not --step " +
+                     o.step);
+  if (o.jobs > 1)
+    throw InputError(
+        "--jobs is for local runs; with --scheduler slurm every case is a task of its own (limit "
+        "how many run at once with --slurm-max-running)");
+  if (o.bitwise == "only")
+    throw InputError("--bitwise only with --scheduler slurm: check the bitwise goldens after the array, with "
+                     "`wetdem verify --step compare --bitwise only` on a machine of the goldens' toolchain");
+}
+
 int run_verify(const VerifyOptions& o) {
+  check_scheduler(o);
   const std::string root = resolve_root(o.root, WETDEM_SOURCE_DIR);
   const std::vector<CaseSpec> cases = discover_cases(root, o.cases, parse_tier(o.tier));
   if (o.list) return list_cases(cases);
   const RunContext ctx{root, std::filesystem::absolute(o.out).string(), current_executable()};
   io::require_writable_folder(ctx.out, "--out"); // before any case runs
+  if (o.step == "report") require_no_live_job(verify_slurm_folder(ctx), "--step report");
   const auto locks = lock_output(ctx, o, cases);
   const std::string tier_label = o.cases.empty() ? o.tier : "selected cases";
   std::cout << "wetdem verify: " << cases.size() << " case(s), tier " << tier_label << ", root " << root
             << ", out " << ctx.out << std::endl;
 
+  std::string step = o.step;
+  if (o.scheduler.is_slurm() && step == "all") {
+    if (!submit_verify_array(ctx, cases, o.scheduler, o.bitwise, collect_command(ctx, o))) return 0;
+    step = "report"; // the tasks ran both steps: collect their outcomes
+  }
   bool failed = false;
   const std::size_t n = cases.size();
   auto run_line = [n](std::size_t i, const std::string& name, const RunOutcome& run) {
@@ -125,8 +162,9 @@ int run_verify(const VerifyOptions& o) {
   auto finish = [&](std::size_t i, const RunOutcome* run) {
     const CaseSpec& spec = cases[i];
     CaseOutcome outcome;
-    if (o.step == "report") {
-      outcome = read_outcome(ctx, spec.name);
+    if (step == "report") {
+      outcome = collected_outcome(ctx, spec.name);
+      progress(i, n, outcome);
     } else {
       outcome = compare_case(ctx, spec, run ? *run : read_run_outcome(ctx, spec.name), bitwise_mode(o.bitwise));
       if (o.bitwise != "only") write_outcome(ctx, outcome); // a bitwise check leaves the case's outcome alone
@@ -136,7 +174,7 @@ int run_verify(const VerifyOptions& o) {
     reports.push_back({spec, outcome});
   };
 
-  if (o.step == "compare" || o.step == "report") {
+  if (step == "compare" || step == "report") {
     for (std::size_t i = 0; i < n; ++i)
       finish(i, nullptr);
   } else if (o.jobs > 1) { // run steps as concurrent child processes, then the compare steps in order
@@ -174,7 +212,13 @@ int run_verify(const VerifyOptions& o) {
     }
   }
   if (o.bitwise == "only") return failed ? 1 : 0;
-  if (o.step == "all" || o.step == "report") {
+  if (step == "report") {
+    std::vector<CaseOutcome> failures;
+    for (const auto& r : reports)
+      if (r.outcome.failed()) failures.push_back(r.outcome);
+    print_failed_tasks(ctx, failures);
+  }
+  if (step == "all" || step == "report") {
     write_report(reports, {version_string, tier_label, root}, ctx.out);
     std::cout << "wetdem verify: " << (failed ? "FAILED" : "passed") << "; report in " << ctx.out
               << "/report.html (report.md, summary.json)" << std::endl;
@@ -208,6 +252,7 @@ void add_verify_command(CLI::App& app, Action& action) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_flag("--list", o->list, "List the selected cases and exit");
+  add_scheduler_options(*sub, o->scheduler, "case");
   sub->add_option("--bitwise", o->bitwise,
                   "auto: bitwise goldens (random packings, ctest label bitwise) compared where this build's "
                   "toolchain recorded them, skipped with the reason elsewhere; skip: never; only: nothing else "
