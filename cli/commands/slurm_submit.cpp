@@ -21,6 +21,15 @@ SlurmOptions with_default_time(SlurmOptions o, double longest_run_s) {
   return o;
 }
 
+// An outcome recorded by a compare step after a run step that finished (its comparisons may have failed).
+bool finished_outcome(const RunContext& ctx, const std::string& case_name) {
+  try {
+    return read_outcome(ctx, case_name).run.ok;
+  } catch (const InputError&) {
+    return false;
+  }
+}
+
 std::string logs_text(const std::string& folder, std::size_t index) {
   return task_log(folder, index) + ", " + task_log(folder, index, true);
 }
@@ -94,6 +103,7 @@ bool submit_verify_array(const RunContext& ctx, const std::vector<CaseSpec>& cas
              "failed run), into " +
              ctx.out + ".";
   for (const auto& c : cases) {
+    if (o.resume && finished_outcome(ctx, c.name)) continue;
     job.tasks.push_back(c.name);
     for (const char* record : {"run.json", "outcome.json"}) // never collect an earlier run's record
       fs::remove(fs::path(case_out_dir(ctx, c.name)) / record);
@@ -104,12 +114,20 @@ bool submit_verify_array(const RunContext& ctx, const std::vector<CaseSpec>& cas
   compare.insert(compare.end(), {"--step", "compare", "--bitwise", bitwise});
   job.commands = {run, compare};
   job.collect_hint = collect_hint;
+  if (job.tasks.empty()) {
+    std::cout << "--resume: every case has its outcome; nothing submitted" << std::endl;
+    return true;
+  }
+  if (o.resume)
+    std::cout << "--resume: " << cases.size() - job.tasks.size() << " of " << cases.size()
+              << " case(s) kept, their outcomes finished" << std::endl;
   const std::string id = submit_array(job, slurm);
   print_submitted(id, job, slurm, std::cout);
   return wait_or_return(id, job, o, [&] {
-    return static_cast<std::size_t>(std::count_if(cases.begin(), cases.end(), [&](const CaseSpec& c) {
-      return fs::exists(fs::path(case_out_dir(ctx, c.name)) / "outcome.json");
-    }));
+    return static_cast<std::size_t>(
+        std::count_if(job.tasks.begin(), job.tasks.end(), [&](const std::string& c) {
+          return fs::exists(fs::path(case_out_dir(ctx, c)) / "outcome.json");
+        }));
   });
 }
 

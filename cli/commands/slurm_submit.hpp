@@ -16,6 +16,7 @@ struct SchedulerOptions {
   std::string scheduler = "local";
   verification::SlurmOptions slurm;
   bool no_wait = false;
+  bool resume = false;                  // verify: submit only the cases without a finished outcome
   std::vector<CLI::Option*> slurm_only; // given without --scheduler slurm: refused
   bool is_slurm() const { return scheduler == "slurm"; }
 };
@@ -30,7 +31,8 @@ void check_scheduler_options(const SchedulerOptions& o);
 std::string verify_slurm_folder(const verification::RunContext& ctx);
 
 // Submits one task per case (its run step, then its compare step), after removing the cases' earlier run and
-// outcome records. Waits for the array unless --no-wait; returns true when the outcomes are there to collect.
+// outcome records; with --resume only the cases whose outcome is missing or whose run did not finish. Waits
+// for the array unless --no-wait; returns true when the outcomes are there to collect.
 bool submit_verify_array(const verification::RunContext& ctx,
                          const std::vector<verification::CaseSpec>& cases, const SchedulerOptions& o,
                          const std::string& bitwise, const std::string& collect_hint);

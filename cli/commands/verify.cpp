@@ -253,6 +253,10 @@ void add_verify_command(CLI::App& app, Action& action) {
       ->check(CLI::PositiveNumber);
   sub->add_flag("--list", o->list, "List the selected cases and exit");
   add_scheduler_options(*sub, o->scheduler, "case");
+  o->scheduler.slurm_only.push_back(sub->add_flag(
+      "--resume", o->scheduler.resume,
+      "Submit only the cases whose outcome is missing or whose run did not finish (a task that hit its time "
+      "limit, a node that failed); keep the others' outcomes and collect them all"));
   sub->add_option("--bitwise", o->bitwise,
                   "auto: bitwise goldens (random packings, ctest label bitwise) compared where this build's "
                   "toolchain recorded them, skipped with the reason elsewhere; skip: never; only: nothing else "

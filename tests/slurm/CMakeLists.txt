@@ -8,7 +8,7 @@ add_test(NAME "slurm: verify and an ensemble as job arrays on a one-node Slurm e
           ${CMAKE_CURRENT_BINARY_DIR}/one-node)
 # RUN_SERIAL: the daemons and the tasks want the 2 CPUs the node declares.
 set_tests_properties("slurm: verify and an ensemble as job arrays on a one-node Slurm equal local runs"
-  PROPERTIES LABELS "slurm;verification" SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 600)
+  PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 RUN_SERIAL TRUE TIMEOUT 600)
 
 set(out ${CMAKE_CURRENT_BINARY_DIR}/cli-out)
 wetdem_cli_test(time-format PREFIX slurm-cli RC 2 ERR "--slurm-time '1:2:3:4': give a positive time as Slurm reads it"

@@ -4,7 +4,8 @@
 #   1. three cheap cases as a job array, waited for: the collected summary.json equals a local verify's
 #      (every row: value, reference, deviation, tolerance, status; every case's status), the script, task list
 #      and per-task logs are beside the outputs;
-#   2. the same with --no-wait, collected later by `wetdem verify --step report`;
+#   2. the same with --no-wait (held: a report step before the job left the queue is refused), collected later
+#      by `wetdem verify --step report`; then --resume after an outcome was removed resubmits that case only;
 #   3. a task that dies (its case kills the run step): exit 1, the case and its task's log named;
 #   4. a seed ensemble of 3 members as an array: the written band file equals a local generation's.
 # Exit 77 (ctest SKIP_RETURN_CODE) with the reason where Slurm is not installed or the test is not root.
@@ -13,7 +14,7 @@ set -euo pipefail
 wetdem=$1
 root=$2
 work=$3
-here=$(cd "$(dirname "$0")" && pwd)
+here=$(cd "${0%/*}" && pwd)
 . "$here/one_node_slurm.sh"
 
 reason=$(slurm_skip_reason)
@@ -24,7 +25,9 @@ fi
 
 rm -rf "$work"
 mkdir -p "$work"
-trap stop_one_node_slurm EXIT
+trap stop_one_node_slurm EXIT # also on failure and on ctest's timeout (TERM) or ^C (INT)
+trap 'exit 143' TERM
+trap 'exit 130' INT
 start_one_node_slurm "$work/cluster"
 export OMP_NUM_THREADS=1
 fail() {
@@ -70,17 +73,32 @@ grep -q "^#SBATCH --partition=wetdemtest" "$work/slurm/slurm/verify.sbatch" || f
 grep -q "^#SBATCH --time=10" "$work/slurm/slurm/verify.sbatch" || fail "time not in the script"
 grep -q "paper-critical-saturation on " "$work/slurm/slurm/logs/task-2.out" || fail "task 2 log"
 
-echo "== verify --scheduler slurm --no-wait, then --step report"
-"$wetdem" verify --root "$root" --out "$work/nowait" "${cases[@]}" "${slurm[@]}" --no-wait | tee "$work/nowait.log"
+echo "== verify --scheduler slurm --no-wait (held), --step report refused while queued, then collected"
+"$wetdem" verify --root "$root" --out "$work/nowait" "${cases[@]}" "${slurm[@]}" --no-wait --slurm-option=--hold |
+  tee "$work/nowait.log"
 job=$(sed -n 's/^submitted Slurm job \([0-9]*\):.*/\1/p' "$work/nowait.log")
 [ -n "$job" ] || fail "no job id printed"
 grep -q "collect with" "$work/nowait.log" || fail "no collect hint"
+set +e
+"$wetdem" verify --root "$root" --out "$work/nowait" "${cases[@]}" --step report > /dev/null 2> "$work/early.err"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] && grep -q "Slurm job $job .* still has 3 task(s) in the queue" "$work/early.err" ||
+  fail "--step report while the job is queued: exit $rc, $(cat "$work/early.err")"
+scontrol release "$job"
 for _ in $(seq 1 240); do
   [ -z "$(squeue --noheader --jobs="$job" 2> /dev/null)" ] && break
   sleep 0.5
 done
 "$wetdem" verify --root "$root" --out "$work/nowait" "${cases[@]}" --step report > "$work/report.log"
 same_summary "$work/local" "$work/nowait" || fail "summary collected by --step report differs"
+
+echo "== --resume submits only the case without its outcome"
+rm "$work/nowait/paper-critical-saturation/outcome.json"
+"$wetdem" verify --root "$root" --out "$work/nowait" "${cases[@]}" "${slurm[@]}" --resume | tee "$work/resume.log"
+grep -q "^--resume: 2 of 3 case(s) kept" "$work/resume.log" || fail "resume kept the wrong cases"
+grep -q "^submitted Slurm job [0-9]*: 1 task(s)" "$work/resume.log" || fail "resume submitted other than 1 task"
+same_summary "$work/local" "$work/nowait" || fail "summary after --resume differs"
 
 echo "== a task that dies"
 dies=$work/root-dies
