@@ -14,6 +14,11 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-matplotlib  # the Python module (python/), its example plot
   clang libclang-rt-14-dev libomp-dev            # the scene fuzzer (libFuzzer, sanitizers)
 )
+# Opt-in, WETDEM_SLURM=1: the one-node Slurm of `ctest -L slurm` (docs/cluster.md; skipped without them). Not by
+# default: their maintainer scripts register system daemons in every container, for one test.
+if [[ "${WETDEM_SLURM:-0}" == 1 ]]; then
+  packages+=(slurm-wlm munge)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
