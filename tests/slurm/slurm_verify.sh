@@ -4,8 +4,9 @@
 #   1. three cheap cases as a job array, waited for: the collected summary.json equals a local verify's
 #      (every row: value, reference, deviation, tolerance, status; every case's status), the script, task list
 #      and per-task logs are beside the outputs;
-#   2. the same with --no-wait (held: a report step before the job left the queue is refused), collected later
-#      by `wetdem verify --step report`; then --resume after an outcome was removed resubmits that case only;
+#   2. the same with --no-wait (held: a report step or a second submission while it is queued is refused),
+#      collected later by `wetdem verify --step report`; then --resume after an outcome was removed resubmits
+#      that case only;
 #   3. a task that dies (its case kills the run step): exit 1, the case and its task's log named;
 #   4. a seed ensemble of 3 members as an array: the written band file equals a local generation's.
 # Exit 77 (ctest SKIP_RETURN_CODE) with the reason where Slurm is not installed or the test is not root.
@@ -85,6 +86,12 @@ rc=$?
 set -e
 [ "$rc" -eq 2 ] && grep -q "Slurm job $job .* still has 3 task(s) in the queue" "$work/early.err" ||
   fail "--step report while the job is queued: exit $rc, $(cat "$work/early.err")"
+set +e
+"$wetdem" verify --root "$root" --out "$work/nowait" "${cases[@]}" "${slurm[@]}" > /dev/null 2> "$work/again.err"
+rc=$?
+set -e
+[ "$rc" -eq 2 ] && grep -q "Slurm job $job .* still has 3 task(s) in the queue" "$work/again.err" ||
+  fail "a second submission while the job is queued: exit $rc, $(cat "$work/again.err")"
 scontrol release "$job"
 for _ in $(seq 1 240); do
   [ -z "$(squeue --noheader --jobs="$job" 2> /dev/null)" ] && break
