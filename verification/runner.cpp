@@ -208,6 +208,13 @@ OutputLock::OutputLock(const std::string& file, bool exclusive, const std::strin
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError(what + ": cannot create the lock file " + file + ": " + std::strerror(errno));
   if (::flock(fd_, (exclusive ? LOCK_EX : LOCK_SH) | LOCK_NB) != 0) {
+    if (errno != EWOULDBLOCK) { // e.g. ENOLCK, ENOSYS: a shared filesystem without flock (docs/cluster.md)
+      const std::string why = std::strerror(errno);
+      ::close(fd_);
+      fd_ = -1;
+      throw InputError(what + ": cannot lock " + file + ": " + why +
+                       " (the filesystem must support flock; docs/cluster.md)");
+    }
     char holder[32] = {0};
     const ssize_t n = ::pread(fd_, holder, sizeof holder - 1, 0);
     ::close(fd_);

@@ -95,8 +95,7 @@ bool submit_verify_array(const RunContext& ctx, const std::vector<CaseSpec>& cas
     longest = std::max(longest, case_timeout_s(c));
   const SlurmOptions slurm = with_default_time(o.slurm, longest);
   ArrayJob job;
-  job.folder = verify_slurm_folder(ctx);
-  require_no_live_job(job.folder, "--scheduler slurm");
+  job.folder = verify_slurm_folder(ctx); // its queued job was refused before (verify.cpp)
   job.job_name = "wetdem-verify";
   job.script_name = "verify.sbatch";
   job.what = "A task runs its case's run step, then its compare step (which records the outcome, also of a "

@@ -137,7 +137,8 @@ int run_verify(const VerifyOptions& o) {
   if (o.list) return list_cases(cases);
   const RunContext ctx{root, std::filesystem::absolute(o.out).string(), current_executable()};
   io::require_writable_folder(ctx.out, "--out"); // before any case runs
-  if (o.step == "report") require_no_live_job(verify_slurm_folder(ctx), "--step report");
+  // Nothing but the array's own tasks (--step run, compare) writes into --out while its Slurm job is queued.
+  if (o.step == "report" || o.step == "all") require_no_live_job(verify_slurm_folder(ctx), "--step " + o.step);
   const auto locks = lock_output(ctx, o, cases);
   const std::string tier_label = o.cases.empty() ? o.tier : "selected cases";
   std::cout << "wetdem verify: " << cases.size() << " case(s), tier " << tier_label << ", root " << root

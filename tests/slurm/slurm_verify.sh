@@ -90,7 +90,7 @@ set +e
 "$wetdem" verify --root "$root" --out "$work/nowait" "${cases[@]}" "${slurm[@]}" > /dev/null 2> "$work/again.err"
 rc=$?
 set -e
-[ "$rc" -eq 2 ] && grep -q "Slurm job $job .* still has 3 task(s) in the queue" "$work/again.err" ||
+[ "$rc" -eq 2 ] && grep -q -- "--step all: Slurm job $job .* still has 3 task(s) in the queue" "$work/again.err" ||
   fail "a second submission while the job is queued: exit $rc, $(cat "$work/again.err")"
 scontrol release "$job"
 for _ in $(seq 1 240); do
