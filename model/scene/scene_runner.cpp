@@ -304,7 +304,7 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
   if (relaxed && options.status)
     settings.observe_relaxation = [&](std::size_t step) {
       return relax_reporter("relaxation " + std::to_string(step + 1) + "/" + std::to_string(steps) + " (" +
-                                g6(settings.suctions[step] * 1e-3) + " kPa)",
+                                number_text(settings.suctions[step] * 1e-3) + " kPa)",
                             options.status_interval, options.status);
     };
   const dem::Simulation* checkpoint_sim = nullptr;
