@@ -10,7 +10,7 @@
 #   toolchain        the compiler and build type, for the bitwise goldens
 #   slurm            independent runs as one Slurm job array: task list, sbatch script, submit, wait (squeue)
 add_library(wetdem_verification STATIC
-  csv.cpp reference.cpp case_spec.cpp compare.cpp process.cpp root.cpp figures.cpp runner.cpp report.cpp
+  csv.cpp reference.cpp case_spec.cpp case_expansion.cpp compare.cpp process.cpp root.cpp figures.cpp runner.cpp report.cpp
   golden.cpp closedform_tables.cpp parallel.cpp ensemble.cpp toolchain.cpp slurm.cpp)
 target_include_directories(wetdem_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wetdem_verification
