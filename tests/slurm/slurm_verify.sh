@@ -39,13 +39,15 @@ fail() {
 cases=(--case closedform-lattice-swcc --case paper-air-entry-simple-cubic --case paper-critical-saturation)
 slurm=(--scheduler slurm --slurm-partition wetdemtest --slurm-account wetdem-test --slurm-time 10 --slurm-poll 0.5)
 
-# The gated content of two summaries: everything but wall times, with each run's --out written as <out>.
+# The gated content of two summaries: everything but wall times, date and host, each run's --out written as <out>.
 same_summary() {
   python3 - "$1" "$2" << 'EOF'
 import json, sys
 def load(out):
     text = open(out + "/summary.json").read().replace(out, "<out>")
     d = json.loads(text)
+    for k in ("date", "wall_seconds", "host"):  # when and where the report was written, not what it found
+        d.pop(k, None)
     for c in d["cases"]:
         c.pop("run_seconds")
     return d
