@@ -5,7 +5,7 @@
 #               [tolerances="1e-1 1e-2"] [suctions_kPa="1, 3, 10, 30"] [seed=1] [table_args="..."]
 #               [max_steps=200000] [threads=1] [reference=young-laplace]
 #               [tolerances.young-laplace="..."] [tolerances.table="..."] [tolerances.toroidal="..."]
-#               [prepare_density_scaling=false]
+#               [prepare_density_scaling=false] [smooth_tolerances="..."]
 #
 # Per particle count N: one mechanics-only scene prepares the packing (radius expansion) and writes its
 # snapshot; every setting then starts from that snapshot (scenes built from setting.toml.in): fixed skeleton
@@ -13,7 +13,11 @@
 # a law's own list `tolerances.LAW`; `none`: that law on the fixed skeleton only). The reference of each N is the most accurate setting: the `reference`
 # law (young-laplace unless told), relaxed, at its tightest (smallest) tolerance. Where the reference law is
 # not young-laplace, law-check.csv states what that costs: the reference law against young-laplace, both
-# relaxed, at every tolerance both were run at. A relaxed step that runs out of max_steps is kept (its state
+# relaxed, at every tolerance both were run at. `smooth_tolerances` (none unless told) adds, for the reference
+# law, relaxed settings with the regularised fusion rule ([fusion] variant = "smooth", its default band) and
+# the coupled kinetic energy ([relaxation] kinetic_energy = "coupled": without it a rattler spinning free of
+# contacts holds the 10 kPa step unsettled at force balance, docs/fusion.md), named LAW-smooth-relaxed-ufT and
+# compared, as every setting, with the reference (the paper variant): its error is the rule's difference. A relaxed step that runs out of max_steps is kept (its state
 # after max_steps) and counted in the column unsettled_suctions. Errors by
 # `wetdem swcc-diff` (rows by suction_Pa). Wall times by `wetdem run --timing` (JSON), kept out of the
 # deterministic tables. OpenMP threads: 1 by default (results are bitwise the same on any thread count; on a
@@ -47,6 +51,7 @@ threads=1
 reference=young-laplace
 prepare_density_scaling=false
 tol_young_laplace="" tol_table="" tol_toroidal=""
+smooth_tolerances=""
 table_args="--ratio-max 2 --ratio-nodes 9 --suction-min 1e-2 --suction-max 1e3 --suction-nodes 81 --gap-nodes 49"
 for arg in "$@"; do
   case $arg in
@@ -63,8 +68,9 @@ for arg in "$@"; do
   tolerances.young-laplace=*) tol_young_laplace=${arg#*=} ;;
   tolerances.table=*) tol_table=${arg#*=} ;;
   tolerances.toroidal=*) tol_toroidal=${arg#*=} ;;
+  smooth_tolerances=*) smooth_tolerances=${arg#*=} ;;
   *)
-    echo "study.sh: unknown argument '$arg' (allowed: sizes= laws= tolerances= tolerances.young-laplace= tolerances.table= tolerances.toroidal= reference= prepare_density_scaling=true|false suctions_kPa= seed= max_steps= table_args= threads=)" >&2
+    echo "study.sh: unknown argument '$arg' (allowed: sizes= laws= tolerances= tolerances.young-laplace= tolerances.table= tolerances.toroidal= smooth_tolerances= reference= prepare_density_scaling=true|false suctions_kPa= seed= max_steps= table_args= threads=)" >&2
     exit 2
     ;;
   esac
@@ -116,14 +122,14 @@ diff_row() {
   rm -f "$OUT/diff.tmp"
 }
 
-# write_setting DIR NAME LAW SKELETON TOLERANCE: the scene of one setting.
+# write_setting DIR NAME LAW SKELETON TOLERANCE VARIANT: the scene of one setting.
 write_setting() {
-  dir=$1 name=$2 law=$3 skeleton=$4 tol=$5
+  dir=$1 name=$2 law=$3 skeleton=$4 tol=$5 variant=$6
   fixed=true
   if [ "$skeleton" = relaxed ]; then fixed=false; fi
   sed -e "s|@NAME@|$name|" -e "s|@SNAPSHOT@|prepare.h5|" -e "s|@FIXED@|$fixed|" -e "s|@LAW@|$law|" \
     -e "s|@SKELETON@|$skeleton|" -e "s|@SUCTIONS@|$suctions|" -e "s|@TABLE@|$OUT/bridge-table.h5|" \
-    "$CASE/setting.toml.in" >"$dir/$name.toml.tmp"
+    -e "s|^variant = \"paper\"|variant = \"$variant\"|" "$CASE/setting.toml.in" >"$dir/$name.toml.tmp"
   if [ "$law" != table ]; then
     grep -v '^table_file = ' "$dir/$name.toml.tmp" >"$dir/$name.toml"
   else
@@ -137,7 +143,21 @@ write_setting() {
     kinetic=$(awk -v t="$tol" 'BEGIN { printf "%.3g", t * t }')
     printf '\n[contact]\nfriction_deg = 30\n\n[relaxation]\nunbalanced_force = %s\nkinetic_ratio = %s\nmax_steps = %s\n' \
       "$tol" "$kinetic" "$max_steps" >>"$dir/$name.toml"
+    if [ "$variant" != paper ]; then echo 'kinetic_energy = "coupled"' >>"$dir/$name.toml"; fi
   fi
+}
+
+# setting_name LAW:SKELETON:TOLERANCE[:VARIANT]: sets law, skeleton, tol, variant (paper unless given) and
+# name (LAW[-VARIANT]-SKELETON[-ufTOLERANCE], the paper variant unnamed)
+setting_name() {
+  law=${1%%:*} rest=${1#*:}
+  skeleton=${rest%%:*} rest=${rest#*:}
+  tol=${rest%%:*} variant=paper
+  case $rest in *:*) variant=${rest#*:} ;; esac
+  name=$law
+  if [ "$variant" != paper ]; then name="$name-$variant"; fi
+  name="$name-$skeleton"
+  if [ "$skeleton" = relaxed ]; then name="$name-uf$tol"; fi
 }
 
 # relaxation_row CSV: "unsettled_suctions,relaxation_steps" of one result (columns matched by name)
@@ -187,14 +207,12 @@ for n in $sizes; do
     settings="$settings $law:fixed:-"
     for t in $(law_tolerances "$law"); do settings="$settings $law:relaxed:$t"; done
   done
+  for t in $smooth_tolerances; do settings="$settings $reference:relaxed:$t:smooth"; done
   for s in $settings; do
-    law=${s%%:*} rest=${s#*:}
-    skeleton=${rest%%:*} tol=${rest#*:}
-    name="$law-$skeleton"
-    if [ "$skeleton" = relaxed ]; then name="$name-uf$tol"; fi
+    setting_name "$s"
     # a rerun into the same OUT reuses a result only if its scene file is unchanged (resumable big runs)
     [ -f "$dir/$name.toml" ] && cp "$dir/$name.toml" "$dir/$name.toml.old" || rm -f "$dir/$name.toml.old"
-    write_setting "$dir" "$name" "$law" "$skeleton" "$tol"
+    write_setting "$dir" "$name" "$law" "$skeleton" "$tol" "$variant"
     if ! cmp -s "$dir/$name.toml" "$dir/$name.toml.old" || [ ! -f "$dir/$name.timing.json" ]; then
       rm -f "$dir/$name.csv" "$dir/$name.timing.json"
       run_setting "$dir" "$name"
@@ -209,10 +227,7 @@ for n in $sizes; do
     exit 2
   }
   for s in $settings; do
-    law=${s%%:*} rest=${s#*:}
-    skeleton=${rest%%:*} tol=${rest#*:}
-    name="$law-$skeleton"
-    if [ "$skeleton" = relaxed ]; then name="$name-uf$tol"; fi
+    setting_name "$s"
     errors=$(diff_row "$dir/$name.csv" "$ref")
     echo "n$n/$name,$n,$law,$skeleton,$tol,$errors,$(relaxation_row "$dir/$name.csv"),n$n/$ref_name" >>"$OUT/study.csv"
     run_s=$(json_number "$dir/$name.timing.json" suction_test_s)
@@ -220,7 +235,7 @@ for n in $sizes; do
     ss_max=$(echo "$errors" | cut -d, -f3)
     row="n$n/$name,$n,$law,$skeleton,$tol,$threads,$prep_s,$run_s,$sr_max,$ss_max"
     echo "$row" >>"$OUT/timing.csv"
-    pareto="$OUT/pareto-$law-$skeleton.csv"
+    pareto="$OUT/pareto-${name%-uf*}.csv" # LAW[-VARIANT]-SKELETON
     [ -f "$pareto" ] || echo "setting,particles,suction_test_s,sr_max_abs,suction_stress_max_rel" >"$pareto"
     # the reference itself (error 0) has no place on log axes
     [ "$name" = "$ref_name" ] || echo "n$n/$name,$n,$run_s,$sr_max,$ss_max" >>"$pareto"

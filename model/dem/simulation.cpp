@@ -17,6 +17,16 @@ void IntegrationParams::validate() const {
   require_non_negative("skin", skin);
 }
 
+KineticMeasure parse_kinetic_measure(const std::string& name) {
+  if (name == "all") return KineticMeasure::all;
+  if (name == "coupled") return KineticMeasure::coupled;
+  throw InputError("kinetic energy measure '" + name + "': allowed are all, coupled");
+}
+
+std::string to_string(KineticMeasure m) {
+  return m == KineticMeasure::all ? "all" : "coupled";
+}
+
 void EquilibriumCriterion::validate() const {
   require_positive("unbalanced force ratio", unbalanced_force);
   require_positive("kinetic energy ratio", kinetic_ratio);
@@ -353,10 +363,44 @@ void Simulation::run(std::int64_t steps) {
     step();
 }
 
+// Free particles whose spin nothing turns in this step: no sphere-sphere or wall contact (pair_force_ /
+// wall_force_ zero: no overlap) and no torque from the extra forces either.
+std::vector<char> Simulation::free_spinners() const {
+  const Particles& p = packing_.particles;
+  std::vector<char> touched(p.size(), 0);
+  for (std::size_t c = 0; c < state_.pairs.size(); ++c)
+    if (pair_force_[c] != Vec3::Zero()) touched[state_.pairs[c].i] = touched[state_.pairs[c].j] = 1;
+  for (std::size_t c = 0; c < state_.wall_contacts.size(); ++c)
+    if (wall_force_[c] != Vec3::Zero()) touched[state_.wall_contacts[c].particle] = 1;
+  std::vector<char> free(p.size(), 0);
+  for (std::size_t i = 0; i < p.size(); ++i)
+    free[i] = !p.fixed[i] && !touched[i] && p.torque[i] == Vec3::Zero();
+  return free;
+}
+
+double Simulation::decoupled_spin_energy() const {
+  const Particles& p = packing_.particles;
+  const std::vector<char> free = free_spinners();
+  return deterministic_sum(p.size(), 0.0, [&](std::size_t i, double& e) {
+    if (free[i]) e += 0.5 * p.inertia[i] * p.angular_velocity[i].squaredNorm();
+  });
+}
+
+double Simulation::kinetic_energy(KineticMeasure m) const {
+  if (m == KineticMeasure::all) return stats_.kinetic_energy;
+  const Particles& p = packing_.particles;
+  const std::vector<char> free = free_spinners();
+  return deterministic_sum(p.size(), 0.0, [&](std::size_t i, double& e) { // as integrate(), less free spin
+    e += 0.5 * (p.mass[i] * p.velocity[i].squaredNorm() +
+                (free[i] ? 0.0 : p.inertia[i] * p.angular_velocity[i].squaredNorm()));
+  });
+}
+
 bool Simulation::at_equilibrium(const EquilibriumCriterion& c) const {
   if (stats_.unbalanced_force > c.unbalanced_force) return false;
   // The true-mass kinetic energy (StepStats::kinetic_energy), also with density scaling: see there.
-  if (stats_.elastic_energy > 0.0 && stats_.kinetic_energy > c.kinetic_ratio * stats_.elastic_energy)
+  if (stats_.elastic_energy > 0.0 &&
+      kinetic_energy(c.kinetic_measure) > c.kinetic_ratio * stats_.elastic_energy)
     return false;
   const Vec3 stress = controlled_stress();
   if (servo_.mode == ServoMode::cell) {
@@ -385,7 +429,8 @@ RelaxResult Simulation::relax(const EquilibriumCriterion& c, std::int64_t max_st
     }
   }
   r.unbalanced_force = stats_.unbalanced_force;
-  r.kinetic_ratio = stats_.elastic_energy > 0.0 ? stats_.kinetic_energy / stats_.elastic_energy : 0.0;
+  r.kinetic_ratio =
+      stats_.elastic_energy > 0.0 ? kinetic_energy(c.kinetic_measure) / stats_.elastic_energy : 0.0;
   if (!checked) r.min_unbalanced_force = r.unbalanced_force;
   return r;
 }

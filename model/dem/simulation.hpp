@@ -23,6 +23,7 @@
 #include <array>
 #include <cstdint>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace wetdem::dem {
@@ -52,9 +53,18 @@ double scaled_critical_timestep(const Particles& p, const ContactLaw& law);
 void scaled_inertia(const Particles& p, const ContactLaw& law, std::vector<double>& mass,
                     std::vector<double>& inertia);
 
+// The kinetic energy the equilibrium criterion compares with the elastic energy.
+enum class KineticMeasure {
+  all,     // translational + rotational of every particle (StepStats::kinetic_energy; the default)
+  coupled, // without the spin of the particles nothing can turn (Simulation::decoupled_spin_energy)
+};
+KineticMeasure parse_kinetic_measure(const std::string& name); // throws InputError naming the allowed
+std::string to_string(KineticMeasure m);
+
 struct EquilibriumCriterion {
   double unbalanced_force = 1.0e-2; // mean |net force| on free particles / mean |contact force|
   double kinetic_ratio = 1.0e-4;    // kinetic energy / elastic energy stored in the contacts
+  KineticMeasure kinetic_measure = KineticMeasure::all;
   double stress_tolerance = 1.0e-2; // |stress - target| / target, servo runs only
   std::int64_t check_every = 50;    // steps between checks
   void validate() const;
@@ -124,6 +134,15 @@ public:
   // Steps until the criterion holds at a check, or max_steps.
   RelaxResult relax(const EquilibriumCriterion& c, std::int64_t max_steps);
   bool at_equilibrium(const EquilibriumCriterion& c) const;
+  // Rotational energy (true inertia) of the free particles that had neither a sphere-sphere nor a wall
+  // contact in the last step and no torque: nothing turns them (the capillary bridges pull along the
+  // branch), so their angular velocity stays as it is until a contact forms, and it enters no force, the
+  // unbalanced force and the static state. Local damping, proportional to |torque|, cannot slow such a spin;
+  // counted, a rattler that left its last contact spinning holds the kinetic criterion forever at force
+  // balance (docs/fusion.md, "Settling of relaxed steps"). On contact it is coupled again and counted.
+  double decoupled_spin_energy() const;
+  // The kinetic energy measure m of the last step: kinetic_energy, less decoupled_spin_energy() if coupled.
+  double kinetic_energy(KineticMeasure m) const;
 
   const StepStats& stats() const { return stats_; } // of the last step
   // The stress the servo controls and the equilibrium criterion checks, per axis: the Love-Weber diagonal
@@ -162,6 +181,7 @@ private:
   void integrate();
   void refresh_timestep();
   void refresh_inertia();
+  std::vector<char> free_spinners() const; // per particle: see decoupled_spin_energy()
 
   Packing packing_;
   ContactLaw law_;

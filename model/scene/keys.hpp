@@ -134,6 +134,7 @@ inline constexpr std::array scene_keys{
 
   SceneKey{"relaxation", "unbalanced_force", KeyType::number, Unit::none, 1e-2, "", above(0), "a ratio > 0", "mean |net force| / mean |contact force| at equilibrium"},
   SceneKey{"relaxation", "kinetic_ratio", KeyType::number, Unit::none, 1e-4, "", above(0), "a ratio > 0", "kinetic / elastic energy at equilibrium"},
+  SceneKey{"relaxation", "kinetic_energy", KeyType::choice, Unit::none, required, "\"all\"", any(), "all, coupled", "the kinetic energy of kinetic_ratio: all, or coupled (without the spin of spheres that no contact or torque acts on, which nothing can slow)"},
   SceneKey{"relaxation", "stress_tolerance", KeyType::number, Unit::none, 1e-2, "", above(0), "a ratio > 0", "|stress - target| / target at equilibrium (servo)"},
   SceneKey{"relaxation", "damping", KeyType::number, Unit::none, 0.7, "", closed_open(0, 1), "0 <= damping < 1", "Cundall local damping"},
   SceneKey{"relaxation", "max_steps", KeyType::integer, Unit::none, 200000, "", at_least(1), "a number of steps >= 1", "steps per suction at most"},

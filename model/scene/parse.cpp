@@ -241,6 +241,7 @@ void read_boundary(SectionReader r, BoundarySpec& b, PackingSpec::Kind packing) 
 void read_relaxation(SectionReader r, RelaxationSpec& x) {
   x.unbalanced_force = r.number(key("relaxation", "unbalanced_force"));
   x.kinetic_ratio = r.number(key("relaxation", "kinetic_ratio"));
+  x.kinetic_measure = choice(r, "kinetic_energy", "all", dem::parse_kinetic_measure);
   x.stress_tolerance = r.number(key("relaxation", "stress_tolerance"));
   x.damping = r.number(key("relaxation", "damping"));
   x.max_steps = r.integer(key("relaxation", "max_steps"));

@@ -94,6 +94,7 @@ struct BoundarySpec {
 struct RelaxationSpec {
   double unbalanced_force = key("relaxation", "unbalanced_force").si_default();
   double kinetic_ratio = key("relaxation", "kinetic_ratio").si_default();
+  dem::KineticMeasure kinetic_measure = dem::KineticMeasure::all; // [relaxation] kinetic_energy
   double stress_tolerance = key("relaxation", "stress_tolerance").si_default();
   double damping = key("relaxation", "damping").si_default();
   std::int64_t max_steps = static_cast<std::int64_t>(key("relaxation", "max_steps").fallback);

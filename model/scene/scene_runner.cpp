@@ -52,6 +52,7 @@ std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions
     plan.integration.damping = s.relaxation->damping;
     plan.criterion.unbalanced_force = s.relaxation->unbalanced_force;
     plan.criterion.kinetic_ratio = s.relaxation->kinetic_ratio;
+    plan.criterion.kinetic_measure = s.relaxation->kinetic_measure;
     plan.criterion.stress_tolerance = s.relaxation->stress_tolerance;
   }
   const dem::SizeDistribution psd = size_distribution(p);
@@ -107,6 +108,7 @@ capillary::SuctionTestSettings suction_settings(const Scene& s) {
     }
     t.relaxation.criterion.unbalanced_force = x.unbalanced_force;
     t.relaxation.criterion.kinetic_ratio = x.kinetic_ratio;
+    t.relaxation.criterion.kinetic_measure = x.kinetic_measure;
     t.relaxation.criterion.stress_tolerance = x.stress_tolerance;
     t.relaxation.max_steps = x.max_steps;
   }

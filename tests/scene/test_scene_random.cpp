@@ -113,6 +113,26 @@ TEST_CASE("density_scaling: off by default, on per [preparation] and [relaxation
                     Contains("random.toml:20: [preparation] density_scale"));
 }
 
+TEST_CASE("[relaxation] kinetic_energy: all by default, coupled on request, the allowed named",
+          "[scene][random][relax]") {
+  const std::string relaxed = random_scene +
+                              "[bridges]\nlaw = \"toroidal\"\n[fusion]\nvariant = \"smooth\"\nmax_me = 8\n"
+                              "[relaxation]\nkinetic_ratio = 1e-6\n[suction_test]\nskeleton = \"relaxed\"\n"
+                              "suctions_kPa = [2]\n";
+  const scene::Scene plain = parse(relaxed);
+  REQUIRE(plain.relaxation);
+  CHECK(plain.relaxation->kinetic_measure == dem::KineticMeasure::all);
+  std::string coupled = relaxed;
+  coupled.replace(coupled.find("kinetic_ratio = 1e-6"), 20,
+                  "kinetic_ratio = 1e-6\nkinetic_energy = \"coupled\"");
+  const scene::Scene c = parse(coupled);
+  CHECK(c.relaxation->kinetic_measure == dem::KineticMeasure::coupled);
+  std::string bad = relaxed;
+  bad.replace(bad.find("kinetic_ratio = 1e-6"), 20, "kinetic_energy = \"rotational\"");
+  CHECK_THROWS_WITH(parse(bad),
+                    Contains("[relaxation] kinetic_energy") && Contains("allowed are all, coupled"));
+}
+
 TEST_CASE("a mechanics-only random scene prepares the sample and writes a restartable snapshot",
           "[scene][random]") {
   const scene::Scene s = parse(random_scene);
