@@ -363,36 +363,63 @@ void Simulation::run(std::int64_t steps) {
     step();
 }
 
-// Free particles whose spin nothing turns in this step: no sphere-sphere or wall contact (pair_force_ /
-// wall_force_ zero: no overlap) and no torque from the extra forces either.
-std::vector<char> Simulation::free_spinners() const {
+std::vector<Vec3> Simulation::decoupled_axes() const {
   const Particles& p = packing_.particles;
-  std::vector<char> touched(p.size(), 0);
-  for (std::size_t c = 0; c < state_.pairs.size(); ++c)
-    if (pair_force_[c] != Vec3::Zero()) touched[state_.pairs[c].i] = touched[state_.pairs[c].j] = 1;
-  for (std::size_t c = 0; c < state_.wall_contacts.size(); ++c)
-    if (wall_force_[c] != Vec3::Zero()) touched[state_.wall_contacts[c].particle] = 1;
-  std::vector<char> free(p.size(), 0);
-  for (std::size_t i = 0; i < p.size(); ++i)
-    free[i] = !p.fixed[i] && !touched[i] && p.torque[i] == Vec3::Zero();
-  return free;
+  // Contacts of this step (pair_force_ / wall_force_ not zero: overlap > 0): their count per particle and
+  // the normal of the last, from the normal force f - f_s (f_s the stored shear force of the step).
+  std::vector<int> contacts(p.size(), 0);
+  std::vector<Vec3> normal(p.size(), Vec3::Zero());
+  for (std::size_t c = 0; c < state_.pairs.size(); ++c) {
+    if (pair_force_[c] == Vec3::Zero()) continue;
+    const Vec3 n = (pair_force_[c] - state_.shear_force[c]).normalized();
+    const Pair& pr = state_.pairs[c];
+    ++contacts[pr.i];
+    ++contacts[pr.j];
+    normal[pr.i] = normal[pr.j] = n;
+  }
+  for (std::size_t c = 0; c < state_.wall_contacts.size(); ++c) {
+    if (wall_force_[c] == Vec3::Zero()) continue;
+    const std::uint32_t i = state_.wall_contacts[c].particle;
+    ++contacts[i];
+    normal[i] = (wall_force_[c] - state_.wall_shear_force[c]).normalized();
+  }
+  const Vec3 coupled = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::vector<Vec3> axis(p.size(), coupled);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed[i]) continue;
+    const Vec3& t = p.torque[i];
+    if (contacts[i] == 0 && t == Vec3::Zero()) axis[i] = Vec3::Zero();
+    // One contact: its torque is normal to n up to round-off (1e-12 of |t| allows it; a torque of the extra
+    // forces along n would not be, and the spin is then counted).
+    if (contacts[i] == 1 && std::abs(t.dot(normal[i])) <= 1e-12 * t.norm()) axis[i] = normal[i];
+  }
+  return axis;
 }
+
+namespace {
+// The decoupled part of a spin omega about `axis` (decoupled_axes): all, none (NaN) or the component.
+Vec3 decoupled_spin(const Vec3& omega, const Vec3& axis) {
+  if (std::isnan(axis.x())) return Vec3::Zero();
+  if (axis == Vec3::Zero()) return omega;
+  return omega.dot(axis) * axis;
+}
+} // namespace
 
 double Simulation::decoupled_spin_energy() const {
   const Particles& p = packing_.particles;
-  const std::vector<char> free = free_spinners();
+  const std::vector<Vec3> axis = decoupled_axes();
   return deterministic_sum(p.size(), 0.0, [&](std::size_t i, double& e) {
-    if (free[i]) e += 0.5 * p.inertia[i] * p.angular_velocity[i].squaredNorm();
+    e += 0.5 * p.inertia[i] * decoupled_spin(p.angular_velocity[i], axis[i]).squaredNorm();
   });
 }
 
 double Simulation::kinetic_energy(KineticMeasure m) const {
   if (m == KineticMeasure::all) return stats_.kinetic_energy;
   const Particles& p = packing_.particles;
-  const std::vector<char> free = free_spinners();
-  return deterministic_sum(p.size(), 0.0, [&](std::size_t i, double& e) { // as integrate(), less free spin
-    e += 0.5 * (p.mass[i] * p.velocity[i].squaredNorm() +
-                (free[i] ? 0.0 : p.inertia[i] * p.angular_velocity[i].squaredNorm()));
+  const std::vector<Vec3> axis = decoupled_axes();
+  return deterministic_sum(p.size(), 0.0, [&](std::size_t i, double& e) { // as integrate(), less that spin
+    const Vec3 coupled = p.angular_velocity[i] - decoupled_spin(p.angular_velocity[i], axis[i]);
+    e += 0.5 * (p.mass[i] * p.velocity[i].squaredNorm() + p.inertia[i] * coupled.squaredNorm());
   });
 }
 

@@ -134,12 +134,18 @@ public:
   // Steps until the criterion holds at a check, or max_steps.
   RelaxResult relax(const EquilibriumCriterion& c, std::int64_t max_steps);
   bool at_equilibrium(const EquilibriumCriterion& c) const;
-  // Rotational energy (true inertia) of the free particles that had neither a sphere-sphere nor a wall
-  // contact in the last step and no torque: nothing turns them (the capillary bridges pull along the
-  // branch), so their angular velocity stays as it is until a contact forms, and it enters no force, the
-  // unbalanced force and the static state. Local damping, proportional to |torque|, cannot slow such a spin;
-  // counted, a rattler that left its last contact spinning holds the kinetic criterion forever at force
-  // balance (docs/fusion.md, "Settling of relaxed steps"). On contact it is coupled again and counted.
+  // The spin energy (true inertia) that no force of the last step depends on, of the free particles:
+  // - no sphere-sphere or wall contact and no torque: nothing turns the sphere (capillary bridges pull along
+  //   the branch), so its angular velocity stays until a contact forms: all of its spin;
+  // - exactly one contact, whose normal n the torque is perpendicular to: the spin about n, I (omega.n)^2 /
+  // 2,
+  //   which makes no slip at that contact (omega x n = 0 for omega || n) and so enters no force; the
+  //   contact's torque -a n x f_s has no component along n to slow it (only the per-axis local damping does,
+  //   weakly).
+  // Counted, such spins hold the kinetic criterion at force balance for ever: measured at the 10 kPa step of
+  // the 1000-sphere speed/accuracy study, smooth rule, after 30,000 steps, unbalanced force 1e-12, 57 % of
+  // the rotational energy in 2 contact-free spheres and 43 % in the axial spin of 3 one-contact spheres
+  // (docs/fusion.md, "Settling of relaxed steps"). On a new contact a spin is coupled again and counted.
   double decoupled_spin_energy() const;
   // The kinetic energy measure m of the last step: kinetic_energy, less decoupled_spin_energy() if coupled.
   double kinetic_energy(KineticMeasure m) const;
@@ -181,7 +187,9 @@ private:
   void integrate();
   void refresh_timestep();
   void refresh_inertia();
-  std::vector<char> free_spinners() const; // per particle: see decoupled_spin_energy()
+  // Per particle, the spin axis that no force acts through (decoupled_spin_energy): NaN = none (coupled),
+  // zero vector = every axis (no contact), else the unit normal of the one contact.
+  std::vector<Vec3> decoupled_axes() const;
 
   Packing packing_;
   ContactLaw law_;

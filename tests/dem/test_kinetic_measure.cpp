@@ -1,7 +1,8 @@
 // The kinetic energy measure of the equilibrium criterion (EquilibriumCriterion::kinetic_measure): a sphere
 // that no contact touches spins on undamped (no torque, and local damping is proportional to |torque|), so
 // with every energy counted it holds the kinetic criterion forever at force balance; `coupled` leaves that
-// spin out, and only that: translation and the spin of a sphere in contact are still counted.
+// spin out, and the spin of a one-contact sphere about its contact normal, and only those: translation and
+// every other spin of a sphere in contact are still counted.
 #include "core/errors.hpp"
 #include "dem/simulation.hpp"
 
@@ -79,6 +80,24 @@ TEST_CASE("the coupled measure still counts translation and the spin of a sphere
   CHECK(touching.decoupled_spin_energy() == 0.0);
   CHECK(touching.kinetic_energy(KineticMeasure::coupled) == touching.stats().kinetic_energy);
   CHECK(touching.particles().torque[2] != Vec3::Zero());
+}
+
+TEST_CASE("the spin of a one-contact sphere about its contact normal is decoupled, the rest is not",
+          "[dem][relax]") {
+  // The spinner touches the fixed second sphere along the x axis (normal n = x): its spin about x makes no
+  // slip at the contact, no shear force, no torque, and is left out; its spin about z is counted.
+  const double wx = 3000.0, wz = 2000.0;
+  Simulation sim(pair_and_spinner(0.25 * L + 4 * r - 3e-5, Vec3(wx, 0.0, wz)), ContactLaw{});
+  sim.step();
+  REQUIRE(sim.stats().contacts == 2);
+  const Particles& p = sim.particles();
+  const Vec3 w = p.angular_velocity[2];
+  CHECK(w.x() == wx); // the contact's torque -a n x f_s has no x component (and damping acts on torque)
+  const double axial = 0.5 * p.inertia[2] * wx * wx;
+  CHECK(sim.decoupled_spin_energy() == Approx(axial).epsilon(1e-12));
+  CHECK(sim.kinetic_energy(KineticMeasure::coupled) ==
+        Approx(sim.stats().kinetic_energy - axial).epsilon(1e-12));
+  CHECK(sim.kinetic_energy(KineticMeasure::coupled) > 0.5 * p.inertia[2] * w.z() * w.z() * (1 - 1e-12));
 }
 
 TEST_CASE("kinetic energy measure names", "[dem][relax]") {
