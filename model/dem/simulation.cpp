@@ -17,6 +17,16 @@ void IntegrationParams::validate() const {
   require_non_negative("skin", skin);
 }
 
+KineticMeasure parse_kinetic_measure(const std::string& name) {
+  if (name == "all") return KineticMeasure::all;
+  if (name == "coupled") return KineticMeasure::coupled;
+  throw InputError("kinetic energy measure '" + name + "': allowed are all, coupled");
+}
+
+std::string to_string(KineticMeasure m) {
+  return m == KineticMeasure::all ? "all" : "coupled";
+}
+
 void EquilibriumCriterion::validate() const {
   require_positive("unbalanced force ratio", unbalanced_force);
   require_positive("kinetic energy ratio", kinetic_ratio);
@@ -353,10 +363,71 @@ void Simulation::run(std::int64_t steps) {
     step();
 }
 
+std::vector<Vec3> Simulation::decoupled_axes() const {
+  const Particles& p = packing_.particles;
+  // Contacts of this step (pair_force_ / wall_force_ not zero: overlap > 0): their count per particle and
+  // the normal of the last, from the normal force f - f_s (f_s the stored shear force of the step).
+  std::vector<int> contacts(p.size(), 0);
+  std::vector<Vec3> normal(p.size(), Vec3::Zero());
+  for (std::size_t c = 0; c < state_.pairs.size(); ++c) {
+    if (pair_force_[c] == Vec3::Zero()) continue;
+    const Vec3 n = (pair_force_[c] - state_.shear_force[c]).normalized();
+    const Pair& pr = state_.pairs[c];
+    ++contacts[pr.i];
+    ++contacts[pr.j];
+    normal[pr.i] = normal[pr.j] = n;
+  }
+  for (std::size_t c = 0; c < state_.wall_contacts.size(); ++c) {
+    if (wall_force_[c] == Vec3::Zero()) continue;
+    const std::uint32_t i = state_.wall_contacts[c].particle;
+    ++contacts[i];
+    normal[i] = (wall_force_[c] - state_.wall_shear_force[c]).normalized();
+  }
+  const Vec3 coupled = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
+  std::vector<Vec3> axis(p.size(), coupled);
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (p.fixed[i]) continue;
+    const Vec3& t = p.torque[i];
+    if (contacts[i] == 0 && t == Vec3::Zero()) axis[i] = Vec3::Zero();
+    // One contact: its torque is normal to n up to round-off (1e-12 of |t| allows it; a torque of the extra
+    // forces along n would not be, and the spin is then counted).
+    if (contacts[i] == 1 && std::abs(t.dot(normal[i])) <= 1e-12 * t.norm()) axis[i] = normal[i];
+  }
+  return axis;
+}
+
+namespace {
+// The decoupled part of a spin omega about `axis` (decoupled_axes): all, none (NaN) or the component.
+Vec3 decoupled_spin(const Vec3& omega, const Vec3& axis) {
+  if (std::isnan(axis.x())) return Vec3::Zero();
+  if (axis == Vec3::Zero()) return omega;
+  return omega.dot(axis) * axis;
+}
+} // namespace
+
+double Simulation::decoupled_spin_energy() const {
+  const Particles& p = packing_.particles;
+  const std::vector<Vec3> axis = decoupled_axes();
+  return deterministic_sum(p.size(), 0.0, [&](std::size_t i, double& e) {
+    e += 0.5 * p.inertia[i] * decoupled_spin(p.angular_velocity[i], axis[i]).squaredNorm();
+  });
+}
+
+double Simulation::kinetic_energy(KineticMeasure m) const {
+  if (m == KineticMeasure::all) return stats_.kinetic_energy;
+  const Particles& p = packing_.particles;
+  const std::vector<Vec3> axis = decoupled_axes();
+  return deterministic_sum(p.size(), 0.0, [&](std::size_t i, double& e) { // as integrate(), less that spin
+    const Vec3 coupled = p.angular_velocity[i] - decoupled_spin(p.angular_velocity[i], axis[i]);
+    e += 0.5 * (p.mass[i] * p.velocity[i].squaredNorm() + p.inertia[i] * coupled.squaredNorm());
+  });
+}
+
 bool Simulation::at_equilibrium(const EquilibriumCriterion& c) const {
   if (stats_.unbalanced_force > c.unbalanced_force) return false;
   // The true-mass kinetic energy (StepStats::kinetic_energy), also with density scaling: see there.
-  if (stats_.elastic_energy > 0.0 && stats_.kinetic_energy > c.kinetic_ratio * stats_.elastic_energy)
+  if (stats_.elastic_energy > 0.0 &&
+      kinetic_energy(c.kinetic_measure) > c.kinetic_ratio * stats_.elastic_energy)
     return false;
   const Vec3 stress = controlled_stress();
   if (servo_.mode == ServoMode::cell) {
@@ -386,7 +457,8 @@ RelaxResult Simulation::relax(const EquilibriumCriterion& c, std::int64_t max_st
     }
   }
   r.unbalanced_force = stats_.unbalanced_force;
-  r.kinetic_ratio = stats_.elastic_energy > 0.0 ? stats_.kinetic_energy / stats_.elastic_energy : 0.0;
+  r.kinetic_ratio =
+      stats_.elastic_energy > 0.0 ? kinetic_energy(c.kinetic_measure) / stats_.elastic_energy : 0.0;
   if (!checked) r.min_unbalanced_force = r.unbalanced_force;
   return r;
 }

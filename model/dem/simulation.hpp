@@ -24,6 +24,7 @@
 #include <cstdint>
 #include <functional>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace wetdem::dem {
@@ -53,9 +54,18 @@ double scaled_critical_timestep(const Particles& p, const ContactLaw& law);
 void scaled_inertia(const Particles& p, const ContactLaw& law, std::vector<double>& mass,
                     std::vector<double>& inertia);
 
+// The kinetic energy the equilibrium criterion compares with the elastic energy.
+enum class KineticMeasure {
+  all,     // translational + rotational of every particle (StepStats::kinetic_energy; the default)
+  coupled, // without the spin of the particles nothing can turn (Simulation::decoupled_spin_energy)
+};
+KineticMeasure parse_kinetic_measure(const std::string& name); // throws InputError naming the allowed
+std::string to_string(KineticMeasure m);
+
 struct EquilibriumCriterion {
   double unbalanced_force = 1.0e-2; // mean |net force| on free particles / mean |contact force|
   double kinetic_ratio = 1.0e-4;    // kinetic energy / elastic energy stored in the contacts
+  KineticMeasure kinetic_measure = KineticMeasure::all;
   double stress_tolerance = 1.0e-2; // |stress - target| / target, servo runs only
   std::int64_t check_every = 50;    // steps between checks
   void validate() const;
@@ -143,6 +153,20 @@ public:
   RelaxResult relax(const EquilibriumCriterion& c, std::int64_t max_steps);
   bool at_equilibrium(const EquilibriumCriterion& c) const;
   void set_relax_observer(RelaxObserver observer) { relax_observer_ = std::move(observer); }
+  // The spin energy (true inertia) that no force of the last step depends on, of the free particles:
+  // - no sphere-sphere or wall contact and no torque: nothing turns the sphere (capillary bridges pull along
+  //   the branch), so its angular velocity stays until a contact forms: all of its spin;
+  // - exactly one contact, whose normal n the torque is perpendicular to: the spin about n, I (omega.n)^2 / 2,
+  //   which makes no slip at that contact (omega x n = 0 for omega || n) and so enters no force; the
+  //   contact's torque -a n x f_s has no component along n to slow it (only the per-axis local damping does,
+  //   weakly).
+  // Counted, such spins hold the kinetic criterion at force balance for ever: measured at the 10 kPa step of
+  // the 1000-sphere speed/accuracy study, smooth rule, after 30,000 steps, unbalanced force 1e-12, 57 % of
+  // the rotational energy in 2 contact-free spheres and 43 % in the axial spin of 3 one-contact spheres
+  // (docs/fusion.md, "Settling of relaxed steps"). On a new contact a spin is coupled again and counted.
+  double decoupled_spin_energy() const;
+  // The kinetic energy measure m of the last step: kinetic_energy, less decoupled_spin_energy() if coupled.
+  double kinetic_energy(KineticMeasure m) const;
 
   const StepStats& stats() const { return stats_; } // of the last step
   // The stress the servo controls and the equilibrium criterion checks, per axis: the Love-Weber diagonal
@@ -181,6 +205,9 @@ private:
   void integrate();
   void refresh_timestep();
   void refresh_inertia();
+  // Per particle, the spin axis that no force acts through (decoupled_spin_energy): NaN = none (coupled),
+  // zero vector = every axis (no contact), else the unit normal of the one contact.
+  std::vector<Vec3> decoupled_axes() const;
 
   Packing packing_;
   ContactLaw law_;
