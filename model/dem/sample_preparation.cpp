@@ -37,8 +37,6 @@ PreparedSample prepare_sample(const SizeDistribution& psd, const SamplePreparati
   generation.friction_angle = plan.generation_friction_angle;
   generation.validate();
   PreparedSample out;
-  if (progress)
-    progress("generation: " + std::to_string(plan.packing.count) + " spheres, random sequential addition");
   out.sim =
       std::make_unique<Simulation>(random_loose_packing(psd, plan.packing), generation, plan.integration);
   Simulation& sim = *out.sim;

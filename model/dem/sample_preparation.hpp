@@ -41,7 +41,7 @@ struct PreparedSample {
 };
 
 // Throws InputError on invalid input and CheckFailure when a stage does not reach equilibrium in max_steps.
-// `progress` (optional) receives one line per stage (and one for the loose packing's generation).
+// `progress` (optional) receives one line per stage.
 PreparedSample prepare_sample(const SizeDistribution& psd, const SamplePreparation& plan,
                               const std::function<void(const std::string&)>& progress = {});
 

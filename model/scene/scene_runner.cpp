@@ -60,6 +60,9 @@ std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions
       return relax_reporter(stage, options.status_interval, options.status);
     };
   const dem::SizeDistribution psd = size_distribution(p);
+  if (options.progress)
+    options.progress("generation: " + std::to_string(p.count) +
+                     " spheres by random sequential addition, then the radius expansion");
   dem::PreparedSample prep = dem::prepare_sample(psd, plan, options.progress);
   if (options.progress) {
     char buf[200];
