@@ -1,5 +1,6 @@
 #include "io/vtkhdf.hpp"
 
+#include "core/number_text.hpp"
 #include "io/atomic_file.hpp"
 #include "io/hdf5_writer.hpp"
 
@@ -116,9 +117,8 @@ void write_vtkhdf_series(const std::filesystem::path& file,
                          const std::vector<std::pair<std::string, double>>& files) {
   std::string json = "{\n  \"file-series-version\": \"1.0\",\n  \"files\": [\n";
   for (std::size_t k = 0; k < files.size(); ++k) {
-    char time[32];
-    std::snprintf(time, sizeof time, "%.17g", files[k].second);
-    json += "    {\"name\": \"" + files[k].first + "\", \"time\": " + time + "}" +
+    json += "    {\"name\": \"" + files[k].first +
+            "\", \"time\": " + number_text(files[k].second, round_trip_digits) + "}" +
             (k + 1 < files.size() ? ",\n" : "\n");
   }
   json += "  ]\n}\n";

@@ -1,8 +1,8 @@
 #include "scene/packing_file.hpp"
 
 #include "core/errors.hpp"
+#include "core/number_text.hpp"
 #include "dem/neighbours.hpp"
-#include "hydraulics/number_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,8 +10,6 @@
 namespace wetdem::scene {
 
 namespace {
-const auto g6 = hydraulics::number_text; // "%.6g"
-
 std::string where(const PackingFileSpec& f, std::size_t line) {
   return f.path + ":" + std::to_string(line);
 }
@@ -44,9 +42,10 @@ dem::Vec3 inside(const dem::PeriodicCell& cell, const dem::Vec3& x, const Packin
   if (!out) return x;
   if (f.wrap) return cell.wrap(x);
   throw InputError(
-      where(f, line) + ": centre (" + g6(x.x()) + ", " + g6(x.y()) + ", " + g6(x.z()) +
-      ") m, relative to the cell's corner, lies outside the periodic cell [0, " + g6(L.x()) + ") x [0, " +
-      g6(L.y()) + ") x [0, " + g6(L.z()) + ") m of " + scene +
+      where(f, line) + ": centre (" + number_text(x.x()) + ", " + number_text(x.y()) + ", " +
+      number_text(x.z()) + ") m, relative to the cell's corner, lies outside the periodic cell [0, " +
+      number_text(L.x()) + ") x [0, " + number_text(L.y()) + ") x [0, " + number_text(L.z()) + ") m of " +
+      scene +
       " ([packing] cell_mm, cell_origin_mm); allowed: centres inside the cell, or wrap = true to "
       "fold them in");
 }
@@ -73,9 +72,9 @@ void check_overlaps(const dem::Packing& pk, const io::ImportedPacking& in, const
   if (bad == 0) return;
   throw InputError(
       where(f, in.line[worst->i]) + " and line " + std::to_string(in.line[worst->j]) +
-      ": the spheres overlap by " + g6(worst_ratio) + " of the smaller radius (" + std::to_string(bad) +
-      " pair(s) over the tolerance); allowed: [packing] overlap_tolerance = " + g6(f.overlap_tolerance) +
-      " of " + scene + " (raise it, or check file_unit_mm and the cell)");
+      ": the spheres overlap by " + number_text(worst_ratio) + " of the smaller radius (" +
+      std::to_string(bad) + " pair(s) over the tolerance); allowed: [packing] overlap_tolerance = " +
+      number_text(f.overlap_tolerance) + " of " + scene + " (raise it, or check file_unit_mm and the cell)");
 }
 } // namespace
 

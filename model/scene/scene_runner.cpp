@@ -2,6 +2,7 @@
 
 #include "bridge/law.hpp"
 #include "core/errors.hpp"
+#include "core/number_text.hpp"
 #include "dem/packing_lattice.hpp"
 #include "dem/sample_preparation.hpp"
 #include "dem/stress.hpp"
@@ -13,7 +14,6 @@
 #include "io/vtkhdf.hpp"
 #include "scene/packing_file.hpp"
 #include "scene/size_distribution.hpp"
-#include "core/number_text.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -151,7 +151,8 @@ void check_suction_range(const Scene& s, const dem::Packing& packing) {
       throw InputError(s.file + ": [suction_test] suction " + number_text(su) + " Pa gives r Su / gamma = " +
                        number_text(r_max * su / gamma) + " on the largest sphere (r = " + number_text(r_max) +
                        " m); the bridge laws hold up to " + number_text(max_dimensionless_suction) +
-                       " (suction <= " + number_text(max_dimensionless_suction * gamma / r_max) + " Pa here)");
+                       " (suction <= " + number_text(max_dimensionless_suction * gamma / r_max) +
+                       " Pa here)");
 }
 
 // Spheres the scene will hold, known before anything is built (a snapshot's count is its file's).
@@ -307,7 +308,7 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
   if (relaxed && options.status)
     settings.observe_relaxation = [&](std::size_t step) {
       return relax_reporter("relaxation " + std::to_string(step + 1) + "/" + std::to_string(steps) + " (" +
-                                g6(settings.suctions[step] * 1e-3) + " kPa)",
+                                number_text(settings.suctions[step] * 1e-3) + " kPa)",
                             options.status_interval, options.status);
     };
   const dem::Simulation* checkpoint_sim = nullptr;
