@@ -2,6 +2,7 @@
 
 #include "bridge/law.hpp"
 #include "core/errors.hpp"
+#include "core/number_text.hpp"
 #include "dem/packing_lattice.hpp"
 #include "dem/sample_preparation.hpp"
 #include "dem/stress.hpp"
@@ -13,7 +14,6 @@
 #include "io/vtkhdf.hpp"
 #include "scene/packing_file.hpp"
 #include "scene/size_distribution.hpp"
-#include "core/number_text.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -56,6 +56,9 @@ std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions
       return relax_reporter(stage, options.status_interval, options.status);
     };
   const dem::SizeDistribution psd = size_distribution(p);
+  if (options.progress)
+    options.progress("generation: " + std::to_string(p.count) +
+                     " spheres by random sequential addition, then the radius expansion");
   dem::PreparedSample prep = dem::prepare_sample(psd, plan, options.progress);
   if (options.progress) {
     char buf[200];
@@ -150,7 +153,8 @@ void check_suction_range(const Scene& s, const dem::Packing& packing) {
       throw InputError(s.file + ": [suction_test] suction " + number_text(su) + " Pa gives r Su / gamma = " +
                        number_text(r_max * su / gamma) + " on the largest sphere (r = " + number_text(r_max) +
                        " m); the bridge laws hold up to " + number_text(max_dimensionless_suction) +
-                       " (suction <= " + number_text(max_dimensionless_suction * gamma / r_max) + " Pa here)");
+                       " (suction <= " + number_text(max_dimensionless_suction * gamma / r_max) +
+                       " Pa here)");
 }
 
 // Spheres the scene will hold, known before anything is built (a snapshot's count is its file's).
