@@ -203,9 +203,8 @@ int run_verify(const VerifyOptions& o) {
 }
 
 void add_verify_command(CLI::App& app, Action& action) {
-  auto o = std::make_shared<VerifyOptions>();
-  CLI::App* sub =
-      app.add_subcommand("verify", "Run the verification and validation cases and write the report");
+  auto [sub, o] = add_command<VerifyOptions>(
+      app, action, run_verify, "verify", "Run the verification and validation cases and write the report");
   sub->add_option(
          "--tier", o->tier,
          "fast (CI, minutes), full (the paper's cases at its sizes; includes fast) or study (wetdem's "
@@ -235,7 +234,6 @@ void add_verify_command(CLI::App& app, Action& action) {
          "(exit 77 when every one is of another toolchain; no report, no outcome written)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "skip", "only"}));
-  sub->callback([&action, o] { action = [o] { return run_verify(*o); }; });
 }
 
 const Registrar registrar{"verify", add_verify_command};
