@@ -33,13 +33,14 @@ struct ComparisonRow {
   double value = 0.0;   // ours (NaN when the result row is missing)
   double reference = 0.0;
   std::string source;     // reference file and its provenance summary
-  ReferenceKind reference_kind = ReferenceKind::paper; // of that file: paper and data rows validate
   double deviation = 0.0; // value - reference
   double tolerance = 0.0; // max(rel |ref|, abs)
   bool within = false;    // |deviation| <= tolerance (NaN never is)
   bool gate = true;
   Status status = Status::pass; // gated: pass | fail; not gated: reported (missing rows: fail)
   std::string note;             // e.g. "no result row for this key"; where a value lies in a seed band
+  // The kind of the reference file: paper and data rows make the validation verdict (report_model.hpp).
+  ReferenceKind reference_kind = ReferenceKind::paper;
   // With ComparisonSpec::band: whether the reference (a paper value) lies inside the model's seed band at
   // this size (the verdict's second reading, report_model.hpp); empty without a band or a band row.
   std::optional<bool> reference_in_band;

@@ -178,7 +178,8 @@ void from_json(const json& j, ComparisonRow& r) {
   for (const auto& [key, field] : row_flags)
     j.at(key).get_to(r.*field);
   j.at("status").get_to(r.status);
-  r.reference_kind = parse_reference_kind(j.at("reference_kind").get<std::string>(), "outcome.json: reference_kind");
+  r.reference_kind =
+      parse_reference_kind(j.at("reference_kind").get<std::string>(), "outcome.json: reference_kind");
   if (const json& b = j.at("reference_in_band"); !b.is_null()) r.reference_in_band = b.get<bool>();
 }
 json to_json(const ComparisonRow& r) {
