@@ -32,6 +32,16 @@ std::string to_string(WettingPath p) {
   return p == WettingPath::drying ? "drying" : "wetting";
 }
 
+BridgeNetworkRule parse_bridge_network_rule(const std::string& name) {
+  if (name == "within-rupture") return BridgeNetworkRule::within_rupture;
+  if (name == "contacts") return BridgeNetworkRule::contacts;
+  throw InputError("bridge network '" + name + "': allowed are within-rupture, contacts");
+}
+
+std::string to_string(BridgeNetworkRule r) {
+  return r == BridgeNetworkRule::within_rupture ? "within-rupture" : "contacts";
+}
+
 double bridge_search_range(const bridge::BridgeLaw& law, double largest_radius, double suction,
                            const CapillarySettings& s) {
   if (s.path == WettingPath::wetting) return 0.0;

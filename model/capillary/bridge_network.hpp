@@ -28,8 +28,23 @@ enum class WettingPath { drying, wetting };
 WettingPath parse_wetting_path(const std::string& name);
 std::string to_string(WettingPath p);
 
+// Which pairs may hold a bridge on the drying path (scene key [bridges] network).
+enum class BridgeNetworkRule {
+  within_rupture, // every pair within its rupture gap (the bridges formed when wet persist until rupture)
+  // Emulates Yade 2023.02a with createDistantMeniscii = false: Law2_ScGeom_CapillaryPhys_Capillarity creates
+  // a meniscus only on an interaction whose spheres touch (penetration depth >= 0), then keeps computing it
+  // while the spheres separate until the law finds no bridge (past rupture), where the interaction is erased.
+  // Here: a bridge forms only at a contact (gap within the contact tolerance) and is kept by the builder
+  // (NetworkBuilder's held pairs) while it exists; once ruptured it forms again only at a new contact.
+  contacts,
+};
+BridgeNetworkRule parse_bridge_network_rule(const std::string& name);
+std::string to_string(BridgeNetworkRule r);
+
 struct CapillarySettings {
   FusionVariant variant = FusionVariant::paper;
+  BridgeNetworkRule network = BridgeNetworkRule::within_rupture;
+  FusionAngleRule angle_rule = FusionAngleRule::own; // the fusion test's filling angles (fusion.hpp)
   // The band of the regularised rules, rad (fusion_regularised.hpp); the other rules do not read it.
   double fusion_band = default_fusion_band_deg * std::numbers::pi / 180.0;
   WettingPath path = WettingPath::drying;

@@ -76,7 +76,25 @@ void BridgeIncidence::update(std::size_t particle_count, const BridgeEnds& b) {
   j_ = b.j;
 }
 
-void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::vector<int>& m) {
+FusionAngleRule parse_fusion_angle_rule(const std::string& name) {
+  if (name == "own") return FusionAngleRule::own;
+  if (name == "yade-id-order") return FusionAngleRule::yade_id_order;
+  throw InputError("fusion angle rule '" + name + "': allowed are own, yade-id-order");
+}
+
+std::string to_string(FusionAngleRule r) {
+  return r == FusionAngleRule::own ? "own" : "yade-id-order";
+}
+
+double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionAngleRule rule) {
+  if (rule == FusionAngleRule::own) return j_end ? b.angle_j[k] : b.angle_i[k];
+  const bool lower_end = j_end ? b.j[k] < b.i[k] : b.i[k] <= b.j[k]; // this end is on the lower index
+  return lower_end ? std::min(std::max(b.angle_i[k], b.angle_j[k]), 0.5 * std::numbers::pi)
+                   : std::min(b.angle_i[k], b.angle_j[k]);
+}
+
+void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::vector<int>& m,
+                          FusionAngleRule rule) {
   incidence_.update(particle_count, b);
   const BridgeIncidence& inc = incidence_;
   // Structure of arrays in incidence order: slot x holds one bridge end on its particle with the branch
@@ -118,7 +136,7 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
       ux_[x] = sign * b.normal[k].x();
       uy_[x] = sign * b.normal[k].y();
       uz_[x] = sign * b.normal[k].z();
-      const double a = e % 2 == 1 ? b.angle_j[k] : b.angle_i[k];
+      const double a = fusion_test_angle(b, k, e % 2 == 1, rule);
       if (a != last) {
         last = a;
         const bridge::CosSin cs = bridge::fast_cos_sin(a); // error <= 1e-15: caps_meet's 1e-12 band holds
@@ -141,10 +159,10 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
   }
 }
 
-std::vector<int> fusion_numbers(std::size_t particle_count, const BridgeEnds& b) {
+std::vector<int> fusion_numbers(std::size_t particle_count, const BridgeEnds& b, FusionAngleRule rule) {
   FusionCounter counter;
   std::vector<int> m;
-  counter.count(particle_count, b, m);
+  counter.count(particle_count, b, m, rule);
   return m;
 }
 

@@ -43,17 +43,36 @@ private:
   std::vector<int> i_, j_; // the particle pairs the rows were built for
 };
 
+// Which filling angle the fusion test takes at each end of a bridge (scene key [fusion] angle_rule).
+enum class FusionAngleRule {
+  own, // each end its own filling angle (angle_i on particle i, angle_j on particle j): the geometry
+  // Emulates Yade 2023.02a (Law2_ScGeom_CapillaryPhys_Capillarity): the law stores the larger of the two
+  // filling angles, capped at 90 deg, as the interaction's Delta1 and the smaller as Delta2, and checkFusion
+  // takes Delta1 at the body that is the interaction's id1 (the lower id) and Delta2 at the other, whichever
+  // sphere is the smaller. Here: max(angle_i, angle_j), at most pi / 2, at the end on the lower particle
+  // index, min(angle_i, angle_j) at the other. Equal spheres: the same as `own`. (Behaviour described from
+  // Yade's source, none of it copied; shared/paper/NOTES.md.)
+  yade_id_order,
+};
+FusionAngleRule parse_fusion_angle_rule(const std::string& name); // InputError naming the allowed values
+std::string to_string(FusionAngleRule r);
+// The angle the fusion test uses at one end of bridge k (j_end: the end on particle j) under `rule`.
+double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionAngleRule rule);
+
 // Fusion numbers: m[b] = number of other bridges whose caps overlap bridge b's cap on particle i[b], plus the
 // number overlapping it on particle j[b] (the paper's m_i, counted on both particles).
 // Deterministic and race-free with OpenMP: each bridge end is only written while its particle is processed.
-std::vector<int> fusion_numbers(std::size_t particle_count, const BridgeEnds& bridges);
+// `rule`: which filling angle each end takes (FusionAngleRule; own = the ends' own angles).
+std::vector<int> fusion_numbers(std::size_t particle_count, const BridgeEnds& bridges,
+                                FusionAngleRule rule = FusionAngleRule::own);
 
 // The same with storage kept between calls (no allocation once sized; the incidence is rebuilt only when the
 // bridges' particle pairs change): for the DEM, which asks every step.
 class FusionCounter {
 public:
   // m is resized to bridges.size(); the same numbers as fusion_numbers().
-  void count(std::size_t particle_count, const BridgeEnds& bridges, std::vector<int>& m);
+  void count(std::size_t particle_count, const BridgeEnds& bridges, std::vector<int>& m,
+             FusionAngleRule rule = FusionAngleRule::own);
   // The incidence of the last count() (its rows order the per-particle force sums).
   const BridgeIncidence& incidence() const { return incidence_; }
 

@@ -37,6 +37,10 @@ void resize_bridges(BridgeNetwork& net, std::size_t n) {
   net.pendular_force.resize(n);
 }
 
+std::uint64_t pair_key(int i, int j) {
+  return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) | static_cast<std::uint32_t>(j);
+}
+
 // The last rupture gap a thread computed, by radii (equal spheres share it).
 struct LastRupture {
   double ri = std::numeric_limits<double>::quiet_NaN(), rj = ri, gap = ri;
@@ -102,6 +106,9 @@ void NetworkBuilder::evaluate_and_compact(const bridge::BridgeLaw& law, std::spa
       double gap = pairs.branch[k].norm() - ri - rj;
       if (gap <= s.contact_tolerance * std::min(ri, rj)) gap = 0.0; // touching or overlapping: a contact
       if (s.path == WettingPath::wetting && gap > 0.0) continue;
+      if (s.network == BridgeNetworkRule::contacts && gap > 0.0 &&
+          !std::binary_search(held_.begin(), held_.end(), pair_key(pairs.i[k], pairs.j[k])))
+        continue; // apart and not holding a bridge: none forms without contact
       if (rupture_filter_ && gap > 0.0) {
         if (!(last.ri == ri && last.rj == rj)) last = {ri, rj, rupture_gap(law, k, ri, rj, suction, s)};
         if (gap > last.gap * (1.0 + 1e-9)) continue; // past rupture: no bridge
@@ -170,22 +177,32 @@ void NetworkBuilder::evaluate_and_compact(const bridge::BridgeLaw& law, std::spa
   if (failure) rethrow_with_pair(failure, pairs, radius, first_failure, suction);
 }
 
+void NetworkBuilder::update_held_pairs(const BridgeNetwork& net) {
+  held_.resize(net.size());
+  for (std::size_t k = 0; k < net.size(); ++k)
+    held_[k] = pair_key(net.ends.i[k], net.ends.j[k]);
+  std::sort(held_.begin(), held_.end());
+}
+
 void NetworkBuilder::build_forces(const bridge::BridgeLaw& law, std::span<const double> radius,
                                   const CandidatePairs& pairs, double suction, const CapillarySettings& s,
                                   BridgeNetwork& net) {
   require_positive("suction", suction);
   evaluate_and_compact(law, radius, pairs, suction, s, net);
+  if (s.network == BridgeNetworkRule::contacts) update_held_pairs(net);
   const FusionRule& rule = fusion_rule(s.variant);
   const std::size_t nb = net.size();
   net.force.resize(nb);
   if (rule.uses_band()) {
+    require_input(s.angle_rule == FusionAngleRule::own, "fusion angle rule", 0.0,
+                  "yade-id-order only with a counting fusion rule (Yade's checkFusion counts)");
     regularised_.evaluate(radius.size(), net.ends, rule.measure, s.fusion_band, net.fusion,
                           net.fusion_weight);
     incidence_ = &regularised_.incidence();
     for (std::size_t k = 0; k < nb; ++k)
       net.force[k] = fused_force(rule.force, net.pendular_force[k], net.fusion_weight[k]);
   } else {
-    fusion_.count(radius.size(), net.ends, net.fusion);
+    fusion_.count(radius.size(), net.ends, net.fusion, s.angle_rule);
     incidence_ = &fusion_.incidence();
     net.fusion_weight.clear();
     for (std::size_t k = 0; k < nb; ++k) // serial: too cheap for a parallel region (a barrier under load)

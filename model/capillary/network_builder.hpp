@@ -9,6 +9,7 @@
 //      rule's forces (its row of fusion_rules()).
 #include "capillary/bridge_network.hpp"
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -36,8 +37,13 @@ public:
   // The hysteresis rule's state (fused pairs), carried from one build to the next; to hand on to another
   // builder (the relaxed test measures its record with a builder of its own).
   FusionHistory& fusion_history() { return regularised_.history(); }
+  // Network rule `contacts`: the pairs (i, j) holding a bridge after the last build, sorted (keys i * 2^32 + j;
+  // two periodic images of one pair share a key). A pair apart without contact holds a bridge only if listed.
+  // Carried from one build to the next; to hand on to another builder like fusion_history().
+  std::vector<std::uint64_t>& held_pairs() { return held_; }
 
 private:
+  void update_held_pairs(const BridgeNetwork& net);
   void evaluate_and_compact(const bridge::BridgeLaw& law, std::span<const double> radius,
                             const CandidatePairs& pairs, double suction, const CapillarySettings& s,
                             BridgeNetwork& net);
@@ -55,6 +61,7 @@ private:
   std::vector<double> rupture_ri_, rupture_rj_, rupture_;
   const bridge::BridgeLaw* rupture_law_ = nullptr;
   double rupture_suction_ = 0, rupture_angle_ = 0, rupture_gamma_ = 0;
+  std::vector<std::uint64_t> held_; // network rule contacts: the pairs holding a bridge, sorted
   FusionCounter fusion_;
   RegularisedFusion regularised_;
   const BridgeIncidence* incidence_ = &fusion_.incidence(); // of the last build

@@ -100,21 +100,25 @@ std::vector<SuctionRecord> run_relaxed_skeleton(dem::Packing& packing, const bri
   if (!s.resume_simulation) sim.set_servo(m.servo);
   std::vector<SuctionRecord> records;
   FusionHistory history; // the hysteresis rule's fused pairs, along the whole path (empty for other rules)
+  std::vector<std::uint64_t> held; // network rule contacts: the pairs holding a bridge, along the whole path
   for (std::size_t step = s.first_step; step < s.suctions.size(); ++step) {
     const double su = s.suctions[step];
     dem::RelaxResult relaxed;
     { // the DEM hook's storage (about 620 B per bridge, README "Memory") goes before the record's network
       CapillaryPairForces bridges(law, s.capillary, su, sim.particles().max_radius());
       bridges.builder().fusion_history() = std::move(history);
+      bridges.builder().held_pairs() = std::move(held);
       sim.set_extra_forces(&bridges);
       relaxed = sim.relax(m.criterion, m.max_steps);
       sim.set_extra_forces(nullptr);
       history = std::move(bridges.builder().fusion_history());
+      held = std::move(bridges.builder().held_pairs());
     }
     const double range = bridge_search_range(law, sim.particles().max_radius(), su, s.capillary);
     const CandidatePairs pairs = candidate_pairs(sim.packing(), range, s.capillary.contact_tolerance);
     NetworkBuilder builder;
     builder.fusion_history() = history; // the record sees the state the relaxation ended in
+    builder.held_pairs() = held;
     BridgeNetwork net;
     SuctionRecord r = measure(sim.packing(), law, s, su, max_me, pairs, builder, net);
     r.relaxation_steps = relaxed.steps;

@@ -75,6 +75,9 @@ void write_curve_h5(const std::filesystem::path& file, const RunMetadata& meta,
   h5.attribute("/", "path", meta.path);
   h5.attribute("/", "skeleton", meta.skeleton);
   h5.attribute("/", "max_me", meta.max_me);
+  h5.attribute("/", "numbering", meta.numbering);
+  h5.attribute("/", "bridge_network", meta.network);
+  h5.attribute("/", "fusion_angle_rule", meta.angle_rule);
   h5.close();
 }
 } // namespace

@@ -26,6 +26,8 @@ struct RunMetadata {
   std::string scene_text;
   std::string law, fusion_variant, path, skeleton;
   double max_me = 0.0;
+  // The platform options (issue 15): [packing] numbering, [bridges] network, [fusion] angle_rule.
+  std::string numbering = "generation", network = "within-rupture", angle_rule = "own";
 };
 
 // Writes both files atomically: <dir>/<scene>.csv and <dir>/<scene>.h5. `wetdem run` calls it after every

@@ -98,6 +98,7 @@ inline constexpr std::array scene_keys{
   SceneKey{"packing", "psd", KeyType::table, Unit::none, required, "required (random)", any(), "a [packing.psd] table", "the particle size distribution of a random packing"},
   SceneKey{"packing", "density", KeyType::number, Unit::kg_per_m3, 2650, "", above(0), "a solid density > 0 in kg/m^3", "solid density of the spheres"},
   SceneKey{"packing", "file", KeyType::string, Unit::none, required, "required (snapshot)", any(), "an existing snapshot file", "kind = \"snapshot\": a snapshot of a mechanics-only scene, relative to the scene file"},
+  SceneKey{"packing", "numbering", KeyType::choice, Unit::none, required, "\"generation\"", any(), "generation, largest-first, shuffled", "particle order (which sphere of a pair has the lower index): as generated, by decreasing radius, or a permutation drawn from [scene] seed; applied to the finished packing"},
 
   SceneKey{"packing.psd", "type", KeyType::choice, Unit::none, required, "required", any(), "beta, sieve", "beta distribution between d_min_mm and d_max_mm, or a sieve curve"},
   SceneKey{"packing.psd", "d_min_mm", KeyType::number, Unit::mm, required, "required (beta)", above(0), "a diameter > 0 in mm", "smallest diameter"},
@@ -112,10 +113,12 @@ inline constexpr std::array scene_keys{
   SceneKey{"bridges", "contact_angle_deg", KeyType::number, Unit::deg, 0, "", closed_open(0, 90), "0 <= angle < 90 degrees", "solid-liquid contact angle"},
   SceneKey{"bridges", "surface_tension", KeyType::number, Unit::N_per_m, 0.0728, "", above(0), "a surface tension > 0 in N/m", "liquid surface tension"},
   SceneKey{"bridges", "table_file", KeyType::string, Unit::none, required, "required (law = \"table\")", any(), "an HDF5 file of `wetdem bridge-table`", "law = \"table\": the table, relative to the scene file"},
+  SceneKey{"bridges", "network", KeyType::choice, Unit::none, required, "\"within-rupture\"", any(), "within-rupture, contacts", "drying path: a bridge at every pair within rupture, or (Yade's createDistantMeniscii = false) only where spheres touch, kept until rupture"},
 
   SceneKey{"fusion", "variant", KeyType::choice, Unit::none, required, "\"paper\"", any(), "capillary::parse_fusion_variant()", "fusion rule of Wang & Li (2015) section 2.3"},
   SceneKey{"fusion", "max_me", KeyType::number, Unit::none, required, "\"auto\"", at_least(1), "a number >= 1 or \"auto\"", "MaxMe, the fusion number that takes all the air; auto: from the packing"},
   SceneKey{"fusion", "band_deg", KeyType::number, Unit::deg, 1, "", open_closed(0, 30), "0 < band_deg <= 30 degrees (variants smooth, hysteresis)", "band of a regularised fusion rule: smooth ramps a cap pair's weight over it, hysteresis fuses at +band, unfuses at -band"},
+  SceneKey{"fusion", "angle_rule", KeyType::choice, Unit::none, required, "\"own\"", any(), "own, yade-id-order (counting variants)", "filling angles of the fusion test: each end its own, or (Yade's checkFusion) the larger, capped at 90 deg, at the lower particle index"},
 
   SceneKey{"suction_test", "path", KeyType::choice, Unit::none, required, "\"drying\"", any(), "drying, wetting", "drying (increasing suctions) or wetting (decreasing)"},
   SceneKey{"suction_test", "skeleton", KeyType::choice, Unit::none, required, "\"fixed\"", any(), "fixed, relaxed", "frozen spheres, or a mechanical relaxation at every suction ([contact])"},

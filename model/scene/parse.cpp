@@ -89,6 +89,7 @@ void read_packing(SectionReader r, PackingSpec& p) {
   if (kind == "snapshot") {
     p.kind = PackingSpec::Kind::snapshot;
     read_packing_snapshot(r, p);
+    p.numbering = choice(r, "numbering", "generation", dem::parse_numbering);
     r.finish(); // density, count, cells: the snapshot's own
     return;
   }
@@ -111,6 +112,7 @@ void read_packing(SectionReader r, PackingSpec& p) {
     p.diameter = r.si_number(key("packing", "diameter_mm"));
   }
   p.density = r.si_number(key("packing", "density"));
+  p.numbering = choice(r, "numbering", "generation", dem::parse_numbering);
   r.finish();
 }
 
@@ -141,6 +143,7 @@ void read_bridges(SectionReader r, BridgesSpec& b, const std::string& scene_file
         tp.is_absolute() ? tp.string() : (std::filesystem::path(scene_file).parent_path() / tp).string();
   }
   r.require(b.law != "table" || !b.table_file.empty(), "law", "law = \"table\" needs table_file");
+  b.network = choice(r, "network", "within-rupture", capillary::parse_bridge_network_rule);
   r.finish();
 }
 
@@ -172,6 +175,9 @@ void read_fusion(SectionReader r, FusionSpec& f) {
     r.optional_string("max_me");
   }
   read_fusion_band(r, f); // issue #16
+  f.angle_rule = choice(r, "angle_rule", "own", capillary::parse_fusion_angle_rule);
+  r.require(f.angle_rule == capillary::FusionAngleRule::own || !capillary::fusion_rule(f.variant).uses_band(),
+            "angle_rule", "yade-id-order only with a counting variant (Yade's checkFusion counts)");
   r.finish();
 }
 

@@ -5,6 +5,7 @@
 // default is declared once in scene/keys.hpp; the defaults below are taken from there (in SI).
 #include "capillary/suction_test.hpp"
 #include "dem/cell.hpp"
+#include "dem/packing_numbering.hpp"
 #include "scene/keys.hpp"
 
 #include <cstdint>
@@ -32,6 +33,8 @@ struct PackingSpec {
   // kind = "snapshot": the packing (positions, radii, velocities, cell, density) of a snapshot written by a
   // mechanics-only scene (io/snapshot.hpp), key file, relative to the scene file; prepared once, reused
   std::string snapshot_file;
+  // key numbering: the particle order of the finished packing (dem/packing_numbering.hpp)
+  dem::Numbering numbering = dem::Numbering::generation;
 };
 
 // [preparation]: radius expansion of a random packing (Wang & Li 2015 section 4), then consolidations
@@ -56,6 +59,8 @@ struct BridgesSpec {
   double contact_angle = key("bridges", "contact_angle_deg").si_default(); // rad
   double surface_tension = key("bridges", "surface_tension").si_default(); // N/m
   std::string table_file; // for law = "table", relative to the scene file
+  // key network: which pairs hold a bridge on the drying path (capillary/bridge_network.hpp)
+  capillary::BridgeNetworkRule network = capillary::BridgeNetworkRule::within_rupture;
 };
 
 // [fusion]
@@ -65,6 +70,8 @@ struct FusionSpec {
   // key band_deg, rad: the band of a regularised rule (variant smooth or hysteresis; capillary/
   // fusion_regularised.hpp), refused with any other variant
   double band = capillary::default_fusion_band_deg * std::numbers::pi / 180.0;
+  // key angle_rule: the fusion test's filling angles (capillary/fusion.hpp), counting variants only
+  capillary::FusionAngleRule angle_rule = capillary::FusionAngleRule::own;
 };
 
 // [suction_test]

@@ -81,6 +81,8 @@ dem::Packing build_packing(const Scene& s, const RunOptions& options,
                   ? dem::simple_cubic_lattice(p.cells, 0.5 * p.diameter, p.density)
                   : dem::fcc_lattice(p.cells, 0.5 * p.diameter, p.density);
   }
+  if (p.numbering != dem::Numbering::generation) // the finished packing, its particles in the scene's order
+    dem::renumber(packing.particles, dem::particle_order(packing.particles, p.numbering, s.seed));
   if (s.particles.fixed) packing.particles.freeze_all();
   return packing;
 }
@@ -89,6 +91,8 @@ capillary::SuctionTestSettings suction_settings(const Scene& s) {
   capillary::SuctionTestSettings t;
   t.capillary.variant = s.fusion.variant;
   t.capillary.fusion_band = s.fusion.band;
+  t.capillary.angle_rule = s.fusion.angle_rule;
+  t.capillary.network = s.bridges->network;
   t.capillary.path = s.suction_test->path;
   t.capillary.contact_angle = s.bridges->contact_angle;
   t.capillary.surface_tension = s.bridges->surface_tension;
@@ -248,7 +252,10 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
                        capillary::to_string(s.fusion.variant),
                        capillary::to_string(settings.capillary.path),
                        capillary::to_string(settings.skeleton),
-                       0.0};
+                       0.0,
+                       dem::to_string(s.packing.numbering),
+                       capillary::to_string(s.bridges->network),
+                       capillary::to_string(s.fusion.angle_rule)};
   std::vector<capillary::SuctionRecord> records;
   std::optional<dem::Simulation> resume_sim;
   // MaxMe on the initial skeleton (what a relaxed test resolves and keeps): stored in the restart file.
@@ -267,6 +274,11 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
     }
     settings.first_step = first;
     // The hysteresis rule's fused-pair state runs along the whole path and is not in the restart file.
+    // So do the bridges held by network = "contacts" on a relaxed skeleton (on a fixed one they are its
+    // contacts, found again).
+    require_input(first == 0 || !relaxed || s.bridges->network != capillary::BridgeNetworkRule::contacts,
+                  "--resume", static_cast<double>(first),
+                  "a relaxed run with [bridges] network = \"contacts\" cannot resume mid-path; run it again");
     require_input(first == 0 || s.fusion.variant != capillary::FusionVariant::hysteresis, "--resume",
                   static_cast<double>(first),
                   "a run with [fusion] variant = \"hysteresis\" cannot resume mid-path; run it again");
