@@ -32,5 +32,5 @@ suctions=$(python3 -c "print(','.join(repr(2.0 ** e * 0.0728 / 5e-5) for e in (-
 (cd "$work" && "$yade" -n -x "$here/crosscheck.py" "$work/packing.txt" "$work/tables" "$suctions" "$work/yade.csv") \
   > "$work/yade.log" 2>&1 || { echo "FAIL: Yade exited with an error:"; tail -20 "$work/yade.log"; exit 1; }
 grep "^yade:" "$work/yade.log" || true
-python3 "$here/compare.py" "$work/yade.csv" "$work/wetdem.csv" \
+python3 "$here/compare.py" "$work/yade.csv" "$work/wetdem.csv" --packing "$work/packing.txt" \
   --control "angle_rule own=$work/wetdem-own.csv" --control "network within-rupture=$work/wetdem-within-rupture.csv"

@@ -1,6 +1,6 @@
 // wetdem side of the ctest "yade: contacts-only menisci and fusion numbers per bridge" (crosscheck.sh).
 //
-//   crosscheck_wetdem packing --out P.txt [--n 2400] [--seed 1] [--r0 5e-5] [--squeeze 0.93]
+//   crosscheck_wetdem packing --out P.txt [--n 2400] [--seed 1] [--r0 5e-5] [--squeeze 0.85]
 //   crosscheck_wetdem bridges --packing P.txt --suctions-Pa a,b,... --out W.csv [--law young-laplace]
 //                             [--network contacts] [--angle-rule yade-id-order]
 //
@@ -111,7 +111,7 @@ int main(int argc, char** argv) {
   std::string out, packing, suctions, law = "young-laplace", network = "contacts", angle_rule = "yade-id-order";
   std::size_t n = 2400;
   std::uint64_t seed = 1;
-  double r0 = 5e-5, squeeze = 0.93;
+  double r0 = 5e-5, squeeze = 0.85;
   auto* pk = app.add_subcommand("packing", "ternary packing r0, 2 r0, 4 r0 with overlapping neighbours");
   pk->add_option("--out", out)->required();
   pk->add_option("--n", n)->capture_default_str();
