@@ -37,9 +37,9 @@ public:
   // The hysteresis rule's state (fused pairs), carried from one build to the next; to hand on to another
   // builder (the relaxed test measures its record with a builder of its own).
   FusionHistory& fusion_history() { return regularised_.history(); }
-  // Network rule `contacts`: the pairs (i, j) holding a bridge after the last build, sorted (keys i * 2^32 + j;
-  // two periodic images of one pair share a key). A pair apart without contact holds a bridge only if listed.
-  // Carried from one build to the next; to hand on to another builder like fusion_history().
+  // Network rule `contacts`: the pairs (i, j) holding a bridge after the last build, sorted (keys i * 2^32 +
+  // j; two periodic images of one pair share a key). A pair apart without contact holds a bridge only if
+  // listed. Carried from one build to the next; to hand on to another builder like fusion_history().
   std::vector<std::uint64_t>& held_pairs() { return held_; }
 
 private:

@@ -40,8 +40,8 @@ std::vector<std::size_t> particle_order(const Particles& p, Numbering n, std::ui
     for (std::size_t k = order.size(); k > 1; --k) {
       // an unbiased index in [0, k): rejection of the top of the range
       const std::uint64_t bound = static_cast<std::uint64_t>(k);
-      const std::uint64_t limit = std::numeric_limits<std::uint64_t>::max() -
-                                  std::numeric_limits<std::uint64_t>::max() % bound;
+      const std::uint64_t limit =
+          std::numeric_limits<std::uint64_t>::max() - std::numeric_limits<std::uint64_t>::max() % bound;
       std::uint64_t x = rng();
       while (x >= limit)
         x = rng();

@@ -23,13 +23,14 @@ constexpr double deg = pi / 180.0;
 BridgeEnds two_bridges_on_particle_1(double a01_on0, double a01_on1, double a12_on1, double a12_on2) {
   BridgeEnds b;
   const Eigen::Vector3d u(1, 0, 0), v(std::cos(100 * deg), std::sin(100 * deg), 0);
-  b.push_back(0, 1, u, a01_on0, a01_on1);  // bridge 0-1: from 0 towards 1 along u; seen from 1: -u
-  b.push_back(1, 2, v, a12_on1, a12_on2);  // bridge 1-2: from 1 along v
+  b.push_back(0, 1, u, a01_on0, a01_on1); // bridge 0-1: from 0 towards 1 along u; seen from 1: -u
+  b.push_back(1, 2, v, a12_on1, a12_on2); // bridge 1-2: from 1 along v
   return b;
 }
 } // namespace
 
-TEST_CASE("angle_rule yade-id-order gives the larger filling angle to the lower index", "[fusion][platform]") {
+TEST_CASE("angle_rule yade-id-order gives the larger filling angle to the lower index",
+          "[fusion][platform]") {
   // Seen from particle 1 the two branch directions are -u and v: angle between them 80 deg.
   // Own angles on particle 1: 30 + 30 = 60 < 80: no fusion. Under yade-id-order bridge 0-1's end on 1 (the
   // higher index) takes the smaller angle min(60, 30) = 30, bridge 1-2's end on 1 (the lower index) takes
@@ -69,14 +70,15 @@ TEST_CASE("angle_rule has no effect on equal spheres", "[fusion][platform]") {
     const BridgeNetwork a = build_bridge_forces(*law, radius, pairs, su, own);
     const BridgeNetwork b = build_bridge_forces(*law, radius, pairs, su, yade);
     REQUIRE(a.size() == 3);
-    REQUIRE(a.ends.angle_i[0] < pi / 2); // below Yade's 90 deg cap
+    REQUIRE(a.ends.angle_i[0] < pi / 2);                        // below Yade's 90 deg cap
     if (su == 300.0) CHECK(a.fusion == std::vector<int>(3, 2)); // caps meet: the rule had something to change
     CHECK(a.fusion == b.fusion);
     CHECK(a.force == b.force);
   }
 }
 
-TEST_CASE("network contacts: a gap within rupture holds no bridge unless it was a contact", "[network][platform]") {
+TEST_CASE("network contacts: a gap within rupture holds no bridge unless it was a contact",
+          "[network][platform]") {
   // Particles 0-1 touch; 1-2 are 2 um apart (within the toroidal rupture gap at 1 kPa for r = 0.1 mm, about
   // 0.2 r).
   const double r = 1e-4, gap = 2e-6, su = 1000.0;

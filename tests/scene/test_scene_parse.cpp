@@ -90,3 +90,26 @@ TEST_CASE("missing values, wrong types and impossible values", "[scene]") {
   CHECK_THROWS_WITH(parse("[packing\nkind = 1"), Contains("test.toml:1:"));
   CHECK_THROWS_AS(parse("[bridges]\nlaw = \"toroidal\"\n"), InputError); // no packing
 }
+
+TEST_CASE("the platform options (issue #15) are read, defaulted and checked", "[scene]") {
+  const scene::Scene d = parse(good);
+  CHECK(d.packing.numbering == dem::Numbering::generation);
+  CHECK(d.bridges->network == capillary::BridgeNetworkRule::within_rupture);
+  CHECK(d.fusion.angle_rule == capillary::FusionAngleRule::own);
+  std::string s = with("diameter_mm = 0.2", "diameter_mm = 0.2\nnumbering = \"largest-first\"");
+  s.replace(s.find("contact_angle_deg = 0"), 21, "contact_angle_deg = 0\nnetwork = \"contacts\"");
+  s.replace(s.find("max_me = \"auto\""), 15, "max_me = \"auto\"\nangle_rule = \"yade-id-order\"");
+  const scene::Scene p = parse(s);
+  CHECK(p.packing.numbering == dem::Numbering::largest_first);
+  CHECK(p.bridges->network == capillary::BridgeNetworkRule::contacts);
+  CHECK(p.fusion.angle_rule == capillary::FusionAngleRule::yade_id_order);
+  CHECK_THROWS_WITH(parse(with("diameter_mm = 0.2", "diameter_mm = 0.2\nnumbering = \"random\"")),
+                    Contains("allowed are generation, largest-first, shuffled"));
+  CHECK_THROWS_WITH(parse(with("contact_angle_deg = 0", "network = \"touching\"")),
+                    Contains("allowed are within-rupture, contacts"));
+  CHECK_THROWS_WITH(parse(with("max_me = \"auto\"", "angle_rule = \"yade\"")),
+                    Contains("allowed are own, yade-id-order"));
+  CHECK_THROWS_WITH(
+      parse(with("variant = \"paper\"", "variant = \"smooth\"\nangle_rule = \"yade-id-order\"")),
+      Contains("yade-id-order only with a counting variant"));
+}

@@ -11,13 +11,13 @@
 // bridges: per suction, in the order given (drying), every bridge of capillary::NetworkBuilder with fusion
 // variant `reduce` (F / (1 + m), Yade's binaryFusion = False), one CSV row per bridge: suction_Pa, i, j (the
 // packing file's order = Yade's body ids), volume_m3, fusion, force_N, angle_i, angle_j (rad).
+#include "bridge/law.hpp"
 #include "capillary/network_builder.hpp"
 #include "capillary/suction_test.hpp"
 #include "core/errors.hpp"
 #include "packing_text.hpp"
 
 #include <CLI/CLI.hpp>
-#include "bridge/law.hpp"
 #include <cstdio>
 #include <iostream>
 #include <random>
@@ -49,7 +49,8 @@ dem::Packing ternary_packing(std::size_t n, std::uint64_t seed, double r0, doubl
       const dem::Vec3 c{uniform(rng) * edge, uniform(rng) * edge, uniform(rng) * edge};
       bool free = true;
       for (std::size_t k = 0; k < x.size() && free; ++k) {
-        const dem::Vec3 d{min_image(c.x() - x[k].x()), min_image(c.y() - x[k].y()), min_image(c.z() - x[k].z())};
+        const dem::Vec3 d{min_image(c.x() - x[k].x()), min_image(c.y() - x[k].y()),
+                          min_image(c.z() - x[k].z())};
         const double s = r + radii[k];
         free = d.squaredNorm() >= s * s;
       }
@@ -98,7 +99,8 @@ void write_bridges(const std::string& packing_file, const std::string& suctions,
     builder.build_forces(*law, p.particles.radius, pairs, x, s, net);
     for (std::size_t k = 0; k < net.size(); ++k)
       std::fprintf(f, "%.17g,%d,%d,%.17g,%d,%.17g,%.17g,%.17g\n", x, net.ends.i[k], net.ends.j[k],
-                   net.pendular_volume[k], net.fusion[k], net.force[k], net.ends.angle_i[k], net.ends.angle_j[k]);
+                   net.pendular_volume[k], net.fusion[k], net.force[k], net.ends.angle_i[k],
+                   net.ends.angle_j[k]);
     std::printf("wetdem: Su = %g Pa: %zu bridges over %zu candidate pairs\n", x, net.size(), pairs.size());
   }
   std::fclose(f);
@@ -108,7 +110,8 @@ void write_bridges(const std::string& packing_file, const std::string& suctions,
 int main(int argc, char** argv) {
   CLI::App app{"wetdem side of the Yade per-bridge cross-check"};
   app.require_subcommand(1);
-  std::string out, packing, suctions, law = "young-laplace", network = "contacts", angle_rule = "yade-id-order";
+  std::string out, packing, suctions, law = "young-laplace", network = "contacts",
+                                      angle_rule = "yade-id-order";
   std::size_t n = 2400;
   std::uint64_t seed = 1;
   double r0 = 5e-5, squeeze = 0.85;
