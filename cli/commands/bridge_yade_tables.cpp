@@ -30,11 +30,10 @@ int run_yade_tables(const YadeTablesOptions& o) {
 }
 
 void add_yade_tables_command(CLI::App& app, Action& action) {
-  auto o = std::make_shared<YadeTablesOptions>();
-  CLI::App* sub =
-      app.add_subcommand("bridge-yade-tables",
-                         "Write a bridge law as Yade's capillary-law tables M(r=1) ... M(r=10) (8 columns, "
-                         "groups scaled by the larger radius: D/R2, Su R2/gamma, V/R2^3, F/(2 pi gamma R2))");
+  auto [sub, o] = add_command<YadeTablesOptions>(
+      app, action, run_yade_tables, "bridge-yade-tables",
+      "Write a bridge law as Yade's capillary-law tables M(r=1) ... M(r=10) (8 columns, "
+      "groups scaled by the larger radius: D/R2, Su R2/gamma, V/R2^3, F/(2 pi gamma R2))");
   sub->add_option("--dir", o->dir, "Existing output directory")->required()->check(CLI::ExistingDirectory);
   sub->add_option("--law", o->law, "Bridge law (young-laplace, table, toroidal, ...)")->capture_default_str();
   sub->add_option("--table", o->table, "HDF5 table for --law table (written by `wetdem bridge-table`)");
@@ -48,7 +47,6 @@ void add_yade_tables_command(CLI::App& app, Action& action) {
   sub->add_option("--p-max", o->grid.p_max, "Last P*")->capture_default_str();
   sub->add_option("--contact-angle", o->grid.contact_angle, "Contact angle, rad, in [0, pi/2)")
       ->capture_default_str();
-  sub->callback([&action, o] { action = [o] { return run_yade_tables(*o); }; });
 }
 
 const Registrar registrar{"bridge-yade-tables", add_yade_tables_command};
