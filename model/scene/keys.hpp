@@ -104,6 +104,7 @@ inline constexpr std::array scene_keys{
   SceneKey{"packing", "cell_origin_mm", KeyType::number_list, Unit::mm, required, "the LAMMPS box's low corner, else [0, 0, 0]", any(), "three finite numbers in mm", "kind = \"file\": the cell's low corner in the file's coordinates (subtracted from every centre)"},
   SceneKey{"packing", "overlap_tolerance", KeyType::number, Unit::none, 0.01, "", closed_open(0, 1), "0 <= tolerance < 1 (a fraction of the smaller radius)", "kind = \"file\": largest overlap r_i + r_j - |x_i - x_j| allowed, over min(r_i, r_j)"},
   SceneKey{"packing", "wrap", KeyType::boolean, Unit::none, 0, "", any(), "true or false", "kind = \"file\": fold centres outside the periodic cell into it (Yade's periodic exports are not folded); false: such a centre is an error"},
+  SceneKey{"packing", "numbering", KeyType::choice, Unit::none, required, "\"generation\"", any(), "generation, largest-first, shuffled", "particle order (which sphere of a pair has the lower index): as generated, by decreasing radius, or a permutation drawn from [scene] seed; applied to the finished packing"},
 
   SceneKey{"packing.psd", "type", KeyType::choice, Unit::none, required, "required", any(), "beta, sieve", "beta distribution between d_min_mm and d_max_mm, or a sieve curve"},
   SceneKey{"packing.psd", "d_min_mm", KeyType::number, Unit::mm, required, "required (beta)", above(0), "a diameter > 0 in mm", "smallest diameter"},
@@ -118,10 +119,12 @@ inline constexpr std::array scene_keys{
   SceneKey{"bridges", "contact_angle_deg", KeyType::number, Unit::deg, 0, "", closed_open(0, 90), "0 <= angle < 90 degrees", "solid-liquid contact angle"},
   SceneKey{"bridges", "surface_tension", KeyType::number, Unit::N_per_m, 0.0728, "", above(0), "a surface tension > 0 in N/m", "liquid surface tension"},
   SceneKey{"bridges", "table_file", KeyType::string, Unit::none, required, "required (law = \"table\")", any(), "an HDF5 file of `wetdem bridge-table`", "law = \"table\": the table, relative to the scene file"},
+  SceneKey{"bridges", "network", KeyType::choice, Unit::none, required, "\"within-rupture\"", any(), "within-rupture, contacts", "drying path: a bridge at every pair within rupture, or (Yade's createDistantMeniscii = false) only where spheres touch, kept until rupture"},
 
   SceneKey{"fusion", "variant", KeyType::choice, Unit::none, required, "\"paper\"", any(), "capillary::parse_fusion_variant()", "fusion rule of Wang & Li (2015) section 2.3"},
   SceneKey{"fusion", "max_me", KeyType::number, Unit::none, required, "\"auto\"", at_least(1), "a number >= 1 or \"auto\"", "MaxMe, the fusion number that takes all the air; auto: from the packing"},
   SceneKey{"fusion", "band_deg", KeyType::number, Unit::deg, 1, "", open_closed(0, 30), "0 < band_deg <= 30 degrees (variants smooth, hysteresis)", "band of a regularised fusion rule: smooth ramps a cap pair's weight over it, hysteresis fuses at +band, unfuses at -band"},
+  SceneKey{"fusion", "angle_rule", KeyType::choice, Unit::none, required, "\"own\"", any(), "own, yade-id-order (counting variants)", "filling angles of the fusion test: each end its own, or (Yade's checkFusion) the larger, capped at 90 deg, at the lower particle index"},
 
   SceneKey{"suction_test", "path", KeyType::choice, Unit::none, required, "\"drying\"", any(), "drying, wetting", "drying (increasing suctions) or wetting (decreasing)"},
   SceneKey{"suction_test", "skeleton", KeyType::choice, Unit::none, required, "\"fixed\"", any(), "fixed, relaxed", "frozen spheres, or a mechanical relaxation at every suction ([contact])"},
