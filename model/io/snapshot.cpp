@@ -1,10 +1,10 @@
 #include "io/snapshot.hpp"
 
 #include "core/errors.hpp"
+#include "core/number_text.hpp"
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
 #include "io/hdf5_reader.hpp"
-#include "core/number_text.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -166,8 +166,8 @@ void validate_packing(const std::filesystem::path& file, const dem::Packing& pk)
     const double r = p.radius[i];
     if (!(std::isnormal(r) && r > 0.0)) bad("radius" + at + " = " + number_text(r) + ", must be > 0");
     if (r > 0.5 * smallest * (1.0 + 1e-9))
-      bad("radius" + at + " = " + number_text(r) + " m exceeds half the smallest cell length (" + number_text(smallest) +
-          " m)");
+      bad("radius" + at + " = " + number_text(r) + " m exceeds half the smallest cell length (" +
+          number_text(smallest) + " m)");
     if (!p.position[i].allFinite()) bad("/particles/position" + at + " is not finite");
     for (int k = 0; k < 3; ++k)
       if (p.position[i][k] < o[k] - L[k] || p.position[i][k] > o[k] + 2.0 * L[k])

@@ -2,6 +2,7 @@
 
 #include "bridge/law.hpp"
 #include "core/errors.hpp"
+#include "core/number_text.hpp"
 #include "dem/packing_lattice.hpp"
 #include "dem/sample_preparation.hpp"
 #include "dem/stress.hpp"
@@ -12,7 +13,6 @@
 #include "io/suction_curve.hpp"
 #include "io/vtkhdf.hpp"
 #include "scene/size_distribution.hpp"
-#include "core/number_text.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -141,7 +141,8 @@ void check_suction_range(const Scene& s, const dem::Packing& packing) {
       throw InputError(s.file + ": [suction_test] suction " + number_text(su) + " Pa gives r Su / gamma = " +
                        number_text(r_max * su / gamma) + " on the largest sphere (r = " + number_text(r_max) +
                        " m); the bridge laws hold up to " + number_text(max_dimensionless_suction) +
-                       " (suction <= " + number_text(max_dimensionless_suction * gamma / r_max) + " Pa here)");
+                       " (suction <= " + number_text(max_dimensionless_suction * gamma / r_max) +
+                       " Pa here)");
 }
 
 // Spheres the scene will hold, known before anything is built (a snapshot's count is its file's).

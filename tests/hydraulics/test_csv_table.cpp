@@ -38,8 +38,7 @@ TEST_CASE("csv: errors name the file, the line and the column", "[io][csv]") {
                     Contains("f.csv:3: column 'b': 'oops' is not a finite number"));
   CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,nan\n", "f.csv").numbers("b"), Contains("f.csv:2: column 'b'"));
   CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,\n", "f.csv").numbers("b"), Contains("f.csv:2: column 'b': ''"));
-  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,2,3\n", "f.csv"),
-                    Contains("f.csv:2: 3 cells, the header has 2"));
+  CHECK_THROWS_WITH(CsvTable::parse("a,b\n1,2,3\n", "f.csv"), Contains("f.csv:2: 3 cells, the header has 2"));
   CHECK_THROWS_WITH(CsvTable::parse("a,a\n", "f.csv"),
                     Contains("f.csv:1: header names column 'a' more than once"));
   CHECK_THROWS_WITH(CsvTable::parse("a,\n", "f.csv"), Contains("f.csv:1: header column 2 has no name"));

@@ -28,7 +28,8 @@ TEST_CASE("csv: comments, header, rows and numbers by column name", "[verificati
 TEST_CASE("csv: malformed tables name file and line", "[verification][csv]") {
   CHECK_THROWS_WITH(parse_csv("a,b\n1,2\n3\n", "m.csv"),
                     Contains("m.csv:3") && Contains("1 cells, the header has 2"));
-  CHECK_THROWS_WITH(parse_csv("a,a\n", "m.csv"), Contains("m.csv:1") && Contains("header names column 'a' more than once"));
+  CHECK_THROWS_WITH(parse_csv("a,a\n", "m.csv"),
+                    Contains("m.csv:1") && Contains("header names column 'a' more than once"));
   CHECK_THROWS_WITH(parse_csv("a,,b\n", "m.csv"), Contains("column 2 has no name"));
   CHECK_THROWS_WITH(parse_csv("# only comments\n", "m.csv"), Contains("no header"));
   CHECK_THROWS_AS(read_csv("/nonexistent/file.csv"), InputError);
