@@ -22,10 +22,12 @@ using Assignment = std::map<std::string, std::string>;
 // The variables `texts` mention ("{name}").
 std::vector<std::string> mentioned(const Variables& vars, const std::vector<std::string>& texts) {
   std::vector<std::string> out;
-  for (const auto& [name, values] : vars)
+  for (const auto& variable : vars) {
+    const std::string placeholder = "{" + variable.first + "}";
     if (std::any_of(texts.begin(), texts.end(),
-                    [&](const std::string& t) { return t.find("{" + name + "}") != std::string::npos; }))
-      out.push_back(name);
+                    [&](const std::string& t) { return t.find(placeholder) != std::string::npos; }))
+      out.push_back(variable.first);
+  }
   return out;
 }
 
