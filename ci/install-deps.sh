@@ -15,6 +15,11 @@ packages=(
   clang libclang-rt-14-dev libomp-dev            # the scene fuzzer (libFuzzer, sanitizers)
   yade                                          # Yade 2023.02a: cross-checks against the paper's platform (tests/yade)
 )
+# Opt-in, WETDEM_SLURM=1: the one-node Slurm of `ctest -L slurm` (docs/cluster.md; skipped without them). Not by
+# default: their maintainer scripts register system daemons in every container, for one test.
+if [[ "${WETDEM_SLURM:-0}" == 1 ]]; then
+  packages+=(slurm-wlm munge)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -164,6 +164,8 @@ void to_json(json& j, const ComparisonRow& r) {
   for (const auto& [key, field] : row_flags)
     j[key] = r.*field;
   j["status"] = r.status;
+  j["reference_kind"] = to_string(r.reference_kind);
+  j["reference_in_band"] = r.reference_in_band ? json(*r.reference_in_band) : json(nullptr);
   // For the reader of the file only (not read back): deviation / |reference|.
   j["relative_deviation"] =
       number_or_null(r.reference != 0.0 ? r.deviation / std::abs(r.reference) : std::nan(""));
@@ -176,6 +178,8 @@ void from_json(const json& j, ComparisonRow& r) {
   for (const auto& [key, field] : row_flags)
     j.at(key).get_to(r.*field);
   j.at("status").get_to(r.status);
+  r.reference_kind = parse_reference_kind(j.at("reference_kind").get<std::string>(), "outcome.json: reference_kind");
+  if (const json& b = j.at("reference_in_band"); !b.is_null()) r.reference_in_band = b.get<bool>();
 }
 json to_json(const ComparisonRow& r) {
   return r;
@@ -183,7 +187,7 @@ json to_json(const ComparisonRow& r) {
 
 // run.json's and a figure's keys are the members' names.
 NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(RunOutcome, ok, error, seconds)
-NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(FigureOutcome, name, title, png, script, message)
+NLOHMANN_DEFINE_TYPE_NON_INTRUSIVE(FigureOutcome, name, title, png, svg, script, message)
 
 void to_json(json& j, const CaseOutcome& o) {
   j = {{"case", o.name},       {"run", o.run},   {"error", o.error},
@@ -234,6 +238,13 @@ OutputLock::OutputLock(const std::string& file, bool exclusive, const std::strin
   fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
   if (fd_ < 0) throw InputError(what + ": cannot create the lock file " + file + ": " + std::strerror(errno));
   if (::flock(fd_, (exclusive ? LOCK_EX : LOCK_SH) | LOCK_NB) != 0) {
+    if (errno != EWOULDBLOCK) { // e.g. ENOLCK, ENOSYS: a shared filesystem without flock (docs/cluster.md)
+      const std::string why = std::strerror(errno);
+      ::close(fd_);
+      fd_ = -1;
+      throw InputError(what + ": cannot lock " + file + ": " + why +
+                       " (the filesystem must support flock; docs/cluster.md)");
+    }
     char holder[32] = {0};
     const ssize_t n = ::pread(fd_, holder, sizeof holder - 1, 0);
     ::close(fd_);

@@ -2,8 +2,12 @@
 // DIR/summary.json, DIR/report.md and DIR/report.html (issue 7). Each case's commands are processes of their
 // own; with --step a case's run and compare steps, and the report, can be spread over processes or machines
 // (ctest -j, a job array): see cases/README.md.
+#include "build_info.hpp"
 #include "commands/registry.hpp"
+#include "commands/slurm_submit.hpp"
 #include "commands/verify_common.hpp"
+#include "core/compiler.hpp"
+#include "core/errors.hpp"
 #include "core/version.hpp"
 #include "io/atomic_file.hpp"
 #include "parallel.hpp"
@@ -11,12 +15,15 @@
 #include "root.hpp"
 #include "runner.hpp"
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <unistd.h>
 
 namespace wetdem::cli {
 
@@ -32,6 +39,7 @@ struct VerifyOptions {
   int jobs = 1;
   bool list = false;
   std::string bitwise = "auto";
+  SchedulerOptions scheduler; // --scheduler slurm: the cases as a job array (commands/slurm_submit.hpp)
 };
 
 BitwiseMode bitwise_mode(const std::string& s) {
@@ -91,26 +99,74 @@ std::vector<std::unique_ptr<OutputLock>> lock_output(const RunContext& ctx, cons
   if (const char* held = std::getenv("WETDEM_VERIFY_LOCK_HELD"); held && std::string(held) == "1")
     return locks;
   const std::string what = "--out " + ctx.out;
-  const bool whole = o.cases.empty() && (o.step == "all" || o.step == "report");
+  // A Slurm submission holds --out shared while it waits: its tasks take the case locks.
+  const bool slurm = o.scheduler.is_slurm() && o.step == "all";
+  const bool whole = !slurm && o.cases.empty() && (o.step == "all" || o.step == "report");
   locks.push_back(std::make_unique<OutputLock>(ctx.out + "/.wetdem-verify.lock", whole, what));
-  if (!whole)
+  if (!whole && !slurm)
     for (const auto& c : cases)
       locks.push_back(std::make_unique<OutputLock>(ctx.out + "/.locks/" + c.name + ".lock", true,
                                                    what + " (case " + c.name + ")"));
   return locks;
 }
 
+// The report's header (report_model.hpp): when, built from what, by which compiler, where, how long.
+ReportInfo report_info(const std::string& tier, const std::string& root,
+                       std::chrono::steady_clock::time_point start) {
+  char date[64] = "unknown", host[256] = "unknown";
+  const std::time_t now = std::time(nullptr);
+  std::tm utc{};
+  if (gmtime_r(&now, &utc)) std::strftime(date, sizeof date, "%Y-%m-%d %H:%M:%S UTC", &utc);
+  if (gethostname(host, sizeof host - 1) != 0) std::snprintf(host, sizeof host, "unknown");
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return {version_string, tier, root, date, build_commit, compiler_text(), host, wall};
+}
+
+// The same selection, collected by a later report step (for --scheduler slurm --no-wait).
+std::string collect_command(const RunContext& ctx, const VerifyOptions& o) {
+  std::string c =
+      "wetdem verify --step report --root " + shell_quote(ctx.root) + " --out " + shell_quote(ctx.out);
+  for (const auto& name : o.cases)
+    c += " --case " + shell_quote(name);
+  return o.cases.empty() ? c + " --tier " + o.tier : c;
+}
+
+void check_scheduler(const VerifyOptions& o) {
+  check_scheduler_options(o.scheduler);
+  if (!o.scheduler.is_slurm()) return;
+  if (o.step != "all" && o.step != "report")
+    throw InputError("--scheduler slurm runs the run and compare steps as array tasks: give --step all (the "
+                     "default) or report, not --step " +
+                     o.step);
+  if (o.jobs > 1)
+    throw InputError(
+        "--jobs is for local runs; with --scheduler slurm every case is a task of its own (limit "
+        "how many run at once with --slurm-max-running)");
+  if (o.bitwise == "only")
+    throw InputError("--bitwise only with --scheduler slurm: check the bitwise goldens after the array, with "
+                     "`wetdem verify --step compare --bitwise only` on a machine of the goldens' toolchain");
+}
+
 int run_verify(const VerifyOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  check_scheduler(o);
   const std::string root = resolve_root(o.root, WETDEM_SOURCE_DIR);
   const std::vector<CaseSpec> cases = discover_cases(root, o.cases, parse_tier(o.tier));
   if (o.list) return list_cases(cases);
   const RunContext ctx{root, std::filesystem::absolute(o.out).string(), current_executable()};
   io::require_writable_folder(ctx.out, "--out"); // before any case runs
+  // Nothing but the array's own tasks (--step run, compare) writes into --out while its Slurm job is queued.
+  if (o.step == "report" || o.step == "all") require_no_live_job(verify_slurm_folder(ctx), "--step " + o.step);
   const auto locks = lock_output(ctx, o, cases);
   const std::string tier_label = o.cases.empty() ? o.tier : "selected cases";
   std::cout << "wetdem verify: " << cases.size() << " case(s), tier " << tier_label << ", root " << root
             << ", out " << ctx.out << std::endl;
 
+  std::string step = o.step;
+  if (o.scheduler.is_slurm() && step == "all") {
+    if (!submit_verify_array(ctx, cases, o.scheduler, o.bitwise, collect_command(ctx, o))) return 0;
+    step = "report"; // the tasks ran both steps: collect their outcomes
+  }
   bool failed = false;
   const std::size_t n = cases.size();
   auto run_line = [n](std::size_t i, const std::string& name, const RunOutcome& run) {
@@ -125,8 +181,9 @@ int run_verify(const VerifyOptions& o) {
   auto finish = [&](std::size_t i, const RunOutcome* run) {
     const CaseSpec& spec = cases[i];
     CaseOutcome outcome;
-    if (o.step == "report") {
-      outcome = read_outcome(ctx, spec.name);
+    if (step == "report") {
+      outcome = collected_outcome(ctx, spec.name);
+      progress(i, n, outcome);
     } else {
       outcome =
           compare_case(ctx, spec, run ? *run : read_run_outcome(ctx, spec.name), bitwise_mode(o.bitwise));
@@ -137,7 +194,7 @@ int run_verify(const VerifyOptions& o) {
     reports.push_back({spec, outcome});
   };
 
-  if (o.step == "compare" || o.step == "report") {
+  if (step == "compare" || step == "report") {
     for (std::size_t i = 0; i < n; ++i)
       finish(i, nullptr);
   } else if (o.jobs > 1) { // run steps as concurrent child processes, then the compare steps in order
@@ -176,8 +233,14 @@ int run_verify(const VerifyOptions& o) {
     }
   }
   if (o.bitwise == "only") return failed ? 1 : 0;
-  if (o.step == "all" || o.step == "report") {
-    write_report(reports, {version_string, tier_label, root}, ctx.out);
+  if (step == "report") {
+    std::vector<CaseOutcome> failures;
+    for (const auto& r : reports)
+      if (r.outcome.failed()) failures.push_back(r.outcome);
+    print_failed_tasks(ctx, failures);
+  }
+  if (step == "all" || step == "report") {
+    write_report(reports, report_info(tier_label, root, start), ctx.out);
     std::cout << "wetdem verify: " << (failed ? "FAILED" : "passed") << "; report in " << ctx.out
               << "/report.html (report.md, summary.json)" << std::endl;
   }
@@ -209,11 +272,15 @@ void add_verify_command(CLI::App& app, Action& action) {
       ->capture_default_str()
       ->check(CLI::PositiveNumber);
   sub->add_flag("--list", o->list, "List the selected cases and exit");
-  sub->add_option(
-         "--bitwise", o->bitwise,
-         "auto: bitwise goldens (random packings, ctest label bitwise) compared where this build's "
-         "toolchain recorded them, skipped with the reason elsewhere; skip: never; only: nothing else "
-         "(exit 77 when every one is of another toolchain; no report, no outcome written)")
+  add_scheduler_options(*sub, o->scheduler, "case");
+  o->scheduler.slurm_only.push_back(sub->add_flag(
+      "--resume", o->scheduler.resume,
+      "Submit only the cases whose outcome is missing or whose run did not finish (a task that hit its time "
+      "limit, a node that failed); keep the others' outcomes and collect them all"));
+  sub->add_option("--bitwise", o->bitwise,
+                  "auto: bitwise goldens (random packings, ctest label bitwise) compared where this build's "
+                  "toolchain recorded them, skipped with the reason elsewhere; skip: never; only: nothing else "
+                  "(exit 77 when every one is of another toolchain; no report, no outcome written)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "skip", "only"}));
 }

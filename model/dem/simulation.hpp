@@ -22,7 +22,9 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <span>
+#include <string>
 #include <vector>
 
 namespace wetdem::dem {
@@ -52,9 +54,18 @@ double scaled_critical_timestep(const Particles& p, const ContactLaw& law);
 void scaled_inertia(const Particles& p, const ContactLaw& law, std::vector<double>& mass,
                     std::vector<double>& inertia);
 
+// The kinetic energy the equilibrium criterion compares with the elastic energy.
+enum class KineticMeasure {
+  all,     // translational + rotational of every particle (StepStats::kinetic_energy; the default)
+  coupled, // without the spin of the particles nothing can turn (Simulation::decoupled_spin_energy)
+};
+KineticMeasure parse_kinetic_measure(const std::string& name); // throws InputError naming the allowed
+std::string to_string(KineticMeasure m);
+
 struct EquilibriumCriterion {
   double unbalanced_force = 1.0e-2; // mean |net force| on free particles / mean |contact force|
   double kinetic_ratio = 1.0e-4;    // kinetic energy / elastic energy stored in the contacts
+  KineticMeasure kinetic_measure = KineticMeasure::all;
   double stress_tolerance = 1.0e-2; // |stress - target| / target, servo runs only
   std::int64_t check_every = 50;    // steps between checks
   void validate() const;
@@ -94,6 +105,23 @@ struct RelaxResult {
   double min_unbalanced_force = 0.0; // = unbalanced_force when no check was reached
 };
 
+// Where a relaxation stands, at each check of relax() (for progress reports): the step, the criterion's
+// values and the criterion itself. stress_error: max over the controlled axes of |stress - target| / target
+// (0 without a servo); kinetic_ratio: 0 without elastic energy (the criterion then ignores it).
+struct RelaxProgress {
+  std::int64_t steps = 0, max_steps = 0;
+  double unbalanced_force = 0.0, kinetic_ratio = 0.0, stress_error = 0.0;
+  bool servo = false;
+  const EquilibriumCriterion* criterion = nullptr;
+};
+// Called at every check of relax() when set (none: one test per check, no other cost). It only reads: a
+// relaxation is the same bit for bit with and without an observer.
+using RelaxObserver = std::function<void(const RelaxProgress&)>;
+class Simulation;
+// The progress of `sim` after `steps` of a relaxation towards `c` (dem/relax_progress.cpp).
+RelaxProgress relax_progress(const Simulation& sim, const EquilibriumCriterion& c, std::int64_t steps,
+                             std::int64_t max_steps);
+
 class Simulation {
 public:
   // Throws InputError on invalid law/params or an empty packing.
@@ -124,6 +152,21 @@ public:
   // Steps until the criterion holds at a check, or max_steps.
   RelaxResult relax(const EquilibriumCriterion& c, std::int64_t max_steps);
   bool at_equilibrium(const EquilibriumCriterion& c) const;
+  void set_relax_observer(RelaxObserver observer) { relax_observer_ = std::move(observer); }
+  // The spin energy (true inertia) that no force of the last step depends on, of the free particles:
+  // - no sphere-sphere or wall contact and no torque: nothing turns the sphere (capillary bridges pull along
+  //   the branch), so its angular velocity stays until a contact forms: all of its spin;
+  // - exactly one contact, whose normal n the torque is perpendicular to: the spin about n, I (omega.n)^2 / 2,
+  //   which makes no slip at that contact (omega x n = 0 for omega || n) and so enters no force; the
+  //   contact's torque -a n x f_s has no component along n to slow it (only the per-axis local damping does,
+  //   weakly).
+  // Counted, such spins hold the kinetic criterion at force balance for ever: measured at the 10 kPa step of
+  // the 1000-sphere speed/accuracy study, smooth rule, after 30,000 steps, unbalanced force 1e-12, 57 % of
+  // the rotational energy in 2 contact-free spheres and 43 % in the axial spin of 3 one-contact spheres
+  // (docs/fusion.md, "Settling of relaxed steps"). On a new contact a spin is coupled again and counted.
+  double decoupled_spin_energy() const;
+  // The kinetic energy measure m of the last step: kinetic_energy, less decoupled_spin_energy() if coupled.
+  double kinetic_energy(KineticMeasure m) const;
 
   const StepStats& stats() const { return stats_; } // of the last step
   // The stress the servo controls and the equilibrium criterion checks, per axis: the Love-Weber diagonal
@@ -162,12 +205,16 @@ private:
   void integrate();
   void refresh_timestep();
   void refresh_inertia();
+  // Per particle, the spin axis that no force acts through (decoupled_spin_energy): NaN = none (coupled),
+  // zero vector = every axis (no contact), else the unit normal of the one contact.
+  std::vector<Vec3> decoupled_axes() const;
 
   Packing packing_;
   ContactLaw law_;
   IntegrationParams params_;
   StressServo servo_;
   ExtraPairForces* extra_ = nullptr;
+  RelaxObserver relax_observer_; // progress reports (optional)
   PairState state_;
   // Per pair, this step: force on j, torque on i, torque on j.
   std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;

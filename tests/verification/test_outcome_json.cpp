@@ -36,8 +36,10 @@ CaseOutcome sample_outcome() {
   r.gate = true;
   r.status = Status::fail;
   r.note = "no result row for this key";
+  r.reference_kind = ReferenceKind::data;
+  r.reference_in_band = false;
   o.rows = {r};
-  o.figures = {{"f", "Fig. 1", "figures/f.png", "figures/f.gp", ""}};
+  o.figures = {{"f", "Fig. 1", "figures/f.png", "figures/f.svg", "figures/f.gp", ""}};
   return o;
 }
 } // namespace
@@ -67,6 +69,9 @@ TEST_CASE("outcome json: every field round-trips, NaN as null", "[verification][
   CHECK_FALSE(r.within);
   REQUIRE(back.figures.size() == 1);
   CHECK(back.figures[0].png == "figures/f.png");
+  CHECK(back.figures[0].svg == "figures/f.svg");
+  CHECK(r.reference_kind == ReferenceKind::data);
+  CHECK(r.reference_in_band == std::optional<bool>(false));
   CHECK(nlohmann::json(back) == j); // and written again, the same JSON
 }
 
