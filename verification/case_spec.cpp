@@ -315,11 +315,17 @@ CaseSpec parse_case_spec_text(const std::string& text, const std::string& path, 
     c.ensemble_first_seed = f->as_integer()->get();
   }
   if (const toml::node* x = r.get("ensemble_exclude", false)) {
+    const char* allowed = "must be an array of seeds (integers) or of { seed = N, reason = \"...\" }";
     const toml::array* a = x->as_array();
-    if (!a) r.fail("ensemble_exclude", x, "must be an array of seeds (integers)");
+    if (!a) r.fail("ensemble_exclude", x, allowed);
     for (const toml::node& e : *a) {
-      if (!e.is_integer()) r.fail("ensemble_exclude", &e, "must be an array of seeds (integers)");
-      c.ensemble_exclude.push_back(e.as_integer()->get());
+      const toml::table* t = e.as_table();
+      const toml::node* seed = t ? t->get("seed") : &e;
+      const toml::node* reason = t ? t->get("reason") : nullptr;
+      if (!seed || !seed->is_integer() || (t && (!reason || !reason->is_string() || t->size() != 2)))
+        r.fail("ensemble_exclude", &e, allowed);
+      c.ensemble_exclude.push_back(seed->as_integer()->get());
+      c.ensemble_exclude_reasons.push_back(reason ? reason->as_string()->get() : std::string());
     }
   }
   c.run = r.commands("run");

@@ -89,6 +89,7 @@ struct CaseSpec {
   // Seeds left out of the ensemble (the next ones are taken instead), each with its reason in case.toml: a
   // preparation that does not finish is a finding, not a member (leaving it out censors the ensemble, said).
   std::vector<std::int64_t> ensemble_exclude;
+  std::vector<std::string> ensemble_exclude_reasons; // per excluded seed, "" when given as a bare integer
   // Each command is an argument vector; placeholders {wetdem} {out} {case} {root} are substituted.
   std::vector<std::vector<std::string>> run;
   std::vector<ComparisonSpec> comparisons;

@@ -10,7 +10,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
+#include <iterator>
 #include <map>
 #include <regex>
 #include <set>
@@ -158,6 +158,56 @@ CsvTable ensemble_members_table(const std::vector<CsvTable>& members, const std:
   return out;
 }
 
+CsvTable member_of(const CsvTable& members_table, std::int64_t seed) {
+  const std::size_t sc = members_table.column("seed");
+  CsvTable t;
+  t.path = members_table.path + " (seed " + std::to_string(seed) + ")";
+  for (std::size_t c = 0; c < members_table.columns.size(); ++c)
+    if (c != sc) t.columns.push_back(members_table.columns[c]);
+  for (std::size_t i = 0; i < members_table.rows.size(); ++i) {
+    const auto& r = members_table.rows[i];
+    if (r[sc] != std::to_string(seed)) continue;
+    std::vector<std::string> row;
+    for (std::size_t c = 0; c < r.size(); ++c)
+      if (c != sc) row.push_back(r[c]);
+    t.rows.push_back(std::move(row));
+    t.row_lines.push_back(i < members_table.row_lines.size() ? members_table.row_lines[i] : 0);
+  }
+  return t;
+}
+
+std::vector<std::int64_t> member_seeds(const CsvTable& members_table) {
+  const std::size_t sc = members_table.column("seed");
+  std::vector<std::int64_t> seeds;
+  for (std::size_t i = 0; i < members_table.rows.size(); ++i) {
+    const auto seed = static_cast<std::int64_t>(members_table.number(i, sc));
+    if (std::find(seeds.begin(), seeds.end(), seed) == seeds.end()) seeds.push_back(seed);
+  }
+  return seeds;
+}
+
+std::string first_difference(const CsvTable& stored, const CsvTable& run) {
+  if (stored.columns != run.columns) return "the columns differ";
+  if (stored.rows.size() != run.rows.size())
+    return std::to_string(stored.rows.size()) + " rows stored, " + std::to_string(run.rows.size()) + " now";
+  for (std::size_t i = 0; i < stored.rows.size(); ++i)
+    for (std::size_t c = 0; c < stored.columns.size(); ++c)
+      if (stored.rows[i][c] != run.rows[i][c])
+        return "row " + std::to_string(i + 1) + ", " + stored.columns[c] + ": " + stored.rows[i][c] + " stored, " +
+               run.rows[i][c] + " now";
+  return "";
+}
+
+std::string exclusions_text(const CaseSpec& spec) {
+  std::string s;
+  for (std::size_t i = 0; i < spec.ensemble_exclude.size(); ++i) {
+    const std::string why = i < spec.ensemble_exclude_reasons.size() ? spec.ensemble_exclude_reasons[i] : "";
+    s += (s.empty() ? "" : "; ") + std::to_string(spec.ensemble_exclude[i]) + " (" +
+         (why.empty() ? "no reason given in case.toml" : why) + ")";
+  }
+  return s;
+}
+
 LeaveOneOut leave_one_out(const std::vector<CsvTable>& members, const std::vector<std::int64_t>& seeds,
                           const ComparisonSpec& c) {
   check_members(members, seeds, c.key);
@@ -214,9 +264,11 @@ void copy_with_seed(const CaseSpec& spec, const fs::path& to, std::int64_t seed)
                      " has a 'seed = N' line: nothing to vary for an ensemble");
 }
 
-// Runs (or reuses) one member; returns the folder holding its results.
+// Runs (or reuses) one member; returns the folder holding its results. only_reuse: "" instead of running
+// when there is no finished run to reuse.
 fs::path run_member(const RunContext& ctx, const CaseSpec& spec, std::int64_t seed,
-                    const std::function<void(const std::string&)>& progress, double& member_seconds) {
+                    const std::function<void(const std::string&)>& progress, double& member_seconds,
+                    bool only_reuse = false) {
   const fs::path root = fs::path(ctx.out) / (spec.name + "-ensemble") / ("seed-" + std::to_string(seed));
   const fs::path scenes = root / "scenes";
   // A member is reused only when its scenes are what this case would write now and its run succeeded.
@@ -243,6 +295,7 @@ fs::path run_member(const RunContext& ctx, const CaseSpec& spec, std::int64_t se
       return case_out_dir(mctx, spec.name);
     }
   }
+  if (only_reuse) return {};
   fs::remove(stamp);
   const RunOutcome run = run_case(mctx, member);
   write_run_outcome(mctx, spec.name, run);
@@ -307,31 +360,104 @@ std::string loo_text(const LeaveOneOut& l) {
 }
 } // namespace
 
+namespace {
+// The stored members of every target (reference/ensemble/<case>/<x>.members.csv), for reuse: each file must
+// have been made by this toolchain and build.
+std::vector<CsvTable> stored_members(const RunContext& ctx, const std::vector<EnsembleTarget>& targets) {
+  std::vector<CsvTable> stored;
+  const std::string ours = "toolchain: " + build_toolchain() + " (" + build_type() + ")";
+  for (const EnsembleTarget& t : targets) {
+    const fs::path ens = fs::path(ctx.root) / t.ensemble;
+    const fs::path file = ens.parent_path() / (ens.stem().string() + ".members.csv");
+    if (!fs::exists(file))
+      throw InputError(file.string() + ": no stored members to reuse (generate the ensemble without reusing)");
+    CsvTable m = read_csv(file.string());
+    const bool same = std::any_of(m.comments.begin(), m.comments.end(),
+                                  [&](const std::string& c) { return c.rfind(ours, 0) == 0; });
+    if (!same)
+      throw InputError(file.string() + ": its members were not made by this build (" + ours.substr(11) +
+                       "): reusing them would mix toolchains in one ensemble; generate without reusing");
+    stored.push_back(std::move(m));
+  }
+  return stored;
+}
+
+// The seeds every stored members file holds.
+std::set<std::int64_t> seeds_in_all(const std::vector<CsvTable>& stored) {
+  std::set<std::int64_t> common;
+  for (std::size_t i = 0; i < stored.size(); ++i) {
+    const auto s = member_seeds(stored[i]);
+    std::set<std::int64_t> these(s.begin(), s.end());
+    if (i == 0) {
+      common = these;
+      continue;
+    }
+    std::set<std::int64_t> both;
+    std::set_intersection(common.begin(), common.end(), these.begin(), these.end(),
+                          std::inserter(both, both.begin()));
+    common = both;
+  }
+  return common;
+}
+
+std::string stored_date(const CsvTable& members) {
+  for (const auto& c : members.comments)
+    if (c.rfind("toolchain: ", 0) == 0) return c.substr(11);
+  return "?";
+}
+} // namespace
+
 std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& spec, const std::string& version,
                                          const std::string& date,
-                                         const std::function<void(const std::string&)>& progress) {
+                                         const std::function<void(const std::string&)>& progress,
+                                         const EnsembleOptions& options) {
   const std::vector<std::int64_t> seeds = ensemble_seeds(spec);
   const std::vector<EnsembleTarget> targets = targets_of(spec);
+  const std::vector<CsvTable> stored = options.reuse_stored ? stored_members(ctx, targets) : std::vector<CsvTable>{};
+  const std::set<std::int64_t> storable = seeds_in_all(stored);
+  // The first stored seed of the ensemble is rerun all the same: the check that the stored members are what
+  // this build and these scenes give.
+  const auto check = std::find_if(seeds.begin(), seeds.end(), [&](auto s) { return storable.count(s) > 0; });
+  const std::int64_t check_seed = check == seeds.end() ? -1 : *check;
   const auto start = std::chrono::steady_clock::now();
-  std::vector<fs::path> dirs;
+  std::vector<std::vector<CsvTable>> members(targets.size()); // [target][seed]
+  std::vector<std::int64_t> taken, rerun_checked, ran;
   double member_seconds = 0.0; // the members' own run steps, also of those reused from an earlier invocation
   for (auto seed : seeds) {
     double m = 0.0;
-    dirs.push_back(run_member(ctx, spec, seed, progress, m));
+    const bool may_take = storable.count(seed) > 0 && seed != check_seed;
+    fs::path dir = run_member(ctx, spec, seed, progress, m, may_take);
+    if (dir.empty()) { // a stored member, not rerun
+      for (std::size_t t = 0; t < targets.size(); ++t)
+        members[t].push_back(member_of(stored[t], seed));
+      taken.push_back(seed);
+      progress("seed " + std::to_string(seed) + ": taken from the stored members");
+      continue;
+    }
     member_seconds += m;
+    for (std::size_t t = 0; t < targets.size(); ++t) {
+      members[t].push_back(read_csv((dir / targets[t].result).string()));
+      if (storable.count(seed) == 0) continue;
+      const std::string diff = first_difference(member_of(stored[t], seed), members[t].back());
+      if (!diff.empty())
+        throw CheckFailure("case " + spec.name + ", seed " + std::to_string(seed) + ", " + targets[t].result +
+                           ": the run differs from its stored member (" + diff +
+                           "): the stored members belong to another model or scene; nothing written, generate "
+                           "the ensemble without reusing them");
+    }
+    (storable.count(seed) ? rerun_checked : ran).push_back(seed);
   }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   std::vector<UpdateLine> lines;
   std::vector<std::pair<fs::path, std::string>> texts; // everything is built before anything is written
-  for (const EnsembleTarget& t : targets) {
-    std::vector<CsvTable> members;
-    for (const auto& d : dirs)
-      members.push_back(read_csv((d / t.result).string()));
-    CsvTable stats = ensemble_statistics(members, seeds, t.key);
+  for (std::size_t ti = 0; ti < targets.size(); ++ti) {
+    const EnsembleTarget& t = targets[ti];
+    CsvTable stats = ensemble_statistics(members[ti], seeds, t.key);
     stats.comments = {"kind: ensemble",
                       "source: seed ensemble of case " + spec.name + ", result " + t.result + " (" + spec.shows + ")",
-                      "command: wetdem reference update --case " + spec.name + " --ensemble",
+                      "command: wetdem reference update --case " + spec.name + " --ensemble" +
+                          (options.reuse_stored ? " --reuse-stored" : ""),
                       "seeds: " + seeds_text(seeds),
                       "members: " + std::to_string(seeds.size()),
                       "toolchain: " + build_toolchain(),
@@ -342,9 +468,17 @@ std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& 
                       "members; members file " + fs::path(t.ensemble).stem().string() + ".members.csv",
                       "band: pass when |value - mean| <= max(k sd, abs), k and abs per column in cases/" + spec.name +
                           "/case.toml (docs/reproducibility.md)"};
+    if (!spec.ensemble_exclude.empty()) stats.comments.push_back("excluded: " + exclusions_text(spec));
+    if (!taken.empty())
+      stats.comments.push_back("stored members: seeds " + seeds_text(taken) + " taken from the members file (" +
+                               stored_date(stored[ti]) + "), not rerun; seed" +
+                               (rerun_checked.size() > 1 ? "s " : " ") + seeds_text(rerun_checked) +
+                               " rerun and equal to the stored rows in every cell; seeds " +
+                               (ran.empty() ? std::string("none") : seeds_text(ran)) + " run now");
     std::string change = "new ensemble of " + std::to_string(seeds.size()) + " seeds";
+    if (!taken.empty()) change += " (" + std::to_string(taken.size()) + " stored members reused)";
     for (const ComparisonSpec* b : t.bands) {
-      const LeaveOneOut l = leave_one_out(members, seeds, *b);
+      const LeaveOneOut l = leave_one_out(members[ti], seeds, *b);
       stats.comments.push_back("leave-one-out: " + loo_text(l));
       change += "; leave-one-out " + std::to_string(l.outside) + "/" + std::to_string(l.checks) + " outside";
     }
@@ -352,9 +486,12 @@ std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& 
     parse_reference(text, t.ensemble); // refuses NaN and incomplete provenance
     const fs::path path = fs::path(ctx.root) / t.ensemble;
     texts.emplace_back(path, text);
-    CsvTable all = ensemble_members_table(members, seeds);
+    CsvTable all = ensemble_members_table(members[ti], seeds);
     all.comments = {"members of " + t.ensemble + ": " + t.result + " of case " + spec.name + " per seed",
                     "toolchain: " + build_toolchain() + " (" + build_type() + "), wetdem " + version + ", " + date};
+    if (!taken.empty())
+      all.comments.push_back("seeds " + seeds_text(taken) + ": stored members of " + stored_date(stored[ti]) +
+                             ", reused (seed " + seeds_text(rerun_checked) + " rerun and equal)");
     texts.emplace_back(path.parent_path() / (path.stem().string() + ".members.csv"), to_csv_text(all));
     lines.push_back({t.ensemble, change, true});
   }
@@ -362,15 +499,17 @@ std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& 
     fs::create_directories(path.parent_path());
     io::write_text_atomically(path, text);
   }
-  char secs[96];
-  std::snprintf(secs, sizeof secs, "%.0f s wall summed over the members' runs, this invocation %.0f s",
-                member_seconds, seconds);
+  char secs[128];
+  std::snprintf(secs, sizeof secs, "%.0f s wall summed over the members' runs, this invocation %.0f s", member_seconds,
+                seconds);
   std::string log;
-  log += "\n## " + date + ": `wetdem reference update --case " + spec.name + " --ensemble` (wetdem " + version +
-         ", " + build_toolchain() + " " + build_type() + "; seeds " + seeds_text(seeds) + "; member runs " + secs + ")\n\n";
+  log += "\n## " + date + ": `wetdem reference update --case " + spec.name + " --ensemble" +
+         (options.reuse_stored ? " --reuse-stored" : "") + "` (wetdem " + version + ", " + build_toolchain() + " " +
+         build_type() + "; seeds " + seeds_text(seeds) + "; member runs " + secs +
+         (taken.empty() ? std::string() : "; stored members reused: seeds " + seeds_text(taken)) + ")\n\n";
   for (const auto& l : lines)
     log += "- `" + l.reference + "`: " + l.change + "\n";
-  std::ofstream(fs::path(ctx.root) / "reference" / "CHANGELOG.md", std::ios::app) << log;
+  io::append_text_atomically(fs::path(ctx.root) / "reference" / "CHANGELOG.md", log);
   return lines;
 }
 

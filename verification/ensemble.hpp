@@ -38,12 +38,34 @@ struct LeaveOneOut {
 LeaveOneOut leave_one_out(const std::vector<CsvTable>& members, const std::vector<std::int64_t>& seeds,
                           const ComparisonSpec& band_comparison);
 
+// One seed's rows of a members table (ensemble_members_table's inverse: the result's columns, its rows in
+// order, cells as stored); `path` labels messages. InputError when the table has no `seed` column.
+CsvTable member_of(const CsvTable& members_table, std::int64_t seed);
+// The seeds a members table holds, in their order of appearance.
+std::vector<std::int64_t> member_seeds(const CsvTable& members_table);
+// "" when `run` has the columns and cells of `stored`; else where they first differ ("row 3, porosity: 0.35
+// stored, 0.36 now").
+std::string first_difference(const CsvTable& stored, const CsvTable& run);
+
+// The exclusions of a case as provenance: "108 (its PSD 4 preparation does not settle ...); ...", "" if none.
+std::string exclusions_text(const CaseSpec& spec);
+
+// How a generation treats the members stored beside an ensemble (reference/ensemble/<case>/*.members.csv).
+// reuse_stored: a seed held by every stored members file of the case (made by this toolchain and build) is
+// taken from there, not rerun (e.g. to add members after ensemble_members was raised); the first such seed is
+// rerun all the same and must equal its stored rows in every cell, else nothing is written (the stored members
+// then belong to another model or scene: regenerate without reuse).
+struct EnsembleOptions {
+  bool reuse_stored = false;
+};
+
 // Runs the case once per seed (each member in ctx.out/<case>-ensemble/seed-<s>/, scenes copied with the seed
 // replaced; a member whose earlier run there succeeded with the same scenes is reused, so a killed generation
 // resumes), then writes every ensemble the case's comparisons name (band comparisons, band = ...) and its
 // members file, and appends the update to reference/CHANGELOG.md. `progress` gets one line per member.
 std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& spec, const std::string& version,
                                          const std::string& date,
-                                         const std::function<void(const std::string&)>& progress);
+                                         const std::function<void(const std::string&)>& progress,
+                                         const EnsembleOptions& options = {});
 
 } // namespace wetdem::verification

@@ -55,6 +55,7 @@ struct UpdateOptions {
   std::string out;
   std::string from; // an earlier run's output folder (holding <case>/): take its results, do not rerun
   bool ensemble = false; // the case's seed ensembles (bands) instead of its goldens
+  bool reuse_stored = false; // with --ensemble: take seeds held by the stored members files, one rerun as a check
 };
 
 void write_table(const CsvTable& t, const std::string& out) {
@@ -155,8 +156,9 @@ int run_update_ensemble(const UpdateOptions& o, const std::string& root, const C
   const RunContext ctx{root, out, current_executable()};
   std::cout << "wetdem reference update --ensemble: case " << spec.name << ", " << ensemble_seeds(spec).size()
             << " seeds, member runs in " << out << '/' << spec.name << "-ensemble" << std::endl;
-  const auto lines = update_ensembles(ctx, spec, version_string, utc_now(),
-                                      [](const std::string& l) { std::cout << "  " << l << std::endl; });
+  const auto lines = update_ensembles(
+      ctx, spec, version_string, utc_now(), [](const std::string& l) { std::cout << "  " << l << std::endl; },
+      EnsembleOptions{o.reuse_stored});
   for (const auto& l : lines)
     std::cout << "updated " << l.reference << ": " << l.change << '\n';
   std::cout << "logged in " << root << "/reference/CHANGELOG.md\n";
@@ -256,6 +258,12 @@ void add_reference_command(CLI::App& app, Action& action) {
                    "ensemble_members seeds) instead of its goldens; member runs kept in --out (default "
                    "out/ensemble) and reused when rerun")
       ->excludes("--from");
+  update
+      ->add_flag("--reuse-stored", u->reuse_stored,
+                 "With --ensemble: a seed held by every stored members file (reference/ensemble/<case>/"
+                 "*.members.csv, same toolchain and build) is taken from there, not rerun (to add members); the "
+                 "first of them is rerun and must equal its stored rows, else nothing is written")
+      ->needs("--ensemble");
   update->callback([&action, u] { action = [u] { return run_update(*u); }; });
 }
 

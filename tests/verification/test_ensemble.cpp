@@ -145,3 +145,35 @@ TEST_CASE("toolchain: compiler id and version", "[verification]") {
   CHECK_THAT(build_toolchain(), Contains("GCC ") || Contains("Clang "));
   CHECK(match_toolchain(build_toolchain(), build_type()).matches);
 }
+
+TEST_CASE("ensemble: excluded seeds carry their reason into the provenance", "[verification][ensemble]") {
+  const std::string head = "shows = \"s\"\ntier = \"fast\"\nlabel = \"validation\"\nensemble_members = 3\n";
+  const std::string tail = "run = [[\"true\"]]\n[[compare]]\nresult = \"r.csv\"\nreference = \"reference/x.csv\"\n"
+                           "key = \"k\"\ngate = true\ncolumns = [{ name = \"v\", rel = 0, abs = 1 }]\n";
+  const CaseSpec c = parse_case_spec_text(
+      head + "ensemble_exclude = [{ seed = 102, reason = \"does not settle\" }, 105]\n" + tail, "cases/c/case.toml", "c");
+  CHECK(c.ensemble_exclude == std::vector<std::int64_t>{102, 105});
+  CHECK(exclusions_text(c) == "102 (does not settle); 105 (no reason given in case.toml)");
+  CHECK(ensemble_seeds(c) == std::vector<std::int64_t>{101, 103, 104});
+  CHECK_THROWS_WITH(parse_case_spec_text(head + "ensemble_exclude = [{ seed = 102 }]\n" + tail, "cases/c/case.toml", "c"),
+                    Contains("ensemble_exclude") && Contains("reason"));
+  CHECK_THROWS_WITH(parse_case_spec_text(head + "ensemble_exclude = [{ seed = 102, reason = \"x\", why = 1 }]\n" + tail,
+                                         "cases/c/case.toml", "c"),
+                    Contains("ensemble_exclude"));
+}
+
+TEST_CASE("ensemble: a stored member is read back cell for cell, and a rerun must equal it",
+          "[verification][ensemble]") {
+  const std::vector<CsvTable> m{table("s,v,name\n1,0.10000000000000001,a\n2,3,a\n"), table("s,v,name\n1,2,b\n2,4,b\n"),
+                                table("s,v,name\n1,5,c\n2,6,c\n")};
+  const CsvTable all = parse_csv(to_csv_text(ensemble_members_table(m, {101, 102, 103})), "x.members.csv");
+  CHECK(member_seeds(all) == std::vector<std::int64_t>{101, 102, 103});
+  const CsvTable back = member_of(all, 101);
+  CHECK(back.columns == m[0].columns);
+  CHECK(back.rows == m[0].rows); // the cells as written, not reformatted numbers
+  CHECK(first_difference(back, m[0]).empty());
+  CHECK(first_difference(member_of(all, 102), m[0]) == "row 1, v: 2 stored, 0.10000000000000001 now");
+  CHECK(first_difference(back, table("s,v\n1,1\n2,3\n")) == "the columns differ");
+  CHECK(member_of(all, 104).rows.empty());
+  CHECK_THROWS_WITH(member_of(m[0], 101), Contains("seed"));
+}
