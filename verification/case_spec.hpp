@@ -29,7 +29,8 @@ struct ColumnSpec {
   double rel = 0.0;           // relative tolerance
   double abs = 0.0;           // absolute floor: pass when |value - ref| <= max(rel |ref|, abs)
   // Against a seed ensemble (a reference of kind ensemble): the band half-width in ensemble standard
-  // deviations; pass when |value - mean| <= max(k sd, abs). 0 for every other reference (docs/reproducibility.md).
+  // deviations; pass when |value - mean| <= max(k sd, abs). 0 for every other reference
+  // (docs/reproducibility.md).
   double k = 0.0;
 };
 

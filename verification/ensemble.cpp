@@ -24,8 +24,10 @@ std::vector<std::int64_t> ensemble_seeds(const CaseSpec& spec) {
     throw InputError(spec.path + ": case " + spec.name +
                      " has no seed ensemble (set ensemble_members = N, N >= 3, in its case.toml)");
   std::vector<std::int64_t> s;
-  for (std::int64_t seed = spec.ensemble_first_seed; static_cast<int>(s.size()) < spec.ensemble_members; ++seed)
-    if (std::find(spec.ensemble_exclude.begin(), spec.ensemble_exclude.end(), seed) == spec.ensemble_exclude.end())
+  for (std::int64_t seed = spec.ensemble_first_seed; static_cast<int>(s.size()) < spec.ensemble_members;
+       ++seed)
+    if (std::find(spec.ensemble_exclude.begin(), spec.ensemble_exclude.end(), seed) ==
+        spec.ensemble_exclude.end())
       s.push_back(seed);
   return s;
 }
@@ -77,7 +79,8 @@ Moments moments(const std::vector<double>& xs, std::size_t skip = SIZE_MAX) {
 }
 
 bool numeric_column(const CsvTable& t, std::size_t c) {
-  for (std::size_t i = 0; i < t.rows.size(); ++i) try {
+  for (std::size_t i = 0; i < t.rows.size(); ++i)
+    try {
       (void)t.number(i, c);
     } catch (const InputError&) {
       return false;
@@ -121,7 +124,8 @@ CsvTable ensemble_statistics(const std::vector<CsvTable>& members, const std::ve
   const std::size_t kc = first.column(key);
   std::vector<std::size_t> cols;
   for (std::size_t c = 0; c < first.columns.size(); ++c)
-    if (c != kc && std::all_of(members.begin(), members.end(), [c](const CsvTable& t) { return numeric_column(t, c); }))
+    if (c != kc &&
+        std::all_of(members.begin(), members.end(), [c](const CsvTable& t) { return numeric_column(t, c); }))
       cols.push_back(c);
   CsvTable out;
   out.columns.push_back(key);
@@ -145,7 +149,8 @@ CsvTable ensemble_statistics(const std::vector<CsvTable>& members, const std::ve
   return out;
 }
 
-CsvTable ensemble_members_table(const std::vector<CsvTable>& members, const std::vector<std::int64_t>& seeds) {
+CsvTable ensemble_members_table(const std::vector<CsvTable>& members,
+                                const std::vector<std::int64_t>& seeds) {
   CsvTable out;
   out.columns.push_back("seed");
   out.columns.insert(out.columns.end(), members.front().columns.begin(), members.front().columns.end());
@@ -193,8 +198,8 @@ std::string first_difference(const CsvTable& stored, const CsvTable& run) {
   for (std::size_t i = 0; i < stored.rows.size(); ++i)
     for (std::size_t c = 0; c < stored.columns.size(); ++c)
       if (stored.rows[i][c] != run.rows[i][c])
-        return "row " + std::to_string(i + 1) + ", " + stored.columns[c] + ": " + stored.rows[i][c] + " stored, " +
-               run.rows[i][c] + " now";
+        return "row " + std::to_string(i + 1) + ", " + stored.columns[c] + ": " + stored.rows[i][c] +
+               " stored, " + run.rows[i][c] + " now";
   return "";
 }
 
@@ -338,7 +343,8 @@ std::vector<EnsembleTarget> targets_of(const CaseSpec& spec) {
   for (const ComparisonSpec& c : spec.comparisons)
     if (!c.band.empty() && find(c.band) == t.end()) t.push_back({c.result, c.band, c.key, {}});
   if (t.empty())
-    throw InputError(spec.path + ": case " + spec.name + " has no band comparison (columns with k) and no band =");
+    throw InputError(spec.path + ": case " + spec.name +
+                     " has no band comparison (columns with k) and no band =");
   return t;
 }
 
@@ -370,7 +376,8 @@ std::vector<CsvTable> stored_members(const RunContext& ctx, const std::vector<En
     const fs::path ens = fs::path(ctx.root) / t.ensemble;
     const fs::path file = ens.parent_path() / (ens.stem().string() + ".members.csv");
     if (!fs::exists(file))
-      throw InputError(file.string() + ": no stored members to reuse (generate the ensemble without reusing)");
+      throw InputError(file.string() +
+                       ": no stored members to reuse (generate the ensemble without reusing)");
     CsvTable m = read_csv(file.string());
     const bool same = std::any_of(m.comments.begin(), m.comments.end(),
                                   [&](const std::string& c) { return c.rfind(ours, 0) == 0; });
@@ -407,13 +414,14 @@ std::string stored_date(const CsvTable& members) {
 }
 } // namespace
 
-std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& spec, const std::string& version,
-                                         const std::string& date,
+std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& spec,
+                                         const std::string& version, const std::string& date,
                                          const std::function<void(const std::string&)>& progress,
                                          const EnsembleOptions& options) {
   const std::vector<std::int64_t> seeds = ensemble_seeds(spec);
   const std::vector<EnsembleTarget> targets = targets_of(spec);
-  const std::vector<CsvTable> stored = options.reuse_stored ? stored_members(ctx, targets) : std::vector<CsvTable>{};
+  const std::vector<CsvTable> stored =
+      options.reuse_stored ? stored_members(ctx, targets) : std::vector<CsvTable>{};
   const std::set<std::int64_t> storable = seeds_in_all(stored);
   // The first stored seed of the ensemble is rerun all the same: the check that the stored members are what
   // this build and these scenes give.
@@ -440,10 +448,11 @@ std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& 
       if (storable.count(seed) == 0) continue;
       const std::string diff = first_difference(member_of(stored[t], seed), members[t].back());
       if (!diff.empty())
-        throw CheckFailure("case " + spec.name + ", seed " + std::to_string(seed) + ", " + targets[t].result +
-                           ": the run differs from its stored member (" + diff +
-                           "): the stored members belong to another model or scene; nothing written, generate "
-                           "the ensemble without reusing them");
+        throw CheckFailure(
+            "case " + spec.name + ", seed " + std::to_string(seed) + ", " + targets[t].result +
+            ": the run differs from its stored member (" + diff +
+            "): the stored members belong to another model or scene; nothing written, generate "
+            "the ensemble without reusing them");
     }
     (storable.count(seed) ? rerun_checked : ran).push_back(seed);
   }
@@ -454,27 +463,29 @@ std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& 
   for (std::size_t ti = 0; ti < targets.size(); ++ti) {
     const EnsembleTarget& t = targets[ti];
     CsvTable stats = ensemble_statistics(members[ti], seeds, t.key);
-    stats.comments = {"kind: ensemble",
-                      "source: seed ensemble of case " + spec.name + ", result " + t.result + " (" + spec.shows + ")",
-                      "command: wetdem reference update --case " + spec.name + " --ensemble" +
-                          (options.reuse_stored ? " --reuse-stored" : ""),
-                      "seeds: " + seeds_text(seeds),
-                      "members: " + std::to_string(seeds.size()),
-                      "toolchain: " + build_toolchain(),
-                      "build: " + build_type(),
-                      "version: wetdem " + version,
-                      "date: " + date,
-                      "columns: per key, <name>_mean, <name>_sd (sample, n - 1), <name>_min, <name>_max over the "
-                      "members; members file " + fs::path(t.ensemble).stem().string() + ".members.csv",
-                      "band: pass when |value - mean| <= max(k sd, abs), k and abs per column in cases/" + spec.name +
-                          "/case.toml (docs/reproducibility.md)"};
+    stats.comments = {
+        "kind: ensemble",
+        "source: seed ensemble of case " + spec.name + ", result " + t.result + " (" + spec.shows + ")",
+        "command: wetdem reference update --case " + spec.name + " --ensemble" +
+            (options.reuse_stored ? " --reuse-stored" : ""),
+        "seeds: " + seeds_text(seeds),
+        "members: " + std::to_string(seeds.size()),
+        "toolchain: " + build_toolchain(),
+        "build: " + build_type(),
+        "version: wetdem " + version,
+        "date: " + date,
+        "columns: per key, <name>_mean, <name>_sd (sample, n - 1), <name>_min, <name>_max over the "
+        "members; members file " +
+            fs::path(t.ensemble).stem().string() + ".members.csv",
+        "band: pass when |value - mean| <= max(k sd, abs), k and abs per column in cases/" + spec.name +
+            "/case.toml (docs/reproducibility.md)"};
     if (!spec.ensemble_exclude.empty()) stats.comments.push_back("excluded: " + exclusions_text(spec));
     if (!taken.empty())
-      stats.comments.push_back("stored members: seeds " + seeds_text(taken) + " taken from the members file (" +
-                               stored_date(stored[ti]) + "), not rerun; seed" +
-                               (rerun_checked.size() > 1 ? "s " : " ") + seeds_text(rerun_checked) +
-                               " rerun and equal to the stored rows in every cell; seeds " +
-                               (ran.empty() ? std::string("none") : seeds_text(ran)) + " run now");
+      stats.comments.push_back(
+          "stored members: seeds " + seeds_text(taken) + " taken from the members file (" +
+          stored_date(stored[ti]) + "), not rerun; seed" + (rerun_checked.size() > 1 ? "s " : " ") +
+          seeds_text(rerun_checked) + " rerun and equal to the stored rows in every cell; seeds " +
+          (ran.empty() ? std::string("none") : seeds_text(ran)) + " run now");
     std::string change = "new ensemble of " + std::to_string(seeds.size()) + " seeds";
     if (!taken.empty()) change += " (" + std::to_string(taken.size()) + " stored members reused)";
     for (const ComparisonSpec* b : t.bands) {
@@ -488,7 +499,8 @@ std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& 
     texts.emplace_back(path, text);
     CsvTable all = ensemble_members_table(members[ti], seeds);
     all.comments = {"members of " + t.ensemble + ": " + t.result + " of case " + spec.name + " per seed",
-                    "toolchain: " + build_toolchain() + " (" + build_type() + "), wetdem " + version + ", " + date};
+                    "toolchain: " + build_toolchain() + " (" + build_type() + "), wetdem " + version + ", " +
+                        date};
     if (!taken.empty())
       all.comments.push_back("seeds " + seeds_text(taken) + ": stored members of " + stored_date(stored[ti]) +
                              ", reused (seed " + seeds_text(rerun_checked) + " rerun and equal)");
@@ -500,12 +512,12 @@ std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& 
     io::write_text_atomically(path, text);
   }
   char secs[128];
-  std::snprintf(secs, sizeof secs, "%.0f s wall summed over the members' runs, this invocation %.0f s", member_seconds,
-                seconds);
+  std::snprintf(secs, sizeof secs, "%.0f s wall summed over the members' runs, this invocation %.0f s",
+                member_seconds, seconds);
   std::string log;
   log += "\n## " + date + ": `wetdem reference update --case " + spec.name + " --ensemble" +
-         (options.reuse_stored ? " --reuse-stored" : "") + "` (wetdem " + version + ", " + build_toolchain() + " " +
-         build_type() + "; seeds " + seeds_text(seeds) + "; member runs " + secs +
+         (options.reuse_stored ? " --reuse-stored" : "") + "` (wetdem " + version + ", " + build_toolchain() +
+         " " + build_type() + "; seeds " + seeds_text(seeds) + "; member runs " + secs +
          (taken.empty() ? std::string() : "; stored members reused: seeds " + seeds_text(taken)) + ")\n\n";
   for (const auto& l : lines)
     log += "- `" + l.reference + "`: " + l.change + "\n";

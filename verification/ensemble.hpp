@@ -32,8 +32,8 @@ CsvTable ensemble_members_table(const std::vector<CsvTable>& members, const std:
 // sd without it), at the comparison's k and abs. Every (member, key, column) is one check.
 struct LeaveOneOut {
   std::size_t checks = 0, outside = 0;
-  double worst_ratio = 0.0;       // max |x - mean_-j| / max(k sd_-j, abs)
-  std::string worst;              // where: "saturation @ suction_Pa=3490, seed 104"
+  double worst_ratio = 0.0; // max |x - mean_-j| / max(k sd_-j, abs)
+  std::string worst;        // where: "saturation @ suction_Pa=3490, seed 104"
 };
 LeaveOneOut leave_one_out(const std::vector<CsvTable>& members, const std::vector<std::int64_t>& seeds,
                           const ComparisonSpec& band_comparison);
@@ -53,8 +53,8 @@ std::string exclusions_text(const CaseSpec& spec);
 // How a generation treats the members stored beside an ensemble (reference/ensemble/<case>/*.members.csv).
 // reuse_stored: a seed held by every stored members file of the case (made by this toolchain and build) is
 // taken from there, not rerun (e.g. to add members after ensemble_members was raised); the first such seed is
-// rerun all the same and must equal its stored rows in every cell, else nothing is written (the stored members
-// then belong to another model or scene: regenerate without reuse).
+// rerun all the same and must equal its stored rows in every cell, else nothing is written (the stored
+// members then belong to another model or scene: regenerate without reuse).
 struct EnsembleOptions {
   bool reuse_stored = false;
 };
@@ -63,8 +63,8 @@ struct EnsembleOptions {
 // replaced; a member whose earlier run there succeeded with the same scenes is reused, so a killed generation
 // resumes), then writes every ensemble the case's comparisons name (band comparisons, band = ...) and its
 // members file, and appends the update to reference/CHANGELOG.md. `progress` gets one line per member.
-std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& spec, const std::string& version,
-                                         const std::string& date,
+std::vector<UpdateLine> update_ensembles(const RunContext& ctx, const CaseSpec& spec,
+                                         const std::string& version, const std::string& date,
                                          const std::function<void(const std::string&)>& progress,
                                          const EnsembleOptions& options = {});
 

@@ -6,8 +6,8 @@
 #include "closedform/lattice.hpp"
 #include "closedform_tables.hpp"
 #include "commands/registry.hpp"
-#include "commands/vocabulary.hpp"
 #include "commands/verify_common.hpp"
+#include "commands/vocabulary.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
 #include "core/version.hpp"
@@ -53,9 +53,9 @@ struct UpdateOptions {
   std::string case_name;
   std::optional<std::string> root;
   std::string out;
-  std::string from; // an earlier run's output folder (holding <case>/): take its results, do not rerun
+  std::string from;      // an earlier run's output folder (holding <case>/): take its results, do not rerun
   bool ensemble = false; // the case's seed ensembles (bands) instead of its goldens
-  bool reuse_stored = false; // with --ensemble: take seeds held by the stored members files, one rerun as a check
+  bool reuse_stored = false; // --ensemble: seeds of the stored members files taken, one rerun
 };
 
 void write_table(const CsvTable& t, const std::string& out) {
@@ -213,7 +213,8 @@ void add_critical(CLI::App& ref, Action& action) {
   CLI::App* sub = ref.add_subcommand(
       "critical",
       "State of a lattice at its critical filling angle (air entry), one row per packing and size");
-  sub->add_option("--packing", o->packings, "simple_cubic (alias cubic) or fcc (alias tetrahedral); repeatable")
+  sub->add_option("--packing", o->packings,
+                  "simple_cubic (alias cubic) or fcc (alias tetrahedral); repeatable")
       ->required()
       ->check(CLI::IsMember(packing_names()))
       ->transform(CLI::Transformer(packing_aliases()));
@@ -253,16 +254,18 @@ void add_reference_command(CLI::App& app, Action& action) {
                    "Do not rerun: take the results an earlier run left in DIR/<case>/ (`wetdem verify --case "
                    "NAME --out DIR`, or the case's commands run into that layout)")
       ->excludes(out_opt);
-  update->add_flag("--ensemble", u->ensemble,
-                   "Write the case's seed ensembles (reference/ensemble/: mean, sd, min, max per key over "
-                   "ensemble_members seeds) instead of its goldens; member runs kept in --out (default "
-                   "out/ensemble) and reused when rerun")
+  update
+      ->add_flag("--ensemble", u->ensemble,
+                 "Write the case's seed ensembles (reference/ensemble/: mean, sd, min, max per key over "
+                 "ensemble_members seeds) instead of its goldens; member runs kept in --out (default "
+                 "out/ensemble) and reused when rerun")
       ->excludes("--from");
   update
-      ->add_flag("--reuse-stored", u->reuse_stored,
-                 "With --ensemble: a seed held by every stored members file (reference/ensemble/<case>/"
-                 "*.members.csv, same toolchain and build) is taken from there, not rerun (to add members); the "
-                 "first of them is rerun and must equal its stored rows, else nothing is written")
+      ->add_flag(
+          "--reuse-stored", u->reuse_stored,
+          "With --ensemble: a seed held by every stored members file (reference/ensemble/<case>/"
+          "*.members.csv, same toolchain and build) is taken from there, not rerun (to add members); the "
+          "first of them is rerun and must equal its stored rows, else nothing is written")
       ->needs("--ensemble");
   update->callback([&action, u] { action = [u] { return run_update(*u); }; });
 }

@@ -1,5 +1,5 @@
-// Seed ensembles and bands (docs/reproducibility.md): the statistics, the leave-one-out false-alarm check, the
-// seed rewrite of a case's scenes, the comparator's band rule and the bitwise goldens' toolchain gate.
+// Seed ensembles and bands (docs/reproducibility.md): the statistics, the leave-one-out false-alarm check,
+// the seed rewrite of a case's scenes, the comparator's band rule and the bitwise goldens' toolchain gate.
 #include "compare.hpp"
 #include "core/errors.hpp"
 #include "ensemble.hpp"
@@ -17,14 +17,18 @@ CsvTable table(const std::string& text, const std::string& path = "m.csv") {
 }
 
 ComparisonSpec band_spec(double k, double abs) {
-  ComparisonSpec c{"r.csv", "reference/ensemble/c/r.csv", "s", "s", 1e-9, true, {{"v", "v", 0.0, abs, k}}, 0, false, "", 0.0};
+  ComparisonSpec c{"r.csv", "reference/ensemble/c/r.csv", "s", "s",   1e-9,
+                   true,    {{"v", "v", 0.0, abs, k}},    0,   false, "",
+                   0.0};
   return c;
 }
 
 Reference ensemble(const std::string& rows, int members = 10) {
-  return parse_reference("# kind: ensemble\n# source: test\n# command: c\n# version: v\n# date: d\n# seeds: 1 2\n"
-                         "# toolchain: GCC 1.2.3\n# members: " + std::to_string(members) + "\n" + rows,
-                         "reference/ensemble/c/r.csv");
+  return parse_reference(
+      "# kind: ensemble\n# source: test\n# command: c\n# version: v\n# date: d\n# seeds: 1 2\n"
+      "# toolchain: GCC 1.2.3\n# members: " +
+          std::to_string(members) + "\n" + rows,
+      "reference/ensemble/c/r.csv");
 }
 } // namespace
 
@@ -41,7 +45,8 @@ TEST_CASE("ensemble: mean, sample sd, min and max per key and column", "[verific
 TEST_CASE("ensemble: members with other keys, rows or columns are refused, naming the seed",
           "[verification][ensemble]") {
   const CsvTable a = table("s,v\n1,1\n2,2\n"), b = table("s,v\n1,1\n3,2\n", "seed7.csv");
-  CHECK_THROWS_WITH(ensemble_statistics({a, a, b}, {5, 6, 7}, "s"), Contains("seed 7") && Contains("key s = 3"));
+  CHECK_THROWS_WITH(ensemble_statistics({a, a, b}, {5, 6, 7}, "s"),
+                    Contains("seed 7") && Contains("key s = 3"));
   CHECK_THROWS_WITH(ensemble_statistics({a, a, table("s,v\n1,1\n", "x.csv")}, {5, 6, 7}, "s"),
                     Contains("1 rows"));
   CHECK_THROWS_WITH(ensemble_statistics({a, a}, {5, 6}, "s"), Contains("at least 3"));
@@ -49,7 +54,8 @@ TEST_CASE("ensemble: members with other keys, rows or columns are refused, namin
                     Contains("not finite"));
 }
 
-TEST_CASE("ensemble: leave-one-out counts members outside the band of the others", "[verification][ensemble]") {
+TEST_CASE("ensemble: leave-one-out counts members outside the band of the others",
+          "[verification][ensemble]") {
   // Nine members at 0 +- 1 and one at 100: only the outlier falls outside mean_-j +- 3 sd_-j.
   std::vector<CsvTable> m;
   std::vector<std::int64_t> seeds;
@@ -108,10 +114,12 @@ TEST_CASE("compare: a band is |value - mean| <= max(k sd, abs), and says where t
 }
 
 TEST_CASE("compare: a paper value set against the model's seed band", "[verification][compare][ensemble]") {
-  const Reference paper =
-      parse_reference("# kind: paper\n# source: Table 1\n# section: 4.1\nk,v\npsd1,0.025\n", "reference/paper/t.csv");
+  const Reference paper = parse_reference(
+      "# kind: paper\n# source: Table 1\n# section: 4.1\nk,v\npsd1,0.025\n", "reference/paper/t.csv");
   const Reference band = ensemble("k,v_mean,v_sd,v_min,v_max\npsd1,0.0155,0.001,0.014,0.017\n");
-  ComparisonSpec c{"r.csv", "reference/paper/t.csv", "k", "k", 1e-9, false, {{"v", "v", 0.0, 0.0005, 0.0}}, 0, false, "", 0.0};
+  ComparisonSpec c{"r.csv", "reference/paper/t.csv",        "k", "k",   1e-9,
+                   false,   {{"v", "v", 0.0, 0.0005, 0.0}}, 0,   false, "",
+                   0.0};
   c.band = "reference/ensemble/c/vg.csv";
   c.band_k = 2.0;
   const auto rows = compare_tables("c", c, table("k,v\npsd1,0.0158\n"), paper, &band);
@@ -122,18 +130,22 @@ TEST_CASE("compare: a paper value set against the model's seed band", "[verifica
 }
 
 TEST_CASE("compare: bitwise goldens only on the toolchain that recorded them", "[verification][compare]") {
-  ComparisonSpec c{"r.csv", "reference/golden/r.csv", "k", "k", 1e-9, true, {{"v", "v", 1e-10, 0.0, 0.0}}, 0, false, "", 0.0};
+  ComparisonSpec c{"r.csv", "reference/golden/r.csv",      "k", "k",   1e-9,
+                   true,    {{"v", "v", 1e-10, 0.0, 0.0}}, 0,   false, "",
+                   0.0};
   c.bitwise = true;
   auto golden = [](const std::string& toolchain, const std::string& build) {
-    return parse_reference("# kind: golden\n# source: s\n# command: c\n# version: v\n# date: d\n# toolchain: " +
-                               toolchain + "\n# build: " + build + "\nk,v\n1,2\n",
-                           "reference/golden/r.csv");
+    return parse_reference(
+        "# kind: golden\n# source: s\n# command: c\n# version: v\n# date: d\n# toolchain: " + toolchain +
+            "\n# build: " + build + "\nk,v\n1,2\n",
+        "reference/golden/r.csv");
   };
   CHECK_FALSE(bitwise_skip("c", c, golden(build_toolchain(), build_type())));
   const auto skipped = bitwise_skip("c", c, golden("Other 9.9.9", build_type()));
   REQUIRE(skipped);
   CHECK(skipped->status == Status::skipped);
-  CHECK_THAT(skipped->note, Contains("recorded with Other 9.9.9") && Contains("this build is " + build_toolchain()));
+  CHECK_THAT(skipped->note,
+             Contains("recorded with Other 9.9.9") && Contains("this build is " + build_toolchain()));
   CHECK(bitwise_skip("c", c, golden(build_toolchain(), "Debug-other")));
   c.bitwise = false; // an exact golden (lattices, closed forms) is compared everywhere
   CHECK_FALSE(bitwise_skip("c", c, golden("Other 9.9.9", build_type())));
@@ -148,24 +160,28 @@ TEST_CASE("toolchain: compiler id and version", "[verification]") {
 
 TEST_CASE("ensemble: excluded seeds carry their reason into the provenance", "[verification][ensemble]") {
   const std::string head = "shows = \"s\"\ntier = \"fast\"\nlabel = \"validation\"\nensemble_members = 3\n";
-  const std::string tail = "run = [[\"true\"]]\n[[compare]]\nresult = \"r.csv\"\nreference = \"reference/x.csv\"\n"
-                           "key = \"k\"\ngate = true\ncolumns = [{ name = \"v\", rel = 0, abs = 1 }]\n";
+  const std::string tail =
+      "run = [[\"true\"]]\n[[compare]]\nresult = \"r.csv\"\nreference = \"reference/x.csv\"\n"
+      "key = \"k\"\ngate = true\ncolumns = [{ name = \"v\", rel = 0, abs = 1 }]\n";
   const CaseSpec c = parse_case_spec_text(
-      head + "ensemble_exclude = [{ seed = 102, reason = \"does not settle\" }, 105]\n" + tail, "cases/c/case.toml", "c");
+      head + "ensemble_exclude = [{ seed = 102, reason = \"does not settle\" }, 105]\n" + tail,
+      "cases/c/case.toml", "c");
   CHECK(c.ensemble_exclude == std::vector<std::int64_t>{102, 105});
   CHECK(exclusions_text(c) == "102 (does not settle); 105 (no reason given in case.toml)");
   CHECK(ensemble_seeds(c) == std::vector<std::int64_t>{101, 103, 104});
-  CHECK_THROWS_WITH(parse_case_spec_text(head + "ensemble_exclude = [{ seed = 102 }]\n" + tail, "cases/c/case.toml", "c"),
-                    Contains("ensemble_exclude") && Contains("reason"));
-  CHECK_THROWS_WITH(parse_case_spec_text(head + "ensemble_exclude = [{ seed = 102, reason = \"x\", why = 1 }]\n" + tail,
-                                         "cases/c/case.toml", "c"),
-                    Contains("ensemble_exclude"));
+  CHECK_THROWS_WITH(
+      parse_case_spec_text(head + "ensemble_exclude = [{ seed = 102 }]\n" + tail, "cases/c/case.toml", "c"),
+      Contains("ensemble_exclude") && Contains("reason"));
+  CHECK_THROWS_WITH(
+      parse_case_spec_text(head + "ensemble_exclude = [{ seed = 102, reason = \"x\", why = 1 }]\n" + tail,
+                           "cases/c/case.toml", "c"),
+      Contains("ensemble_exclude"));
 }
 
 TEST_CASE("ensemble: a stored member is read back cell for cell, and a rerun must equal it",
           "[verification][ensemble]") {
-  const std::vector<CsvTable> m{table("s,v,name\n1,0.10000000000000001,a\n2,3,a\n"), table("s,v,name\n1,2,b\n2,4,b\n"),
-                                table("s,v,name\n1,5,c\n2,6,c\n")};
+  const std::vector<CsvTable> m{table("s,v,name\n1,0.10000000000000001,a\n2,3,a\n"),
+                                table("s,v,name\n1,2,b\n2,4,b\n"), table("s,v,name\n1,5,c\n2,6,c\n")};
   const CsvTable all = parse_csv(to_csv_text(ensemble_members_table(m, {101, 102, 103})), "x.members.csv");
   CHECK(member_seeds(all) == std::vector<std::int64_t>{101, 102, 103});
   const CsvTable back = member_of(all, 101);
