@@ -13,7 +13,13 @@ packages=(
   hdf5-tools                                    # h5diff: the cross-compiler test compares HDF5 outputs
   pybind11-dev python3-dev python3-numpy python3-matplotlib  # the Python module (python/), its example plot
   clang libclang-rt-14-dev libomp-dev            # the scene fuzzer (libFuzzer, sanitizers)
+  yade                                          # Yade 2023.02a: cross-checks against the paper's platform (tests/yade)
 )
+# Opt-in, WETDEM_SLURM=1: the one-node Slurm of `ctest -L slurm` (docs/cluster.md; skipped without them). Not by
+# default: their maintainer scripts register system daemons in every container, for one test.
+if [[ "${WETDEM_SLURM:-0}" == 1 ]]; then
+  packages+=(slurm-wlm munge)
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -3,17 +3,26 @@
 // checked as |value - ref| <= max(rel |ref|, abs); against a seed ensemble (reference kind ensemble) as
 // |value - mean| <= max(k sd, abs), the band of docs/reproducibility.md. One row per compared quantity.
 #include "case_spec.hpp"
+#include "core/enum_names.hpp"
 #include "csv.hpp"
 #include "reference.hpp"
 
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace wetdem::verification {
 
 enum class Status { pass, fail, reported, skipped };
+inline constexpr EnumNames<Status, 4> status_names{"status",
+                                                   {{{Status::pass, "pass"},
+                                                     {Status::fail, "fail"},
+                                                     {Status::reported, "reported"},
+                                                     {Status::skipped, "skipped"}}}};
 std::string to_string(Status s);
+Status
+parse_status(std::string_view name); // InputError "status 'x': allowed are pass, fail, reported, skipped"
 
 struct ComparisonRow {
   std::string case_name;
@@ -24,12 +33,16 @@ struct ComparisonRow {
   double value = 0.0;   // ours (NaN when the result row is missing)
   double reference = 0.0;
   std::string source;     // reference file and its provenance summary
+  ReferenceKind reference_kind = ReferenceKind::paper; // of that file: paper and data rows validate
   double deviation = 0.0; // value - reference
   double tolerance = 0.0; // max(rel |ref|, abs)
   bool within = false;    // |deviation| <= tolerance (NaN never is)
   bool gate = true;
   Status status = Status::pass; // gated: pass | fail; not gated: reported (missing rows: fail)
   std::string note;             // e.g. "no result row for this key"; where a value lies in a seed band
+  // With ComparisonSpec::band: whether the reference (a paper value) lies inside the model's seed band at
+  // this size (the verdict's second reading, report_model.hpp); empty without a band or a band row.
+  std::optional<bool> reference_in_band;
 };
 
 // Which comparisons a compare step makes: bitwise goldens only where the toolchain matches (automatic), none

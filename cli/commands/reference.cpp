@@ -6,6 +6,7 @@
 #include "closedform/lattice.hpp"
 #include "closedform_tables.hpp"
 #include "commands/registry.hpp"
+#include "commands/slurm_submit.hpp"
 #include "commands/verify_common.hpp"
 #include "commands/vocabulary.hpp"
 #include "core/errors.hpp"
@@ -55,7 +56,9 @@ struct UpdateOptions {
   std::string out;
   std::string from;      // an earlier run's output folder (holding <case>/): take its results, do not rerun
   bool ensemble = false; // the case's seed ensembles (bands) instead of its goldens
-  bool reuse_stored = false; // --ensemble: seeds of the stored members files taken, one rerun
+  bool reuse_stored = false;          // --ensemble: seeds of the stored members files taken, one rerun
+  std::optional<std::int64_t> member; // --member SEED: only that member's run (a task of a job array)
+  SchedulerOptions scheduler;         // --scheduler slurm: the members as a job array
 };
 
 void write_table(const CsvTable& t, const std::string& out) {
@@ -154,11 +157,21 @@ std::string utc_now() {
 int run_update_ensemble(const UpdateOptions& o, const std::string& root, const CaseSpec& spec) {
   const std::string out = std::filesystem::absolute(o.out.empty() ? "out/ensemble" : o.out).string();
   const RunContext ctx{root, out, current_executable()};
+  auto print = [](const std::string& l) { std::cout << "  " << l << std::endl; };
+  if (o.member) {
+    run_ensemble_member(ctx, spec, *o.member, print);
+    return 0;
+  }
+  if (o.scheduler.is_slurm()) {
+    const std::string again = "wetdem reference update --root " + shell_quote(root) + " --case " +
+                              shell_quote(spec.name) + " --ensemble --out " + shell_quote(out) +
+                              " (reuses the members that ran)";
+    if (!submit_ensemble_array(ctx, spec, o.scheduler, again)) return 0;
+  }
   std::cout << "wetdem reference update --ensemble: case " << spec.name << ", " << ensemble_seeds(spec).size()
             << " seeds, member runs in " << out << '/' << spec.name << "-ensemble" << std::endl;
-  const auto lines = update_ensembles(
-      ctx, spec, version_string, utc_now(), [](const std::string& l) { std::cout << "  " << l << std::endl; },
-      EnsembleOptions{o.reuse_stored});
+  const auto lines =
+      update_ensembles(ctx, spec, version_string, utc_now(), print, EnsembleOptions{o.reuse_stored});
   for (const auto& l : lines)
     std::cout << "updated " << l.reference << ": " << l.change << '\n';
   std::cout << "logged in " << root << "/reference/CHANGELOG.md\n";
@@ -166,6 +179,9 @@ int run_update_ensemble(const UpdateOptions& o, const std::string& root, const C
 }
 
 int run_update(const UpdateOptions& o) {
+  check_scheduler_options(o.scheduler);
+  if ((o.scheduler.is_slurm() || o.member) && !o.ensemble)
+    throw InputError(std::string(o.member ? "--member" : "--scheduler slurm") + " needs --ensemble");
   const std::string root = resolve_root(o.root, WETDEM_SOURCE_DIR);
   const CaseSpec spec = discover_cases(root, {o.case_name}, std::nullopt).front();
   if (o.ensemble) return run_update_ensemble(o, root, spec);
@@ -188,44 +204,35 @@ int run_update(const UpdateOptions& o) {
   return 0;
 }
 
+// What the closed-form reference commands share: surface tension, the constants' source and the output file.
+template <class Options> void add_lattice_output_options(CLI::App* sub, Options& o) {
+  sub->add_option("--surface-tension", o.surface_tension, "N/m (> 0)")->capture_default_str();
+  sub->add_option("--constants", o.constants, "geometry or paper")
+      ->capture_default_str()
+      ->check(CLI::IsMember(closedform::constants_names.names()));
+  sub->add_option("--out", o.out, "CSV file to write (default: stdout)");
+}
+
 void add_curve(CLI::App& ref, Action& action) {
-  auto o = std::make_shared<CurveOptions>();
-  CLI::App* sub =
-      ref.add_subcommand("closed-form", "SWCC/SSCC curve of a lattice, eqs. (11)-(15), log-spaced suctions");
-  sub->add_option("--packing", o->packing, "simple_cubic (alias cubic) or fcc (alias tetrahedral)")
-      ->required()
-      ->check(CLI::IsMember(packing_names()))
-      ->transform(CLI::Transformer(packing_aliases()));
+  auto [sub, o] =
+      add_command<CurveOptions>(ref, action, run_curve, "closed-form",
+                                "SWCC/SSCC curve of a lattice, eqs. (11)-(15), log-spaced suctions");
+  add_packing_option(sub, o->packing, "simple_cubic (alias cubic) or fcc (alias tetrahedral)");
   sub->add_option("--diameter", o->diameter, "Sphere diameter, m (> 0)")->required();
   sub->add_option("--suction-min", o->suction_min, "Smallest suction, Pa (> 0)")->required();
   sub->add_option("--suction-max", o->suction_max, "Largest suction, Pa (> suction-min)")->required();
   sub->add_option("--points", o->points, "Number of suctions, log-spaced, ends included (>= 2)")->required();
-  sub->add_option("--surface-tension", o->surface_tension, "N/m (> 0)")->capture_default_str();
-  sub->add_option("--constants", o->constants, "geometry or paper")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"geometry", "paper"}));
-  sub->add_option("--out", o->out, "CSV file to write (default: stdout)");
-  sub->callback([&action, o] { action = [o] { return run_curve(*o); }; });
+  add_lattice_output_options(sub, *o);
 }
 
 void add_critical(CLI::App& ref, Action& action) {
-  auto o = std::make_shared<CriticalOptions>();
-  CLI::App* sub = ref.add_subcommand(
-      "critical",
+  auto [sub, o] = add_command<CriticalOptions>(
+      ref, action, run_critical, "critical",
       "State of a lattice at its critical filling angle (air entry), one row per packing and size");
-  sub->add_option("--packing", o->packings,
-                  "simple_cubic (alias cubic) or fcc (alias tetrahedral); repeatable")
-      ->required()
-      ->check(CLI::IsMember(packing_names()))
-      ->transform(CLI::Transformer(packing_aliases()));
+  add_packing_option(sub, o->packings, "simple_cubic (alias cubic) or fcc (alias tetrahedral); repeatable");
   sub->add_option("--diameter", o->diameters, "Sphere diameter, m (repeatable)");
   sub->add_option("--radius", o->radii, "Sphere radius, m (repeatable; instead of --diameter)");
-  sub->add_option("--surface-tension", o->surface_tension, "N/m (> 0)")->capture_default_str();
-  sub->add_option("--constants", o->constants, "geometry or paper")
-      ->capture_default_str()
-      ->check(CLI::IsMember({"geometry", "paper"}));
-  sub->add_option("--out", o->out, "CSV file to write (default: stdout)");
-  sub->callback([&action, o] { action = [o] { return run_critical(*o); }; });
+  add_lattice_output_options(sub, *o);
 }
 
 void add_reference_command(CLI::App& app, Action& action) {
@@ -235,16 +242,14 @@ void add_reference_command(CLI::App& app, Action& action) {
   add_curve(*ref, action);
   add_critical(*ref, action);
 
-  auto show_path = std::make_shared<std::string>();
-  CLI::App* show =
-      ref->add_subcommand("show", "Check a reference file (provenance, no NaN) and print its provenance");
+  auto [show, show_path] = add_command<std::string>(
+      *ref, action, run_show, "show", "Check a reference file (provenance, no NaN) and print its provenance");
   show->add_option("file", *show_path, "Reference CSV")->required();
-  show->callback([&action, show_path] { action = [show_path] { return run_show(*show_path); }; });
 
-  auto u = std::make_shared<UpdateOptions>();
-  CLI::App* update = ref->add_subcommand(
-      "update", "Rerun a case (or take an earlier run, --from) and replace its closed-form/golden "
-                "references; appends the changes to reference/CHANGELOG.md");
+  auto [update, u] = add_command<UpdateOptions>(
+      *ref, action, run_update, "update",
+      "Rerun a case (or take an earlier run, --from) and replace its closed-form/golden "
+      "references; appends the changes to reference/CHANGELOG.md");
   update->add_option("--case", u->case_name, "The case whose references to regenerate")->required();
   update->add_option("--root", u->root, "Repository root (as for verify)");
   auto* out_opt =
@@ -260,6 +265,10 @@ void add_reference_command(CLI::App& app, Action& action) {
                  "ensemble_members seeds) instead of its goldens; member runs kept in --out (default "
                  "out/ensemble) and reused when rerun")
       ->excludes("--from");
+  update->add_option("--member", u->member,
+                     "With --ensemble: run only the member of this seed into --out and write nothing else (a "
+                     "task of --scheduler slurm)");
+  add_scheduler_options(*update, u->scheduler, "seed");
   update
       ->add_flag(
           "--reuse-stored", u->reuse_stored,
@@ -267,7 +276,6 @@ void add_reference_command(CLI::App& app, Action& action) {
           "*.members.csv, same toolchain and build) is taken from there, not rerun (to add members); the "
           "first of them is rerun and must equal its stored rows, else nothing is written")
       ->needs("--ensemble");
-  update->callback([&action, u] { action = [u] { return run_update(*u); }; });
 }
 
 const Registrar registrar{"reference", add_reference_command};
