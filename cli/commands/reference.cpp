@@ -56,6 +56,7 @@ struct UpdateOptions {
   std::string out;
   std::string from;      // an earlier run's output folder (holding <case>/): take its results, do not rerun
   bool ensemble = false; // the case's seed ensembles (bands) instead of its goldens
+  bool reuse_stored = false;          // --ensemble: seeds of the stored members files taken, one rerun
   std::optional<std::int64_t> member; // --member SEED: only that member's run (a task of a job array)
   SchedulerOptions scheduler;         // --scheduler slurm: the members as a job array
 };
@@ -169,7 +170,8 @@ int run_update_ensemble(const UpdateOptions& o, const std::string& root, const C
   }
   std::cout << "wetdem reference update --ensemble: case " << spec.name << ", " << ensemble_seeds(spec).size()
             << " seeds, member runs in " << out << '/' << spec.name << "-ensemble" << std::endl;
-  const auto lines = update_ensembles(ctx, spec, version_string, utc_now(), print);
+  const auto lines =
+      update_ensembles(ctx, spec, version_string, utc_now(), print, EnsembleOptions{o.reuse_stored});
   for (const auto& l : lines)
     std::cout << "updated " << l.reference << ": " << l.change << '\n';
   std::cout << "logged in " << root << "/reference/CHANGELOG.md\n";
@@ -267,6 +269,13 @@ void add_reference_command(CLI::App& app, Action& action) {
                      "With --ensemble: run only the member of this seed into --out and write nothing else (a "
                      "task of --scheduler slurm)");
   add_scheduler_options(*update, u->scheduler, "seed");
+  update
+      ->add_flag(
+          "--reuse-stored", u->reuse_stored,
+          "With --ensemble: a seed held by every stored members file (reference/ensemble/<case>/"
+          "*.members.csv, same toolchain and build) is taken from there, not rerun (to add members); the "
+          "first of them is rerun and must equal its stored rows, else nothing is written")
+      ->needs("--ensemble");
 }
 
 const Registrar registrar{"reference", add_reference_command};
