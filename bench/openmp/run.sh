@@ -5,6 +5,10 @@
 # loop, and 1 thread as the baseline. Configurations alternate within each repetition, so drifting load hits all
 # alike; the load average is printed with every line. Ratios are against the baseline's median.
 # Usage: bench/openmp/run.sh [WETDEM] [REPETITIONS]      (default build/release/cli/wetdem, 3)
+# Measured 2026-12-23 16:00 UTC (load 0.1-1.6, 2 repetitions): every configuration 13.0-13.3 s, 1.00-1.02x,
+# 1 thread as fast as 2: this workload (wait-policy.toml) is not bound by the OpenMP loops, so it cannot show
+# the wait policy's effect yet. To do (issue #20 item 6): a relaxed workload whose 2 threads gain (the 10,000-
+# sphere relaxed step of docs/measurements.md, 1.5x on an idle machine).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 wetdem=${1:-$here/../../build/release/cli/wetdem}
