@@ -9,7 +9,8 @@
 # tolerance and variant one relaxed scene (cell.toml.in) runs the drying path whose suctions give the values
 # `x` of r Su / gamma with r = d_max / 2 of the span's PSD (the largest radius it can hold, so x never exceeds
 # the bridge laws' 1e6 on any sphere); each suction step of that path is one cell, starting from the state
-# the step before ended in.
+# the step before ended in. Resumable: rerun into the same OUT, it keeps the paths that finished with an
+# unchanged scene and continues a killed one from its restart file (run_path below).
 #
 # Writes to OUT:
 #   map.csv        one row per cell: cell,variant,span,angle_deg,tolerance,r_su_over_gamma,suction_Pa,settled,
@@ -48,6 +49,26 @@ done
 mkdir -p "$OUT"
 gamma=0.0728 # N/m, as cell.toml.in
 
+# run_path NAME: run OUT/NAME.toml.new as OUT/NAME.toml. Resumable: a path whose scene text is unchanged and
+# that finished (its timing file written after its curve) is kept; one that was killed continues from its
+# restart file (`wetdem run --resume`, byte-identical to an uninterrupted run); a changed scene starts afresh
+# (a new packing snapshot changes no scene text, so a changed preparation discards every path of its span).
+run_path() {
+  if cmp -s "$OUT/$1.toml.new" "$OUT/$1.toml" 2>/dev/null; then
+    rm -f "$OUT/$1.toml.new"
+    if [ -f "$OUT/$1.restart.h5" ]; then
+      "$WETDEM" run "$OUT/$1.toml" --resume "$OUT" --quiet --timing "$OUT/$1.timing.json" >/dev/null
+      return
+    fi
+    if [ -f "$OUT/$1.timing.json" ]; then return; fi
+  else
+    mv "$OUT/$1.toml.new" "$OUT/$1.toml"
+    rm -f "$OUT/$1.timing.json" "$OUT/$1.restart.h5"
+    case $1 in prepare-span*) rm -f "$OUT"/*-span"${1#prepare-span}"-*.timing.json ;; esac
+  fi
+  "$WETDEM" run "$OUT/$1.toml" --out "$OUT" --quiet --timing "$OUT/$1.timing.json" >/dev/null
+}
+
 echo "cell,variant,span,angle_deg,tolerance,r_su_over_gamma,suction_Pa,settled,relaxation_steps,unbalanced_force,residual_over_tolerance,kinetic_ratio,saturation,mean_fusion_number" >"$OUT/map.csv.tmp"
 for span in $spans; do
   prep="$CASE/prepare-span$span.toml"
@@ -55,8 +76,8 @@ for span in $spans; do
     echo "map.sh: no preparation scene $prep for span $span" >&2
     exit 2
   }
-  cp "$prep" "$OUT/prepare-span$span.toml"
-  "$WETDEM" run "$OUT/prepare-span$span.toml" --out "$OUT" --quiet --timing "$OUT/prepare-span$span.timing.json" >/dev/null
+  cp "$prep" "$OUT/prepare-span$span.toml.new"
+  run_path "prepare-span$span"
   d_max=$(sed -n 's/^d_max_mm *= *\([0-9.eE+-]*\).*/\1/p' "$prep")
   # suctions (kPa) of the x values: Su = x gamma / r_max
   suctions=$(echo "$x" | awk -v g="$gamma" -v d="$d_max" '{ for (i = 1; i <= NF; i++) printf "%s%.17g", (i > 1 ? ", " : ""), $i * g / (0.5 * d * 1e-3) / 1e3 }')
@@ -67,8 +88,8 @@ for span in $spans; do
         name="$variant-span$span-angle$angle-t$t"
         sed -e "s|@NAME@|$name|" -e "s|@SNAPSHOT@|prepare-span$span.h5|" -e "s|@T@|$t|" -e "s|@KINETIC@|$kinetic|" \
           -e "s|@MAX_STEPS@|$max_steps|" -e "s|@ANGLE@|$angle|" -e "s|@VARIANT@|$variant|" \
-          -e "s|@SUCTIONS@|$suctions|" "$CASE/cell.toml.in" >"$OUT/$name.toml"
-        "$WETDEM" run "$OUT/$name.toml" --out "$OUT" --quiet --timing "$OUT/$name.timing.json" >/dev/null
+          -e "s|@SUCTIONS@|$suctions|" "$CASE/cell.toml.in" >"$OUT/$name.toml.new"
+        run_path "$name"
         # the curve's columns by name; one cell per suction step, in the order of x
         awk -F, -v xs="$x" -v v="$variant" -v s="$span" -v a="$angle" -v t="$t" '
           NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; n = split(xs, xv, " "); next }
