@@ -99,25 +99,17 @@ public:
       law_->evaluate_many(q, out);
     }
     std::vector<py::ssize_t> shape(r1.shape(), r1.shape() + r1.ndim());
-    Doubles volume(shape), force(shape), d1(shape), d2(shape), neck(shape), rupture(shape);
     py::array_t<bool> exists(shape);
-    for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t i = 0; i < n; ++i)
       exists.mutable_data()[i] = out[i].exists;
-      volume.mutable_data()[i] = out[i].volume;
-      force.mutable_data()[i] = out[i].force;
-      d1.mutable_data()[i] = out[i].filling_angle_1;
-      d2.mutable_data()[i] = out[i].filling_angle_2;
-      neck.mutable_data()[i] = out[i].neck_radius;
-      rupture.mutable_data()[i] = out[i].rupture_gap;
-    }
     py::dict d;
     d["exists"] = exists;
-    d["volume"] = volume;
-    d["force"] = force;
-    d["filling_angle_1"] = d1;
-    d["filling_angle_2"] = d2;
-    d["neck_radius"] = neck;
-    d["rupture_gap"] = rupture;
+    for (const bridge::BridgeStateField& f : bridge::bridge_state_fields) {
+      Doubles values(shape);
+      for (std::size_t i = 0; i < n; ++i)
+        values.mutable_data()[i] = out[i].*f.member;
+      d[f.name] = values;
+    }
     return d;
   }
 

@@ -49,14 +49,9 @@ int run_bridge(const BridgeOptions& o) {
   if (st.exists && !(std::isfinite(st.volume) && st.volume >= 0.0 && std::isfinite(st.force)))
     throw InputError("bridge law " + o.law + " gives volume " + number_text(st.volume) + " m^3, force " +
                      number_text(st.force) + " N here: outside the range where it holds");
-  const nlohmann::ordered_json out = {{"law", std::string(law->name())},
-                                      {"exists", st.exists},
-                                      {"volume", st.volume},
-                                      {"force", st.force},
-                                      {"filling_angle_1", st.filling_angle_1},
-                                      {"filling_angle_2", st.filling_angle_2},
-                                      {"neck_radius", st.neck_radius},
-                                      {"rupture_gap", st.rupture_gap}};
+  nlohmann::ordered_json out = {{"law", std::string(law->name())}, {"exists", st.exists}};
+  for (const bridge::BridgeStateField& f : bridge::bridge_state_fields)
+    out[f.name] = st.*f.member;
   print_result(out, o.json);
   return 0;
 }

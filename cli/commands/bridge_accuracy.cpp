@@ -75,7 +75,7 @@ void add_bridge_accuracy_command(CLI::App& app, Action& action) {
   auto [sub, o] = add_command<BridgeAccuracyOptions>(
       app, action, run_bridge_accuracy, "bridge-accuracy",
       "Error of each bridge law against young-laplace over the pendular domain (CSV)");
-  sub->add_option("--out", o->out, "Output CSV file")->required();
+  add_output_file(sub, o->out, "Output CSV file");
   sub->add_option("--laws", o->laws, "Laws to measure")->capture_default_str();
   sub->add_option("--plot", o->plot, "Also write a gnuplot script (run: gnuplot FILE; makes FILE.png)");
   sub->add_option("--volume-law", o->volume_law,

@@ -41,7 +41,7 @@ void add_bridge_table_command(CLI::App& app, Action& action) {
   auto [sub, o] = add_command<BridgeTableOptions>(
       app, action, run_bridge_table, "bridge-table",
       "Generate the HDF5 table of the `table` bridge law from the exact Young-Laplace law");
-  sub->add_option("--out", o->out, "Output HDF5 file")->required();
+  add_output_file(sub, o->out, "Output HDF5 file");
   sub->add_option("--ratio-max", o->grid.ratio_max, "Largest radius ratio r_large / r_small (> 1)")
       ->capture_default_str();
   sub->add_option("--ratio-nodes", o->grid.ratio_nodes, "Nodes in ln(ratio) (>= 4)")->capture_default_str();

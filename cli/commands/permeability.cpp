@@ -69,12 +69,9 @@ void add_permeability_command(CLI::App& app, Action& action) {
   auto [sub, o] = add_command<PermeabilityOptions>(
       app, action, run_permeability, "permeability",
       "k(psi) of an SWCC: VG fit + Mualem kr, Kozeny-Carman ks (eq. 15) from the scene's PSD");
-  sub->add_option("curve", o->curve, "The SWCC of `wetdem run` (CSV with suction_Pa, saturation, porosity)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  sub->add_option("--scene", o->scene, "The scene that made the curve (its [packing] gives S0)")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_input_file(sub, "curve", o->curve,
+                 "The SWCC of `wetdem run` (CSV with suction_Pa, saturation, porosity)");
+  add_input_file(sub, "--scene", o->scene, "The scene that made the curve (its [packing] gives S0)");
   sub->add_option("--out", o->out,
                   "Write suction_Pa, relative_permeability, hydraulic_conductivity_m_per_s, ...");
   sub->add_flag("--json", o->json, "Print one JSON object (SI units)");

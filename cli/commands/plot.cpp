@@ -161,9 +161,7 @@ void add_plot_command(CLI::App& app, Action& action) {
   auto [sub, o] = add_command<PlotOptions>(
       app, action, run_plot, "plot",
       "Overlay the curves of CSV results (wetdem run, fit --curve, references) with gnuplot: PNG or SVG");
-  sub->add_option("results", o->files, "CSV files with a header (columns by name), one series per file")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_input_file(sub, "results", o->files, "CSV files with a header (columns by name), one series per file");
   sub->add_option("--x", o->x,
                   "Column on the x axis; <name>_kPa is derived from <name>_Pa (and suction_kPa from head_cm)")
       ->capture_default_str();
@@ -171,8 +169,7 @@ void add_plot_command(CLI::App& app, Action& action) {
                   "Column(s) on the y axis: saturation (-), suction_stress_Pa or suction_stress_kPa, "
                   "water_content, volumetric_water_content, mean_fusion_number, porosity, ...")
       ->capture_default_str();
-  sub->add_option("--out", o->out, "Figure file: .png or .svg (the gnuplot script goes beside it, <out>.gp)")
-      ->required();
+  add_output_file(sub, o->out, "Figure file: .png or .svg (the gnuplot script goes beside it, <out>.gp)");
   sub->add_option("--label", o->labels, "Legend entry per file, in order (default: the file's stem)");
   sub->add_option("--title", o->title, "Figure title");
   sub->add_flag("--linear-x", o->linear_x,

@@ -45,4 +45,15 @@ std::pair<CLI::App*, std::shared_ptr<Options>> add_command(CLI::App& parent, Act
   return {sub, options};
 }
 
+// A file the command reads (positional or option): required, and it must exist when the command line is
+// parsed.
+template <class T> CLI::Option* add_input_file(CLI::App* sub, std::string name, T& into, std::string doc) {
+  return sub->add_option(std::move(name), into, std::move(doc))->required()->check(CLI::ExistingFile);
+}
+
+// The file the command writes, `--out`: required (io::require_writable_file checks it before any work).
+template <class T> CLI::Option* add_output_file(CLI::App* sub, T& into, std::string doc) {
+  return sub->add_option("--out", into, std::move(doc))->required();
+}
+
 } // namespace wetdem::cli

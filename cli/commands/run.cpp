@@ -111,7 +111,7 @@ int run_run(const RunCliOptions& o) {
 void add_run_command(CLI::App& app, Action& action) {
   auto [sub, o] = add_command<RunCliOptions>(
       app, action, run_run, "run", "Run a scene file: packing, bridges, the suction-controlled test");
-  sub->add_option("scene", o->scene, "Scene file (TOML)")->required()->check(CLI::ExistingFile);
+  add_input_file(sub, "scene", o->scene, "Scene file (TOML)");
   auto* out =
       sub->add_option("--out", o->out, "Output folder for <scene>.csv and <scene>.h5")->capture_default_str();
   sub->add_option(

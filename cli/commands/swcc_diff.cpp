@@ -17,28 +17,53 @@ struct SwccDiffOptions {
   bool json = false;
 };
 
+// The figures of a ColumnDiff in the order swcc-diff reports them, as CSV columns and as JSON keys.
+struct Figure {
+  const char* name; // "_at_max_abs" follows the key column's name
+  std::size_t io::ColumnDiff::*count = nullptr;
+  double io::ColumnDiff::*value = nullptr; // set when count is not
+};
+constexpr Figure figures[] = {{"rows", &io::ColumnDiff::rows},
+                              {"max_abs", nullptr, &io::ColumnDiff::max_abs},
+                              {"rms_abs", nullptr, &io::ColumnDiff::rms_abs},
+                              {"max_rel", nullptr, &io::ColumnDiff::max_rel},
+                              {"rms_rel", nullptr, &io::ColumnDiff::rms_rel},
+                              {"relative_rows", &io::ColumnDiff::relative_rows},
+                              {"zero_reference_mismatches", &io::ColumnDiff::zero_reference_mismatches},
+                              {"_at_max_abs", nullptr, &io::ColumnDiff::key_at_max_abs}};
+
+std::string figure_name(const Figure& f, const std::string& key) {
+  return f.name[0] == '_' ? key + f.name : std::string(f.name);
+}
+
 void print_csv(const std::vector<io::ColumnDiff>& diffs, const std::string& key) {
-  std::cout << "column,rows,max_abs,rms_abs,max_rel,rms_rel,relative_rows,zero_reference_mismatches," << key
-            << "_at_max_abs\n";
-  for (const io::ColumnDiff& d : diffs)
-    std::cout << d.column << ',' << d.rows << ',' << number_text(d.max_abs, round_trip_digits) << ','
-              << number_text(d.rms_abs, round_trip_digits) << ',' << number_text(d.max_rel, round_trip_digits)
-              << ',' << number_text(d.rms_rel, round_trip_digits) << ',' << d.relative_rows << ','
-              << d.zero_reference_mismatches << ',' << number_text(d.key_at_max_abs, round_trip_digits)
-              << '\n';
+  std::cout << "column";
+  for (const Figure& f : figures)
+    std::cout << ',' << figure_name(f, key);
+  std::cout << '\n';
+  for (const io::ColumnDiff& d : diffs) {
+    std::cout << d.column;
+    for (const Figure& f : figures) {
+      std::cout << ',';
+      if (f.count)
+        std::cout << d.*f.count;
+      else
+        std::cout << number_text(d.*f.value, round_trip_digits);
+    }
+    std::cout << '\n';
+  }
 }
 
 void print_json(const std::vector<io::ColumnDiff>& diffs, const SwccDiffOptions& o) {
   nlohmann::ordered_json cols = nlohmann::ordered_json::object();
-  for (const io::ColumnDiff& d : diffs)
-    cols[d.column] = {{"rows", d.rows},
-                      {"max_abs", d.max_abs},
-                      {"rms_abs", d.rms_abs},
-                      {"max_rel", d.max_rel},
-                      {"rms_rel", d.rms_rel},
-                      {"relative_rows", d.relative_rows},
-                      {"zero_reference_mismatches", d.zero_reference_mismatches},
-                      {o.diff.key + "_at_max_abs", d.key_at_max_abs}};
+  for (const io::ColumnDiff& d : diffs) {
+    nlohmann::ordered_json& c = cols[d.column] = nlohmann::ordered_json::object();
+    for (const Figure& f : figures)
+      if (f.count)
+        c[figure_name(f, o.diff.key)] = d.*f.count;
+      else
+        c[figure_name(f, o.diff.key)] = d.*f.value;
+  }
   const nlohmann::ordered_json out = {
       {"result", o.result}, {"reference", o.reference}, {"key", o.diff.key}, {"columns", cols}};
   std::cout << out.dump(2) << '\n';
@@ -59,12 +84,9 @@ void add_swcc_diff_command(CLI::App& app, Action& action) {
   auto [sub, o] = add_command<SwccDiffOptions>(
       app, action, run_swcc_diff, "swcc-diff",
       "Deviation of a curve from a reference curve: rows by key, columns by name (max, RMS)");
-  sub->add_option("result", o->result, "The curve to judge (CSV with a header)")
-      ->required()
-      ->check(CLI::ExistingFile);
-  sub->add_option("reference", o->reference, "The reference curve (CSV); each of its rows must be matched")
-      ->required()
-      ->check(CLI::ExistingFile);
+  add_input_file(sub, "result", o->result, "The curve to judge (CSV with a header)");
+  add_input_file(sub, "reference", o->reference,
+                 "The reference curve (CSV); each of its rows must be matched");
   sub->add_option("--key", o->diff.key, "Key column matching the rows")->capture_default_str();
   sub->add_option("--columns", o->diff.columns, "Value columns compared")->capture_default_str();
   sub->add_option("--key-tolerance", o->diff.key_tolerance, "Relative tolerance of the key match (>= 0)")

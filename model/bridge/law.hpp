@@ -2,6 +2,7 @@
 // The liquid bridge between two spheres under suction control: the interface every bridge law implements and
 // the factory that builds a law by name (one row per law in bridge/registry.hpp). SI units throughout (m, Pa,
 // N/m, rad, m^3, N).
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -24,16 +25,29 @@ struct BridgeState {
   double neck_radius = 0, rupture_gap = 0;         // m
 };
 
+// The figures of a BridgeState besides `exists`, by name, in the order wetdem reports them (`wetdem bridge`,
+// the Python module's BridgeLaw.evaluate).
+struct BridgeStateField {
+  const char* name;
+  double BridgeState::*member;
+};
+inline constexpr std::array<BridgeStateField, 6> bridge_state_fields{
+    {{"volume", &BridgeState::volume},
+     {"force", &BridgeState::force},
+     {"filling_angle_1", &BridgeState::filling_angle_1},
+     {"filling_angle_2", &BridgeState::filling_angle_2},
+     {"neck_radius", &BridgeState::neck_radius},
+     {"rupture_gap", &BridgeState::rupture_gap}}};
+
 // What a law may keep for one pair between calls of evaluate_pairs(): the caller holds one per pair (e.g. per
 // candidate of a Verlet list) and hands it back with that pair's next query. Only the law instance that wrote
-// it (`owner`) reads it, and it changes only the cost, never a result. The table law keeps its key (r_small,
-// r_large, Su / gamma), the rupture gap, ln k and the ratio- and suction-interpolated values of the current
-// gap stencil (`tag` = its first node): while those stay, a lookup interpolates only along the gap axis.
+// it (`owner`) reads it, and it changes only the cost, never a result. What the values mean is the law's own
+// (the table law's layout: bridge/table_kernels.hpp); each law declares how many it uses,
+// pair_memo_values(), at most `capacity`.
 struct PairMemo {
-  std::uint64_t owner = 0; // 0: empty
-  int tag = -1;
-  double key[3] = {};
-  double values[22] = {};
+  static constexpr int capacity = 26; // the most any law declares (the table law)
+  std::uint64_t owner = 0;            // 0: empty
+  double values[capacity] = {};
 };
 
 class BridgeLaw {
@@ -51,6 +65,8 @@ public:
   // or between pairs evaluated in one call). Bitwise the results of evaluate_many; the default ignores them.
   virtual void evaluate_pairs(std::span<const BridgeQuery> queries, std::span<BridgeState> out,
                               std::span<PairMemo* const> memos) const;
+  // How many of PairMemo::values evaluate_pairs() uses (0: it keeps nothing per pair).
+  virtual int pair_memo_values() const { return 0; }
   // The largest gap (m) at which a stable bridge exists at this suction.
   virtual double rupture_gap(double r1, double r2, double suction, double contact_angle,
                              double surface_tension) const = 0;

@@ -110,6 +110,7 @@ public:
   // a lookup is the 1-D cubic in w alone. Bitwise equal to evaluate() on each query.
   void evaluate_pairs(std::span<const BridgeQuery> queries, std::span<BridgeState> out,
                       std::span<PairMemo* const> memos) const override;
+  int pair_memo_values() const override; // bridge/table_kernels.hpp memo::size
   double rupture_gap(double r1, double r2, double suction, double contact_angle,
                      double surface_tension) const override;
   const BridgeTable& table() const { return table_; }

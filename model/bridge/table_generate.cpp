@@ -1,6 +1,7 @@
 // Generation of the bridge table (bridge/table.hpp): every node an exact Young-Laplace bridge
 // (bridge/young_laplace.hpp), computed on its own, so the table does not depend on the thread count. The
-// lookups (kernels and the slice cache) are in table.cpp, the HDF5 file in table_hdf5.cpp.
+// lookups are in table_kernels.cpp (kernels) and table_cache.cpp (the slice cache), the HDF5 file in
+// table_hdf5.cpp.
 #include "bridge/dimensionless.hpp"
 #include "bridge/table.hpp"
 #include "bridge/young_laplace.hpp"

@@ -124,9 +124,8 @@ std::vector<double> reorder_nodes(const BridgeTable& t, const std::vector<double
 } // namespace
 
 void write_bridge_table(const BridgeTable& t, const std::string& path) {
-  io::AtomicFile out(path); // the target is replaced only once the whole table is written and closed
-  {
-    io::Hdf5Writer w(out.temporary());
+  // the target is replaced only once the whole table is written and closed
+  io::write_hdf5_atomically(path, [&](io::Hdf5Writer& w) {
     const auto nk = static_cast<std::uint64_t>(t.ln_ratio.n), ns = static_cast<std::uint64_t>(t.ln_suction.n),
                nw = static_cast<std::uint64_t>(t.w.n);
     w.dataset("/nodes", reorder_nodes(t, t.nodes, true),
@@ -151,9 +150,7 @@ void write_bridge_table(const BridgeTable& t, const std::string& path) {
       w.attribute("/", grid_keys[k], grid[k]);
     w.attribute("/", "generator_quadrature_tolerance", t.generator.quadrature_tolerance);
     w.attribute("/", "generator_root_tolerance", t.generator.root_tolerance);
-    w.close();
-  }
-  out.commit();
+  });
 }
 
 BridgeTable read_bridge_table(const std::string& path) {

@@ -215,9 +215,7 @@ Meniscus solve_gap(const Setup& st, double gap, double lo, double hi, double gue
 ScaledState solve_ordered(const ScaledQuery& q, const YoungLaplaceSettings& settings) {
   const Setup st(q.ratio, q.suction, q.contact_angle);
   const Fold fold = cached_fold(st, settings);
-  ScaledState out;
-  out.rupture_gap = fold.gap;
-  if (q.gap > fold.gap) return out;
+  if (q.gap > fold.gap) return {false, 0, 0, 0, 0, 0, fold.gap}; // past rupture: no bridge
   // Bracket the stable root: step beyond the fold until D < gap (D falls there), at most to the range end.
   double lo = fold.delta, hi = std::min(fold.delta + std::max(0.5 * fold.delta, 0.05), fold.limit);
   while (q.gap < fold.gap && meniscus(st, hi, settings).gap >= q.gap) {
@@ -237,13 +235,7 @@ ScaledState solve_ordered(const ScaledQuery& q, const YoungLaplaceSettings& sett
   const double f_neck = neck_inside ? pi * rn * rn * st.s + 2.0 * pi * rn : m.force;
   if (!(std::abs(f2 - m.force) <= 1e-9 * m.force && std::abs(f_neck - m.force) <= 1e-9 * m.force))
     throw CheckFailure("young-laplace bridge: contact-point forces and gorge force disagree");
-  out.exists = true;
-  out.volume = m.volume;
-  out.force = m.force;
-  out.filling_angle_1 = m.delta1;
-  out.filling_angle_2 = m.delta2;
-  out.neck_radius = m.neck_radius;
-  return out;
+  return {true, m.volume, m.force, m.delta1, m.delta2, m.neck_radius, fold.gap};
 }
 
 // The same bridge in units of r2 (sphere 2 as "sphere 1"): k -> 1/k, D -> D/k, s -> s k.

@@ -1,6 +1,7 @@
 #include "io/hdf5_writer.hpp"
 
 #include "core/errors.hpp"
+#include "io/atomic_file.hpp"
 
 #include <algorithm>
 #include <hdf5.h>
@@ -157,4 +158,14 @@ void set_hdf5_diagnostics(bool on) {
   else
     H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
 }
+void write_hdf5_atomically(const std::filesystem::path& file, const std::function<void(Hdf5Writer&)>& fill) {
+  AtomicFile out(file);
+  {
+    Hdf5Writer h5(out.temporary());
+    fill(h5);
+    h5.close();
+  }
+  out.commit();
+}
+
 } // namespace wetdem::io

@@ -3,6 +3,7 @@
 // attributes. Every failure throws InputError naming the file and the object.
 #include <cstdint>
 #include <filesystem>
+#include <functional>
 #include <span>
 #include <string>
 #include <vector>
@@ -30,6 +31,11 @@ private:
   std::filesystem::path file_;
   std::int64_t id_ = -1;
 };
+
+// Writes `file` through the one atomic writer (io/atomic_file.hpp): fill(h5) writes into a temporary beside
+// it, which replaces `file` only once it is complete and closed; an exception from fill leaves `file` as it
+// was.
+void write_hdf5_atomically(const std::filesystem::path& file, const std::function<void(Hdf5Writer&)>& fill);
 
 } // namespace wetdem::io
 

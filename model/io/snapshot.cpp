@@ -137,16 +137,6 @@ void read_wall_contacts(const Hdf5Reader& r, dem::PairState& st) {
   st.wall_shear_force = read_vec3s(r, "/walls/shear_force", mw);
 }
 
-template <class Fill> void write_atomically(const std::filesystem::path& path, Fill fill) {
-  AtomicFile f(path);
-  {
-    Hdf5Writer w(f.temporary());
-    fill(w);
-    w.close();
-  }
-  f.commit();
-}
-
 // What a snapshot read back must satisfy before any DEM code sees it (issue #17: NaN or 1e10 m positions
 // crashed the neighbour search; a 1 cm sphere in a 0.32 mm cell ran away). Positions lie within one cell
 // length of the cell (a periodic state is wrapped at every neighbour-list rebuild, a box holds its
@@ -272,7 +262,7 @@ Snapshot::Dynamics read_dynamics(const Hdf5Reader& r, std::size_t n, bool walls)
 void write_packing_snapshot(const std::filesystem::path& path, const dem::Packing& packing,
                             const dem::ContactLaw& law, const SnapshotInfo& info,
                             const SnapshotExtra& extra) {
-  write_atomically(path, [&](Hdf5Writer& w) {
+  write_hdf5_atomically(path, [&](Hdf5Writer& w) {
     write_common(w, packing, law, info);
     if (extra) extra(w);
   });
@@ -280,7 +270,7 @@ void write_packing_snapshot(const std::filesystem::path& path, const dem::Packin
 
 void write_snapshot(const std::filesystem::path& path, const dem::Simulation& sim, const SnapshotInfo& info,
                     const SnapshotExtra& extra) {
-  write_atomically(path, [&](Hdf5Writer& w) {
+  write_hdf5_atomically(path, [&](Hdf5Writer& w) {
     write_common(w, sim.packing(), sim.law(), info);
     write_dynamics(w, sim);
     if (extra) extra(w);

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdio>
+#include <initializer_list>
 
 namespace wetdem::io {
 
@@ -46,14 +47,20 @@ void write_field_data(Hdf5Writer& h5, const VtkStep& at) {
   h5.dataset("/VTKHDF/FieldData/step", step, {1});
 }
 
-template <class Write> void write_atomically(const std::filesystem::path& file, Write write) {
-  AtomicFile out(file);
-  {
-    Hdf5Writer h5(out.temporary());
-    write(h5);
-    h5.close();
-  }
-  out.commit();
+// One VTKHDF file: the grid (cells of `points_per_cell` points), one array per entry of `arrays` in `data`
+// ("PointData" or "CellData", one value per point or cell), and the step's FieldData.
+using NamedArray = std::pair<const char*, const std::vector<double>*>;
+void write_vtkhdf(const std::filesystem::path& file, const std::vector<double>& points, std::uint8_t type,
+                  std::int64_t points_per_cell, const std::string& data,
+                  std::initializer_list<NamedArray> arrays, const VtkStep& at) {
+  write_hdf5_atomically(file, [&](Hdf5Writer& h5) {
+    write_grid(h5, points, type, points_per_cell);
+    const std::string group = "/VTKHDF/" + data;
+    h5.group(group);
+    for (const auto& [name, values] : arrays)
+      h5.dataset(group + "/" + name, *values, {static_cast<std::uint64_t>(values->size())});
+    write_field_data(h5, at);
+  });
 }
 } // namespace
 
@@ -70,15 +77,8 @@ void write_particles_vtkhdf(const std::filesystem::path& file, const dem::Packin
       fused[static_cast<std::size_t>(bridges.ends.i[k])] += 1.0;
       fused[static_cast<std::size_t>(bridges.ends.j[k])] += 1.0;
     }
-  write_atomically(file, [&](Hdf5Writer& h5) {
-    write_grid(h5, points, vtk_vertex, 1);
-    h5.group("/VTKHDF/PointData");
-    const auto n = static_cast<std::uint64_t>(p.size());
-    h5.dataset("/VTKHDF/PointData/radius", radius, {n});
-    h5.dataset("/VTKHDF/PointData/fixed", fixed, {n});
-    h5.dataset("/VTKHDF/PointData/fused_bridges", fused, {n});
-    write_field_data(h5, at);
-  });
+  write_vtkhdf(file, points, vtk_vertex, 1, "PointData",
+               {{"radius", &radius}, {"fixed", &fixed}, {"fused_bridges", &fused}}, at);
 }
 
 void write_bridges_vtkhdf(const std::filesystem::path& file, const dem::Packing& packing,
@@ -92,15 +92,8 @@ void write_bridges_vtkhdf(const std::filesystem::path& file, const dem::Packing&
     force.push_back(bridges.force[k]);
     fusion.push_back(bridges.fusion[k]);
   }
-  write_atomically(file, [&](Hdf5Writer& h5) {
-    write_grid(h5, points, vtk_line, 2);
-    h5.group("/VTKHDF/CellData");
-    const auto n = static_cast<std::uint64_t>(bridges.size());
-    h5.dataset("/VTKHDF/CellData/volume", volume, {n});
-    h5.dataset("/VTKHDF/CellData/force", force, {n});
-    h5.dataset("/VTKHDF/CellData/fusion_number", fusion, {n});
-    write_field_data(h5, at);
-  });
+  write_vtkhdf(file, points, vtk_line, 2, "CellData",
+               {{"volume", &volume}, {"force", &force}, {"fusion_number", &fusion}}, at);
 }
 
 std::string vtkhdf_step_name(const std::string& scene, const std::string& what, std::size_t step) {

@@ -155,19 +155,28 @@ void read_packing(SectionReader r, PackingSpec& p) {
   r.finish();
 }
 
+// The keys both DEM stages declare, [preparation] and [relaxation]: the step budget and the mass scaling.
+template <class Stage>
+void read_stage_budget(SectionReader& r, Stage& x, const SceneKey& max_steps,
+                       const SceneKey& density_scaling) {
+  x.max_steps = r.integer(max_steps);
+  x.density_scaling = r.boolean(density_scaling);
+}
+
 void read_preparation(SectionReader r, PreparationSpec& x) {
   x.confining_stress = r.si_number(key("preparation", "confining_stress_kPa"));
   x.generation_friction_angle = r.si_number(key("preparation", "generation_friction_deg"));
   x.consolidation = r.si_numbers(key("preparation", "consolidate_kPa"));
   x.restore_sizes = r.boolean(key("preparation", "restore_sizes"));
-  x.max_steps = r.integer(key("preparation", "max_steps"));
-  x.density_scaling = r.boolean(key("preparation", "density_scaling"));
+  read_stage_budget(r, x, key("preparation", "max_steps"), key("preparation", "density_scaling"));
   r.finish();
 }
 
-void read_particles(SectionReader r, ParticlesSpec& p) {
-  p.fixed = r.boolean(key("particles", "fixed"));
+// A section of one true/false key: [particles] fixed, [output] vtk.
+bool read_flag_section(SectionReader r, const SceneKey& flag) {
+  const bool value = r.boolean(flag);
   r.finish();
+  return value;
 }
 
 void read_bridges(SectionReader r, BridgesSpec& b, const std::string& scene_file) {
@@ -289,13 +298,7 @@ void read_relaxation(SectionReader r, RelaxationSpec& x) {
   x.kinetic_measure = choice(r, "kinetic_energy", "all", dem::parse_kinetic_measure);
   x.stress_tolerance = r.number(key("relaxation", "stress_tolerance"));
   x.damping = r.number(key("relaxation", "damping"));
-  x.max_steps = r.integer(key("relaxation", "max_steps"));
-  x.density_scaling = r.boolean(key("relaxation", "density_scaling"));
-  r.finish();
-}
-
-void read_output(SectionReader r, OutputSpec& o) {
-  o.vtk = r.boolean(key("output", "vtk"));
+  read_stage_budget(r, x, key("relaxation", "max_steps"), key("relaxation", "density_scaling"));
   r.finish();
 }
 
@@ -335,7 +338,9 @@ Scene parse_scene(std::string_view text, const std::string& file_name) {
     read_packing(SectionReader(*t, "packing", file_name), s.packing);
   else
     throw InputError(file_name + ": [packing] missing; every scene needs a packing");
-  if (auto t = section("particles")) read_particles(SectionReader(*t, "particles", file_name), s.particles);
+  if (auto t = section("particles"))
+    s.particles.fixed =
+        read_flag_section(SectionReader(*t, "particles", file_name), key("particles", "fixed"));
   if (auto t = section("bridges")) {
     s.bridges.emplace();
     read_bridges(SectionReader(*t, "bridges", file_name), *s.bridges, file_name);
@@ -364,7 +369,8 @@ Scene parse_scene(std::string_view text, const std::string& file_name) {
   if (!relaxed && (s.relaxation || s.boundary.confining_stress > 0.0))
     throw InputError(file_name + ": [relaxation] and [boundary] confining_stress_kPa act only with "
                                  "[suction_test] skeleton = \"relaxed\"; remove them or relax the skeleton");
-  if (auto t = section("output")) read_output(SectionReader(*t, "output", file_name), s.output);
+  if (auto t = section("output"))
+    s.output.vtk = read_flag_section(SectionReader(*t, "output", file_name), key("output", "vtk"));
   if (auto t = section("preparation")) {
     if (s.packing.kind != PackingSpec::Kind::random)
       throw InputError(file_name + ": [preparation] (radius expansion) needs [packing] kind = \"random\"");

@@ -229,6 +229,98 @@ RestartState read_restart(const std::filesystem::path& file, const Scene& s) {
   r.max_me = h5.attribute_double("/restart", "max_me");
   return r;
 }
+
+io::RunMetadata run_metadata(const Scene& s, const capillary::SuctionTestSettings& settings) {
+  return {s.name,
+          s.text,
+          s.bridges->law,
+          capillary::to_string(s.fusion.variant),
+          capillary::to_string(settings.capillary.path),
+          capillary::to_string(settings.skeleton),
+          0.0,
+          dem::to_string(s.packing.numbering),
+          capillary::to_string(s.bridges->network),
+          capillary::to_string(s.fusion.angle_rule)};
+}
+
+// --resume: the records of the steps done (from the curve file) and where the suction test goes on; a relaxed
+// run continues from the restart file's simulation (`simulation`, which must outlive the test).
+void resume_suction_test(const RestartState& resumed, const Scene& s, const std::filesystem::path& out_dir,
+                         const std::filesystem::path& restart, capillary::SuctionTestSettings& settings,
+                         std::vector<capillary::SuctionRecord>& records,
+                         std::optional<dem::Simulation>& simulation) {
+  const bool relaxed = settings.skeleton == capillary::Skeleton::relaxed;
+  std::size_t first = resumed.steps_done;
+  const auto h5 = curve_file(out_dir, s, ".h5");
+  if (!relaxed) first = std::filesystem::exists(h5) ? io::read_suction_curve_records(h5).size() : 0;
+  first = std::min(first, settings.suctions.size());
+  if (first > 0) {
+    records = io::read_suction_curve_records(h5);
+    if (records.size() < first)
+      throw InputError("--resume: " + h5.string() + " holds fewer steps than " + restart.string());
+    records.resize(first);
+  }
+  settings.first_step = first;
+  // The hysteresis rule's fused-pair state runs along the whole path and is not in the restart file.
+  // So do the bridges held by network = "contacts" on a relaxed skeleton (on a fixed one they are its
+  // contacts, found again).
+  require_input(first == 0 || !relaxed || s.bridges->network != capillary::BridgeNetworkRule::contacts,
+                "--resume", static_cast<double>(first),
+                "a relaxed run with [bridges] network = \"contacts\" cannot resume mid-path; run it again");
+  require_input(first == 0 || s.fusion.variant != capillary::FusionVariant::hysteresis, "--resume",
+                static_cast<double>(first),
+                "a run with [fusion] variant = \"hysteresis\" cannot resume mid-path; run it again");
+  if (relaxed && first > 0) {
+    simulation.emplace(io::restart(resumed.snapshot));
+    settings.resume_simulation = &*simulation;
+    settings.resume_max_me = resumed.max_me;
+  }
+}
+
+// What a finished suction step writes: the curve first, then the state the next step needs (a kill between
+// the two redoes this step from the previous restart state, with the same result), then the progress.
+struct StepWriter {
+  const Scene& s;
+  const RunOptions& options;
+  const capillary::SuctionTestSettings& original; // before a resume changed them
+  const std::filesystem::path& restart;
+  io::RunMetadata& meta;
+  std::vector<capillary::SuctionRecord>& records;
+  const dem::Simulation* const& checkpoint; // the relaxed skeleton's simulation after the step
+  double initial_max_me;
+  std::chrono::steady_clock::time_point start;
+
+  void operator()(std::size_t step, const capillary::SuctionRecord& r, const capillary::BridgeNetwork& net,
+                  const dem::Packing& pk) const {
+    const bool relaxed = original.skeleton == capillary::Skeleton::relaxed;
+    const std::size_t steps = original.suctions.size();
+    records.push_back(r);
+    if (options.vtk || s.output.vtk) write_vtk_step(options.out_dir, s.name, step, records, pk, net);
+    if (relaxed) meta.max_me = capillary::resolve_max_me(pk, original);
+    io::write_suction_curve(options.out_dir, meta, records, &pk);
+    if (relaxed && checkpoint) write_restart(restart, s, nullptr, checkpoint, step + 1, initial_max_me);
+    if (options.steps_done) options.steps_done(records.size(), steps);
+    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    if (options.progress && (sec > 1.0 || step + 1 == steps))
+      options.progress(progress_line(step, steps, r, sec));
+    if (r.overfilled && options.progress)
+      options.progress("warning: pendular bridge volumes exceed the pore volume at suction " +
+                       std::to_string(r.suction) + " Pa; Sr taken as 1 (flagged in the .h5 records)");
+  }
+};
+
+// A relaxed skeleton: --status lines during each relaxation, and the simulation kept for the restart file.
+void observe_relaxations(capillary::SuctionTestSettings& settings, const RunOptions& options,
+                         const dem::Simulation*& checkpoint) {
+  const std::size_t steps = settings.suctions.size();
+  if (options.status)
+    settings.observe_relaxation = [&settings, &options, steps](std::size_t step) {
+      return relax_reporter("relaxation " + std::to_string(step + 1) + "/" + std::to_string(steps) + " (" +
+                                number_text(settings.suctions[step] * 1e-3) + " kPa)",
+                            options.status_interval, options.status);
+    };
+  settings.checkpoint = [&checkpoint](std::size_t, const dem::Simulation& sim) { checkpoint = &sim; };
+}
 } // namespace
 
 std::filesystem::path restart_file(const std::filesystem::path& out_dir, const Scene& scene) {
@@ -268,84 +360,26 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
   const auto law = bridge::make_bridge_law(s.bridges->law, bridge::BridgeLawOptions{s.bridges->table_file});
   capillary::SuctionTestSettings settings = suction_settings(s);
   const capillary::SuctionTestSettings original = settings;
-  const std::size_t steps = settings.suctions.size();
   const bool relaxed = settings.skeleton == capillary::Skeleton::relaxed;
-  const bool vtk = options.vtk || s.output.vtk;
-  io::RunMetadata meta{s.name,
-                       s.text,
-                       s.bridges->law,
-                       capillary::to_string(s.fusion.variant),
-                       capillary::to_string(settings.capillary.path),
-                       capillary::to_string(settings.skeleton),
-                       0.0,
-                       dem::to_string(s.packing.numbering),
-                       capillary::to_string(s.bridges->network),
-                       capillary::to_string(s.fusion.angle_rule)};
+  io::RunMetadata meta = run_metadata(s, settings);
   std::vector<capillary::SuctionRecord> records;
   std::optional<dem::Simulation> resume_sim;
   // MaxMe on the initial skeleton (what a relaxed test resolves and keeps): stored in the restart file.
   double initial_max_me = 0.0;
   if (resumed) {
     initial_max_me = resumed->max_me;
-    std::size_t first = resumed->steps_done;
-    const auto h5 = curve_file(options.out_dir, s, ".h5");
-    if (!relaxed) first = std::filesystem::exists(h5) ? io::read_suction_curve_records(h5).size() : 0;
-    first = std::min(first, steps);
-    if (first > 0) {
-      records = io::read_suction_curve_records(h5);
-      if (records.size() < first)
-        throw InputError("--resume: " + h5.string() + " holds fewer steps than " + restart.string());
-      records.resize(first);
-    }
-    settings.first_step = first;
-    // The hysteresis rule's fused-pair state runs along the whole path and is not in the restart file.
-    // So do the bridges held by network = "contacts" on a relaxed skeleton (on a fixed one they are its
-    // contacts, found again).
-    require_input(first == 0 || !relaxed || s.bridges->network != capillary::BridgeNetworkRule::contacts,
-                  "--resume", static_cast<double>(first),
-                  "a relaxed run with [bridges] network = \"contacts\" cannot resume mid-path; run it again");
-    require_input(first == 0 || s.fusion.variant != capillary::FusionVariant::hysteresis, "--resume",
-                  static_cast<double>(first),
-                  "a run with [fusion] variant = \"hysteresis\" cannot resume mid-path; run it again");
-    if (relaxed && first > 0) {
-      resume_sim.emplace(io::restart(resumed->snapshot));
-      settings.resume_simulation = &*resume_sim;
-      settings.resume_max_me = initial_max_me;
-    }
+    resume_suction_test(*resumed, s, options.out_dir, restart, settings, records, resume_sim);
   } else {
     if (relaxed) initial_max_me = capillary::resolve_max_me(packing, settings);
     write_restart(restart, s, &packing, nullptr, 0, initial_max_me);
   }
   if (!relaxed) meta.max_me = capillary::resolve_max_me(packing, original); // the skeleton does not move
-  if (options.steps_done) options.steps_done(records.size(), steps);
-
-  if (relaxed && options.status)
-    settings.observe_relaxation = [&](std::size_t step) {
-      return relax_reporter("relaxation " + std::to_string(step + 1) + "/" + std::to_string(steps) + " (" +
-                                number_text(settings.suctions[step] * 1e-3) + " kPa)",
-                            options.status_interval, options.status);
-    };
+  if (options.steps_done) options.steps_done(records.size(), original.suctions.size());
   const dem::Simulation* checkpoint_sim = nullptr;
-  if (relaxed) settings.checkpoint = [&](std::size_t, const dem::Simulation& sim) { checkpoint_sim = &sim; };
-  const capillary::StepObserver observe = [&](std::size_t step, const capillary::SuctionRecord& r,
-                                              const capillary::BridgeNetwork& net, const dem::Packing& pk) {
-    // The finished step on disk: the curve first, then the state the next step needs (a kill between the
-    // two redoes this step from the previous restart state, with the same result).
-    records.push_back(r);
-    if (vtk) write_vtk_step(options.out_dir, s.name, step, records, pk, net);
-    if (relaxed) meta.max_me = capillary::resolve_max_me(pk, original);
-    io::write_suction_curve(options.out_dir, meta, records, &pk);
-    if (relaxed && checkpoint_sim)
-      write_restart(restart, s, nullptr, checkpoint_sim, step + 1, initial_max_me);
-    if (options.steps_done) options.steps_done(records.size(), steps);
-    const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    if (options.progress && (sec > 1.0 || step + 1 == steps))
-      options.progress(progress_line(step, steps, r, sec));
-    if (r.overfilled && options.progress)
-      options.progress("warning: pendular bridge volumes exceed the pore volume at suction " +
-                       std::to_string(r.suction) + " Pa; Sr taken as 1 (flagged in the .h5 records)");
-  };
-  capillary::run_suction_test(packing, *law, settings, observe);
+  if (relaxed) observe_relaxations(settings, options, checkpoint_sim);
+  const StepWriter write_step{s,       options,        original,       restart, meta,
+                              records, checkpoint_sim, initial_max_me, start};
+  capillary::run_suction_test(packing, *law, settings, write_step);
   summary.suction_test_seconds = seconds_since(start);
   summary.records = records;
   summary.packing = packing;
@@ -354,5 +388,4 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
   summary.written = {curve_file(options.out_dir, s, ".csv"), curve_file(options.out_dir, s, ".h5")};
   return summary;
 }
-
 } // namespace wetdem::scene

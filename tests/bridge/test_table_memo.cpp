@@ -5,6 +5,7 @@
 // path); bad queries throw evaluate's error; the default of other laws ignores the memos.
 #include "bridge/law.hpp"
 #include "bridge/table.hpp"
+#include "bridge/table_kernels.hpp"
 #include "core/errors.hpp"
 #include "test_util.hpp"
 
@@ -111,7 +112,7 @@ TEST_CASE("table evaluate_pairs reads the memo: the equality above is not the re
   std::vector<BridgeState> first(qs.size()), again(qs.size());
   law.evaluate_pairs(qs, first, memo_of);
   for (auto& m : memo)
-    for (int i = 2; i < 22; ++i)
+    for (int i = table_kernels::memo::row; i < table_kernels::memo::size; ++i)
       m.values[i] *= 2.0;
   law.evaluate_pairs(qs, again, memo_of);
   for (std::size_t i = 0; i < qs.size(); ++i) {

@@ -2,24 +2,14 @@
 # intact; a case past its timeout_s is stopped and fails naming the limit; SIGTERM is forwarded to the running
 # case command, verify waits for it and exits 143, leaving no orphan.
 source "$(dirname "$0")/lib.sh"
+source "$(dirname "$0")/../lib/fixture_case.sh"
 root() { # root NAME TIMEOUT_LINE COMMAND...: a fixture root whose case runs COMMAND, then writes its result
   local dir=$1 timeout=$2
   mkdir -p $dir/cases/c $dir/reference
   cp "$SRC/../verification/roots/reported/reference/r.csv" $dir/reference/
-  cat >$dir/cases/c/case.toml <<TOML
-shows = "A fixture of the fault suite."
-tier = "fast"
-label = "validation"
-$timeout
-run = [["sh", "-c", "$3"], ["sh", "-c", "printf 'k,v\\\\n1,2\\\\n2,4.5\\\\n' > {out}/r.csv"]]
-
-[[compare]]
-result = "r.csv"
-reference = "reference/r.csv"
-key = "k"
-gate = false
-columns = [{ name = "v", rel = 0, abs = 0.1 }]
-TOML
+  fixture_case $dir/cases/c/case.toml "A fixture of the fault suite." validation \
+    "[[\"sh\", \"-c\", \"$3\"], [\"sh\", \"-c\", \"printf 'k,v\\\\n1,2\\\\n2,4.5\\\\n' > {out}/r.csv\"]]" \
+    reference/r.csv false 'rel = 0, abs = 0.1' ${timeout:+"$timeout"}
 }
 root slow "" "sleep 2"
 "$W" verify --root slow --out shared >first.out 2>&1 &

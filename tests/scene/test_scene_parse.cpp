@@ -1,6 +1,7 @@
 // Scene validation: every rejection names the file, the line, the key and what is allowed, before any work.
 #include "core/errors.hpp"
 #include "scene/parse.hpp"
+#include "scene_edits.hpp"
 
 #include <catch2/catch.hpp>
 
@@ -31,11 +32,9 @@ scene::Scene parse(const std::string& text) {
   return scene::parse_scene(text, "test.toml");
 }
 
-// Replaces the first occurrence of `from` in the good scene.
+// The good scene with its first `from` replaced by `to`.
 std::string with(const std::string& from, const std::string& to) {
-  std::string s = good;
-  s.replace(s.find(from), from.size(), to);
-  return s;
+  return test::edited(good, from, to);
 }
 } // namespace
 
@@ -69,24 +68,18 @@ TEST_CASE("unknown keys and sections are rejected with their line", "[scene]") {
 }
 
 TEST_CASE("missing values, wrong types and impossible values", "[scene]") {
-  CHECK_THROWS_WITH(parse(with("diameter_mm = 0.2", "")), Contains("[packing] diameter_mm: missing"));
-  CHECK_THROWS_WITH(parse(with("cells = 3", "cells = \"three\"")),
-                    Contains("test.toml:7: [packing] cells: must be a whole number"));
-  CHECK_THROWS_WITH(parse(with("diameter_mm = 0.2", "diameter_mm = -0.2")),
-                    Contains("diameter_mm = -0.2: a diameter > 0 in mm"));
-  CHECK_THROWS_WITH(parse(with("law = \"toroidal\"", "law = \"magic\"")),
-                    Contains("law = \"magic\": allowed are young-laplace"));
-  CHECK_THROWS_WITH(parse(with("variant = \"paper\"", "variant = \"jiang\"")),
-                    Contains("none, binary, reduce, paper"));
-  CHECK_THROWS_WITH(parse(with("max_me = \"auto\"", "max_me = 0.5")),
-                    Contains("max_me = 0.5: a number >= 1 or \"auto\""));
-  CHECK_THROWS_WITH(parse(with("[0.5, 1, 2]", "[2, 1, 0.5]")),
-                    Contains("drying path needs strictly increasing"));
-  CHECK_THROWS_WITH(parse(with("[0.5, 1, 2]", "[0.5, -1, 2]")), Contains("every suction > 0 kPa"));
-  CHECK_THROWS_WITH(parse(with("contact_angle_deg = 0", "contact_angle_deg = 95")),
-                    Contains("0 <= angle < 90"));
-  CHECK_THROWS_WITH(parse(with("kind = \"simple_cubic\"", "kind = \"hexagonal\"")),
-                    Contains("allowed are simple_cubic, fcc"));
+  test::check_rejections(
+      good, "test.toml",
+      {{"diameter_mm = 0.2", "", "[packing] diameter_mm: missing"},
+       {"cells = 3", "cells = \"three\"", "test.toml:7: [packing] cells: must be a whole number"},
+       {"diameter_mm = 0.2", "diameter_mm = -0.2", "diameter_mm = -0.2: a diameter > 0 in mm"},
+       {"law = \"toroidal\"", "law = \"magic\"", "law = \"magic\": allowed are young-laplace"},
+       {"variant = \"paper\"", "variant = \"jiang\"", "none, binary, reduce, paper"},
+       {"max_me = \"auto\"", "max_me = 0.5", "max_me = 0.5: a number >= 1 or \"auto\""},
+       {"[0.5, 1, 2]", "[2, 1, 0.5]", "drying path needs strictly increasing"},
+       {"[0.5, 1, 2]", "[0.5, -1, 2]", "every suction > 0 kPa"},
+       {"contact_angle_deg = 0", "contact_angle_deg = 95", "0 <= angle < 90"},
+       {"kind = \"simple_cubic\"", "kind = \"hexagonal\"", "allowed are simple_cubic, fcc"}});
   CHECK_THROWS_WITH(parse("[packing\nkind = 1"), Contains("test.toml:1:"));
   CHECK_THROWS_AS(parse("[bridges]\nlaw = \"toroidal\"\n"), InputError); // no packing
 }
@@ -103,13 +96,12 @@ TEST_CASE("the platform options (issue #15) are read, defaulted and checked", "[
   CHECK(p.packing.numbering == dem::Numbering::largest_first);
   CHECK(p.bridges->network == capillary::BridgeNetworkRule::contacts);
   CHECK(p.fusion.angle_rule == capillary::FusionAngleRule::yade_id_order);
-  CHECK_THROWS_WITH(parse(with("diameter_mm = 0.2", "diameter_mm = 0.2\nnumbering = \"random\"")),
-                    Contains("allowed are generation, largest-first, shuffled"));
-  CHECK_THROWS_WITH(parse(with("contact_angle_deg = 0", "network = \"touching\"")),
-                    Contains("allowed are within-rupture, contacts"));
-  CHECK_THROWS_WITH(parse(with("max_me = \"auto\"", "angle_rule = \"yade\"")),
-                    Contains("allowed are own, yade-id-order"));
-  CHECK_THROWS_WITH(
-      parse(with("variant = \"paper\"", "variant = \"smooth\"\nangle_rule = \"yade-id-order\"")),
-      Contains("yade-id-order only with a counting variant"));
+  test::check_rejections(
+      good, "test.toml",
+      {{"diameter_mm = 0.2", "diameter_mm = 0.2\nnumbering = \"random\"",
+        "allowed are generation, largest-first, shuffled"},
+       {"contact_angle_deg = 0", "network = \"touching\"", "allowed are within-rupture, contacts"},
+       {"max_me = \"auto\"", "angle_rule = \"yade\"", "allowed are own, yade-id-order"},
+       {"variant = \"paper\"", "variant = \"smooth\"\nangle_rule = \"yade-id-order\"",
+        "yade-id-order only with a counting variant"}});
 }

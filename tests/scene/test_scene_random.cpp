@@ -8,6 +8,7 @@
 #include "scene/parse.hpp"
 #include "scene/scene_runner.hpp"
 #include "scene/size_distribution.hpp"
+#include "scene_edits.hpp"
 
 #include <catch2/catch.hpp>
 #include <filesystem>
@@ -44,9 +45,14 @@ scene::Scene parse(const std::string& text) {
 }
 
 std::string with(const std::string& from, const std::string& to) {
-  std::string s = random_scene;
-  s.replace(s.find(from), from.size(), to);
-  return s;
+  return test::edited(random_scene, from, to);
+}
+
+// The random scene under a relaxed suction test with fusion `variant` and `relaxation` as its [relaxation].
+std::string relaxed_scene(const std::string& variant, const std::string& relaxation) {
+  return random_scene + "[bridges]\nlaw = \"toroidal\"\n[fusion]\nvariant = \"" + variant +
+         "\"\nmax_me = 8\n[relaxation]\n" + relaxation +
+         "\n[suction_test]\nskeleton = \"relaxed\"\nsuctions_kPa = [2]\n";
 }
 } // namespace
 
@@ -67,19 +73,18 @@ TEST_CASE("a random-packing scene is read with SI units", "[scene][random]") {
 }
 
 TEST_CASE("random-packing scenes reject bad input with file and line", "[scene][random]") {
-  CHECK_THROWS_WITH(parse(with("count = 200", "count = 1")),
-                    Contains("random.toml:5: [packing] count = 1: 2 to 1e8"));
-  CHECK_THROWS_WITH(parse(with("d_max_mm = 0.24", "d_max_mm = 0.1")),
-                    Contains("random.toml:9: [packing.psd] d_max_mm = 0.1: a diameter > d_min_mm"));
-  CHECK_THROWS_WITH(parse(with("a = 1", "aa = 1")), Contains("[packing.psd]"));
-  CHECK_THROWS_WITH(parse(with("type = \"beta\"", "type = \"normal\"")), Contains("allowed are beta, sieve"));
-  CHECK_THROWS_WITH(parse(with("type = \"beta\"\nd_min_mm = 0.16\nd_max_mm = 0.24\na = 1\nb = 1",
-                               "type = \"sieve\"\nsieve_mm_percent = [[0.1, 0], [0.2, 60], [0.3, 50]]")),
-                    Contains("random.toml:8: [packing.psd] sieve_mm_percent"));
-  CHECK_THROWS_WITH(parse(with("generation_friction_deg = 0.5", "generation_friction_deg = 95")),
-                    Contains("generation_friction_deg = 95: 0 <= phi < 90"));
-  CHECK_THROWS_WITH(parse(with("consolidate_kPa = [20]", "consolidate_kPa = [20, -5]")),
-                    Contains("consolidate_kPa"));
+  test::check_rejections(random_scene, "random.toml",
+                         {{"count = 200", "count = 1", "random.toml:5: [packing] count = 1: 2 to 1e8"},
+                          {"d_max_mm = 0.24", "d_max_mm = 0.1",
+                           "random.toml:9: [packing.psd] d_max_mm = 0.1: a diameter > d_min_mm"},
+                          {"a = 1", "aa = 1", "[packing.psd]"},
+                          {"type = \"beta\"", "type = \"normal\"", "allowed are beta, sieve"},
+                          {"type = \"beta\"\nd_min_mm = 0.16\nd_max_mm = 0.24\na = 1\nb = 1",
+                           "type = \"sieve\"\nsieve_mm_percent = [[0.1, 0], [0.2, 60], [0.3, 50]]",
+                           "random.toml:8: [packing.psd] sieve_mm_percent"},
+                          {"generation_friction_deg = 0.5", "generation_friction_deg = 95",
+                           "generation_friction_deg = 95: 0 <= phi < 90"},
+                          {"consolidate_kPa = [20]", "consolidate_kPa = [20, -5]", "consolidate_kPa"}});
   CHECK_THROWS_WITH(parse(with("[preparation]\nconfining_stress_kPa = 10\ngeneration_friction_deg = 0.5\n"
                                "consolidate_kPa = [20]\n",
                                "")),
@@ -96,10 +101,7 @@ TEST_CASE("density_scaling: off by default, on per [preparation] and [relaxation
   const std::string prep_on =
       with("consolidate_kPa = [20]", "consolidate_kPa = [20]\ndensity_scaling = true");
   CHECK(parse(prep_on).preparation->density_scaling);
-  const std::string relaxed = random_scene +
-                              "[bridges]\nlaw = \"toroidal\"\n[fusion]\nvariant = \"paper\"\nmax_me = 8\n"
-                              "[relaxation]\ndensity_scaling = true\n[suction_test]\nskeleton = \"relaxed\"\n"
-                              "suctions_kPa = [2]\n";
+  const std::string relaxed = relaxed_scene("paper", "density_scaling = true");
   const scene::Scene r = parse(relaxed);
   REQUIRE(r.relaxation);
   CHECK(r.relaxation->density_scaling);
@@ -115,10 +117,7 @@ TEST_CASE("density_scaling: off by default, on per [preparation] and [relaxation
 
 TEST_CASE("[relaxation] kinetic_energy: all by default, coupled on request, the allowed named",
           "[scene][random][relax]") {
-  const std::string relaxed = random_scene +
-                              "[bridges]\nlaw = \"toroidal\"\n[fusion]\nvariant = \"smooth\"\nmax_me = 8\n"
-                              "[relaxation]\nkinetic_ratio = 1e-6\n[suction_test]\nskeleton = \"relaxed\"\n"
-                              "suctions_kPa = [2]\n";
+  const std::string relaxed = relaxed_scene("smooth", "kinetic_ratio = 1e-6");
   const scene::Scene plain = parse(relaxed);
   REQUIRE(plain.relaxation);
   CHECK(plain.relaxation->kinetic_measure == dem::KineticMeasure::all);

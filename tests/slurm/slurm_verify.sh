@@ -17,6 +17,7 @@ root=$2
 work=$3
 here=$(cd "${0%/*}" && pwd)
 . "$here/one_node_slurm.sh"
+. "$here/../lib/fixture_case.sh"
 
 reason=$(slurm_skip_reason)
 if [ -n "$reason" ]; then
@@ -112,19 +113,9 @@ same_summary "$work/local" "$work/nowait" || fail "summary after --resume differ
 echo "== a task that dies"
 dies=$work/root-dies
 mkdir -p "$dies/cases/dies" "$dies/reference"
-cat > "$dies/cases/dies/case.toml" << 'EOF'
-shows = "A fixture: the run step is killed (as by a time limit), so the task records nothing."
-tier = "fast"
-label = "verification"
-run = [["sh", "-c", "kill -9 $PPID"]]
-
-[[compare]]
-result = "r.csv"
-reference = "reference/r.csv"
-key = "k"
-gate = true
-columns = [{ name = "v", rel = 0, abs = 0.1 }]
-EOF
+fixture_case "$dies/cases/dies/case.toml" \
+  "A fixture: the run step is killed (as by a time limit), so the task records nothing." verification \
+  '[["sh", "-c", "kill -9 $PPID"]]' reference/r.csv true 'rel = 0, abs = 0.1'
 cp "$root/tests/verification/roots/failing/reference/r.csv" "$dies/reference/r.csv"
 set +e
 "$wetdem" verify --root "$dies" --out "$work/dies" "${slurm[@]}" > "$work/dies.log" 2> "$work/dies.err"
@@ -138,21 +129,10 @@ grep -q '"status": "FAIL"\|"passed": false' "$work/dies/summary.json" || fail "t
 echo "== seed ensemble as an array"
 for where in local slurm; do
   mkdir -p "$work/ens-$where/cases/ens" "$work/ens-$where/reference"
-  cat > "$work/ens-$where/cases/ens/case.toml" << 'EOF'
-shows = "A fixture: a three-seed ensemble of a script whose result depends on its seed."
-tier = "fast"
-label = "verification"
-ensemble_members = 3
-ensemble_first_seed = 11
-run = [["sh", "{case}/member.sh", "{out}"]]
-
-[[compare]]
-result = "r.csv"
-reference = "reference/ensemble/ens/r.csv"
-key = "k"
-gate = true
-columns = [{ name = "v", abs = 0.1, k = 3 }]
-EOF
+  fixture_case "$work/ens-$where/cases/ens/case.toml" \
+    "A fixture: a three-seed ensemble of a script whose result depends on its seed." verification \
+    '[["sh", "{case}/member.sh", "{out}"]]' reference/ensemble/ens/r.csv true 'abs = 0.1, k = 3' \
+    "ensemble_members = 3" "ensemble_first_seed = 11"
   printf 'seed=1\nprintf "k,v\\n1,%%s\\n2,%%s\\n" "$seed" "$((seed * seed))" > "$1/r.csv"\n' \
     > "$work/ens-$where/cases/ens/member.sh"
 done

@@ -1,0 +1,277 @@
+// The table law's interpolation kernels (bridge/table_kernels.hpp): tensor-product cubic Lagrange stencils
+// over the table, read directly or from a suction slice, and the pair memos. Built with -ffp-contract=off in
+// the object library wetdem_bridge_kernels (bridge/CMakeLists.txt): every path performs the same operations
+// in the same order, so they give bitwise identical results on any -march.
+#include "bridge/table_kernels.hpp"
+
+#include "bridge/fast_math.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace wetdem::bridge {
+
+namespace table_kernels {
+namespace {
+// A 4-point stencil on a uniform axis: first node and Lagrange weights at x (clamped into the axis).
+struct Stencil {
+  int first;
+  double weight[4];
+};
+
+inline Stencil stencil(const Axis& a, double x) {
+  const double u = (x - a.lo) * a.inverse_step();
+  // u >= 0 inside the axis, where truncation is floor; the clamp keeps the stencil inside at both ends.
+  const int i = std::clamp(static_cast<int>(u) - 1, 0, a.n - 4);
+  const double t = u - i; // position within the stencil, in [0, 3] inside the axis
+  constexpr double sixth = 1.0 / 6.0;
+  Stencil s;
+  s.first = i;
+  s.weight[0] = -(t - 1.0) * (t - 2.0) * (t - 3.0) * sixth;
+  s.weight[1] = t * (t - 2.0) * (t - 3.0) * 0.5;
+  s.weight[2] = -t * (t - 1.0) * (t - 3.0) * 0.5;
+  s.weight[3] = t * (t - 1.0) * (t - 2.0) * sixth;
+  return s;
+}
+
+// The one combination every lookup path uses (same operations, same order: bitwise identical results).
+inline double combine(const double w[4], double a, double b, double c, double d) {
+  return w[0] * a + w[1] * b + w[2] * c + w[3] * d;
+}
+
+// out[j] = combine(w, v[j], v[j + stride], v[j + 2 stride], v[j + 3 stride]) for j < count: the stencil in
+// ln s applied to `count` contiguous node values (an independent loop: vectorised, same rounding per
+// element).
+template <int count>
+inline void contract(const double w[4], const double* v, std::size_t stride, double* out) {
+  for (int j = 0; j < count; ++j)
+    out[j] = combine(w, v[j], v[j + stride], v[j + 2 * stride], v[j + 3 * stride]);
+}
+
+// The (ratio, w) rows at one suction, computed from the table on the fly: D_rupt* of fine ratio row ik and
+// the 20 values of ratio row ik from w node iw0 on.
+struct DirectRows {
+  const BridgeTable* t = nullptr;
+  Stencil ss, sr; // in ln s on the node and on the rupture grid
+  DirectRows() = default;
+  DirectRows(const BridgeTable& table, double s) : t(&table) {
+    const double ln_s = fast_log(s);
+    ss = stencil(t->ln_suction, ln_s);
+    sr = stencil(t->rupture_ln_suction, ln_s);
+  }
+  double rupture(int ik) const {
+    const double* r = &t->rupture[static_cast<std::size_t>(ik) * t->rupture_ln_suction.n + sr.first];
+    return combine(sr.weight, r[0], r[1], r[2], r[3]);
+  }
+  const double* row(int ik, int iw0, double* buffer) const {
+    contract<row_values>(ss.weight, &t->nodes[t->node(ik, ss.first, 0, iw0)],
+                         static_cast<std::size_t>(t->w.n) * nf, buffer);
+    return buffer;
+  }
+};
+
+// The same rows read from a suction slice (built by make_suction_slice with the same contractions).
+struct SliceRows {
+  const SuctionSlice* slice = nullptr;
+  double rupture(int ik) const { return slice->rupture[static_cast<std::size_t>(ik)]; }
+  const double* row(int ik, int iw0, double*) const {
+    return &slice->nodes[(static_cast<std::size_t>(ik) * slice->table->w.n + iw0) * nf];
+  }
+};
+
+// D_rupt* at ln k = x (k == 1, equal spheres: the first row; a stencil there has weights 1, 0, 0, 0).
+template <class Rows>
+inline double rupture_at(const BridgeTable& t, const Rows& rows, bool unit_ratio, double x) {
+  if (unit_ratio) return rows.rupture(0);
+  const Stencil sr = stencil(t.rupture_ln_ratio, x);
+  return combine(sr.weight, rows.rupture(sr.first), rows.rupture(sr.first + 1), rows.rupture(sr.first + 2),
+                 rows.rupture(sr.first + 3));
+}
+
+// A query's lookup in two phases: plan (ratio, rupture gap, w stencil: the long dependency chain of logs, a
+// division and a square root) and finish (the contractions). A batch plans several queries before finishing
+// them, so the processor overlaps their chains; one query plans then finishes: the same operations either
+// way.
+struct Plan {
+  bool unit_ratio, exists;
+  double x;       // ln k (0 for equal spheres)
+  double rupture; // SI
+  Stencil sk, sw;
+};
+
+template <class Rows>
+[[gnu::always_inline]] inline Plan plan(const BridgeTable& t, const Rows& rows, const Query& q) {
+  Plan p;
+  p.unit_ratio = q.k == 1.0;
+  p.x = p.unit_ratio ? 0.0 : fast_log(q.k);
+  p.rupture = q.rs * rupture_at(t, rows, p.unit_ratio, p.x);
+  p.exists = !(q.gap > p.rupture);
+  if (!p.exists) return p;
+  p.sw = stencil(t.w, std::sqrt(1.0 - q.gap / p.rupture));
+  if (!p.unit_ratio) p.sk = stencil(t.ln_ratio, p.x);
+  return p;
+}
+
+// The 20 values (4 w nodes x all fields, from node iw0) interpolated in ratio; equal spheres (k == 1
+// exactly) skip the ratio stencil: it would reproduce the first row exactly.
+template <class Rows>
+[[gnu::always_inline]] inline const double* along_ratio(const Rows& rows, bool unit_ratio, const Stencil& sk,
+                                                        int iw0, double (&buffer)[5][row_values]) {
+  if (unit_ratio) return rows.row(0, iw0, buffer[0]);
+  const double* r0 = rows.row(sk.first, iw0, buffer[0]);
+  const double* r1 = rows.row(sk.first + 1, iw0, buffer[1]);
+  const double* r2 = rows.row(sk.first + 2, iw0, buffer[2]);
+  const double* r3 = rows.row(sk.first + 3, iw0, buffer[3]);
+  for (int j = 0; j < row_values; ++j)
+    buffer[4][j] = combine(sk.weight, r0[j], r1[j], r2[j], r3[j]);
+  return buffer[4];
+}
+
+// The last contraction (along w) of an existing bridge and its scaling to SI.
+[[gnu::always_inline]] inline BridgeState from_row(const double* along_k, const Stencil& sw, double rupture,
+                                                   const Query& q) {
+  double f[nf];
+  for (int i = 0; i < 4; ++i) // fields 0-3 as one vector, then field 4 (the loop of 5 is not vectorised)
+    f[i] = combine(sw.weight, along_k[i], along_k[nf + i], along_k[2 * nf + i], along_k[3 * nf + i]);
+  f[4] = combine(sw.weight, along_k[4], along_k[nf + 4], along_k[2 * nf + 4], along_k[3 * nf + 4]);
+  BridgeState out;
+  out.rupture_gap = rupture;
+  out.exists = true;
+  out.volume = (f[0] * f[0]) * (f[0] * f[0]) * (q.rs * q.rs * q.rs);
+  out.force = (f[1] * f[1]) * (q.gamma * q.rs);
+  out.filling_angle_1 = q.first_small ? f[2] : f[3];
+  out.filling_angle_2 = q.first_small ? f[3] : f[2];
+  out.neck_radius = f[4] * q.rs;
+  return out;
+}
+
+template <class Rows>
+[[gnu::always_inline]] inline BridgeState finish(const Rows& rows, const Plan& p, const Query& q) {
+  if (!p.exists) {
+    BridgeState out;
+    out.rupture_gap = p.rupture;
+    return out;
+  }
+  double buffer[5][row_values];
+  return from_row(along_ratio(rows, p.unit_ratio, p.sk, p.sw.first, buffer), p.sw, p.rupture, q);
+}
+
+// Refills the memo from the rows (all of it for a new key, else the stencil's values) and looks up: the
+// operations of plan() and finish(), so bitwise their result.
+template <class Rows>
+[[gnu::always_inline]] inline BridgeState fill_memo(const BridgeTable& t, const Rows& rows, PairMemo& m,
+                                                    const Query& q, bool new_key) {
+  Plan p;
+  if (new_key) {
+    p = plan(t, rows, q);
+    m.values[memo::rupture] = p.rupture;
+    m.values[memo::ln_ratio] = p.x;
+  } else {
+    p.unit_ratio = q.k == 1.0;
+    p.x = m.values[memo::ln_ratio];
+    p.rupture = m.values[memo::rupture];
+    p.exists = !(q.gap > p.rupture);
+    if (p.exists) {
+      p.sw = stencil(t.w, std::sqrt(1.0 - q.gap / p.rupture));
+      if (!p.unit_ratio) p.sk = stencil(t.ln_ratio, p.x);
+    }
+  }
+  m.values[memo::tag] = -1;
+  if (!p.exists) return finish(rows, p, q);
+  double buffer[5][row_values];
+  const double* a = along_ratio(rows, p.unit_ratio, p.sk, p.sw.first, buffer);
+  std::copy(a, a + row_values, m.values + memo::row);
+  m.values[memo::tag] = p.sw.first;
+  return from_row(m.values + memo::row, p.sw, p.rupture, q);
+}
+} // namespace
+
+// The lookups, each compiled twice where GCC targets x86-64: for AVX2 (4 doubles a vector: the direct path's
+// 3-D contraction takes half the instructions) and for the baseline, picked at load time by the CPU. Neither
+// uses FMA (avx2 does not imply fma; table.cpp is built with -ffp-contract=off) and the element operations
+// and their order are the same, so both round identically: the results do not depend on the CPU.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define WETDEM_TABLE_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define WETDEM_TABLE_CLONES
+#endif
+WETDEM_TABLE_CLONES BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q) {
+  const DirectRows rows(t, s);
+  return finish(rows, plan(t, rows, q), q);
+}
+WETDEM_TABLE_CLONES BridgeState slice_lookup(const SuctionSlice& slice, const Query& q) {
+  const SliceRows rows{&slice};
+  return finish(rows, plan(*slice.table, rows, q), q);
+}
+
+// Through the pair's memo (key already matched): true with `out` set when the rupture gap decides or the w
+// stencil's first node is the memo's, false when the memo must be refilled.
+WETDEM_TABLE_CLONES bool memo_lookup(const BridgeTable& t, const PairMemo& m, const Query& q,
+                                     BridgeState& out) {
+  const double rupture = m.values[memo::rupture];
+  if (q.gap > rupture) {
+    out = BridgeState{};
+    out.rupture_gap = rupture;
+    return true;
+  }
+  const Stencil sw = stencil(t.w, std::sqrt(1.0 - q.gap / rupture));
+  if (sw.first != m.values[memo::tag]) return false;
+  out = from_row(m.values + memo::row, sw, rupture, q);
+  return true;
+}
+
+WETDEM_TABLE_CLONES BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q,
+                                                     bool new_key) {
+  return fill_memo(*slice.table, SliceRows{&slice}, m, q, new_key);
+}
+WETDEM_TABLE_CLONES BridgeState fill_memo_direct(const BridgeTable& t, double s, PairMemo& m, const Query& q,
+                                                 bool new_key) {
+  return fill_memo(t, DirectRows(t, s), m, q, new_key);
+}
+
+WETDEM_TABLE_CLONES void finish_block(const BridgeTable& t, const Block& b, BridgeState* out) {
+  Plan p[block_size];
+  if (b.slice) {
+    const SliceRows rows{b.slice};
+    for (int i = 0; i < b.n; ++i)
+      p[i] = plan(t, rows, b.q[i]);
+    for (int i = 0; i < b.n; ++i)
+      out[b.index[i]] = finish(rows, p[i], b.q[i]);
+    return;
+  }
+  DirectRows rows[block_size];
+  for (int i = 0; i < b.n; ++i) {
+    rows[i] = DirectRows(t, b.s[i]);
+    p[i] = plan(t, rows[i], b.q[i]);
+  }
+  for (int i = 0; i < b.n; ++i)
+    out[b.index[i]] = finish(rows[i], p[i], b.q[i]);
+}
+
+double scaled_rupture_gap(const BridgeTable& t, double k, double s) {
+  const bool unit_ratio = k == 1.0;
+  return rupture_at(t, DirectRows(t, s), unit_ratio, unit_ratio ? 0.0 : fast_log(k));
+}
+} // namespace table_kernels
+
+void make_suction_slice(const BridgeTable& t, double s, SuctionSlice& slice) {
+  using namespace table_kernels;
+  const DirectRows direct(t, s);
+  const int nk = t.ln_ratio.n, block = nf * t.w.n;
+  slice.table = &t;
+  slice.table_id = 0;
+  slice.suction = s;
+  slice.nodes.resize(static_cast<std::size_t>(nk) * block);
+  // The same contraction as DirectRows::row, element by element (so identical values).
+  for (int ik = 0; ik < nk; ++ik) {
+    const double* v = &t.nodes[t.node(ik, direct.ss.first, 0, 0)];
+    double* out = &slice.nodes[static_cast<std::size_t>(ik) * block];
+    for (int j = 0; j < block; ++j)
+      out[j] = combine(direct.ss.weight, v[j], v[j + block], v[j + 2 * block], v[j + 3 * block]);
+  }
+  slice.rupture.resize(static_cast<std::size_t>(t.rupture_ln_ratio.n));
+  for (int ik = 0; ik < t.rupture_ln_ratio.n; ++ik)
+    slice.rupture[static_cast<std::size_t>(ik)] = direct.rupture(ik);
+}
+
+} // namespace wetdem::bridge

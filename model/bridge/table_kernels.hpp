@@ -1,0 +1,57 @@
+#pragma once
+// The table law's interpolation kernels (internal to the table law: table.cpp, table_cache.cpp and the tests
+// that look inside a pair memo). Every lookup, direct or through a suction slice or a pair memo, performs the
+// same operations in the same order, so all give bitwise identical results; table_kernels.cpp is compiled
+// with -ffp-contract=off (bridge/CMakeLists.txt) so that no build contracts them differently into FMA.
+#include "bridge/law.hpp"
+#include "bridge/table.hpp"
+
+#include <cstddef>
+
+namespace wetdem::bridge::table_kernels {
+
+constexpr int nf = BridgeTable::fields;
+constexpr int row_values = 4 * nf; // one ratio row of a stencil: 4 w nodes x all fields, contiguous
+
+// One query in units of the smaller sphere rs <= rl = k rs (SI gap, surface tension gamma).
+struct Query {
+  double k, rs, gap, gamma;
+  bool first_small;
+};
+
+// The table law's pair memo (law.hpp PairMemo::values): the pair's key {r_s, r_l, s} from `key`, its rupture
+// gap (SI), ln k, and from `row` the values along_ratio() gives for the w stencil starting at node `tag`
+// (-1: none held).
+namespace memo {
+constexpr int tag = 0, key = 1, rupture = 4, ln_ratio = 5, row = 6;
+constexpr int size = row + row_values; // TableLaw::pair_memo_values()
+static_assert(size <= PairMemo::capacity);
+} // namespace memo
+
+// A lookup at s = Su r_s / gamma straight from the table, and one from a slice at its suction.
+BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q);
+BridgeState slice_lookup(const SuctionSlice& slice, const Query& q);
+// Through the pair's memo (key already matched): true with `out` set when the rupture gap decides or the w
+// stencil's first node is the memo's, false when the memo must be refilled.
+bool memo_lookup(const BridgeTable& t, const PairMemo& m, const Query& q, BridgeState& out);
+// Refill the memo (all of it for a new key, else the stencil's values) and look up: bitwise the result of
+// slice_lookup / direct_lookup.
+BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q, bool new_key);
+BridgeState fill_memo_direct(const BridgeTable& t, double s, PairMemo& m, const Query& q, bool new_key);
+
+// A block of queries: all at one slice, or all direct (suction s[i] each); results to out[index[i]]. The
+// block plans every query before finishing them, so that the processor overlaps their dependency chains.
+constexpr int block_size = 8;
+struct Block {
+  int n = 0;
+  const SuctionSlice* slice = nullptr; // nullptr: the direct path
+  Query q[block_size];
+  double s[block_size];
+  std::size_t index[block_size];
+};
+void finish_block(const BridgeTable& t, const Block& b, BridgeState* out);
+
+// D_rupt* (units of r_s) at k = r_l / r_s and s = Su r_s / gamma, straight from the table.
+double scaled_rupture_gap(const BridgeTable& t, double k, double s);
+
+} // namespace wetdem::bridge::table_kernels
