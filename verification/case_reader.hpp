@@ -1,8 +1,10 @@
 #pragma once
 // The TOML reading layer of case files (case_spec.cpp, case_expansion.cpp): one table at a time, each error
-// "<file>:<line>: key '<prefix><key>': <what>", unknown keys refused. Internal to the harness.
+// "<file>:<line>: key '<prefix><key>': <what>", unknown keys refused. The reader itself is the one scene
+// files use too (io/toml_table_reader.hpp). Internal to the harness.
 #include "core/errors.hpp"
 #include "csv.hpp"
+#include "io/toml_table_reader.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -17,22 +19,17 @@
 namespace wetdem::verification {
 
 // Reads one TOML table of a case file, naming file, line and key in every error.
-class CaseReader {
+class CaseReader final : public io::TomlTableReader {
 public:
   // `fallback_line`: the line named for a node without a source (a copy made by the expansion of `for`).
   CaseReader(const std::string& path, const toml::table& table, std::string prefix,
              std::size_t fallback_line = 0)
-      : path_(path), table_(table), prefix_(std::move(prefix)), fallback_line_(fallback_line) {}
-
-  [[noreturn]] void fail(const std::string& key, const toml::node* node, const std::string& what) const {
-    const std::size_t at = node ? node->source().begin.line : 0;
-    throw InputError(path_ + ":" + std::to_string(at ? at : line()) + ": key '" + prefix_ + key +
-                     "': " + what);
-  }
+      : TomlTableReader(path, table, fallback_line), prefix_(std::move(prefix)) {}
+  CaseReader(const CaseReader&) = default;
 
   // Unknown keys are errors: a misspelt 'gate' must not silently leave the default.
   void only(const std::set<std::string>& allowed) const {
-    for (const auto& [k, v] : table_) {
+    for (const auto& [k, v] : table()) {
       const std::string key(k.str());
       if (!allowed.count(key)) {
         std::string list;
@@ -44,7 +41,7 @@ public:
   }
 
   const toml::node* get(const std::string& key, bool required) const {
-    const toml::node* n = table_.get(key);
+    const toml::node* n = node(key);
     if (!n && required) fail(key, nullptr, "missing (required)");
     return n;
   }
@@ -52,7 +49,7 @@ public:
   std::string string(const std::string& key, bool required, const std::string& fallback = "") const {
     const toml::node* n = get(key, required);
     if (!n) return fallback;
-    if (!n->is_string()) fail(key, n, "must be a string");
+    typed(key, io::is_string, "must be a string");
     std::string s = n->as_string()->get();
     if (required && s.empty()) fail(key, n, "must not be empty");
     return s;
@@ -73,9 +70,7 @@ public:
   double number(const std::string& key, bool required, double fallback = 0.0) const {
     const toml::node* n = get(key, required);
     if (!n) return fallback;
-    if (!n->is_number()) fail(key, n, "must be a number");
-    const double v =
-        n->is_integer() ? static_cast<double>(n->as_integer()->get()) : n->as_floating_point()->get();
+    const double v = number_value(*typed(key, io::is_number, "must be a number"));
     if (!std::isfinite(v)) fail(key, n, "must be finite");
     return v;
   }
@@ -89,8 +84,7 @@ public:
   bool boolean(const std::string& key, bool required, bool fallback = false) const {
     const toml::node* n = get(key, required);
     if (!n) return fallback;
-    if (!n->is_boolean()) fail(key, n, "must be true or false");
-    return n->as_boolean()->get();
+    return typed(key, io::is_boolean, "must be true or false")->as_boolean()->get();
   }
 
   std::optional<std::pair<double, double>> range(const std::string& key) const {
@@ -99,10 +93,7 @@ public:
     const toml::array* a = n->as_array();
     if (!a || a->size() != 2 || !(*a)[0].is_number() || !(*a)[1].is_number())
       fail(key, n, "must be [min, max], two numbers");
-    auto num = [](const toml::node& x) {
-      return x.is_integer() ? static_cast<double>(x.as_integer()->get()) : x.as_floating_point()->get();
-    };
-    const double lo = num((*a)[0]), hi = num((*a)[1]);
+    const double lo = number_value((*a)[0]), hi = number_value((*a)[1]);
     if (!(lo < hi)) fail(key, n, "min must be < max");
     return std::make_pair(lo, hi);
   }
@@ -118,7 +109,7 @@ public:
     std::size_t i = 0;
     for (const toml::node& el : *a) {
       if (!el.is_table()) fail(key, &el, "element " + std::to_string(i + 1) + " must be a table");
-      out.emplace_back(path_, *el.as_table(), prefix_ + key + "[" + std::to_string(i + 1) + "].", line());
+      out.emplace_back(file(), *el.as_table(), prefix_ + key + "[" + std::to_string(i + 1) + "].", line());
       ++i;
     }
     return out;
@@ -142,17 +133,12 @@ public:
     return out;
   }
 
-  std::size_t line() const {
-    const std::size_t at = table_.source().begin.line;
-    return at ? at : fallback_line_;
-  }
-  const std::string& path() const { return path_; }
+  const std::string& path() const { return file(); }
 
 private:
-  const std::string& path_;
-  const toml::table& table_;
+  std::string label(const std::string& key) const override { return "key '" + prefix_ + key + "'"; }
+
   std::string prefix_;
-  std::size_t fallback_line_ = 0;
 };
 
 // A file named in the spec stays inside its folder: no absolute paths, no '..'.

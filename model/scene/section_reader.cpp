@@ -8,19 +8,7 @@
 namespace wetdem::scene {
 
 SectionReader::SectionReader(const toml::table& table, std::string section, std::string file)
-    : table_(table), section_(std::move(section)), file_(std::move(file)) {}
-
-void SectionReader::fail(const toml::source_region& where, const std::string& what) const {
-  std::ostringstream msg;
-  msg << file_;
-  if (where.begin.line > 0) msg << ':' << where.begin.line;
-  msg << ": [" << section_ << "] " << what;
-  throw InputError(msg.str());
-}
-
-bool SectionReader::has(std::string_view key) const {
-  return table_.contains(key);
-}
+    : TomlTableReader(std::move(file), table), section_(std::move(section)) {}
 
 double SectionReader::number(const SceneKey& key) {
   const std::string name(key.name);
@@ -70,19 +58,15 @@ std::vector<double> SectionReader::si_numbers(const SceneKey& key) {
   return out;
 }
 
-const toml::node* SectionReader::node(const std::string& key) const {
-  return table_.get(key);
-}
-
 const toml::node& SectionReader::at(const std::string& key, const char* type) const {
-  const toml::node* n = table_.get(key);
-  if (!n) fail(table_.source(), key + ": missing; a " + std::string(type) + " is required");
+  const toml::node* n = node(key);
+  if (!n) fail(table().source(), key + ": missing; a " + std::string(type) + " is required");
   return *n;
 }
 
 void SectionReader::reject(const std::string& key, const std::string& allowed) const {
-  const toml::node* n = table_.get(key);
-  if (!n) fail(table_.source(), key + ": missing; " + allowed);
+  const toml::node* n = node(key);
+  if (!n) fail(table().source(), key + ": missing; " + allowed);
   std::ostringstream v;
   {
     if (auto s = n->value_exact<std::string>())
@@ -97,9 +81,8 @@ void SectionReader::reject(const std::string& key, const std::string& allowed) c
 
 double SectionReader::number(const std::string& key) {
   known_.push_back(key);
-  const toml::node& n = at(key, "number");
-  if (!n.is_number()) fail(n.source(), key + ": must be a number");
-  return *n.value<double>();
+  at(key, "number");
+  return *typed(key, io::is_number, "must be a number")->value<double>();
 }
 
 std::optional<double> SectionReader::optional_number(const std::string& key) {
@@ -112,9 +95,8 @@ std::optional<double> SectionReader::optional_number(const std::string& key) {
 
 std::int64_t SectionReader::integer(const std::string& key) {
   known_.push_back(key);
-  const toml::node& n = at(key, "whole number");
-  if (!n.is_integer()) fail(n.source(), key + ": must be a whole number");
-  return *n.value<std::int64_t>();
+  at(key, "whole number");
+  return *typed(key, io::is_integer, "must be a whole number")->value<std::int64_t>();
 }
 
 std::optional<std::int64_t> SectionReader::optional_integer(const std::string& key) {
@@ -127,29 +109,26 @@ std::optional<std::int64_t> SectionReader::optional_integer(const std::string& k
 
 std::optional<std::string> SectionReader::optional_string(const std::string& key) {
   known_.push_back(key);
-  const toml::node* n = table_.get(key);
+  const toml::node* n = typed(key, io::is_string, "must be a string");
   if (!n) return std::nullopt;
-  if (!n->is_string()) fail(n->source(), key + ": must be a string");
   return *n->value<std::string>();
 }
 
 std::optional<bool> SectionReader::optional_boolean(const std::string& key) {
   known_.push_back(key);
-  const toml::node* n = table_.get(key);
+  const toml::node* n = typed(key, io::is_boolean, "must be true or false");
   if (!n) return std::nullopt;
-  if (!n->is_boolean()) fail(n->source(), key + ": must be true or false");
   return *n->value<bool>();
 }
 
 std::optional<std::vector<double>> SectionReader::optional_number_array(const std::string& key) {
   known_.push_back(key);
-  const toml::node* n = table_.get(key);
+  const toml::node* n = typed(
+      key, [](const toml::node& x) { return x.is_array(); }, "must be an array of numbers");
   if (!n) return std::nullopt;
-  const toml::array* a = n->as_array();
-  if (!a) fail(n->source(), key + ": must be an array of numbers");
   std::vector<double> out;
-  for (const toml::node& e : *a) {
-    if (!e.is_number()) fail(e.source(), key + ": every element must be a number");
+  for (const toml::node& e : *n->as_array()) {
+    if (!e.is_number()) fail(key, &e, "every element must be a number");
     out.push_back(*e.value<double>());
   }
   return out;
@@ -158,9 +137,8 @@ std::optional<std::vector<double>> SectionReader::optional_number_array(const st
 const toml::node* SectionReader::optional_node(const std::string& key, toml::node_type type,
                                                const char* what) {
   known_.push_back(key);
-  const toml::node* n = table_.get(key);
-  if (n && n->type() != type) fail(n->source(), key + ": must be " + what);
-  return n;
+  return typed(
+      key, [type](const toml::node& x) { return x.type() == type; }, std::string("must be ") + what);
 }
 
 const toml::table* SectionReader::optional_table(const std::string& key) {
@@ -174,7 +152,7 @@ const toml::array* SectionReader::optional_array(const std::string& key) {
 }
 
 void SectionReader::finish() const {
-  for (auto&& [k, v] : table_) {
+  for (auto&& [k, v] : table()) {
     const std::string name(k.str());
     if (std::find(known_.begin(), known_.end(), name) != known_.end()) continue;
     std::string allowed;

@@ -1,7 +1,8 @@
 #pragma once
-// Reads one TOML table key by key, remembering which keys were used, so that finish() can reject every key
-// the scene format does not know (with its line and the allowed keys). Internal to the scene parser: the only
-// header that includes toml++.
+// Reads one TOML table of a scene file key by key (io/toml_table_reader.hpp, the reader case files share),
+// remembering which keys were used, so that finish() can reject every key the scene format does not know
+// (with its line and the allowed keys). Internal to the scene parser.
+#include "io/toml_table_reader.hpp"
 #include "scene/keys.hpp"
 
 #include <optional>
@@ -11,11 +12,12 @@
 
 namespace wetdem::scene {
 
-class SectionReader {
+class SectionReader final : public io::TomlTableReader {
 public:
   SectionReader(const toml::table& table, std::string section, std::string file);
+  SectionReader(const SectionReader&) = default;
+  using TomlTableReader::fail;
 
-  bool has(std::string_view key) const;
   // A number (integers are accepted); InputError if missing (required) or not a number.
   double number(const std::string& key);
   std::optional<double> optional_number(const std::string& key);
@@ -44,9 +46,6 @@ public:
     require(key.range.contains(value), std::string(key.name), std::string(key.allowed));
   }
 
-  // The value's node, for messages about impossible values.
-  const toml::node* node(const std::string& key) const;
-
   // InputError "<file>:<line>: [section] key = value: <allowed>" for the key's value.
   [[noreturn]] void reject(const std::string& key, const std::string& allowed) const;
   void require(bool ok, const std::string& key, const std::string& allowed) const {
@@ -56,16 +55,17 @@ public:
   void finish() const;
 
   const std::string& section() const { return section_; }
-  const std::string& file() const { return file_; }
 
 private:
+  std::string label(const std::string& key) const override { return "[" + section_ + "] " + key; }
   const toml::node& at(const std::string& key, const char* type) const;
   // The key's node (marked as read) or nullptr; InputError "must be <what>" when it is not of `type`.
   const toml::node* optional_node(const std::string& key, toml::node_type type, const char* what);
-  [[noreturn]] void fail(const toml::source_region& where, const std::string& what) const;
+  [[noreturn]] void fail(const toml::source_region& where, const std::string& what) const {
+    fail_at_line(where.begin.line, "[" + section_ + "] " + what);
+  }
 
-  const toml::table& table_;
-  std::string section_, file_;
+  std::string section_;
   std::vector<std::string> known_;
 };
 
