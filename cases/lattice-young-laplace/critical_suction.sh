@@ -5,13 +5,10 @@
 # Fails (exit 1) when a curve has no flooded or no pendular step, or more than one jump (then no single
 # critical suction exists and the scan must be widened or refined, never silently read).
 set -eu
-out=$1
-shift
-tmp="$out.tmp"
-echo "packing,critical_suction_Pa,bracket_low_Pa,bracket_high_Pa,relative_bracket_width" > "$tmp"
-for arg in "$@"; do
-  packing=${arg%%=*}
-  file=${arg#*=}
+. "$(dirname "$0")/../scripts/named_rows.sh"
+row() { # row PACKING RUN.csv
+  packing=$1
+  file=$2
   awk -F, -v packing="$packing" -v file="$file" '
     BEGIN { n = 0 }
     /^#/ { next }
@@ -27,6 +24,8 @@ for arg in "$@"; do
       if (jumps != 1 || sr[0] != 1) {
         print file ": " jumps " flood/pendular transitions (need exactly one, flooded below it): widen or refine the scan" > "/dev/stderr"; exit 1 }
       printf "%s,%.17g,%.17g,%.17g,%.6g\n", packing, sqrt(lo * hi), lo, hi, hi / lo - 1
-    }' "$file" >> "$tmp"
-done
-mv "$tmp" "$out"
+    }' "$file"
+}
+out=$1
+shift
+named_rows "$out" "packing,critical_suction_Pa,bracket_low_Pa,bracket_high_Pa,relative_bracket_width" row "$@"

@@ -12,12 +12,10 @@ key=psd
 case "${1:-}" in
   --key=*) key=${1#--key=}; shift ;;
 esac
-tmp="$out.tmp"
-echo "$key,alpha_per_cm,n,r_squared,air_entry_kPa,saturated,residual" > "$tmp"
-for arg in "$@"; do
-  name=${arg%%=*}
-  file=${arg#*=}
-  "$wetdem" fit "$file" --model vg --json > "$tmp.json"
+. "$(dirname "$0")/named_rows.sh"
+row() { # row NAME SWCC.csv
+  name=$1
+  "$wetdem" fit "$2" --model vg --json > "$out.fit.json" || return
   awk -v name="$name" '
     /"parameters": \{/ { inside = 1; next }
     inside && /\}/ { inside = 0 }
@@ -31,7 +29,9 @@ for arg in "$@"; do
     END {
       if (ok != "true" || alpha <= 0) { print name ": the van Genuchten fit did not converge" > "/dev/stderr"; exit 1 }
       printf "%s,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", name, alpha * 98.0665, n, r2, 1e-3 / alpha, sat, res
-    }' "$tmp.json" >> "$tmp"
-done
-rm -f "$tmp.json"
-mv "$tmp" "$out"
+    }' "$out.fit.json"
+}
+status=0
+named_rows "$out" "$key,alpha_per_cm,n,r_squared,air_entry_kPa,saturated,residual" row "$@" || status=$?
+rm -f "$out.fit.json"
+exit "$status"
