@@ -95,8 +95,13 @@ TEST_CASE("the registry lists the laws make_bridge_law builds, under their own n
   for (const BridgeLawRow& row : bridge_laws()) {
     INFO(row.name);
     CHECK(!row.summary.empty());
-    if (row.name == "table") continue; // needs a table file (tests/bridge/test_table.cpp)
-    CHECK(make_bridge_law(row.name)->name() == row.name);
+    if (row.name == "table")
+      continue; // needs a table file (tests/bridge/test_table.cpp, test_table_memo.cpp)
+    const auto law = make_bridge_law(row.name);
+    CHECK(law->name() == row.name);
+    // The memo each law declares for evaluate_pairs fits the one the caller holds per pair.
+    CHECK(law->pair_memo_values() >= 0);
+    CHECK(law->pair_memo_values() <= PairMemo::capacity);
   }
   CHECK_THROWS_WITH(make_bridge_law("circle"),
                     Catch::Contains("young-laplace, table, toroidal, willett, rabinovich, mikami"));

@@ -111,6 +111,7 @@ TEST_CASE("table evaluate_pairs reads the memo: the equality above is not the re
     memo_of.push_back(&m);
   std::vector<BridgeState> first(qs.size()), again(qs.size());
   law.evaluate_pairs(qs, first, memo_of);
+  REQUIRE(law.pair_memo_values() == table_kernels::memo::size); // the layout read below
   for (auto& m : memo)
     for (int i = table_kernels::memo::row; i < table_kernels::memo::size; ++i)
       m.values[i] *= 2.0;
