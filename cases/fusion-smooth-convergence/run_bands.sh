@@ -2,16 +2,18 @@
 # One packing of the convergence study: the paper variant and a regularised rule (smooth or hysteresis) at
 # each band, each a scene
 # written from TEMPLATE into OUT (beside the snapshots the preparation scenes wrote) and run there; then the
-# convergence table (convergence.sh, beside this script).
-# Usage: run_bands.sh WETDEM TEMPLATE OUT NAME RULE BAND_DEG... (bands from the widest, each half the last)
+# convergence table (convergence.sh, beside this script; SCRIPTS is the folder cases/scripts).
+# Usage: run_bands.sh WETDEM SCRIPTS TEMPLATE OUT NAME RULE BAND_DEG... (bands from the widest, each half the
+# last)
 # Writes OUT/NAME-paper.csv, OUT/NAME-RULE-bBAND.csv and OUT/NAME-RULE-convergence.csv.
 set -eu
 wetdem=$1
-template=$2
-out=$3
-name=$4
-rule=$5
-shift 5
+scripts=$2
+template=$3
+out=$4
+name=$5
+rule=$6
+shift 6
 here=$(dirname "$0")
 mkdir -p "$out"
 run() { # run SCENE_NAME FUSION_LINES
@@ -25,4 +27,4 @@ for band in "$@"; do
   runs="$runs $band=$out/$name-$rule-b$band.csv"
 done
 # shellcheck disable=SC2086 # one argument per band
-sh "$here/convergence.sh" "$out/$name-$rule-convergence.csv" "$out/$name-paper.csv" $runs
+sh "$here/convergence.sh" "$scripts/paired_curves.awk" "$out/$name-$rule-convergence.csv" "$out/$name-paper.csv" $runs
