@@ -4,7 +4,7 @@ add_executable(bench_closedform bench_closedform.cpp)
 target_link_libraries(bench_closedform PRIVATE wetdem::model benchmark::benchmark wetdem_warnings)
 
 # Further benchmark programs: each bench/<topic>/CMakeLists.txt adds its own.
-foreach(topic bridge dem capillary yade)
+foreach(topic bridge dem capillary yade lammps)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${topic}/CMakeLists.txt)
     add_subdirectory(${topic})
   endif()

@@ -1,21 +1,49 @@
 #!/usr/bin/env bash
 # OpenMP wait policy on a shared machine (issue #20 item 6): wall time of `wetdem run` on 2 threads with the
-# policy wetdem chooses (OMP_WAIT_POLICY unset: wetdem runs PASSIVE, cli/openmp_wait_policy.hpp) against the
-# runtime's spinning policy (OMP_WAIT_POLICY=ACTIVE), each with the other core idle and with it taken by a busy
-# loop, and 1 thread as the baseline. Configurations alternate within each repetition, so drifting load hits all
-# alike; the load average is printed with every line. Ratios are against the baseline's median.
-# Usage: bench/openmp/run.sh [WETDEM] [REPETITIONS]      (default build/release/cli/wetdem, 3)
-# Measured 2026-12-23 16:00 UTC (load 0.1-1.6, 2 repetitions): every configuration 13.0-13.3 s, 1.00-1.02x,
-# 1 thread as fast as 2: this workload (wait-policy.toml) is not bound by the OpenMP loops, so it cannot show
-# the wait policy's effect yet. To do (issue #20 item 6): a relaxed workload whose 2 threads gain (the 10,000-
-# sphere relaxed step of docs/measurements.md, 1.5x on an idle machine).
+# policy wetdem chooses (OMP_WAIT_POLICY unset: wetdem sets PASSIVE itself, cli/openmp_wait_policy.hpp)
+# against the runtime's spinning policy (OMP_WAIT_POLICY=ACTIVE), each with the other core idle and with it
+# taken by a busy loop, and 1 thread as the baseline. The workload (wait-policy.toml) is OpenMP-bound: a
+# relaxed capillary test of 100,000 spheres at one suction, STEPS DEM steps (pair forces, capillary network,
+# integration: the loops wetdem runs on its threads). Configurations alternate within each repetition, so
+# drifting load hits all alike; the load average is printed with every line. Ratios: against the 1-thread
+# idle median, and the one that matters, ACTIVE / unset with the other core busy.
+# Usage: bench/openmp/run.sh [--wetdem W] [--repeats 3] [--steps 100] [--packing-dir DIR] [--out DIR]
+#   --packing-dir: where bench/yade keeps relaxed10000.txt (default out/bench-yade; prepared there if missing)
+# On a machine shared with other jobs the "idle" core is not idle: the load column says how busy it was.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
-wetdem=${1:-$here/../../build/release/cli/wetdem}
-reps=${2:-3}
-scene=$here/wait-policy.toml
-work=$(mktemp -d)
-trap 'kill "${busy:-}" 2>/dev/null || true; rm -rf "$work"' EXIT
+root=$(cd "$here/../.." && pwd)
+wetdem=$root/build/release/cli/wetdem
+reps=3
+steps=100
+packing_dir=$root/out/bench-yade
+out=$root/out/bench-openmp
+while [[ $# -gt 0 ]]; do
+  case "$1" in
+    --wetdem) wetdem="$2"; shift 2 ;;
+    --repeats) reps="$2"; shift 2 ;;
+    --steps) steps="$2"; shift 2 ;;
+    --packing-dir) packing_dir="$2"; shift 2 ;;
+    --out) out="$2"; shift 2 ;;
+    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    *) echo "run.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
+  esac
+done
+cmake --build "$root/build/release" --target wetdem yade_prep -j2 >/dev/null
+prep=$root/build/release/bench/yade/yade_prep
+mkdir -p "$out" "$packing_dir"
+base=$packing_dir/relaxed10000.txt
+[[ -s "$base" ]] || OMP_NUM_THREADS=1 "$prep" relaxed --n 10000 --r-min 5e-5 --r-max 1e-4 --seed 1 --out "$base"
+[[ -s "$out/relaxed100000.txt" ]] || "$prep" tile --packing "$base" --tile 5,2,1 --out "$out/relaxed100000.txt"
+[[ -s "$out/bridge-table.h5" ]] || "$wetdem" bridge-table --out "$out/bridge-table.h5" >/dev/null
+cell=$(awk '$1 == "#" && $2 == "cell" {printf "[%.17g, %.17g, %.17g]", $3 * 1e3, $4 * 1e3, $5 * 1e3; exit}' \
+  "$out/relaxed100000.txt")
+scene=$out/wait-policy.toml
+sed -e "s/@CELL_MM@/$cell/" -e "s/@STEPS@/$steps/" "$here/wait-policy.toml" > "$scene"
+echo "run.sh: wetdem $(git -C "$root" rev-parse --short HEAD), $(nproc) cores, $steps relaxed steps of" \
+  "100,000 spheres per run"
+busy=
+trap 'if [[ -n "$busy" ]]; then kill "$busy" 2>/dev/null || true; fi' EXIT
 
 load() { cut -d' ' -f1 /proc/loadavg; }
 # wall seconds of one run; $1 = threads, $2 = policy (unset|ACTIVE|PASSIVE), $3 = other core (idle|busy)
@@ -25,9 +53,9 @@ one_run() {
   if [[ $other == busy ]]; then (while :; do :; done) & busy=$!; fi
   start=$(date +%s.%N)
   if [[ $policy == unset ]]; then
-    env -u OMP_WAIT_POLICY OMP_NUM_THREADS="$threads" "$wetdem" run "$scene" --out "$work/out" --quiet >/dev/null
+    env -u OMP_WAIT_POLICY OMP_NUM_THREADS="$threads" "$wetdem" run "$scene" --out "$out/run" --quiet >/dev/null
   else
-    OMP_WAIT_POLICY=$policy OMP_NUM_THREADS="$threads" "$wetdem" run "$scene" --out "$work/out" --quiet >/dev/null
+    OMP_WAIT_POLICY=$policy OMP_NUM_THREADS="$threads" "$wetdem" run "$scene" --out "$out/run" --quiet >/dev/null
   fi
   end=$(date +%s.%N)
   if [[ -n $busy ]]; then kill "$busy"; wait "$busy" 2>/dev/null || true; fi
@@ -40,17 +68,21 @@ declare -A times
 for ((r = 1; r <= reps; ++r)); do
   for c in "${configs[@]}"; do
     read -r th pol oth <<<"$c"
+    l0=$(load)
     t=$(one_run "$th" "$pol" "$oth")
     times[$c]+="$t "
-    printf 'rep %d  threads %s  policy %-7s other core %-4s  %7.2f s  load %s\n' "$r" "$th" "$pol" "$oth" "$t" "$(load)"
+    printf 'rep %d  threads %s  policy %-7s other core %-4s  %7.2f s  load %s -> %s\n' "$r" "$th" "$pol" "$oth" "$t" \
+      "$l0" "$(load)"
   done
 done
 
 median() { tr ' ' '\n' | grep -v '^$' | sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
-base=$(echo "${times[1 unset idle]}" | median)
+base_t=$(echo "${times[1 unset idle]}" | median)
 echo
-echo "median of $reps, ratio against 1 thread, other core idle ($base s); 'unset' = wetdem's choice (PASSIVE)"
+echo "median of $reps, ratio against 1 thread, other core idle ($base_t s); 'unset' = wetdem's choice (PASSIVE)"
 for c in "${configs[@]}"; do
   m=$(echo "${times[$c]}" | median)
-  printf '  %-16s %7.2f s  %5.2fx\n' "$c" "$m" "$(echo "$m / $base" | bc -l)"
+  printf '  %-16s %7.2f s  %5.2fx   (all: %s)\n' "$c" "$m" "$(echo "$m / $base_t" | bc -l)" "${times[$c]}"
 done
+a=$(echo "${times[2 ACTIVE busy]}" | median) p=$(echo "${times[2 unset busy]}" | median)
+printf 'other core busy: ACTIVE / wetdem'"'"'s PASSIVE = %.2fx\n' "$(echo "$a / $p" | bc -l)"

@@ -14,6 +14,8 @@
 #include "capillary/network_builder.hpp"
 #include "capillary/suction_test.hpp"
 #include "core/errors.hpp"
+#include "detection_range.hpp"
+#include "io/atomic_file.hpp"
 #include "packing_text.hpp"
 
 #include <CLI/CLI.hpp>
@@ -47,6 +49,7 @@ public:
 struct Summary {
   std::size_t bridges = 0;
   double volume = 0, mean_force = 0, mean_fusion = 0;
+  double bridge_gap_ratio = 0, rupture_gap_ratio = 0; // Yade's detection range (detection_range.hpp)
 };
 
 Summary summarise(const capillary::BridgeNetwork& net) {
@@ -120,7 +123,11 @@ int main(int argc, char** argv) {
     for (double su : suctions) {
       const capillary::BridgeNetwork net =
           capillary::build_bridge_network(*law, radius, pairs, su, s, max_me, pore_volume);
-      summaries.push_back(summarise(net));
+      Summary sum = summarise(net);
+      sum.bridge_gap_ratio = bench::bridge_gap_ratio(radius, net);
+      const auto [r_lo, r_hi] = std::minmax_element(radius.begin(), radius.end());
+      sum.rupture_gap_ratio = bench::rupture_gap_ratio(*law, *r_lo, *r_hi, su, s);
+      summaries.push_back(sum);
       ends.push_back(net.ends);
     }
     std::vector<std::string> update_names, fusion_names;
@@ -149,16 +156,20 @@ int main(int argc, char** argv) {
     CaptureReporter reporter;
     benchmark::RunSpecifiedBenchmarks(&reporter);
 
-    std::FILE* f = std::fopen(out.c_str(), "w");
-    if (!f) throw InputError("--out '" + out + "': cannot be written");
-    std::fprintf(f, "suction_Pa,particles,threads,bridges,total_volume_m3,mean_force_N,mean_fusion_number,"
-                    "capillary_s_per_step,candidate_pairs,fusion_s_per_step,capillary_cpu_s_per_step\n");
-    for (std::size_t k = 0; k < suctions.size(); ++k)
-      std::fprintf(f, "%.17g,%zu,%d,%zu,%.17g,%.17g,%.17g,%.17g,%zu,%.17g,%.17g\n", suctions[k],
-                   packing.particles.size(), omp_get_max_threads(), summaries[k].bridges, summaries[k].volume,
-                   summaries[k].mean_force, summaries[k].mean_fusion, reporter.seconds[update_names[k]],
-                   pairs.size(), reporter.seconds[fusion_names[k]], reporter.cpu_seconds[update_names[k]]);
-    std::fclose(f);
+    std::string csv = "suction_Pa,particles,threads,bridges,total_volume_m3,mean_force_N,mean_fusion_number,"
+                      "capillary_s_per_step,candidate_pairs,fusion_s_per_step,capillary_cpu_s_per_step,"
+                      "bridge_gap_ratio,rupture_gap_ratio\n";
+    for (std::size_t k = 0; k < suctions.size(); ++k) {
+      const Summary& m = summaries[k];
+      char row[512];
+      std::snprintf(row, sizeof row, "%.17g,%zu,%d,%zu,%.17g,%.17g,%.17g,%.17g,%zu,%.17g,%.17g,%.17g,%.17g\n",
+                    suctions[k], packing.particles.size(), omp_get_max_threads(), m.bridges, m.volume,
+                    m.mean_force, m.mean_fusion, reporter.seconds[update_names[k]], pairs.size(),
+                    reporter.seconds[fusion_names[k]], reporter.cpu_seconds[update_names[k]], m.bridge_gap_ratio,
+                    m.rupture_gap_ratio);
+      csv += row;
+    }
+    io::write_text_atomically(out, csv);
   } catch (const InputError& e) {
     std::fprintf(stderr, "bench_yade_capillary: %s\n", e.what());
     return 2;

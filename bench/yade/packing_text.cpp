@@ -1,6 +1,7 @@
 #include "packing_text.hpp"
 
 #include "core/errors.hpp"
+#include "io/atomic_file.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -8,17 +9,24 @@
 
 namespace wetdem::bench {
 
+std::string exact(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+
 void write_packing_text(const std::string& path, const dem::Packing& packing) {
-  std::FILE* f = std::fopen(path.c_str(), "w");
-  if (!f) throw InputError("packing file '" + path + "': cannot be written");
   const dem::Vec3& L = packing.cell.lengths();
-  std::fprintf(f, "# wetdem packing: %zu spheres, x y z r (m)\n# cell %.17g %.17g %.17g\n",
-               packing.particles.size(), L.x(), L.y(), L.z());
+  std::string text = "# wetdem packing: " + std::to_string(packing.particles.size()) +
+                     " spheres, x y z r (m)\n# cell " + exact(L.x()) + ' ' + exact(L.y()) + ' ' + exact(L.z()) +
+                     '\n';
   for (std::size_t k = 0; k < packing.particles.size(); ++k) {
     const dem::Vec3 x = packing.cell.wrap(packing.particles.position[k]);
-    std::fprintf(f, "%.17g %.17g %.17g %.17g\n", x.x(), x.y(), x.z(), packing.particles.radius[k]);
+    text += exact(x.x()) + ' ' + exact(x.y()) + ' ' + exact(x.z()) + ' ' + exact(packing.particles.radius[k]) +
+            '\n';
   }
-  if (std::fclose(f) != 0) throw InputError("packing file '" + path + "': write failed");
+  io::write_text_atomically(path, text);
 }
 
 dem::Packing read_packing_text(const std::string& path) {

@@ -1,6 +1,7 @@
 # Yade side of the wetdem/Yade capillary benchmark (bench/yade/run.sh). Run headless:
 #
-#   yade -n -x -j THREADS yade_capillary.py --packing P.txt --tables DIR --suctions 100,1000 --out yade.csv
+#   yade -n -x -j THREADS yade_capillary.py --packing P.txt --tables DIR --suctions 100,1000 \
+#        --detection-gaps 0,0.01 --out yade.csv
 #
 # Fixed spheres in a periodic cell, Law2_ScGeom_CapillaryPhys_Capillarity with fusionDetection=True,
 # binaryFusion=False (F' = F / (1 + m), wetdem's `reduce` variant). Per suction: one warm-up step (meniscus
@@ -31,9 +32,11 @@ def parse_args(argv):
     p.add_argument('--path', choices=['drying', 'wetting'], default='drying',
                    help='drying: a bridge at every pair within rupture (createDistantMeniscii=True); '
                         'wetting: bridges at contacts only')
-    p.add_argument('--detection-gap', type=float, default=0.45,
-                   help='largest surface gap, in units of the larger radius, at which an interaction is detected '
-                        '(>= the tables\' largest D*; Yade has no bridge beyond it)')
+    p.add_argument('--detection-gaps', required=True,
+                   help='comma-separated, one per suction: the largest surface gap over (R1 + R2) at which an '
+                        'interaction is detected (interactionDetectionFactor = aabbEnlargeFactor = 1 + gap); '
+                        'run.sh passes the narrowest that finds wetdem\'s bridges (bench_yade_capillary\'s '
+                        'bridge_gap_ratio)')
     return p.parse_args(argv)
 
 
@@ -61,7 +64,7 @@ def read_packing(path):
     return cell, spheres
 
 
-def build_scene(cell, spheres, args):
+def build_scene(cell, spheres, args, gap):
     O.reset()
     O.periodic = True
     O.cell.setBox(cell[0], cell[1], cell[2])
@@ -71,8 +74,8 @@ def build_scene(cell, spheres, args):
     r_max = max(s[3] for s in spheres)
     if r_max / r_min > 10.0:
         sys.exit('yade_capillary.py: radius ratio %g > 10, beyond Yade\'s tables' % (r_max / r_min))
-    # Detection: distance < factor (r1 + r2), i.e. gap < (factor - 1)(r1 + r2) >= (factor - 1) R2.
-    factor = 1.0 + args.detection_gap if args.path == 'drying' else 1.0 + 1e-6
+    # Detection: distance <= factor (r1 + r2), i.e. gap <= (factor - 1)(r1 + r2).
+    factor = 1.0 + gap if args.path == 'drying' else 1.0 + 1e-6
     os.chdir(args.tables) # the engine reads M(r=...) from the working directory when it is built
     cap = Law2_ScGeom_CapillaryPhys_Capillarity(capillaryPressure=0.0, fusionDetection=True, binaryFusion=False,
                                                 createDistantMeniscii=(args.path == 'drying'),
@@ -117,10 +120,13 @@ def run(args):
         sys.exit('yade_capillary.py: --suctions must be positive finite Pa values')
     if args.steps < 1:
         sys.exit('yade_capillary.py: --steps must be >= 1')
+    gaps = [float(g) for g in args.detection_gaps.split(',') if g]
+    if len(gaps) != len(suctions) or any(g < 0 or not math.isfinite(g) for g in gaps):
+        sys.exit('yade_capillary.py: --detection-gaps needs one finite value >= 0 per suction')
     cell, spheres = read_packing(packing)
-    cap = build_scene(cell, spheres, args)
     rows = []
-    for su in suctions:
+    for su, gap in zip(suctions, gaps):
+        cap = build_scene(cell, spheres, args, gap) # a fresh scene per suction: its own detection range
         cap.capillaryPressure = su
         O.run(1, True) # warm-up: menisci created, pairs past rupture erased
         for e in O.engines:
@@ -133,13 +139,14 @@ def run(args):
         engines_time = sum(e.execTime for e in O.engines) * 1e-9 / args.steps # the step without Python's polling
         iloop_time = O.engines[2].execTime * 1e-9 / max(O.engines[2].execCount, 1)
         row = dict(suction_Pa=su, particles=len(spheres), threads=O.numThreads, **snapshot())
-        row.update(capillary_s_per_step=cap_time, interaction_loop_s_per_step=iloop_time, step_s=engines_time,
+        row.update(detection_gap=gap, capillary_s_per_step=cap_time, interaction_loop_s_per_step=iloop_time, step_s=engines_time,
                    step_wall_s=wall, step_cpu_s=cpu)
         rows.append(row)
-        print('yade: Su = %g Pa: %d bridges, V = %.6e m3, <F> = %.6e N, Me = %.4f, capillary %.3f ms/step'
-              % (su, row['bridges'], row['total_volume_m3'], row['mean_force_N'], row['mean_fusion_number'],
-                 cap_time * 1e3))
-    cols = ['suction_Pa', 'particles', 'threads', 'bridges', 'total_volume_m3', 'mean_force_N', 'mean_fusion_number',
+        print('yade: Su = %g Pa, detection gap %.6g (R1 + R2): %d interactions, %d bridges, V = %.6e m3, '
+              '<F> = %.6e N, Me = %.4f, capillary %.3f ms/step'
+              % (su, gap, len(O.interactions), row['bridges'], row['total_volume_m3'], row['mean_force_N'],
+                 row['mean_fusion_number'], cap_time * 1e3))
+    cols = ['suction_Pa', 'particles', 'threads', 'detection_gap', 'bridges', 'total_volume_m3', 'mean_force_N', 'mean_fusion_number',
             'capillary_s_per_step', 'interaction_loop_s_per_step', 'step_s', 'step_wall_s', 'step_cpu_s']
     with open(out, 'w') as f:
         f.write(','.join(cols) + '\n')

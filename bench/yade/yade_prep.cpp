@@ -1,31 +1,88 @@
-// Inputs of the wetdem/Yade capillary benchmark (bench/yade/run.sh), written by wetdem:
-//   yade_prep lattice --n N --radius R --out FILE            simple cubic n^3 lattice
-//   (dem::simple_cubic_lattice) yade_prep random --n N --r-min A --r-max B --solid-fraction F --seed S --out
-//   FILE yade_prep tables --law toroidal --dir DIR [--distances 80 --pressures 350 --p-max 1e4]
-// `tables` writes Yade's M(r=1) ... M(r=10) from a wetdem bridge law (format: bench/yade/README.md).
-#include "bridge/law.hpp"
-#include "bridge/yade_tables.hpp"
+// Packings of the wetdem/Yade and wetdem/LAMMPS benchmarks (bench/yade/run.sh, bench/lammps/run.sh), written
+// by wetdem as packing text files (packing_text.hpp):
+//   yade_prep lattice --n N --radius R --out FILE     simple cubic n^3 lattice (dem::simple_cubic_lattice)
+//   yade_prep random --n N --r-min A --r-max B [--solid-fraction F] [--seed S] --out FILE
+//                                                     random loose packing, every sphere fixed
+//   yade_prep relaxed --n N --r-min A --r-max B [--stress 10e3] [--seed S] [--tile KX,KY,KZ] --out FILE
+//                                                     the loose packing expanded to a confining stress (radius
+//                                                     expansion at 0.5 deg, dem::expand_radii_to_stress),
+//                                                     then tiled KX x KY x KZ periodically (KX KY KZ N spheres)
+//   yade_prep tile --packing P.txt --tile KX,KY,KZ --out FILE     a packing file tiled the same way
+// Yade's capillary tables come from `wetdem bridge-yade-tables` (the one writer of that format).
 #include "core/errors.hpp"
 #include "dem/packing_lattice.hpp"
 #include "dem/packing_random.hpp"
+#include "dem/preparation.hpp"
 #include "dem/psd.hpp"
+#include "dem/simulation.hpp"
 #include "packing_text.hpp"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
+#include <numbers>
+#include <vector>
+
+namespace {
+using namespace wetdem;
+
+dem::Packing loose(std::size_t n, double r_min, double r_max, double fraction, std::uint64_t seed) {
+  dem::RandomPackingSpec spec;
+  spec.count = n;
+  spec.solid_fraction = fraction;
+  spec.seed = seed;
+  const auto psd = dem::SizeDistribution::beta(2.0 * r_min, 2.0 * r_max, 1.0, 1.0);
+  return dem::random_loose_packing(psd, spec);
+}
+
+// Radius expansion to `stress` Pa at 0.5 deg generation friction, equilibrium at unbalanced force 0.05 and
+// stress within 5 % (the preparation of bench/capillary/bench_relaxed_step).
+dem::Packing expanded(dem::Packing start, double stress) {
+  dem::Simulation sim(std::move(start), dem::ContactLaw{});
+  dem::ContactLaw generation;
+  generation.friction_angle = 0.5 * std::numbers::pi / 180.0;
+  sim.set_law(generation);
+  dem::EquilibriumCriterion c;
+  c.unbalanced_force = 0.05;
+  c.stress_tolerance = 0.05;
+  const dem::PreparationResult r = dem::expand_radii_to_stress(sim, stress, c, 400000, 1e-4);
+  std::printf("yade_prep: radius expansion to %g Pa: %s after %lld steps\n", stress,
+              r.converged ? "converged" : "NOT converged", static_cast<long long>(r.steps));
+  return sim.packing();
+}
+
+dem::Packing tiled(const dem::Packing& base, const std::vector<int>& k) {
+  if (k.size() != 3 || *std::min_element(k.begin(), k.end()) < 1)
+    throw InputError("--tile: expected KX,KY,KZ, each >= 1");
+  const dem::Vec3 copies(k[0], k[1], k[2]);
+  dem::Packing out{dem::Particles{}, dem::PeriodicCell(base.cell.lengths().cwiseProduct(copies))};
+  for (int a = 0; a < k[0]; ++a)
+    for (int b = 0; b < k[1]; ++b)
+      for (int c = 0; c < k[2]; ++c)
+        for (std::size_t i = 0; i < base.particles.size(); ++i)
+          out.particles.add(base.cell.wrap(base.particles.position[i]) +
+                                base.cell.image_offset(dem::Shift(a, b, c)),
+                            base.particles.radius[i]);
+  return out;
+}
+
+void report(const dem::Packing& p) {
+  const double porosity = 1.0 - p.particles.solid_volume() / p.cell.volume();
+  const auto [lo, hi] = std::minmax_element(p.particles.radius.begin(), p.particles.radius.end());
+  std::printf("yade_prep: %zu spheres, radii %.6g-%.6g m (ratio %.4g), porosity %.4f\n", p.particles.size(), *lo,
+              *hi, *hi / *lo, porosity);
+}
+} // namespace
 
 int main(int argc, char** argv) {
-  using namespace wetdem;
-  CLI::App app{"Inputs of the wetdem/Yade capillary benchmark"};
+  CLI::App app{"Packings of the wetdem/Yade and wetdem/LAMMPS benchmarks"};
   app.require_subcommand(1);
 
   int n = 10;
-  double radius = 1e-4, r_min = 5e-5, r_max = 1e-4, fraction = 0.3;
+  std::vector<int> tile{1, 1, 1};
+  double radius = 1e-4, r_min = 5e-5, r_max = 1e-4, fraction = 0.3, stress = 10e3;
   std::uint64_t seed = 1;
-  std::string out, dir, law_name = "toroidal", table_file;
-  bridge::YadeTableGrid grid;
+  std::string out, in;
 
   auto* lattice = app.add_subcommand("lattice", "simple cubic n^3 lattice of touching spheres");
   lattice->add_option("--n", n, "spheres per edge")->required();
@@ -34,44 +91,37 @@ int main(int argc, char** argv) {
 
   auto* random =
       app.add_subcommand("random", "random loose polydisperse packing (dem::random_loose_packing)");
-  random->add_option("--n", n, "number of spheres")->required();
-  random->add_option("--r-min", r_min, "smallest radius (m)")->required();
-  random->add_option("--r-max", r_max, "largest radius (m)")->required();
-  random->add_option("--solid-fraction", fraction, "solid volume fraction, <= 0.45")->capture_default_str();
-  random->add_option("--seed", seed, "random seed")->capture_default_str();
-  random->add_option("--out", out, "packing text file")->required();
-
-  auto* tables = app.add_subcommand("tables", "Yade capillary tables M(r=1) ... M(r=10) from a wetdem law");
-  tables->add_option("--law", law_name, "bridge law name")->capture_default_str();
-  tables->add_option("--table-file", table_file, "table law's HDF5 file (law = table)");
-  tables->add_option("--dir", dir, "output directory")->required();
-  tables->add_option("--distances", grid.distances, "D* blocks per file")->capture_default_str();
-  tables->add_option("--pressures", grid.pressures, "P* values per block")->capture_default_str();
-  tables->add_option("--p-max", grid.p_max, "largest P* = Su R2 / gamma")->capture_default_str();
-  tables->add_flag("--quadratic-distances", grid.quadratic_distances,
-                   "D* blocks spaced quadratically (dense at small gaps) instead of linearly");
+  auto* relaxed = app.add_subcommand("relaxed", "random packing expanded to a confining stress, tiled");
+  for (auto* sub : {random, relaxed}) {
+    sub->add_option("--n", n, "number of spheres (before tiling)")->required();
+    sub->add_option("--r-min", r_min, "smallest radius (m)")->required();
+    sub->add_option("--r-max", r_max, "largest radius (m)")->required();
+    sub->add_option("--solid-fraction", fraction, "initial solid volume fraction, <= 0.45")->capture_default_str();
+    sub->add_option("--seed", seed, "random seed")->capture_default_str();
+    sub->add_option("--out", out, "packing text file")->required();
+  }
+  relaxed->add_option("--stress", stress, "confining stress of the radius expansion (Pa)")->capture_default_str();
+  relaxed->add_option("--tile", tile, "periodic copies along x, y, z")->delimiter(',')->expected(3);
+  auto* tile_cmd = app.add_subcommand("tile", "a packing text file tiled periodically");
+  tile_cmd->add_option("--packing", in, "packing text file")->required();
+  tile_cmd->add_option("--tile", tile, "periodic copies along x, y, z")->delimiter(',')->expected(3)->required();
+  tile_cmd->add_option("--out", out, "packing text file")->required();
 
   CLI11_PARSE(app, argc, argv);
   try {
+    const std::size_t count = static_cast<std::size_t>(std::max(n, 0));
+    dem::Packing p;
     if (lattice->parsed()) {
-      bench::write_packing_text(out, dem::simple_cubic_lattice(n, radius));
+      p = dem::simple_cubic_lattice(n, radius);
     } else if (random->parsed()) {
-      dem::RandomPackingSpec spec;
-      spec.count = static_cast<std::size_t>(std::max(n, 0));
-      spec.solid_fraction = fraction;
-      spec.seed = seed;
-      const auto psd = dem::SizeDistribution::beta(2.0 * r_min, 2.0 * r_max, 1.0, 1.0);
-      dem::Packing p = dem::random_loose_packing(psd, spec);
-      p.particles.freeze_all();
-      bench::write_packing_text(out, p);
+      p = loose(count, r_min, r_max, fraction, seed);
+    } else if (relaxed->parsed()) {
+      p = tiled(expanded(loose(count, r_min, r_max, fraction, seed), stress), tile);
     } else {
-      std::filesystem::create_directories(dir);
-      const auto law = bridge::make_bridge_law(law_name, {table_file});
-      const bridge::YadeTableReport rep = bridge::write_yade_tables(*law, dir, grid);
-      std::printf("yade_prep: wrote %s/M(r=1) ... M(r=10) from law %s: %ld rows, %ld grid points out of the "
-                  "law's range left out\n",
-                  dir.c_str(), law_name.c_str(), rep.rows, rep.out_of_range);
+      p = tiled(bench::read_packing_text(in), tile);
     }
+    report(p);
+    bench::write_packing_text(out, p);
   } catch (const InputError& e) {
     std::fprintf(stderr, "yade_prep: %s\n", e.what());
     return 2;
