@@ -67,7 +67,8 @@ for pk in $packings; do
   txt="$packing_dir/$pk.txt"
   base="$packing_dir/relaxed10000.txt"
   if [[ ! -s "$txt" ]]; then
-    [[ -s "$base" ]] || OMP_NUM_THREADS=1 "$prep" relaxed --n 10000 --r-min 5e-5 --r-max 1e-4 --seed 1 --out "$base"
+    [[ -s "$base" ]] || OMP_NUM_THREADS=1 "$prep" relaxed --n 1250 --r-min 5e-5 --r-max 1e-4 --seed 1 --tile 2,2,2 \
+    --out "$base"
     case "$pk" in
       relaxed10000) ;;
       relaxed100000) "$prep" tile --packing "$base" --tile 5,2,1 --out "$txt" ;;

@@ -33,7 +33,8 @@ cmake --build "$root/build/release" --target wetdem yade_prep -j2 >/dev/null
 prep=$root/build/release/bench/yade/yade_prep
 mkdir -p "$out" "$packing_dir"
 base=$packing_dir/relaxed10000.txt
-[[ -s "$base" ]] || OMP_NUM_THREADS=1 "$prep" relaxed --n 10000 --r-min 5e-5 --r-max 1e-4 --seed 1 --out "$base"
+[[ -s "$base" ]] || OMP_NUM_THREADS=1 "$prep" relaxed --n 1250 --r-min 5e-5 --r-max 1e-4 --seed 1 --tile 2,2,2 \
+    --out "$base"
 [[ -s "$out/relaxed100000.txt" ]] || "$prep" tile --packing "$base" --tile 5,2,1 --out "$out/relaxed100000.txt"
 [[ -s "$out/bridge-table.h5" ]] || "$wetdem" bridge-table --out "$out/bridge-table.h5" >/dev/null
 cell=$(awk '$1 == "#" && $2 == "cell" {printf "[%.17g, %.17g, %.17g]", $3 * 1e3, $4 * 1e3, $5 * 1e3; exit}' \

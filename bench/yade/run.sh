@@ -11,8 +11,9 @@
 #    Yade's M(r=1) ... M(r=10) from that law by `wetdem bridge-yade-tables --law table` (the one writer of
 #    Yade's 8-column format; Yade's historical 80 x 350 grid);
 # 3. packings (yade_prep): simple cubic n^3 lattices (r = 0.1 mm, touching); optionally a random loose
-#    polydisperse packing (--random N, fixed); the relaxed polydisperse packing (--relaxed N: diameters
-#    0.1-0.2 mm, beta(1, 1) by mass, radius expansion to 10 kPa at 0.5 deg, seed 1; kept in OUT across runs);
+#    polydisperse packing (--random N, fixed); the relaxed polydisperse packing (--relaxed N: N/8 spheres of
+#    diameters 0.1-0.2 mm, beta(1, 1) by mass, radius expansion to 10 kPa at 0.5 deg, seed 1, tiled 2 x 2 x 2
+#    as bench/capillary/bench_relaxed_step does; kept in OUT across runs);
 # 4. FIXED skeleton, per lattice/random case, thread count and repetition: wetdem (bench_yade_capillary: one
 #    capillary update per suction, Google Benchmark), then Yade (yade_capillary.py: the capillary engine's time
 #    per step) with, per suction, the NARROWEST detection range that finds wetdem's bridge set: gap / (R1 + R2)
@@ -100,7 +101,8 @@ if [[ "$random_n" -gt 0 ]]; then
 fi
 if [[ "$relaxed_n" -gt 0 && ! -s "$out/relaxed$relaxed_n.txt" ]]; then
   echo "run.sh: preparing relaxed$relaxed_n (radius expansion, minutes)"
-  OMP_NUM_THREADS=1 "$prep" relaxed --n "$relaxed_n" --r-min 5e-5 --r-max "$radius" --seed 1 \
+  (( relaxed_n % 8 == 0 )) || { echo "run.sh: --relaxed $relaxed_n: a multiple of 8 (N/8 spheres tiled 2 x 2 x 2)" >&2; exit 2; }
+  OMP_NUM_THREADS=1 "$prep" relaxed --n $((relaxed_n / 8)) --r-min 5e-5 --r-max "$radius" --seed 1 --tile 2,2,2 \
     --out "$out/relaxed$relaxed_n.txt"
 fi
 
