@@ -3,6 +3,7 @@
 # README "Performance", docs/measurements.md "LAMMPS").
 #
 #   bench/lammps/run.sh [--packings "relaxed10000 relaxed100000"] [--steps 1000] [--warmup 100] [--repeats 3]
+#   (--steps and --warmup are for 10,000 spheres; a packing of N spheres runs them x 10,000 / N, at least 50)
 #                       [--ranks "1 2"] [--profile] [--packing-dir DIR] [--out DIR]
 #
 # Packings: the relaxed polydisperse packings of bench/yade (yade_prep relaxed: diameters 0.1-0.2 mm,
@@ -40,7 +41,7 @@ while [[ $# -gt 0 ]]; do
     --profile) profile=1; shift ;;
     --out) out="$2"; shift 2 ;;
     --packing-dir) packing_dir="$2"; shift 2 ;;
-    -h|--help) sed -n '2,25p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    -h|--help) sed -n '2,26p' "${BASH_SOURCE[0]}"; exit 0 ;;
     *) echo "run.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -77,17 +78,20 @@ for pk in $packings; do
   fi
   "$todata" --packing "$txt" --out "$out/$pk.data" > "$out/$pk.vars"
   vars=(); while read -r k v; do vars+=(-var "$k" "$v"); done < "$out/$pk.vars"
+  n=$(grep -c -v '^#' "$txt")
+  nsteps=$(( steps * 10000 / n > 50 ? steps * 10000 / n : 50 )) nwarm=$(( warmup * 10000 / n ))
+  echo "run.sh: $pk: $n spheres, $nsteps timed steps after $nwarm"
   for ((rep = 1; rep <= repeats; ++rep)); do
     for r in $ranks; do
       log="$out/lammps_${pk}_np${r}_r$rep.log"
       l=$(load)
       OMP_NUM_THREADS=1 "${mpi[@]}" -np "$r" lmp -in "$here/in.granular" -var data "$out/$pk.data" "${vars[@]}" \
-        -var warmup "$warmup" -var steps "$steps" -log "$log" -screen none
+        -var warmup "$nwarm" -var steps "$nsteps" -log "$log" -screen none
       python3 "$here/lammps_log.py" "$log" --packing "$pk" --repetition "$rep" --ranks "$r" --load "$l" \
         --summary "$summary"
       csv="$out/wetdem_${pk}_t${r}_r$rep.csv"
       l=$(load)
-      OMP_NUM_THREADS="$r" "$wetdem" --packing "$txt" --suction 0 --warmup "$warmup" --steps "$steps" --out "$csv" \
+      OMP_NUM_THREADS="$r" "$wetdem" --packing "$txt" --suction 0 --warmup "$nwarm" --steps "$nsteps" --out "$csv" \
         > "${csv%.csv}.log"
       python3 - "$csv" "$pk" "$rep" "$r" "$l" "$summary" <<'PY'
 import csv, sys
@@ -104,7 +108,7 @@ PY
   if [[ $profile -eq 1 ]]; then
     echo "run.sh: $pk, wetdem's split (perf record, 1 thread, $(load))"
     OMP_NUM_THREADS=1 perf record -F 499 -o "$out/perf_${pk}.data" -- "$wetdem" --packing "$txt" --suction 0 \
-      --warmup 0 --steps "$steps" --out "$out/perf_${pk}.csv" > /dev/null 2>&1
+      --warmup 0 --steps "$nsteps" --out "$out/perf_${pk}.csv" > /dev/null 2>&1
     perf report -i "$out/perf_${pk}.data" --stdio --no-children --sort symbol 2>/dev/null \
       | grep -E '^ +[0-9]' | head -15 | tee "$out/perf_${pk}.txt"
   fi

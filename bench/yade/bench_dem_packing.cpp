@@ -9,7 +9,8 @@
 //      forces' own wall time per step (a timing wrapper around CapillaryPairForces::add);
 //   2. with --relax: from the file's state again, steps until the unbalanced force ratio <= --unbalanced
 //      (checked every 50 steps; the kinetic-energy criterion off, as in Yade's unbalancedForce() loop): one
-//      SWCC point's relaxation, its steps and wall seconds.
+//      SWCC point's relaxation, its steps (the first one included) and wall seconds (the first one, setup,
+//      left out).
 // Writes one CSV row (--out). Threads: OMP_NUM_THREADS. A benchmark program, not a test.
 #include "bridge/law.hpp"
 #include "capillary/capillary_forces.hpp"
@@ -119,10 +120,11 @@ int run(const Options& o) {
     dem::EquilibriumCriterion c;
     c.unbalanced_force = o.unbalanced;
     c.kinetic_ratio = 1e300; // off: Yade's loop tests the unbalanced force alone
+    r.sim->step();           // the first step (pair list, bridges found) is setup, as in yade_relaxed.py
     const double t0 = wall_now();
     const dem::RelaxResult res = r.sim->relax(c, o.max_relax_steps);
     relax_s = wall_now() - t0;
-    relax_steps = static_cast<long>(res.steps);
+    relax_steps = static_cast<long>(res.steps) + 1;
     relax_unbalanced = res.unbalanced_force;
     converged = res.converged ? 1 : 0;
     std::printf("wetdem: relaxation to unbalanced force %g: %s in %ld steps, %.3f s\n", o.unbalanced,

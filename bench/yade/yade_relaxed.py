@@ -15,7 +15,8 @@
 #
 # Measures (1) --warmup steps, then --steps steps: wall, CPU and engine seconds per step and each engine's
 # share; (2) with --relax, from the file's state again: steps until unbalancedForce() <= --unbalanced
-# (checked every 50 steps), one SWCC point.
+# (checked every 50 steps), one SWCC point; its time leaves out the first step (the initial collision
+# detection, which a suction test pays once, not per point), its step count includes it.
 import argparse
 import math
 import os
@@ -136,8 +137,9 @@ def run(args):
              row['bridges'], bridges_first, row['contacts'], row['interactions']))
     if args.relax:
         build_scene(cell, spheres, args)
+        O.run(1, True) # the first step (initial collision detection) is setup, not part of a point
         t0 = time.perf_counter()
-        steps, ub = 0, float('inf')
+        steps, ub = 1, float('inf')
         while steps < args.max_relax_steps:
             O.run(50, True)
             steps += 50
