@@ -60,10 +60,15 @@ mkdir -p "$out"
 out="$(cd "$out" && pwd)"
 mkdir -p "$packing_dir"
 load() { echo "load $(cut -d' ' -f1-3 /proc/loadavg)"; }
-mpi=(mpirun --oversubscribe); [[ $(id -u) -eq 0 ]] && mpi+=(--allow-run-as-root)
+# Waiting on a shared machine: wetdem's threads wait passively (OMP_WAIT_POLICY=PASSIVE, what the `wetdem`
+# command sets for itself, cli/openmp_wait_policy.hpp; bench_dem_packing is a plain program, so it is set here
+# unless the caller set a policy), Open MPI's ranks yield when idle (mpi_yield_when_idle 1). With the spinning
+# defaults of both, a second core busy with other jobs made 2 workers 4-6x slower than 1 (measured).
+export OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-PASSIVE}
+mpi=(mpirun --oversubscribe --mca mpi_yield_when_idle 1); [[ $(id -u) -eq 0 ]] && mpi+=(--allow-run-as-root)
 
 summary="$out/summary.csv"
-echo "packing,repetition,code,parallel,ms_per_step,list_pairs,rebuilds,pair_pct,neigh_pct,comm_pct,modify_pct,other_pct,load1" > "$summary"
+echo "packing,repetition,code,parallel,ms_per_step,cpu_ms_per_step,list_pairs,rebuilds,pair_pct,neigh_pct,comm_pct,modify_pct,other_pct,load1" > "$summary"
 for pk in $packings; do
   txt="$packing_dir/$pk.txt"
   base="$packing_dir/relaxed10000.txt"
@@ -97,11 +102,12 @@ for pk in $packings; do
 import csv, sys
 row = next(csv.DictReader(open(sys.argv[1])))
 pk, rep, r, l, summary = sys.argv[2:7]
-ms = float(row['step_wall_s']) * 1e3
-print('run.sh: %s rep %s wetdem    %s thread(s): %8.3f ms/step, %s list pairs, %s rebuilds (%s)'
-      % (pk, rep, r, ms, row['list_pairs'], row['rebuilds'], l))
+ms, cpu = float(row['step_wall_s']) * 1e3, float(row['step_cpu_s']) * 1e3
+print('run.sh: %s rep %s wetdem    %s thread(s): %8.3f ms/step (%.3f CPU), %s list pairs, %s rebuilds (%s)'
+      % (pk, rep, r, ms, cpu, row['list_pairs'], row['rebuilds'], l))
 with open(summary, 'a') as f:
-    f.write('%s,%s,wetdem,%s,%.6g,%s,%s,,,,,,%s\n' % (pk, rep, r, ms, row['list_pairs'], row['rebuilds'], l.split()[1]))
+    f.write('%s,%s,wetdem,%s,%.6g,%.6g,%s,%s,,,,,,%s\n'
+            % (pk, rep, r, ms, cpu, row['list_pairs'], row['rebuilds'], l.split()[1]))
 PY
     done
   done
@@ -110,7 +116,7 @@ PY
     OMP_NUM_THREADS=1 perf record -F 499 -o "$out/perf_${pk}.data" -- "$wetdem" --packing "$txt" --suction 0 \
       --warmup 0 --steps "$nsteps" --out "$out/perf_${pk}.csv" > /dev/null 2>&1
     perf report -i "$out/perf_${pk}.data" --stdio --no-children --sort symbol 2>/dev/null \
-      | grep -E '^ +[0-9]' | head -15 | tee "$out/perf_${pk}.txt"
+      | awk '/^ +[0-9]/ && ++k <= 15' | tee "$out/perf_${pk}.txt"
   fi
 done
 python3 "$here/lammps_log.py" --table "$summary"
