@@ -20,6 +20,9 @@ import os
 import sys
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0]))) # yade -x: argv[0] = this script
+from yade_inputs import read_packing, require_tables # noqa: E402 (after the path)
+
 
 def parse_args(argv):
     p = argparse.ArgumentParser(prog='yade_capillary.py')
@@ -38,30 +41,6 @@ def parse_args(argv):
                         'run.sh passes the narrowest that finds wetdem\'s bridges (bench_yade_capillary\'s '
                         'bridge_gap_ratio)')
     return p.parse_args(argv)
-
-
-TABLE_NAMES = ['M(r=%s)' % r for r in ('1', '1.1', '1.25', '1.5', '1.75', '2', '3', '4', '5', '10')]
-
-
-def read_packing(path):
-    cell, spheres = None, []
-    with open(path) as f:
-        for line in f:
-            s = line.strip()
-            if not s:
-                continue
-            if s.startswith('#'):
-                w = s[1:].split()
-                if len(w) == 4 and w[0] == 'cell':
-                    cell = tuple(float(v) for v in w[1:])
-                continue
-            x, y, z, r = (float(v) for v in s.split())
-            spheres.append((x, y, z, r))
-    if cell is None:
-        sys.exit('yade_capillary.py: %s has no "# cell LX LY LZ" line' % path)
-    if not spheres:
-        sys.exit('yade_capillary.py: %s has no spheres' % path)
-    return cell, spheres
 
 
 def build_scene(cell, spheres, args, gap):
@@ -111,10 +90,7 @@ def run(args):
     packing = os.path.abspath(args.packing)
     out = os.path.abspath(args.out)
     args.tables = os.path.abspath(args.tables)
-    missing = [t for t in TABLE_NAMES if not os.path.isfile(os.path.join(args.tables, t))]
-    if missing:
-        sys.exit('yade_capillary.py: %s lacks %s: Yade would silently give zero forces'
-                 % (args.tables, ', '.join(missing)))
+    require_tables(args.tables, 'yade_capillary.py')
     suctions = [float(s) for s in args.suctions.split(',') if s]
     if not suctions or any(s <= 0 or not math.isfinite(s) for s in suctions):
         sys.exit('yade_capillary.py: --suctions must be positive finite Pa values')
@@ -123,7 +99,7 @@ def run(args):
     gaps = [float(g) for g in args.detection_gaps.split(',') if g]
     if len(gaps) != len(suctions) or any(g < 0 or not math.isfinite(g) for g in gaps):
         sys.exit('yade_capillary.py: --detection-gaps needs one finite value >= 0 per suction')
-    cell, spheres = read_packing(packing)
+    cell, spheres = read_packing(packing, 'yade_capillary.py')
     rows = []
     for su, gap in zip(suctions, gaps):
         cap = build_scene(cell, spheres, args, gap) # a fresh scene per suction: its own detection range

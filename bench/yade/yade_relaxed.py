@@ -23,6 +23,9 @@ import os
 import sys
 import time
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(sys.argv[0]))) # yade -x: argv[0] = this script
+from yade_inputs import read_packing, require_tables # noqa: E402 (after the path)
+
 
 def parse_args(argv):
     p = argparse.ArgumentParser(prog='yade_relaxed.py')
@@ -40,26 +43,7 @@ def parse_args(argv):
     return p.parse_args(argv)
 
 
-TABLE_NAMES = ['M(r=%s)' % r for r in ('1', '1.1', '1.25', '1.5', '1.75', '2', '3', '4', '5', '10')]
 YOUNG, KS_KN, FRICTION_DEG, DENSITY, DAMPING, SAFETY = 50e6, 0.4, 30.0, 2650.0, 0.7, 0.3
-
-
-def read_packing(path):
-    cell, spheres = None, []
-    with open(path) as f:
-        for line in f:
-            s = line.strip()
-            if not s:
-                continue
-            if s.startswith('#'):
-                w = s[1:].split()
-                if len(w) == 4 and w[0] == 'cell':
-                    cell = tuple(float(v) for v in w[1:])
-                continue
-            spheres.append(tuple(float(v) for v in s.split()))
-    if cell is None or not spheres:
-        sys.exit('yade_relaxed.py: %s needs a "# cell LX LY LZ" line and spheres' % path)
-    return cell, spheres
 
 
 def build_scene(cell, spheres, args):
@@ -101,11 +85,8 @@ def contacts():
 def run(args):
     args.tables = os.path.abspath(args.tables)
     out = os.path.abspath(args.out)
-    missing = [t for t in TABLE_NAMES if not os.path.isfile(os.path.join(args.tables, t))]
-    if missing:
-        sys.exit('yade_relaxed.py: %s lacks %s: Yade would silently give zero forces'
-                 % (args.tables, ', '.join(missing)))
-    cell, spheres = read_packing(os.path.abspath(args.packing))
+    require_tables(args.tables, 'yade_relaxed.py')
+    cell, spheres = read_packing(os.path.abspath(args.packing), 'yade_relaxed.py')
     build_scene(cell, spheres, args)
     O.run(1, True)
     bridges_first = menisci()
