@@ -26,21 +26,21 @@ void CandidatePairs::push_back(int pi, int pj, const Eigen::Vector3d& l) {
 // One row a name (core/enum_names.hpp).
 constexpr EnumNames<WettingPath, 2> wetting_path_names{
     "path", {{{WettingPath::drying, "drying"}, {WettingPath::wetting, "wetting"}}}};
+constexpr EnumNames<BridgeNetworkRule, 2> network_rule_names{
+    "bridge network",
+    {{{BridgeNetworkRule::within_rupture, "within-rupture"}, {BridgeNetworkRule::contacts, "contacts"}}}};
+
 WettingPath parse_wetting_path(const std::string& name) {
   return wetting_path_names.parse(name);
+}
+BridgeNetworkRule parse_bridge_network_rule(const std::string& name) {
+  return network_rule_names.parse(name);
 }
 std::string to_string(WettingPath p) {
   return std::string(wetting_path_names.name(p));
 }
-
-BridgeNetworkRule parse_bridge_network_rule(const std::string& name) {
-  if (name == "within-rupture") return BridgeNetworkRule::within_rupture;
-  if (name == "contacts") return BridgeNetworkRule::contacts;
-  throw InputError("bridge network '" + name + "': allowed are within-rupture, contacts");
-}
-
 std::string to_string(BridgeNetworkRule r) {
-  return r == BridgeNetworkRule::within_rupture ? "within-rupture" : "contacts";
+  return std::string(network_rule_names.name(r));
 }
 
 double bridge_search_range(const bridge::BridgeLaw& law, double largest_radius, double suction,

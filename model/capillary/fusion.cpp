@@ -2,6 +2,7 @@
 
 #include "bridge/fast_math.hpp"
 #include "capillary/fusion_caps.hpp"
+#include "core/enum_names.hpp"
 #include "core/errors.hpp"
 #include "dem/deterministic_sum.hpp"
 
@@ -76,14 +77,15 @@ void BridgeIncidence::update(std::size_t particle_count, const BridgeEnds& b) {
   j_ = b.j;
 }
 
+// One row a name (core/enum_names.hpp).
+constexpr EnumNames<FusionAngleRule, 2> angle_rule_names{
+    "fusion angle rule",
+    {{{FusionAngleRule::own, "own"}, {FusionAngleRule::yade_id_order, "yade-id-order"}}}};
 FusionAngleRule parse_fusion_angle_rule(const std::string& name) {
-  if (name == "own") return FusionAngleRule::own;
-  if (name == "yade-id-order") return FusionAngleRule::yade_id_order;
-  throw InputError("fusion angle rule '" + name + "': allowed are own, yade-id-order");
+  return angle_rule_names.parse(name);
 }
-
 std::string to_string(FusionAngleRule r) {
-  return r == FusionAngleRule::own ? "own" : "yade-id-order";
+  return std::string(angle_rule_names.name(r));
 }
 
 double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionAngleRule rule) {

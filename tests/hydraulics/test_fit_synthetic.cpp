@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <initializer_list>
 #include <thread>
+#include <utility>
 
 using namespace wetdem::hydraulics;
 using wetdem::hydraulics::test::sample_curve;
@@ -25,6 +27,24 @@ void check_within_se(const FitResult& r, const char* name, double truth, double 
   REQUIRE(p.standard_error.has_value());
   INFO(name << " = " << p.value << " +- " << *p.standard_error << ", truth " << truth);
   CHECK(std::abs(p.value - truth) <= k * *p.standard_error);
+}
+
+// A model's curve sampled at 60 points over [lo, hi] (Pa), exactly and with noise 0.004 (seed); `fit` of the
+// noisy samples must recover each of `truth` within 4 SE. Returns the fit of the exact samples (converged),
+// for the case's own checks to solver precision.
+template <class Model, class Fit>
+FitResult fit_exact_and_noisy(const Model& model, Fit fit, double lo, double hi, std::uint64_t seed,
+                              std::initializer_list<std::pair<const char*, double>> truth) {
+  const auto water = [&](double p) { return model.water(p); };
+  const auto exact = sample_curve(water, lo, hi, 60);
+  const FitResult r = fit(exact.suction, exact.water);
+  REQUIRE(r.converged);
+  const auto noisy = sample_curve(water, lo, hi, 60, 0.004, seed);
+  const FitResult rn = fit(noisy.suction, noisy.water);
+  REQUIRE(rn.converged);
+  for (const auto& [name, value] : truth)
+    check_within_se(rn, name, value, 4.0);
+  return r;
 }
 } // namespace
 
@@ -113,32 +133,21 @@ TEST_CASE("vg: fixed residual and saturated are held and not reported with error
 TEST_CASE("bc and fx: exact and noisy curves are recovered", "[hydraulics][fit]") {
   const BrooksCorey bc{2500.0, 1.4, 0.06, 0.38};
   // BC: the air entry sits between samples; 60 points from psi_b/10 to 1000 psi_b.
-  const auto bc_exact = sample_curve([&](double p) { return bc.water(p); }, 250.0, 2.5e6, 60);
-  const FitResult rb = fit_brooks_corey(bc_exact.suction, bc_exact.water);
-  REQUIRE(rb.converged);
+  const FitResult rb =
+      fit_exact_and_noisy(bc, [](const auto& x, const auto& y) { return fit_brooks_corey(x, y); }, 250.0,
+                          2.5e6, 11, {{"air_entry", 2500.0}, {"lambda", 1.4}});
   CHECK(rb.value("air_entry") == Approx(2500.0).epsilon(1e-7));
   CHECK(rb.value("lambda") == Approx(1.4).epsilon(1e-7));
   CHECK(rb.value("residual") == Approx(0.06).epsilon(1e-7));
   CHECK(*rb.air_entry.tangent == Approx(2500.0).epsilon(1e-7));
-  const auto bc_noisy = sample_curve([&](double p) { return bc.water(p); }, 250.0, 2.5e6, 60, 0.004, 11);
-  const FitResult rbn = fit_brooks_corey(bc_noisy.suction, bc_noisy.water);
-  REQUIRE(rbn.converged);
-  check_within_se(rbn, "air_entry", 2500.0, 4.0);
-  check_within_se(rbn, "lambda", 1.4, 4.0);
 
   const FredlundXing fx{3000.0, 2.5, 1.3, 0.03, 0.42, std::nullopt};
-  const auto fx_exact = sample_curve([&](double p) { return fx.water(p); }, 30.0, 3e7, 60);
-  const FitResult rf = fit_fredlund_xing(fx_exact.suction, fx_exact.water);
-  REQUIRE(rf.converged);
+  const FitResult rf =
+      fit_exact_and_noisy(fx, [](const auto& x, const auto& y) { return fit_fredlund_xing(x, y); }, 30.0, 3e7,
+                          12, {{"a", 3000.0}, {"n", 2.5}, {"m", 1.3}});
   CHECK(rf.value("a") == Approx(3000.0).epsilon(1e-6));
   CHECK(rf.value("n") == Approx(2.5).epsilon(1e-6));
   CHECK(rf.value("m") == Approx(1.3).epsilon(1e-6));
-  const auto fx_noisy = sample_curve([&](double p) { return fx.water(p); }, 30.0, 3e7, 60, 0.004, 12);
-  const FitResult rfn = fit_fredlund_xing(fx_noisy.suction, fx_noisy.water);
-  REQUIRE(rfn.converged);
-  check_within_se(rfn, "a", 3000.0, 4.0);
-  check_within_se(rfn, "n", 2.5, 4.0);
-  check_within_se(rfn, "m", 1.3, 4.0);
 
   // Fredlund-Xing with the correction factor C(psi) (original form: residual 0).
   FitOptions o;
