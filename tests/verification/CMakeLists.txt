@@ -37,15 +37,18 @@ foreach(case_file IN LISTS case_files)
   add_test(NAME "case-run: ${case_name}" COMMAND ${verify} --step run)
   add_test(NAME "case-compare: ${case_name}" COMMAND ${verify} --step compare --bitwise skip)
   set_tests_properties("case-run: ${case_name}" PROPERTIES FIXTURES_SETUP "case-${case_name}" LABELS "${case_labels}")
+  # The compare and bitwise steps take the case's output lock (verify.cpp lock_output, not waiting): ctest must
+  # not run them at the same time under -j.
   set_tests_properties("case-compare: ${case_name}" PROPERTIES FIXTURES_REQUIRED "case-${case_name}"
-                       LABELS "${case_labels}")
+                       LABELS "${case_labels}" RESOURCE_LOCK "case-out-${case_name}")
   # The bitwise goldens of a random packing (compare bitwise = true): compared only on the toolchain that
   # recorded them, skipped with the reason elsewhere (exit 77, SKIP_RETURN_CODE), never failed for that.
   file(STRINGS ${case_file} bitwise_lines REGEX "^bitwise[ \t]*=[ \t]*true")
   if(bitwise_lines)
     add_test(NAME "case-bitwise: ${case_name}" COMMAND ${verify} --step compare --bitwise only)
     set_tests_properties("case-bitwise: ${case_name}" PROPERTIES FIXTURES_REQUIRED "case-${case_name}"
-                         LABELS "bitwise;${case_labels}" SKIP_RETURN_CODE 77)
+                         LABELS "bitwise;${case_labels}" SKIP_RETURN_CODE 77
+                         RESOURCE_LOCK "case-out-${case_name}")
   endif()
 endforeach()
 
