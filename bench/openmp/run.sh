@@ -7,7 +7,11 @@
 # integration: the loops wetdem runs on its threads). Configurations alternate within each repetition, so
 # drifting load hits all alike; the load average is printed with every line. Ratios: against the 1-thread
 # idle median, and the one that matters, ACTIVE / unset with the other core busy.
+# Part 2: the runtime's own default (OMP_WAIT_POLICY unset in a plain program: libgomp spins GOMP_SPINCOUNT
+# iterations, then sleeps), which `wetdem` never runs with, measured on bench_dem_packing (relaxed10000,
+# 2 kPa, 2 threads, the other core busy): unset vs PASSIVE vs ACTIVE.
 # Usage: bench/openmp/run.sh [--wetdem W] [--repeats 3] [--steps 100] [--packing-dir DIR] [--out DIR]
+#                            [--part 1|2|both]
 #   --packing-dir: where bench/yade keeps relaxed10000.txt (default out/bench-yade; prepared there if missing)
 # On a machine shared with other jobs the "idle" core is not idle: the load column says how busy it was.
 set -euo pipefail
@@ -18,6 +22,7 @@ reps=3
 steps=100
 packing_dir=$root/out/bench-yade
 out=$root/out/bench-openmp
+part=both
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --wetdem) wetdem="$2"; shift 2 ;;
@@ -25,11 +30,12 @@ while [[ $# -gt 0 ]]; do
     --steps) steps="$2"; shift 2 ;;
     --packing-dir) packing_dir="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    --part) part="$2"; shift 2 ;;
+    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
-cmake --build "$root/build/release" --target wetdem yade_prep -j2 >/dev/null
+cmake --build "$root/build/release" --target wetdem yade_prep bench_dem_packing -j2 >/dev/null
 prep=$root/build/release/bench/yade/yade_prep
 mkdir -p "$out" "$packing_dir"
 base=$packing_dir/relaxed10000.txt
@@ -64,9 +70,11 @@ one_run() {
   echo "$end - $start" | bc -l
 }
 
+median() { tr ' ' '\n' | grep -v '^$' | sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
 configs=("1 unset idle" "2 unset idle" "2 ACTIVE idle" "2 unset busy" "2 ACTIVE busy" "1 unset busy")
 declare -A times
-for ((r = 1; r <= reps; ++r)); do
+[[ $part == 2 ]] && reps1=0 || reps1=$reps
+for ((r = 1; r <= reps1; ++r)); do
   for c in "${configs[@]}"; do
     read -r th pol oth <<<"$c"
     l0=$(load)
@@ -77,7 +85,7 @@ for ((r = 1; r <= reps; ++r)); do
   done
 done
 
-median() { tr ' ' '\n' | grep -v '^$' | sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
+if [[ $reps1 -gt 0 ]]; then
 base_t=$(echo "${times[1 unset idle]}" | median)
 echo
 echo "median of $reps, ratio against 1 thread, other core idle ($base_t s); 'unset' = wetdem's choice (PASSIVE)"
@@ -87,3 +95,34 @@ for c in "${configs[@]}"; do
 done
 a=$(echo "${times[2 ACTIVE busy]}" | median) p=$(echo "${times[2 unset busy]}" | median)
 printf 'other core busy: ACTIVE / wetdem'"'"'s PASSIVE = %.2fx\n' "$(echo "$a / $p" | bc -l)"
+fi
+
+# Part 2: the runtime's default in a plain program
+[[ $part == 1 ]] && exit 0
+steps_bench=$root/build/release/bench/yade/bench_dem_packing
+echo
+echo "part 2: bench_dem_packing, relaxed10000, 2 kPa, 2 threads, other core busy: ms per DEM step (wall)"
+declare -A step_ms
+for ((r = 1; r <= reps; ++r)); do
+  for pol in unset PASSIVE ACTIVE; do
+    (while :; do :; done) & busy=$!
+    l0=$(load)
+    if [[ $pol == unset ]]; then
+      env -u OMP_WAIT_POLICY OMP_NUM_THREADS=2 "$steps_bench" --packing "$base" --suction 2000 \
+        --table-file "$out/bridge-table.h5" --warmup 20 --steps "$steps" --out "$out/policy.csv" >/dev/null
+    else
+      OMP_WAIT_POLICY=$pol OMP_NUM_THREADS=2 "$steps_bench" --packing "$base" --suction 2000 \
+        --table-file "$out/bridge-table.h5" --warmup 20 --steps "$steps" --out "$out/policy.csv" >/dev/null
+    fi
+    kill "$busy"; wait "$busy" 2>/dev/null || true; busy=
+    ms=$(python3 -c "import csv,sys; print('%.3f' % (float(next(csv.DictReader(open(sys.argv[1])))['step_wall_s']) * 1e3))" \
+      "$out/policy.csv")
+    step_ms[$pol]+="$ms "
+    printf 'rep %d  policy %-7s  %8.3f ms/step  load %s -> %s\n' "$r" "$pol" "$ms" "$l0" "$(load)"
+  done
+done
+p=$(echo "${step_ms[PASSIVE]}" | median)
+for pol in unset PASSIVE ACTIVE; do
+  m=$(echo "${step_ms[$pol]}" | median)
+  printf '  %-8s median %8.3f ms/step  %5.2fx PASSIVE   (all: %s)\n' "$pol" "$m" "$(echo "$m / $p" | bc -l)" "${step_ms[$pol]}"
+done
