@@ -31,8 +31,9 @@ int main(int argc, char** argv) {
     const dem::Vec3& L = p.cell.lengths();
     const std::size_t n = p.particles.size();
     std::string text = "LAMMPS data file: wetdem packing " + packing_file + " (SI units)\n\n" +
-                       std::to_string(n) + " atoms\n1 atom types\n\n0 " + bench::exact(L.x()) + " xlo xhi\n0 " +
-                       bench::exact(L.y()) + " ylo yhi\n0 " + bench::exact(L.z()) + " zlo zhi\n\nAtoms # sphere\n\n";
+                       std::to_string(n) + " atoms\n1 atom types\n\n0 " + bench::exact(L.x()) +
+                       " xlo xhi\n0 " + bench::exact(L.y()) + " ylo yhi\n0 " + bench::exact(L.z()) +
+                       " zlo zhi\n\nAtoms # sphere\n\n";
     double dt = INFINITY;
     for (std::size_t k = 0; k < n; ++k) {
       const dem::Vec3 x = p.cell.wrap(p.particles.position[k]);
@@ -43,13 +44,13 @@ int main(int argc, char** argv) {
       dt = std::min(dt, 0.3 * std::sqrt(m / (2.0 * young * r)));
     }
     io::write_text_atomically(out, text);
-    const double mean_r = std::accumulate(p.particles.radius.begin(), p.particles.radius.end(), 0.0) /
-                          static_cast<double>(n);
+    const double mean_r =
+        std::accumulate(p.particles.radius.begin(), p.particles.radius.end(), 0.0) / static_cast<double>(n);
     const double kn = young * mean_r; // 2 E r r / (r + r)
     const double meff = 0.5 * 4.0 / 3.0 * std::numbers::pi * mean_r * mean_r * mean_r * density;
     // variables for in.granular: dt, skin, kn, kt = 0.4 kn, gamman = 0.3 sqrt(kn / meff) (1/s), gammat
-    std::printf("dt %.17g\nskin %.17g\nkn %.17g\nkt %.17g\ngamman %.17g\ngammat %.17g\n", dt, 0.1 * mean_r, kn,
-                0.4 * kn, 0.3 * std::sqrt(kn / meff), 0.15 * std::sqrt(kn / meff));
+    std::printf("dt %.17g\nskin %.17g\nkn %.17g\nkt %.17g\ngamman %.17g\ngammat %.17g\n", dt, 0.1 * mean_r,
+                kn, 0.4 * kn, 0.3 * std::sqrt(kn / meff), 0.15 * std::sqrt(kn / meff));
   } catch (const InputError& e) {
     std::fprintf(stderr, "lammps_data: %s\n", e.what());
     return 2;

@@ -2,9 +2,9 @@
 // --relaxed) and of the LAMMPS benchmark (bench/lammps/run.sh, dry). Every sphere free in the file's fixed
 // periodic cell; contact law eq. (1)-(3) with its defaults (E 50 MPa, ks/kn 0.4, 30 deg), density 2650,
 // damping 0.7, dt = 0.3 min sqrt(m / 2 E r), Verlet skin 0.1 mean radius (IntegrationParams defaults).
-// With --suction > 0: capillary bridges as DEM pair forces (capillary::CapillaryPairForces: drying path, every
-// pair within rupture, the fusion variant), the setup of a relaxed suction test. Measures, on the state read
-// from the file:
+// With --suction > 0: capillary bridges as DEM pair forces (capillary::CapillaryPairForces: drying path,
+// every pair within rupture, the fusion variant), the setup of a relaxed suction test. Measures, on the state
+// read from the file:
 //   1. --warmup steps (not timed), then --steps steps: wall and CPU (process) seconds per step; the capillary
 //      forces' own wall time per step (a timing wrapper around CapillaryPairForces::add);
 //   2. with --relax: from the file's state again, steps until the unbalanced force ratio <= --unbalanced
@@ -15,8 +15,8 @@
 #include "bridge/law.hpp"
 #include "capillary/capillary_forces.hpp"
 #include "core/errors.hpp"
-#include "detection_range.hpp"
 #include "dem/simulation.hpp"
+#include "detection_range.hpp"
 #include "io/atomic_file.hpp"
 #include "packing_text.hpp"
 
@@ -34,7 +34,9 @@ using namespace wetdem;
 double wall_now() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
-double cpu_now() { return static_cast<double>(std::clock()) / CLOCKS_PER_SEC; }
+double cpu_now() {
+  return static_cast<double>(std::clock()) / CLOCKS_PER_SEC;
+}
 
 // Forwards to the capillary forces and keeps their wall time (where a relaxed step's time goes).
 class TimedForces final : public dem::ExtraPairForces {
@@ -105,12 +107,13 @@ int run(const Options& o) {
     const auto [lo, hi] = std::minmax_element(radius.begin(), radius.end());
     rupture_ratio = bench::rupture_gap_ratio(*s.law, *lo, *hi, o.suction, capillary::CapillarySettings{});
   }
-  std::printf("wetdem: %zu spheres, %d thread(s), Su %g Pa: %.4f ms/step wall (%.4f ms CPU), capillary forces "
-              "%.4f ms/step; %zu bridges (%zu after the first step), %zu contacts, %zu list pairs, %lld "
-              "rebuilds in the timed steps\n",
-              packing.particles.size(), omp_get_max_threads(), o.suction, wall * 1e3, cpu * 1e3, capillary * 1e3,
-              bridges, bridges_first, s.sim->stats().contacts, s.sim->pair_state().pairs.size(),
-              static_cast<long long>(s.sim->rebuilds() - rebuilds0));
+  std::printf(
+      "wetdem: %zu spheres, %d thread(s), Su %g Pa: %.4f ms/step wall (%.4f ms CPU), capillary forces "
+      "%.4f ms/step; %zu bridges (%zu after the first step), %zu contacts, %zu list pairs, %lld "
+      "rebuilds in the timed steps\n",
+      packing.particles.size(), omp_get_max_threads(), o.suction, wall * 1e3, cpu * 1e3, capillary * 1e3,
+      bridges, bridges_first, s.sim->stats().contacts, s.sim->pair_state().pairs.size(),
+      static_cast<long long>(s.sim->rebuilds() - rebuilds0));
 
   long relax_steps = 0;
   double relax_s = 0.0, relax_unbalanced = 0.0;
@@ -131,15 +134,16 @@ int run(const Options& o) {
                 converged ? "converged" : "NOT converged", relax_steps, relax_s);
   }
   char row[1024];
-  std::snprintf(row, sizeof row,
-                "particles,threads,suction_Pa,bridges_first_step,bridges,contacts,list_pairs,rebuilds,"
-                "timed_steps,step_wall_s,step_cpu_s,capillary_s_per_step,relax_unbalanced,relax_steps,relax_s,"
-                "relax_converged,relax_final_unbalanced,rupture_gap_ratio\n%zu,%d,%.17g,%zu,%zu,%zu,%zu,%lld,%ld,%.17g,"
-                "%.17g,%.17g,%.17g,%ld,%.17g,%d,%.17g,%.17g\n",
-                packing.particles.size(), omp_get_max_threads(), o.suction, bridges_first, bridges,
-                s.sim->stats().contacts, s.sim->pair_state().pairs.size(),
-                static_cast<long long>(s.sim->rebuilds() - rebuilds0), o.steps, wall, cpu, capillary, o.unbalanced,
-                relax_steps, relax_s, converged, relax_unbalanced, rupture_ratio);
+  std::snprintf(
+      row, sizeof row,
+      "particles,threads,suction_Pa,bridges_first_step,bridges,contacts,list_pairs,rebuilds,"
+      "timed_steps,step_wall_s,step_cpu_s,capillary_s_per_step,relax_unbalanced,relax_steps,relax_s,"
+      "relax_converged,relax_final_unbalanced,rupture_gap_ratio\n%zu,%d,%.17g,%zu,%zu,%zu,%zu,%lld,%ld,%.17g,"
+      "%.17g,%.17g,%.17g,%ld,%.17g,%d,%.17g,%.17g\n",
+      packing.particles.size(), omp_get_max_threads(), o.suction, bridges_first, bridges,
+      s.sim->stats().contacts, s.sim->pair_state().pairs.size(),
+      static_cast<long long>(s.sim->rebuilds() - rebuilds0), o.steps, wall, cpu, capillary, o.unbalanced,
+      relax_steps, relax_s, converged, relax_unbalanced, rupture_ratio);
   io::write_text_atomically(o.out, row);
   return 0;
 }
@@ -154,7 +158,9 @@ int main(int argc, char** argv) {
   app.add_option("--law", o.law, "bridge law")->capture_default_str();
   app.add_option("--table-file", o.table_file, "table law's HDF5 file (law = table)");
   app.add_option("--variant", o.variant, "fusion variant")->capture_default_str();
-  app.add_option("--warmup", o.warmup, "untimed steps first")->capture_default_str()->check(CLI::NonNegativeNumber);
+  app.add_option("--warmup", o.warmup, "untimed steps first")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--steps", o.steps, "timed steps")->capture_default_str()->check(CLI::PositiveNumber);
   app.add_flag("--relax", o.relax, "also relax from the file's state to --unbalanced (one SWCC point)");
   app.add_option("--unbalanced", o.unbalanced, "unbalanced force ratio of --relax")->capture_default_str();

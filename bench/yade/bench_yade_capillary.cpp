@@ -165,8 +165,8 @@ int main(int argc, char** argv) {
       std::snprintf(row, sizeof row, "%.17g,%zu,%d,%zu,%.17g,%.17g,%.17g,%.17g,%zu,%.17g,%.17g,%.17g,%.17g\n",
                     suctions[k], packing.particles.size(), omp_get_max_threads(), m.bridges, m.volume,
                     m.mean_force, m.mean_fusion, reporter.seconds[update_names[k]], pairs.size(),
-                    reporter.seconds[fusion_names[k]], reporter.cpu_seconds[update_names[k]], m.bridge_gap_ratio,
-                    m.rupture_gap_ratio);
+                    reporter.seconds[fusion_names[k]], reporter.cpu_seconds[update_names[k]],
+                    m.bridge_gap_ratio, m.rupture_gap_ratio);
       csv += row;
     }
     io::write_text_atomically(out, csv);

@@ -123,7 +123,8 @@ def main(argv):
     print('-' * len(hdr))
     for r in rows:
         print('%-11s %3s %8.4g %6s %9.3g %6d %6d %9.2f %9.2f %6.2f %8.2f %8.2f %6.2f %9.2e %9.2e %9.2e %6.3f' % (
-            r['case'], r['threads'], r['suction_Pa'], r['particles'], r['detection_gap'], r['bridges_yade'], r['bridges_wetdem'],
+            r['case'], r['threads'], r['suction_Pa'], r['particles'], r['detection_gap'], r['bridges_yade'],
+            r['bridges_wetdem'],
             r['yade_ms'], r['wetdem_ms'], r['ratio'], r['yade_cpu_ms'], r['wetdem_cpu_ms'], r['cpu_ratio'],
             r['volume_rel_diff'], r['force_rel_diff'], r['total_force_rel_diff'], r['me_yade'] - r['me_wetdem']))
     if a.summary:

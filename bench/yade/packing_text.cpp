@@ -15,16 +15,15 @@ std::string exact(double v) {
   return buf;
 }
 
-
 void write_packing_text(const std::string& path, const dem::Packing& packing) {
   const dem::Vec3& L = packing.cell.lengths();
   std::string text = "# wetdem packing: " + std::to_string(packing.particles.size()) +
-                     " spheres, x y z r (m)\n# cell " + exact(L.x()) + ' ' + exact(L.y()) + ' ' + exact(L.z()) +
-                     '\n';
+                     " spheres, x y z r (m)\n# cell " + exact(L.x()) + ' ' + exact(L.y()) + ' ' +
+                     exact(L.z()) + '\n';
   for (std::size_t k = 0; k < packing.particles.size(); ++k) {
     const dem::Vec3 x = packing.cell.wrap(packing.particles.position[k]);
-    text += exact(x.x()) + ' ' + exact(x.y()) + ' ' + exact(x.z()) + ' ' + exact(packing.particles.radius[k]) +
-            '\n';
+    text += exact(x.x()) + ' ' + exact(x.y()) + ' ' + exact(x.z()) + ' ' +
+            exact(packing.particles.radius[k]) + '\n';
   }
   io::write_text_atomically(path, text);
 }

@@ -11,7 +11,8 @@ namespace wetdem::bench {
 // 17 significant digits: an exact round trip.
 std::string exact(double v);
 
-// Writes (atomically, io/atomic_file.hpp) with 17 significant digits (exact round trip). Throws InputError if the file cannot be written.
+// Writes (atomically, io/atomic_file.hpp) with 17 significant digits (exact round trip). Throws InputError if
+// the file cannot be written.
 void write_packing_text(const std::string& path, const dem::Packing& packing);
 
 // Throws InputError naming the file and line on a missing cell line, a malformed line or a bad radius.

@@ -115,15 +115,15 @@ def run(args):
         engines_time = sum(e.execTime for e in O.engines) * 1e-9 / args.steps # the step without Python's polling
         iloop_time = O.engines[2].execTime * 1e-9 / max(O.engines[2].execCount, 1)
         row = dict(suction_Pa=su, particles=len(spheres), threads=O.numThreads, **snapshot())
-        row.update(detection_gap=gap, capillary_s_per_step=cap_time, interaction_loop_s_per_step=iloop_time, step_s=engines_time,
-                   step_wall_s=wall, step_cpu_s=cpu)
+        row.update(detection_gap=gap, capillary_s_per_step=cap_time, interaction_loop_s_per_step=iloop_time,
+                   step_s=engines_time, step_wall_s=wall, step_cpu_s=cpu)
         rows.append(row)
         print('yade: Su = %g Pa, detection gap %.6g (R1 + R2): %d interactions, %d bridges, V = %.6e m3, '
               '<F> = %.6e N, Me = %.4f, capillary %.3f ms/step'
               % (su, gap, len(O.interactions), row['bridges'], row['total_volume_m3'], row['mean_force_N'],
                  row['mean_fusion_number'], cap_time * 1e3))
-    cols = ['suction_Pa', 'particles', 'threads', 'detection_gap', 'bridges', 'total_volume_m3', 'mean_force_N', 'mean_fusion_number',
-            'capillary_s_per_step', 'interaction_loop_s_per_step', 'step_s', 'step_wall_s', 'step_cpu_s']
+    cols = ['suction_Pa', 'particles', 'threads', 'detection_gap', 'bridges', 'total_volume_m3', 'mean_force_N',
+            'mean_fusion_number', 'capillary_s_per_step', 'interaction_loop_s_per_step', 'step_s', 'step_wall_s', 'step_cpu_s']
     with open(out, 'w') as f:
         f.write(','.join(cols) + '\n')
         for r in rows:

@@ -4,9 +4,10 @@
 //   yade_prep random --n N --r-min A --r-max B [--solid-fraction F] [--seed S] --out FILE
 //                                                     random loose packing, every sphere fixed
 //   yade_prep relaxed --n N --r-min A --r-max B [--stress 10e3] [--seed S] [--tile KX,KY,KZ] --out FILE
-//                                                     the loose packing expanded to a confining stress (radius
-//                                                     expansion at 0.5 deg, dem::expand_radii_to_stress),
-//                                                     then tiled KX x KY x KZ periodically (KX KY KZ N spheres)
+//                                                     the loose packing expanded to a confining stress
+//                                                     (radius expansion at 0.5 deg,
+//                                                     dem::expand_radii_to_stress), then tiled KX x KY x KZ
+//                                                     periodically (KX KY KZ N spheres)
 //   yade_prep tile --packing P.txt --tile KX,KY,KZ --out FILE     a packing file tiled the same way
 // Yade's capillary tables come from `wetdem bridge-yade-tables` (the one writer of that format).
 #include "core/errors.hpp"
@@ -69,8 +70,8 @@ dem::Packing tiled(const dem::Packing& base, const std::vector<int>& k) {
 void report(const dem::Packing& p) {
   const double porosity = 1.0 - p.particles.solid_volume() / p.cell.volume();
   const auto [lo, hi] = std::minmax_element(p.particles.radius.begin(), p.particles.radius.end());
-  std::printf("yade_prep: %zu spheres, radii %.6g-%.6g m (ratio %.4g), porosity %.4f\n", p.particles.size(), *lo,
-              *hi, *hi / *lo, porosity);
+  std::printf("yade_prep: %zu spheres, radii %.6g-%.6g m (ratio %.4g), porosity %.4f\n", p.particles.size(),
+              *lo, *hi, *hi / *lo, porosity);
 }
 } // namespace
 
@@ -96,15 +97,20 @@ int main(int argc, char** argv) {
     sub->add_option("--n", n, "number of spheres (before tiling)")->required();
     sub->add_option("--r-min", r_min, "smallest radius (m)")->required();
     sub->add_option("--r-max", r_max, "largest radius (m)")->required();
-    sub->add_option("--solid-fraction", fraction, "initial solid volume fraction, <= 0.45")->capture_default_str();
+    sub->add_option("--solid-fraction", fraction, "initial solid volume fraction, <= 0.45")
+        ->capture_default_str();
     sub->add_option("--seed", seed, "random seed")->capture_default_str();
     sub->add_option("--out", out, "packing text file")->required();
   }
-  relaxed->add_option("--stress", stress, "confining stress of the radius expansion (Pa)")->capture_default_str();
+  relaxed->add_option("--stress", stress, "confining stress of the radius expansion (Pa)")
+      ->capture_default_str();
   relaxed->add_option("--tile", tile, "periodic copies along x, y, z")->delimiter(',')->expected(3);
   auto* tile_cmd = app.add_subcommand("tile", "a packing text file tiled periodically");
   tile_cmd->add_option("--packing", in, "packing text file")->required();
-  tile_cmd->add_option("--tile", tile, "periodic copies along x, y, z")->delimiter(',')->expected(3)->required();
+  tile_cmd->add_option("--tile", tile, "periodic copies along x, y, z")
+      ->delimiter(',')
+      ->expected(3)
+      ->required();
   tile_cmd->add_option("--out", out, "packing text file")->required();
 
   CLI11_PARSE(app, argc, argv);
