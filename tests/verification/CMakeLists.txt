@@ -44,8 +44,10 @@ foreach(case_file IN LISTS case_files)
   file(STRINGS ${case_file} bitwise_lines REGEX "^bitwise[ \t]*=[ \t]*true")
   if(bitwise_lines)
     add_test(NAME "case-bitwise: ${case_name}" COMMAND ${verify} --step compare --bitwise only)
+    # Both compare steps write the case's outcome under its exclusive --out lock: never at the same time.
     set_tests_properties("case-bitwise: ${case_name}" PROPERTIES FIXTURES_REQUIRED "case-${case_name}"
-                         LABELS "bitwise;${case_labels}" SKIP_RETURN_CODE 77)
+                         LABELS "bitwise;${case_labels}" SKIP_RETURN_CODE 77 RESOURCE_LOCK "case-out-${case_name}")
+    set_tests_properties("case-compare: ${case_name}" PROPERTIES RESOURCE_LOCK "case-out-${case_name}")
   endif()
 endforeach()
 
