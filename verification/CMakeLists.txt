@@ -11,7 +11,7 @@
 #   slurm            independent runs as one Slurm job array: task list, sbatch script, submit, wait (squeue)
 add_library(wetdem_verification STATIC
   csv.cpp reference.cpp case_spec.cpp case_expansion.cpp compare.cpp process.cpp root.cpp figures.cpp runner.cpp report.cpp
-  report_model.cpp report_markdown.cpp report_html.cpp
+  report_model.cpp report_paper_tables.cpp report_markdown.cpp report_html.cpp
   golden.cpp closedform_tables.cpp parallel.cpp ensemble.cpp toolchain.cpp slurm.cpp)
 target_include_directories(wetdem_verification PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(wetdem_verification

@@ -156,7 +156,17 @@ std::string render_html(const ReportModel& m, const FigureReader& read_figure) {
   h << "</dl>\n<p><b>Outcome: " << cell_html({m.outcome.text, m.outcome.tone, "", ""}) << "</b> &mdash; "
     << esc(m.outcome.detail) << ".</p>\n<p>" << esc(m.method) << "</p>\n<h2 id=\"summary\">Summary</h2>\n";
   table_html(h, m.summary);
+  if (!m.paper_tables.empty()) {
+    h << "<h2 id=\"paper-tables\">The paper's tables in three columns</h2>\n";
+    for (const auto& t : m.paper_tables) {
+      h << "<h3 id=\"" << esc(t.anchor) << "\">" << esc(t.title) << "</h3>\n";
+      table_html(h, t.table);
+      h << "<p class=\"note\">" << esc(t.note) << "</p>\n";
+    }
+  }
   h << "<h2 id=\"contents\">Contents</h2>\n<nav><ul>\n";
+  if (!m.paper_tables.empty())
+    h << "<li><a href=\"#paper-tables\">The paper's tables in three columns</a></li>\n";
   for (const auto& s : m.sections) {
     h << "<li><a href=\"#" << esc(s.anchor) << "\">" << esc(s.title) << "</a><ul>";
     for (const auto& c : s.cases)

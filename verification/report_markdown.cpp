@@ -70,7 +70,16 @@ std::string render_markdown(const ReportModel& m) {
   md << "\n**Outcome: " << m.outcome.text << "** — " << m.outcome.detail << ".\n\n" << m.method << "\n";
   md << "\n## Summary\n";
   table_md(md, m.summary);
+  if (!m.paper_tables.empty()) {
+    md << "\n<a id=\"paper-tables\"></a>\n\n## The paper's tables in three columns\n";
+    for (const auto& t : m.paper_tables) {
+      md << "\n<a id=\"" << t.anchor << "\"></a>\n\n### " << t.title << "\n";
+      table_md(md, t.table);
+      md << "\n" << t.note << "\n";
+    }
+  }
   md << "\n## Contents\n\n";
+  if (!m.paper_tables.empty()) md << "- [The paper's tables in three columns](#paper-tables)\n";
   for (const auto& s : m.sections) {
     md << "- [" << s.title << "](#" << s.anchor << ")\n";
     for (const auto& c : s.cases)

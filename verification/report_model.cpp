@@ -303,6 +303,7 @@ ReportModel build_report_model(const std::vector<CaseReport>& cases, const Repor
     }
     m.sections.push_back(std::move(sec));
   }
+  m.paper_tables = paper_tables(cases);
   m.header = {{"date", info.date_utc.empty() ? "unknown" : info.date_utc},
               {"wetdem", info.version},
               {"commit", info.commit.empty() ? "unknown" : info.commit},

@@ -109,12 +109,28 @@ struct LabelSection {
   std::string empty_text; // shown when `cases` is empty
 };
 
+// Tables 1 and 2 of Wang & Li (2015) side by side (issue #15): one row per (sample, quantity), three value
+// columns - the paper, wetdem's physics, wetdem with the paper's platform emulated - collected from every
+// reported or gated row against reference/paper/table1-*.csv or table2-*.csv. A row belongs to the platform
+// column when its result file's name contains "platform" (cases/psd-study-paper-size: vg-platform-s1.csv),
+// else to the wetdem column. Per case a cell shows the case's first row and, when the case compares several
+// result files for that cell (its seeds, numberings and MaxMe settings), their range [min, max] with the
+// count; a row set against an ensemble band (ComparisonSpec::band) adds that band. Several cases in one
+// cell are listed one after the other, each named. Empty when no case compares with those tables.
+struct PaperTable {
+  std::string title, anchor;
+  std::string note; // what the columns are
+  Table table;      // head: sample, quantity, paper, wetdem, wetdem with the paper's platform
+};
+std::vector<PaperTable> paper_tables(const std::vector<CaseReport>& cases);
+
 struct ReportModel {
   std::string title;
   std::vector<std::pair<std::string, std::string>> header; // (what, value): date, commit, compiler, ...
   Cell outcome;       // "all passed" | "2 FAILED", with the counts as detail
   std::string method; // how a quantity passes and what a verdict means
   Table summary;      // one row per case: case (linked), label, regression gate, verdict, run time
+  std::vector<PaperTable> paper_tables; // Tables 1 and 2 in three columns, where cases compare with them
   std::vector<LabelSection> sections;
 };
 

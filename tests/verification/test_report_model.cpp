@@ -255,3 +255,61 @@ series = [{ data = "result", file = "o.csv", x = "x", y = "y" }]
   CHECK_THROWS_WITH(parse_case_spec_text(base + "legend = \"left\"\n", "case.toml", "t"),
                     Contains("legend") && Contains("'left': allowed"));
 }
+
+namespace {
+ComparisonRow table_row(const std::string& case_name, const std::string& result,
+                        const std::string& table_file, const std::string& key, const std::string& column,
+                        double value, double ref) {
+  ComparisonRow r = row(ReferenceKind::paper, false, value, ref, 0.005);
+  r.case_name = case_name;
+  r.result = result;
+  r.column = column;
+  r.key = key;
+  r.source = "reference/paper/" + table_file + " (paper, Wang & Li 2015)";
+  return r;
+}
+} // namespace
+
+TEST_CASE("report model: Tables 1 and 2 in three columns, the platform reading by its result file",
+          "[verification][report][model]") {
+  ComparisonRow banded = table_row("small", "vg-fit-psd1.csv", "table1-psd1.csv", "psd1", "n", 3.3, 2.09);
+  banded.note = "reference 2.09: outside the 8-seed band [3.25, 3.41] (mean 3.33, sd 0.04, 2 sd, width 0.16)";
+  const std::vector<CaseReport> cases{
+      make_case(
+          "small", Label::validation,
+          {banded,
+           table_row("small", "vg-fit-psd1.csv", "table1-psd1.csv", "psd1", "alpha_per_cm", 0.0156, 0.025),
+           row(ReferenceKind::golden, true, 1.0, 1.0)}),
+      make_case("big", Label::validation,
+                {table_row("big", "vg-physical-s1.csv", "table1-psd1.csv", "psd1", "n", 3.4, 2.09),
+                 table_row("big", "vg-platform-s1.csv", "table1-psd1.csv", "psd1", "n", 2.2, 2.09),
+                 table_row("big", "vg-platform-generation-s1.csv", "table1-psd1.csv", "psd1", "n", 2.4, 2.09),
+                 table_row("big", "vg-platform-s1.csv", "table1-psd1.csv", "psd1", "n", 2.2, 2.09), // again
+                 table_row("big", "vg-platform-s1.csv", "table2-sample-a.csv", "a", "n", 1.9, 1.70)})};
+  const std::vector<PaperTable> t = paper_tables(cases);
+  REQUIRE(t.size() == 2);
+  CHECK(t[0].title.rfind("Table 1", 0) == 0);
+  CHECK(t[0].table.head.size() == 5);
+  REQUIRE(t[0].table.rows.size() == 2); // PSD 1 alpha, then n: the printed order
+  const auto& alpha = t[0].table.rows[0];
+  CHECK(alpha[0].text == "PSD 1");
+  CHECK(alpha[1].text == "alpha (1/cm)");
+  CHECK(alpha[2].text == "0.025");
+  CHECK(alpha[3].text == "0.0156 (small)");
+  CHECK(alpha[4].text == "—"); // no platform row for alpha
+  const auto& n = t[0].table.rows[1];
+  CHECK(n[3].text == "3.3 (8-seed band [3.25, 3.41]) (small); 3.4 (big)");
+  CHECK(n[4].text == "2.2 [2.2, 2.4; 2 runs] (big)"); // the repeated comparison of one file counts once
+  REQUIRE(t[1].table.rows.size() == 1);
+  CHECK(t[1].table.rows[0][0].text == "sample A");
+  CHECK(t[1].table.rows[0][3].text == "—");
+  CHECK(t[1].table.rows[0][4].text == "1.9 (big)");
+
+  const ReportModel m = build_report_model(cases, ReportInfo{});
+  CHECK_THAT(render_markdown(m),
+             Contains("## The paper's tables in three columns") && Contains("| PSD 1 | n | 2.09 |"));
+  CHECK_THAT(render_html(m, [](const std::string&) { return std::string(); }),
+             Contains("<h3 id=\"paper-table-1\">"));
+  CHECK(
+      paper_tables({make_case("none", Label::validation, {row(ReferenceKind::paper, false, 1, 1)})}).empty());
+}

@@ -1,0 +1,177 @@
+#!/bin/sh
+# The paper's studies at its size in two readings (issue #15 item 3): each sample of SAMPLES (one line per
+# sample: name, PSD, generation friction, suction range) is prepared once per seed (a mechanics-only scene,
+# prepare.toml.in, 10,000 spheres, radius expansion with density scaling) and its drying SWCC is computed on
+# that snapshot in every reading of READINGS (docs/platform-study.md):
+#   platform             the paper's platform: [bridges] network = "contacts", [fusion] angle_rule =
+#                        "yade-id-order", [packing] numbering = "largest-first" (Yade's makeCloud with num > 0
+#                        draws radii in decreasing order, so the largest sphere has the lowest id), MaxMe auto
+#   platform-generation  the same, numbering = "generation"   (numbering band member)
+#   platform-shuffled    the same, numbering = "shuffled"     (numbering band member)
+#   platform-m8          the same as platform, MaxMe 8        (MaxMe sensitivity)
+#   platform-toroidal    the same as platform, toroidal law   (the cheap alternative to the table)
+#   physical             wetdem's physics: within-rupture network, own angles, generation order, MaxMe auto
+#   physical-m8          the same, MaxMe 8                    (MaxMe sensitivity)
+#   physical-toroidal-m8 the same, toroidal law, MaxMe 8      (= cases/psd-study's scenes on seed 1)
+# Bridge law `table`: one table from the exact Young-Laplace law (`wetdem bridge-table`, ratio 1-12, the
+# default r Su / gamma range 1e-3 - 1e6) shared by every run, as Yade's tables come from Young-Laplace.
+#   sh study.sh WETDEM OUT SAMPLES [seeds="1 2 3"] [readings="..."] [count=10000] [key=psd]
+# Resumable: a snapshot or a reading whose scene is unchanged and whose run finished is kept (a killed
+# reading continues with `wetdem run --resume`; a killed preparation starts again). Writes, in OUT:
+#   <sample>-s<seed>/prepare.{toml,h5}, <sample>-s<seed>/<reading>.{toml,csv,h5,timing.json,cpu}
+#   vg-<reading>-s<seed>.csv   the van Genuchten fit (cases/scripts/vg_table.sh) of every sample done
+#   study.csv                  every (sample, seed, reading): fit, porosity, bridges and Sr at the first
+#                              suction, preparation CPU s, the reading's CPU s
+#   band-<group>.csv           per sample: min and max of alpha and n over the group's members (platform:
+#                              every platform reading but toroidal, every seed; physical: physical and
+#                              physical-m8, every seed), and the member count
+set -eu
+wetdem=$1
+out=$2
+samples=$3
+shift 3
+seeds="1 2 3"
+readings="platform physical platform-generation platform-shuffled platform-m8 physical-m8 platform-toroidal physical-toroidal-m8"
+count=10000
+key=psd
+for arg in "$@"; do
+  case "$arg" in
+    seeds=*) seeds=${arg#seeds=} ;;
+    readings=*) readings=${arg#readings=} ;;
+    count=*) count=${arg#count=} ;;
+    key=*) key=${arg#key=} ;;
+    *) echo "study.sh: unknown argument '$arg' (seeds=, readings=, count=, key=)" >&2; exit 2 ;;
+  esac
+done
+here=$(cd "$(dirname "$0")" && pwd)
+scripts=$here/../scripts
+mkdir -p "$out"
+table="$out/bridge-table.h5"
+
+# timed LOG CMD...: run CMD, append "user+system CPU seconds" to LOG (GNU time when present).
+timed() {
+  log=$1
+  shift
+  if [ -x /usr/bin/time ]; then
+    /usr/bin/time -f "%U %S %e" -o "$log.tmp" "$@"
+    awk '{ printf "cpu_s %.2f wall_s %.2f\n", $1 + $2, $3 }' "$log.tmp" >>"$log"
+    rm -f "$log.tmp"
+  else
+    "$@"
+  fi
+}
+
+# sample_field NAME FIELD: a field of SAMPLES (header: name,d_min_mm,d_max_mm,a,b,generation_friction_deg,
+# suction_min_kPa,suction_max_kPa; '#' comments).
+sample_field() {
+  awk -F, -v s="$1" -v f="$2" '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+    $1 == s { print $c[f]; found = 1 } END { if (!found) exit 1 }' "$samples"
+}
+sample_names() { awk -F, '/^#/ { next } !h { h = 1; next } NF { print $1 }' "$samples"; }
+
+# keep_or_write FILE.new FILE: FILE is kept when equal to FILE.new (its runs stay valid); 0 when kept.
+keep_or_write() {
+  if cmp -s "$1" "$2"; then
+    rm -f "$1"
+    return 0
+  fi
+  mv "$1" "$2"
+  return 1
+}
+
+prepare() { # DIR SAMPLE SEED
+  sed -e "s|@NAME@|prepare|" -e "s|@SEED@|$3|" -e "s|@COUNT@|$count|" \
+    -e "s|@D_MIN@|$(sample_field "$2" d_min_mm)|" -e "s|@D_MAX@|$(sample_field "$2" d_max_mm)|" \
+    -e "s|@A@|$(sample_field "$2" a)|" -e "s|@B@|$(sample_field "$2" b)|" \
+    -e "s|@FRICTION@|$(sample_field "$2" generation_friction_deg)|" "$here/prepare.toml.in" >"$1/prepare.toml.new"
+  if keep_or_write "$1/prepare.toml.new" "$1/prepare.toml" && [ -f "$1/prepare.h5" ]; then return 0; fi
+  rm -f "$1/prepare.h5" "$1/prepare.cpu"
+  echo "study.sh: preparing $1 ($count spheres)" >&2
+  timed "$1/prepare.cpu" "$wetdem" run "$1/prepare.toml" --out "$1" --quiet --timing "$1/prepare.timing.json" >/dev/null
+}
+
+# reading_keys READING: law network angle_rule numbering max_me
+reading_keys() {
+  case "$1" in
+    platform) echo "table contacts yade-id-order largest-first auto" ;;
+    platform-generation) echo "table contacts yade-id-order generation auto" ;;
+    platform-shuffled) echo "table contacts yade-id-order shuffled auto" ;;
+    platform-m8) echo "table contacts yade-id-order largest-first 8" ;;
+    platform-toroidal) echo "toroidal contacts yade-id-order largest-first auto" ;;
+    physical) echo "table within-rupture own generation auto" ;;
+    physical-m8) echo "table within-rupture own generation 8" ;;
+    physical-toroidal-m8) echo "toroidal within-rupture own generation 8" ;;
+    *) echo "study.sh: unknown reading '$1'" >&2; exit 2 ;;
+  esac
+}
+
+run_reading() { # DIR SAMPLE SEED READING
+  set -- "$1" "$2" "$3" "$4" $(reading_keys "$4")
+  max_me=$9
+  [ "$max_me" = auto ] && max_me='"auto"'
+  sed -e "s|@NAME@|$4|" -e "s|@SEED@|$3|" -e "s|@LAW@|$5|" -e "s|@TABLE@|$table|" -e "s|@NETWORK@|$6|" \
+    -e "s|@ANGLE_RULE@|$7|" -e "s|@NUMBERING@|$8|" -e "s|@MAX_ME@|$max_me|" \
+    -e "s|@SUCTION_MIN@|$(sample_field "$2" suction_min_kPa)|" -e "s|@SUCTION_MAX@|$(sample_field "$2" suction_max_kPa)|" \
+    "$here/reading.toml.in" >"$1/$4.toml.new"
+  [ "$5" = table ] || sed -i '/^table_file/d' "$1/$4.toml.new"
+  if keep_or_write "$1/$4.toml.new" "$1/$4.toml" && [ -f "$1/$4.csv" ] && [ ! -f "$1/$4.restart.h5" ]; then
+    return 0
+  fi
+  if [ -f "$1/$4.restart.h5" ]; then
+    timed "$1/$4.cpu" "$wetdem" run "$1/$4.toml" --resume "$1" --quiet >/dev/null
+  else
+    rm -f "$1/$4.csv" "$1/$4.h5" "$1/$4.cpu"
+    timed "$1/$4.cpu" "$wetdem" run "$1/$4.toml" --out "$1" --quiet --timing "$1/$4.timing.json" >/dev/null
+  fi
+}
+
+[ -f "$table" ] || "$wetdem" bridge-table --out "$table" --ratio-max 12 --ratio-nodes 27 >/dev/null
+for seed in $seeds; do
+  for s in $(sample_names); do
+    dir="$out/$s-s$seed"
+    mkdir -p "$dir"
+    prepare "$dir" "$s" "$seed"
+    for r in $readings; do
+      run_reading "$dir" "$s" "$seed" "$r"
+    done
+  done
+done
+
+# The fits and the tables: every (sample, seed, reading) whose curve is there.
+first_row() { # CSV COLUMN: the column's value on the first data row
+  awk -F, -v c="$2" '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($i == c) k = i; h = 1; next }
+    { print (k ? $k : "nan"); exit }' "$1"
+}
+cpu_of() { [ -f "$1" ] && awk '{ s += $2 } END { printf "%.1f", s }' "$1" || echo nan; }
+echo "$key,seed,reading,alpha_per_cm,n,r_squared,air_entry_kPa,porosity,bridges_first,saturation_first,prepare_cpu_s,reading_cpu_s" >"$out/study.csv.new"
+for seed in $seeds; do
+  for r in $readings; do
+    args=""
+    for s in $(sample_names); do
+      [ -f "$out/$s-s$seed/$r.csv" ] && [ ! -f "$out/$s-s$seed/$r.restart.h5" ] && args="$args $s=$out/$s-s$seed/$r.csv"
+    done
+    [ -n "$args" ] || continue
+    # shellcheck disable=SC2086
+    sh "$scripts/vg_table.sh" "$wetdem" "$out/vg-$r-s$seed.csv" --key="$key" $args
+    awk -F, -v seed="$seed" -v r="$r" 'NR > 1 { print $1 "," seed "," r "," $2 "," $3 "," $4 "," $5 }' \
+      "$out/vg-$r-s$seed.csv" | while IFS=, read -r s rest; do
+      d="$out/$s-s$seed"
+      echo "$s,${rest},$(first_row "$d/$r.csv" porosity),$(first_row "$d/$r.csv" bridges),$(first_row "$d/$r.csv" saturation),$(cpu_of "$d/prepare.cpu"),$(cpu_of "$d/$r.cpu")"
+    done >>"$out/study.csv.new"
+  done
+done
+mv "$out/study.csv.new" "$out/study.csv"
+
+band() { # GROUP READINGS...
+  group=$1
+  shift
+  awk -F, -v key="$key" -v list=" $* " 'NR == 1 { next } index(list, " " $3 " ") {
+      s = $1; if (!(s in n)) { order[++m] = s; amin[s] = amax[s] = $4; nmin[s] = nmax[s] = $5 }
+      n[s]++; if ($4 < amin[s]) amin[s] = $4; if ($4 > amax[s]) amax[s] = $4
+      if ($5 < nmin[s]) nmin[s] = $5; if ($5 > nmax[s]) nmax[s] = $5 }
+    END { print key ",alpha_per_cm_min,alpha_per_cm_max,n_min,n_max,members"
+      for (i = 1; i <= m; i++) { s = order[i]; print s "," amin[s] "," amax[s] "," nmin[s] "," nmax[s] "," n[s] } }' \
+    "$out/study.csv" >"$out/band-$group.csv"
+}
+band platform platform platform-generation platform-shuffled platform-m8
+band physical physical physical-m8

@@ -1,0 +1,154 @@
+// Tables 1 and 2 of Wang & Li (2015) in three columns (report_model.hpp, paper_tables): the paper, wetdem's
+// physics and wetdem with the paper's platform, from the rows the cases compare with those tables.
+#include "report_model.hpp"
+
+#include <algorithm>
+#include <array>
+#include <map>
+#include <tuple>
+
+namespace wetdem::verification {
+
+namespace {
+// 1 or 2 for a row against reference/paper/table1-*.csv or table2-*.csv (its source: "FILE (provenance)"),
+// else 0.
+int paper_table_of(const ComparisonRow& r) {
+  if (r.reference_kind != ReferenceKind::paper || r.status == Status::skipped) return 0;
+  const std::string file = r.source.substr(0, r.source.find(" ("));
+  const std::string name = file.substr(file.rfind('/') + 1);
+  if (name.rfind("table1-", 0) == 0) return 1;
+  if (name.rfind("table2-", 0) == 0) return 2;
+  return 0;
+}
+
+bool platform_reading(const ComparisonRow& r) {
+  return r.result.substr(r.result.rfind('/') + 1).find("platform") != std::string::npos;
+}
+
+constexpr std::array<std::pair<const char*, const char*>, 4> quantities{
+    {{"alpha_per_cm", "alpha (1/cm)"},
+     {"n", "n"},
+     {"r_squared", "R^2"},
+     {"air_entry_kPa", "air entry (kPa)"}}};
+
+// The printed order: alpha, n, R^2, air entry, then any other column by name.
+int quantity_rank(const std::string& column) {
+  for (std::size_t i = 0; i < quantities.size(); ++i)
+    if (column == quantities[i].first) return static_cast<int>(i);
+  return static_cast<int>(quantities.size());
+}
+
+std::string quantity_text(const std::string& column) {
+  const int i = quantity_rank(column);
+  return i < static_cast<int>(quantities.size()) ? quantities[static_cast<std::size_t>(i)].second : column;
+}
+
+// "psd1" -> "PSD 1", Table 2's "a" -> "sample A"; anything else as written.
+std::string sample_text(int table, const std::string& key) {
+  if (key.rfind("psd", 0) == 0 && key.size() > 3) return "PSD " + key.substr(3);
+  if (table == 2 && key.size() == 1 && key[0] >= 'a' && key[0] <= 'z')
+    return "sample " + std::string(1, static_cast<char>(key[0] - 'a' + 'A'));
+  return key;
+}
+
+// "8-seed band [0.0137, 0.016]" out of the note of a row set against an ensemble band (compare.cpp,
+// band_position), or "".
+std::string ensemble_band(const std::string& note) {
+  const auto at = note.find("-seed band [");
+  if (at == std::string::npos) return "";
+  const auto space = note.rfind(' ', at);
+  const auto start = space == std::string::npos ? 0 : space + 1;
+  const auto end = note.find(']', at);
+  return end == std::string::npos ? "" : note.substr(start, end - start + 1);
+}
+
+// One case's rows for one cell, one per result file (a repeated comparison of the same file counts once).
+struct Contribution {
+  std::string case_name;
+  std::vector<const ComparisonRow*> rows;
+};
+
+std::string contribution_text(const Contribution& c) {
+  const ComparisonRow& first = *c.rows.front();
+  std::string s = display_number(first.value, 4);
+  if (c.rows.size() > 1) {
+    const auto [lo, hi] = std::minmax_element(
+        c.rows.begin(), c.rows.end(), [](const auto* a, const auto* b) { return a->value < b->value; });
+    s += " [" + display_number((*lo)->value, 4) + ", " + display_number((*hi)->value, 4) + "; " +
+         std::to_string(c.rows.size()) + " runs]";
+  }
+  if (const std::string band = ensemble_band(first.note); !band.empty()) s += " (" + band + ")";
+  return s + " (" + c.case_name + ")";
+}
+
+Cell reading_cell(const std::vector<Contribution>& contributions) {
+  if (contributions.empty()) return {"—", Tone::muted};
+  std::string s;
+  for (const auto& c : contributions)
+    s += (s.empty() ? "" : "; ") + contribution_text(c);
+  return {s};
+}
+
+void add_row(std::vector<Contribution>& cell, const ComparisonRow& r) {
+  auto it = std::find_if(cell.begin(), cell.end(),
+                         [&r](const Contribution& c) { return c.case_name == r.case_name; });
+  if (it == cell.end()) {
+    cell.push_back({r.case_name, {&r}});
+    return;
+  }
+  const bool seen = std::any_of(it->rows.begin(), it->rows.end(),
+                                [&r](const ComparisonRow* x) { return x->result == r.result; });
+  if (!seen) it->rows.push_back(&r);
+}
+
+struct Entry {
+  double paper = 0.0;
+  std::vector<Contribution> wetdem, platform;
+};
+// (sample key, quantity rank, column): the table's row order.
+using EntryKey = std::tuple<std::string, int, std::string>;
+
+const char* table_title(int table) {
+  return table == 1 ? "Table 1: van Genuchten fits of the four PSDs (section 4.1)"
+                    : "Table 2: van Genuchten fits of the three grain sizes (section 4.3)";
+}
+} // namespace
+
+std::vector<PaperTable> paper_tables(const std::vector<CaseReport>& cases) {
+  std::array<std::map<EntryKey, Entry>, 2> entries;
+  for (const auto& cr : cases)
+    for (const auto& r : cr.outcome.rows) {
+      const int table = paper_table_of(r);
+      if (!table) continue;
+      auto [it, fresh] = entries[static_cast<std::size_t>(table - 1)].try_emplace(
+          {r.key, quantity_rank(r.column), r.column});
+      if (fresh) it->second.paper = r.reference;
+      add_row(platform_reading(r) ? it->second.platform : it->second.wetdem, r);
+    }
+  std::vector<PaperTable> out;
+  for (int table = 1; table <= 2; ++table) {
+    const auto& rows = entries[static_cast<std::size_t>(table - 1)];
+    if (rows.empty()) continue;
+    PaperTable t;
+    t.title = table_title(table);
+    t.anchor = "paper-table-" + std::to_string(table);
+    t.note = "paper: Wang & Li (2015) as printed (reference/paper/). wetdem: wetdem's physics (a bridge at "
+             "every pair within rupture, each end its own filling angle). wetdem with the paper's platform: "
+             "Yade's behaviours emulated ([bridges] network = \"contacts\", [fusion] angle_rule = "
+             "\"yade-id-order\", [packing] numbering; docs/yade.md, docs/platform-study.md): the rows of "
+             "result files named *platform*. Each value names its case (its size and settings are in its "
+             "section); [min, max; N runs] is the range over the case's result files for that cell (seeds, "
+             "numberings, MaxMe); an N-seed band is the case's ensemble band (mean +- k sd).";
+    t.table.head = {"sample", "quantity", "paper", "wetdem", "wetdem with the paper's platform"};
+    for (const auto& [key, e] : rows)
+      t.table.rows.push_back({{sample_text(table, std::get<0>(key))},
+                              {quantity_text(std::get<2>(key))},
+                              {display_number(e.paper)},
+                              reading_cell(e.wetdem),
+                              reading_cell(e.platform)});
+    out.push_back(std::move(t));
+  }
+  return out;
+}
+
+} // namespace wetdem::verification
