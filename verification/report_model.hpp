@@ -115,7 +115,8 @@ struct LabelSection {
 // column when its result file's name contains "platform" (cases/psd-study-paper-size: vg-platform-s1.csv),
 // else to the wetdem column. Per case a cell shows the case's first row and, when the case compares several
 // result files for that cell (its seeds, numberings and MaxMe settings), their range [min, max] with the
-// count; a row set against an ensemble band (ComparisonSpec::band) adds that band. Several cases in one
+// count; a row set against an ensemble band (ComparisonSpec::band) adds that band. A result file named
+// *-fit-sr* (eq. 14 fitted with Theta = Sr) is listed apart from the case's other fits. Several cases in one
 // cell are listed one after the other, each named. Empty when no case compares with those tables.
 struct PaperTable {
   std::string title, anchor;

@@ -25,6 +25,13 @@ bool platform_reading(const ComparisonRow& r) {
   return r.result.substr(r.result.rfind('/') + 1).find("platform") != std::string::npos;
 }
 
+// Who a value is from: the case, and the fit when the result is eq. (14) fitted with Theta = Sr (saturated 1,
+// residual 0 held: a result file named *-fit-sr*) rather than with both fitted.
+std::string source_label(const ComparisonRow& r) {
+  const bool sr = r.result.substr(r.result.rfind('/') + 1).find("-fit-sr") != std::string::npos;
+  return r.case_name + (sr ? ", fit Theta = Sr" : "");
+}
+
 constexpr std::array<std::pair<const char*, const char*>, 4> quantities{
     {{"alpha_per_cm", "alpha (1/cm)"},
      {"n", "n"},
@@ -62,9 +69,10 @@ std::string ensemble_band(const std::string& note) {
   return end == std::string::npos ? "" : note.substr(start, end - start + 1);
 }
 
-// One case's rows for one cell, one per result file (a repeated comparison of the same file counts once).
+// One case's rows for one cell and one fit, one per result file (a repeated comparison of the same file
+// counts once).
 struct Contribution {
-  std::string case_name;
+  std::string label; // source_label
   std::vector<const ComparisonRow*> rows;
 };
 
@@ -78,7 +86,7 @@ std::string contribution_text(const Contribution& c) {
          std::to_string(c.rows.size()) + " runs]";
   }
   if (const std::string band = ensemble_band(first.note); !band.empty()) s += " (" + band + ")";
-  return s + " (" + c.case_name + ")";
+  return s + " (" + c.label + ")";
 }
 
 Cell reading_cell(const std::vector<Contribution>& contributions) {
@@ -90,10 +98,11 @@ Cell reading_cell(const std::vector<Contribution>& contributions) {
 }
 
 void add_row(std::vector<Contribution>& cell, const ComparisonRow& r) {
-  auto it = std::find_if(cell.begin(), cell.end(),
-                         [&r](const Contribution& c) { return c.case_name == r.case_name; });
+  const std::string label = source_label(r);
+  auto it =
+      std::find_if(cell.begin(), cell.end(), [&label](const Contribution& c) { return c.label == label; });
   if (it == cell.end()) {
-    cell.push_back({r.case_name, {&r}});
+    cell.push_back({label, {&r}});
     return;
   }
   const bool seen = std::any_of(it->rows.begin(), it->rows.end(),
@@ -138,7 +147,8 @@ std::vector<PaperTable> paper_tables(const std::vector<CaseReport>& cases) {
              "\"yade-id-order\", [packing] numbering; docs/yade.md, docs/platform-study.md): the rows of "
              "result files named *platform*. Each value names its case (its size and settings are in its "
              "section); [min, max; N runs] is the range over the case's result files for that cell (seeds, "
-             "numberings, MaxMe); an N-seed band is the case's ensemble band (mean +- k sd).";
+             "numberings, MaxMe); an N-seed band is the case's ensemble band (mean +- k sd). \"fit Theta = "
+             "Sr\": eq. (14) fitted to Sr itself (saturated 1, residual 0 held); else both are fitted.";
     t.table.head = {"sample", "quantity", "paper", "wetdem", "wetdem with the paper's platform"};
     for (const auto& [key, e] : rows)
       t.table.rows.push_back({{sample_text(table, std::get<0>(key))},

@@ -13,16 +13,20 @@
 #   physical             wetdem's physics: within-rupture network, own angles, generation order, MaxMe auto
 #   physical-m8          the same, MaxMe 8                    (MaxMe sensitivity)
 #   physical-toroidal-m8 the same, toroidal law, MaxMe 8      (= cases/psd-study's scenes on seed 1)
-# Bridge law `table`: one table from the exact Young-Laplace law (`wetdem bridge-table`, ratio 1-12, the
-# default r Su / gamma range 1e-3 - 1e6) shared by every run, as Yade's tables come from Young-Laplace.
+# Bridge law `table`: one table (OUT/bridge-table.h5, named relative to each scene) from the exact
+# Young-Laplace law (`wetdem bridge-table`, ratio 1-12, the default r Su / gamma range 1e-3 - 1e6) shared by
+# every run, as Yade's tables come from Young-Laplace.
 #   sh study.sh WETDEM OUT SAMPLES [seeds="1 2 3"] [readings="..."] [count=10000] [key=psd]
+# (environment: WETDEM_STUDY_SEEDS overrides seeds=)
 # Resumable: a snapshot or a reading whose scene is unchanged and whose run finished is kept (a killed
 # reading continues with `wetdem run --resume`; a killed preparation starts again). Writes, in OUT:
 #   <sample>-s<seed>/prepare.{toml,h5}, <sample>-s<seed>/<reading>.{toml,csv,h5,timing.json,cpu}
-#   vg-<reading>-s<seed>.csv   the van Genuchten fit (cases/scripts/vg_table.sh) of every sample done
-#   study.csv                  every (sample, seed, reading): fit, porosity, bridges and Sr at the first
-#                              suction, preparation CPU s, the reading's CPU s
-#   band-<group>.csv           per sample: min and max of alpha and n over the group's members (platform:
+#   vg-<reading>-s<seed>.csv   the van Genuchten fit (cases/scripts/vg_table.sh) of every sample done,
+#                              saturated and residual fitted (as every wetdem case)
+#   vg-<reading>-s<seed>-fit-sr.csv  the same with eq. (14) read as Theta = Sr (saturated 1, residual 0)
+#   study.csv                  every (sample, seed, reading, fit): the fit, porosity, bridges and Sr at the
+#                              first suction, preparation CPU s, the reading's CPU s
+#   band-<group>[-fit-sr].csv  per sample: min and max of alpha and n over the group's members (platform:
 #                              every platform reading but toroidal, every seed; physical: physical and
 #                              physical-m8, every seed), and the member count
 set -eu
@@ -43,6 +47,9 @@ for arg in "$@"; do
     *) echo "study.sh: unknown argument '$arg' (seeds=, readings=, count=, key=)" >&2; exit 2 ;;
   esac
 done
+# A shorter run of a case (e.g. seed 1 only, on a busy machine): WETDEM_STUDY_SEEDS="1" wetdem verify --case
+# NAME. The comparisons of the seeds left out then report their result files missing (the case fails).
+seeds=${WETDEM_STUDY_SEEDS:-$seeds}
 here=$(cd "$(dirname "$0")" && pwd)
 scripts=$here/../scripts
 mkdir -p "$out"
@@ -61,11 +68,13 @@ timed() {
   fi
 }
 
-# sample_field NAME FIELD: a field of SAMPLES (header: name,d_min_mm,d_max_mm,a,b,generation_friction_deg,
-# suction_min_kPa,suction_max_kPa; '#' comments).
+# sample_field NAME FIELD [DEFAULT]: a field of SAMPLES (header: name,d_min_mm,d_max_mm,a,b,
+# generation_friction_deg,suction_min_kPa,suction_max_kPa and optionally confining_stress_kPa (default 10),
+# consolidate_kPa (the stresses after the expansion, ';' between them; default none); '#' comments). DEFAULT
+# when the column is absent or the cell empty.
 sample_field() {
-  awk -F, -v s="$1" -v f="$2" '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
-    $1 == s { print $c[f]; found = 1 } END { if (!found) exit 1 }' "$samples"
+  awk -F, -v s="$1" -v f="$2" -v d="${3:-}" '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+    $1 == s { v = (f in c) ? $c[f] : ""; print (v == "" ? d : v); found = 1 } END { if (!found) exit 1 }' "$samples"
 }
 sample_names() { awk -F, '/^#/ { next } !h { h = 1; next } NF { print $1 }' "$samples"; }
 
@@ -83,7 +92,10 @@ prepare() { # DIR SAMPLE SEED
   sed -e "s|@NAME@|prepare|" -e "s|@SEED@|$3|" -e "s|@COUNT@|$count|" \
     -e "s|@D_MIN@|$(sample_field "$2" d_min_mm)|" -e "s|@D_MAX@|$(sample_field "$2" d_max_mm)|" \
     -e "s|@A@|$(sample_field "$2" a)|" -e "s|@B@|$(sample_field "$2" b)|" \
-    -e "s|@FRICTION@|$(sample_field "$2" generation_friction_deg)|" "$here/prepare.toml.in" >"$1/prepare.toml.new"
+    -e "s|@FRICTION@|$(sample_field "$2" generation_friction_deg)|" \
+    -e "s|@CONFINING@|$(sample_field "$2" confining_stress_kPa 10)|" \
+    -e "s|@CONSOLIDATE@|$(sample_field "$2" consolidate_kPa | sed 's/;/, /g')|" "$here/prepare.toml.in" >"$1/prepare.toml.new"
+  sed -i '/^consolidate_kPa = \[\]$/d' "$1/prepare.toml.new"
   if keep_or_write "$1/prepare.toml.new" "$1/prepare.toml" && [ -f "$1/prepare.h5" ]; then return 0; fi
   rm -f "$1/prepare.h5" "$1/prepare.cpu"
   echo "study.sh: preparing $1 ($count spheres)" >&2
@@ -109,7 +121,7 @@ run_reading() { # DIR SAMPLE SEED READING
   set -- "$1" "$2" "$3" "$4" $(reading_keys "$4")
   max_me=$9
   [ "$max_me" = auto ] && max_me='"auto"'
-  sed -e "s|@NAME@|$4|" -e "s|@SEED@|$3|" -e "s|@LAW@|$5|" -e "s|@TABLE@|$table|" -e "s|@NETWORK@|$6|" \
+  sed -e "s|@NAME@|$4|" -e "s|@SEED@|$3|" -e "s|@LAW@|$5|" -e "s|@TABLE@|../bridge-table.h5|" -e "s|@NETWORK@|$6|" \
     -e "s|@ANGLE_RULE@|$7|" -e "s|@NUMBERING@|$8|" -e "s|@MAX_ME@|$max_me|" \
     -e "s|@SUCTION_MIN@|$(sample_field "$2" suction_min_kPa)|" -e "s|@SUCTION_MAX@|$(sample_field "$2" suction_max_kPa)|" \
     "$here/reading.toml.in" >"$1/$4.toml.new"
@@ -143,7 +155,11 @@ first_row() { # CSV COLUMN: the column's value on the first data row
     { print (k ? $k : "nan"); exit }' "$1"
 }
 cpu_of() { [ -f "$1" ] && awk '{ s += $2 } END { printf "%.1f", s }' "$1" || echo nan; }
-echo "$key,seed,reading,alpha_per_cm,n,r_squared,air_entry_kPa,porosity,bridges_first,saturation_first,prepare_cpu_s,reading_cpu_s" >"$out/study.csv.new"
+# fit_suffix FIT, fit_options FIT: the two readings of the fit (free: saturated and residual fitted, as every
+# wetdem case; sr: eq. (14) with Theta = Sr, i.e. saturated 1 and residual 0 held).
+fit_suffix() { [ "$1" = sr ] && echo "-fit-sr" || echo ""; }
+fit_options() { [ "$1" = sr ] && echo "--fix-saturated 1 --fix-residual 0" || echo ""; }
+echo "$key,seed,reading,fit,alpha_per_cm,n,r_squared,air_entry_kPa,saturated,residual,porosity,bridges_first,saturation_first,prepare_cpu_s,reading_cpu_s" >"$out/study.csv.new"
 for seed in $seeds; do
   for r in $readings; do
     args=""
@@ -151,27 +167,34 @@ for seed in $seeds; do
       [ -f "$out/$s-s$seed/$r.csv" ] && [ ! -f "$out/$s-s$seed/$r.restart.h5" ] && args="$args $s=$out/$s-s$seed/$r.csv"
     done
     [ -n "$args" ] || continue
-    # shellcheck disable=SC2086
-    sh "$scripts/vg_table.sh" "$wetdem" "$out/vg-$r-s$seed.csv" --key="$key" $args
-    awk -F, -v seed="$seed" -v r="$r" 'NR > 1 { print $1 "," seed "," r "," $2 "," $3 "," $4 "," $5 }' \
-      "$out/vg-$r-s$seed.csv" | while IFS=, read -r s rest; do
-      d="$out/$s-s$seed"
-      echo "$s,${rest},$(first_row "$d/$r.csv" porosity),$(first_row "$d/$r.csv" bridges),$(first_row "$d/$r.csv" saturation),$(cpu_of "$d/prepare.cpu"),$(cpu_of "$d/$r.cpu")"
-    done >>"$out/study.csv.new"
+    for fit in free sr; do
+      vg="$out/vg-$r-s$seed$(fit_suffix $fit).csv"
+      # shellcheck disable=SC2086
+      sh "$scripts/vg_table.sh" "$wetdem" "$vg" --key="$key" --fit="$(fit_options $fit)" $args
+      awk -F, -v seed="$seed" -v r="$r" -v fit="$fit" \
+        'NR > 1 { print $1 "," seed "," r "," fit "," $2 "," $3 "," $4 "," $5 "," $6 "," $7 }' "$vg" |
+        while IFS=, read -r s rest; do
+          d="$out/$s-s$seed"
+          echo "$s,${rest},$(first_row "$d/$r.csv" porosity),$(first_row "$d/$r.csv" bridges),$(first_row "$d/$r.csv" saturation),$(cpu_of "$d/prepare.cpu"),$(cpu_of "$d/$r.cpu")"
+        done >>"$out/study.csv.new"
+    done
   done
 done
 mv "$out/study.csv.new" "$out/study.csv"
 
-band() { # GROUP READINGS...
+band() { # GROUP FIT READINGS...
   group=$1
-  shift
-  awk -F, -v key="$key" -v list=" $* " 'NR == 1 { next } index(list, " " $3 " ") {
-      s = $1; if (!(s in n)) { order[++m] = s; amin[s] = amax[s] = $4; nmin[s] = nmax[s] = $5 }
-      n[s]++; if ($4 < amin[s]) amin[s] = $4; if ($4 > amax[s]) amax[s] = $4
-      if ($5 < nmin[s]) nmin[s] = $5; if ($5 > nmax[s]) nmax[s] = $5 }
+  fit=$2
+  shift 2
+  awk -F, -v key="$key" -v fit="$fit" -v list=" $* " 'NR == 1 { next } $4 == fit && index(list, " " $3 " ") {
+      s = $1; if (!(s in n)) { order[++m] = s; amin[s] = amax[s] = $5; nmin[s] = nmax[s] = $6 }
+      n[s]++; if ($5 < amin[s]) amin[s] = $5; if ($5 > amax[s]) amax[s] = $5
+      if ($6 < nmin[s]) nmin[s] = $6; if ($6 > nmax[s]) nmax[s] = $6 }
     END { print key ",alpha_per_cm_min,alpha_per_cm_max,n_min,n_max,members"
       for (i = 1; i <= m; i++) { s = order[i]; print s "," amin[s] "," amax[s] "," nmin[s] "," nmax[s] "," n[s] } }' \
-    "$out/study.csv" >"$out/band-$group.csv"
+    "$out/study.csv" >"$out/band-$group$(fit_suffix "$fit").csv"
 }
-band platform platform platform-generation platform-shuffled platform-m8
-band physical physical physical-m8
+for fit in free sr; do
+  band platform "$fit" platform platform-generation platform-shuffled platform-m8
+  band physical "$fit" physical physical-m8
+done

@@ -2,22 +2,28 @@
 # The van Genuchten fit (`wetdem fit --model vg`, m = 1 - 1/n as the paper's RETC) of each SWCC, as one CSV row
 # per curve in the units of the paper's Table 1: alpha in 1/cm of water head (98.0665 Pa per cm,
 # model/hydraulics/head_units.hpp), n, R^2, and the air entry 1/alpha in kPa.
-# Usage: vg_table.sh WETDEM OUT.csv [--key=COLUMN] NAME=SWCC.csv [NAME=SWCC.csv ...]. The first column (the
-# comparison key) is named COLUMN, default psd. Exits 1 when a fit fails. Shared by the cases that fit SWCCs.
+# Usage: vg_table.sh WETDEM OUT.csv [--key=COLUMN] [--fit="OPTIONS"] NAME=SWCC.csv [NAME=SWCC.csv ...]. The first
+# column (the comparison key) is named COLUMN, default psd; OPTIONS go to `wetdem fit` (e.g. "--fix-saturated 1
+# --fix-residual 0"). Exits 1 when a fit fails. Shared by the cases that fit SWCCs.
 set -eu
 wetdem=$1
 out=$2
 shift 2
 key=psd
+fit=""
 case "${1:-}" in
   --key=*) key=${1#--key=}; shift ;;
+esac
+case "${1:-}" in
+  --fit=*) fit=${1#--fit=}; shift ;;
 esac
 tmp="$out.tmp"
 echo "$key,alpha_per_cm,n,r_squared,air_entry_kPa,saturated,residual" > "$tmp"
 for arg in "$@"; do
   name=${arg%%=*}
   file=${arg#*=}
-  "$wetdem" fit "$file" --model vg --json > "$tmp.json"
+  # shellcheck disable=SC2086
+  "$wetdem" fit "$file" --model vg $fit --json > "$tmp.json"
   awk -v name="$name" '
     /"parameters": \{/ { inside = 1; next }
     inside && /\}/ { inside = 0 }

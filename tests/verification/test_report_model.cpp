@@ -285,6 +285,7 @@ TEST_CASE("report model: Tables 1 and 2 in three columns, the platform reading b
                  table_row("big", "vg-platform-s1.csv", "table1-psd1.csv", "psd1", "n", 2.2, 2.09),
                  table_row("big", "vg-platform-generation-s1.csv", "table1-psd1.csv", "psd1", "n", 2.4, 2.09),
                  table_row("big", "vg-platform-s1.csv", "table1-psd1.csv", "psd1", "n", 2.2, 2.09), // again
+                 table_row("big", "vg-platform-s1-fit-sr.csv", "table1-psd1.csv", "psd1", "n", 2.1, 2.09),
                  table_row("big", "vg-platform-s1.csv", "table2-sample-a.csv", "a", "n", 1.9, 1.70)})};
   const std::vector<PaperTable> t = paper_tables(cases);
   REQUIRE(t.size() == 2);
@@ -299,7 +300,8 @@ TEST_CASE("report model: Tables 1 and 2 in three columns, the platform reading b
   CHECK(alpha[4].text == "—"); // no platform row for alpha
   const auto& n = t[0].table.rows[1];
   CHECK(n[3].text == "3.3 (8-seed band [3.25, 3.41]) (small); 3.4 (big)");
-  CHECK(n[4].text == "2.2 [2.2, 2.4; 2 runs] (big)"); // the repeated comparison of one file counts once
+  // the repeated comparison of one file counts once; the other fit is listed apart
+  CHECK(n[4].text == "2.2 [2.2, 2.4; 2 runs] (big); 2.1 (big, fit Theta = Sr)");
   REQUIRE(t[1].table.rows.size() == 1);
   CHECK(t[1].table.rows[0][0].text == "sample A");
   CHECK(t[1].table.rows[0][3].text == "—");
