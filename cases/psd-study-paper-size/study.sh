@@ -16,10 +16,11 @@
 # Bridge law `table`: one table (OUT/bridge-table.h5, named relative to each scene) from the exact
 # Young-Laplace law (`wetdem bridge-table`, ratio 1-12, the default r Su / gamma range 1e-3 - 1e6) shared by
 # every run, as Yade's tables come from Young-Laplace.
-#   sh study.sh WETDEM OUT SAMPLES [seeds="1 2 3"] [readings="..."] [count=10000] [key=psd]
-# (environment: WETDEM_STUDY_SEEDS overrides seeds=)
+#   sh study.sh WETDEM OUT SAMPLES [work=DIR] [seeds="1 2 3"] [readings="..."] [count=10000] [key=psd]
+# (environment: WETDEM_STUDY_SEEDS overrides seeds=, WETDEM_STUDY_WORK overrides work=)
 # Resumable: a snapshot or a reading whose scene is unchanged and whose run finished is kept (a killed
-# reading continues with `wetdem run --resume`; a killed preparation starts again). Writes, in OUT:
+# reading continues with `wetdem run --resume`; a killed preparation starts again). Writes, in WORK (and the
+# CSV files also in OUT):
 #   <sample>-s<seed>/prepare.{toml,h5}, <sample>-s<seed>/<reading>.{toml,csv,h5,timing.json,cpu}
 #   vg-<reading>-s<seed>.csv   the van Genuchten fit (cases/scripts/vg_table.sh) of every sample done,
 #                              saturated and residual fitted (as every wetdem case)
@@ -38,18 +39,25 @@ seeds="1 2 3"
 readings="platform physical platform-generation platform-shuffled platform-m8 physical-m8 platform-toroidal physical-toroidal-m8"
 count=10000
 key=psd
+work=""
 for arg in "$@"; do
   case "$arg" in
+    work=*) work=${arg#work=} ;;
     seeds=*) seeds=${arg#seeds=} ;;
     readings=*) readings=${arg#readings=} ;;
     count=*) count=${arg#count=} ;;
     key=*) key=${arg#key=} ;;
-    *) echo "study.sh: unknown argument '$arg' (seeds=, readings=, count=, key=)" >&2; exit 2 ;;
+    *) echo "study.sh: unknown argument '$arg' (work=, seeds=, readings=, count=, key=)" >&2; exit 2 ;;
   esac
 done
 # A shorter run of a case (e.g. seed 1 only, on a busy machine): WETDEM_STUDY_SEEDS="1" wetdem verify --case
 # NAME. The comparisons of the seeds left out then report their result files missing (the case fails).
 seeds=${WETDEM_STUDY_SEEDS:-$seeds}
+# The work folder keeps the snapshots and runs between invocations (`wetdem verify` empties a case's output
+# folder before its run step): WORK (work=, or $WETDEM_STUDY_WORK), default OUT itself. The tables and every
+# curve (CSV) are copied into OUT at the end.
+result_dir=$out
+out=${WETDEM_STUDY_WORK:-${work:-$out}}
 here=$(cd "$(dirname "$0")" && pwd)
 scripts=$here/../scripts
 mkdir -p "$out"
@@ -198,3 +206,14 @@ for fit in free sr; do
   band platform "$fit" platform platform-generation platform-shuffled platform-m8
   band physical "$fit" physical physical-m8
 done
+
+# Into OUT: the tables and the curves (the snapshots and .h5 files stay in WORK).
+if [ "$result_dir" != "$out" ]; then
+  mkdir -p "$result_dir"
+  cp "$out"/*.csv "$result_dir"/
+  for d in "$out"/*-s*/; do
+    name=$(basename "$d")
+    mkdir -p "$result_dir/$name"
+    cp "$d"*.csv "$result_dir/$name"/ 2>/dev/null || true
+  done
+fi
