@@ -17,7 +17,8 @@
 # Young-Laplace law (`wetdem bridge-table`, ratio 1-12, the default r Su / gamma range 1e-3 - 1e6) shared by
 # every run, as Yade's tables come from Young-Laplace.
 #   sh study.sh WETDEM OUT SAMPLES [work=DIR] [seeds="1 2 3"] [readings="..."] [count=10000] [key=psd]
-# (environment: WETDEM_STUDY_SEEDS overrides seeds=, WETDEM_STUDY_WORK overrides work=)
+# (environment: WETDEM_STUDY_SEEDS overrides seeds=, WETDEM_STUDY_WORK overrides work=, WETDEM_STUDY_SAMPLES
+# keeps only the samples it names)
 # Resumable: a snapshot or a reading whose scene is unchanged and whose run finished is kept (a killed
 # reading continues with `wetdem run --resume`; a killed preparation starts again). Writes, in WORK (and the
 # CSV files also in OUT):
@@ -84,7 +85,11 @@ sample_field() {
   awk -F, -v s="$1" -v f="$2" -v d="${3:-}" '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
     $1 == s { v = (f in c) ? $c[f] : ""; print (v == "" ? d : v); found = 1 } END { if (!found) exit 1 }' "$samples"
 }
-sample_names() { awk -F, '/^#/ { next } !h { h = 1; next } NF { print $1 }' "$samples"; }
+# The samples in SAMPLES' order; $WETDEM_STUDY_SAMPLES (names, blanks between) keeps only those.
+sample_names() {
+  awk -F, -v keep=" ${WETDEM_STUDY_SAMPLES:-} " '/^#/ { next } !h { h = 1; next }
+    NF && (keep == "  " || index(keep, " " $1 " ")) { print $1 }' "$samples"
+}
 
 # keep_or_write FILE.new FILE: FILE is kept when equal to FILE.new (its runs stay valid); 0 when kept.
 keep_or_write() {
