@@ -2,20 +2,26 @@
 # The van Genuchten fit (`wetdem fit --model vg`, m = 1 - 1/n as the paper's RETC) of each SWCC, as one CSV row
 # per curve in the units of the paper's Table 1: alpha in 1/cm of water head (98.0665 Pa per cm,
 # model/hydraulics/head_units.hpp), n, R^2, and the air entry 1/alpha in kPa.
-# Usage: vg_table.sh WETDEM OUT.csv [--key=COLUMN] NAME=SWCC.csv [NAME=SWCC.csv ...]. The first column (the
-# comparison key) is named COLUMN, default psd. Exits 1 when a fit fails. Shared by the cases that fit SWCCs.
+# Usage: vg_table.sh WETDEM OUT.csv [--key=COLUMN] [--fit="OPTIONS"] NAME=SWCC.csv [NAME=SWCC.csv ...]. The first
+# column (the comparison key) is named COLUMN, default psd; OPTIONS go to `wetdem fit` (e.g. "--fix-saturated 1
+# --fix-residual 0"). Exits 1 when a fit fails. Shared by the cases that fit SWCCs.
 set -eu
 wetdem=$1
 out=$2
 shift 2
 key=psd
+fit=""
 case "${1:-}" in
   --key=*) key=${1#--key=}; shift ;;
+esac
+case "${1:-}" in
+  --fit=*) fit=${1#--fit=}; shift ;;
 esac
 . "$(dirname "$0")/named_rows.sh"
 row() { # row NAME SWCC.csv
   name=$1
-  "$wetdem" fit "$2" --model vg --json > "$out.fit.json" || return
+  # shellcheck disable=SC2086
+  "$wetdem" fit "$2" --model vg $fit --json > "$out.fit.json" || return
   awk -v name="$name" '
     /"parameters": \{/ { inside = 1; next }
     inside && /\}/ { inside = 0 }

@@ -1,0 +1,224 @@
+#!/bin/sh
+# The paper's studies at its size in two readings (issue #15 item 3): each sample of SAMPLES (one line per
+# sample: name, PSD, generation friction, suction range) is prepared once per seed (a mechanics-only scene,
+# prepare.toml.in, 10,000 spheres, radius expansion with density scaling) and its drying SWCC is computed on
+# that snapshot in every reading of READINGS (docs/platform-study.md):
+#   platform             the paper's platform: [bridges] network = "contacts", [fusion] angle_rule =
+#                        "yade-id-order", [packing] numbering = "largest-first" (Yade's makeCloud with num > 0
+#                        draws radii in decreasing order, so the largest sphere has the lowest id), MaxMe auto
+#   platform-generation  the same, numbering = "generation"   (numbering band member)
+#   platform-shuffled    the same, numbering = "shuffled"     (numbering band member)
+#   platform-m8          the same as platform, MaxMe 8        (MaxMe sensitivity)
+#   platform-toroidal    the same as platform, toroidal law   (the cheap alternative to the table)
+#   physical             wetdem's physics: within-rupture network, own angles, generation order, MaxMe auto
+#   physical-m8          the same, MaxMe 8                    (MaxMe sensitivity)
+#   physical-toroidal-m8 the same, toroidal law, MaxMe 8      (= cases/psd-study's scenes on seed 1)
+# Bridge law `table`: one table (OUT/bridge-table.h5, named relative to each scene) from the exact
+# Young-Laplace law (`wetdem bridge-table`, ratio 1-12, the default r Su / gamma range 1e-3 - 1e6) shared by
+# every run, as Yade's tables come from Young-Laplace.
+#   sh study.sh WETDEM OUT SAMPLES [work=DIR] [seeds="1 2 3"] [readings="..."] [count=10000] [key=psd]
+# (environment: WETDEM_STUDY_SEEDS overrides seeds=, WETDEM_STUDY_WORK overrides work=, WETDEM_STUDY_SAMPLES
+# keeps only the samples it names)
+# Resumable: a snapshot or a reading whose scene is unchanged and whose run finished is kept (a killed
+# reading continues with `wetdem run --resume`; a killed preparation starts again). Writes, in WORK (and the
+# CSV files also in OUT):
+#   <sample>-s<seed>/prepare.{toml,h5}, <sample>-s<seed>/<reading>.{toml,csv,h5,timing.json,cpu}
+#   vg-<reading>-s<seed>.csv   the van Genuchten fit (cases/scripts/vg_table.sh) of every sample done,
+#                              saturated and residual fitted (as every wetdem case)
+#   vg-<reading>-s<seed>-fit-sr.csv  the same with eq. (14) read as Theta = Sr (saturated 1, residual 0)
+#   study.csv                  every (sample, seed, reading, fit): the fit, porosity, bridges and Sr at the
+#                              first suction, preparation CPU s, the reading's CPU s
+#   band-<group>[-fit-sr].csv  per sample: min and max of alpha and n over the group's members (platform:
+#                              every platform reading but toroidal, every seed; physical: physical and
+#                              physical-m8, every seed), and the member count
+set -eu
+wetdem=$1
+out=$2
+samples=$3
+shift 3
+seeds="1 2 3"
+readings="platform physical platform-generation platform-shuffled platform-m8 physical-m8 platform-toroidal physical-toroidal-m8"
+count=10000
+key=psd
+work=""
+for arg in "$@"; do
+  case "$arg" in
+    work=*) work=${arg#work=} ;;
+    seeds=*) seeds=${arg#seeds=} ;;
+    readings=*) readings=${arg#readings=} ;;
+    count=*) count=${arg#count=} ;;
+    key=*) key=${arg#key=} ;;
+    *) echo "study.sh: unknown argument '$arg' (work=, seeds=, readings=, count=, key=)" >&2; exit 2 ;;
+  esac
+done
+# A shorter run of a case (e.g. seed 1 only, on a busy machine): WETDEM_STUDY_SEEDS="1" wetdem verify --case
+# NAME. The comparisons of the seeds left out then report their result files missing (the case fails).
+seeds=${WETDEM_STUDY_SEEDS:-$seeds}
+# The work folder keeps the snapshots and runs between invocations (`wetdem verify` empties a case's output
+# folder before its run step): WORK (work=, or $WETDEM_STUDY_WORK), default OUT itself. The tables and every
+# curve (CSV) are copied into OUT at the end.
+result_dir=$out
+out=${WETDEM_STUDY_WORK:-${work:-$out}}
+here=$(cd "$(dirname "$0")" && pwd)
+scripts=$here/../scripts
+mkdir -p "$out"
+table="$out/bridge-table.h5"
+
+# timed LOG CMD...: run CMD, append "user+system CPU seconds" to LOG (GNU time when present).
+timed() {
+  log=$1
+  shift
+  if [ -x /usr/bin/time ]; then
+    /usr/bin/time -f "%U %S %e" -o "$log.tmp" "$@"
+    awk '{ printf "cpu_s %.2f wall_s %.2f\n", $1 + $2, $3 }' "$log.tmp" >>"$log"
+    rm -f "$log.tmp"
+  else
+    "$@"
+  fi
+}
+
+# sample_field NAME FIELD [DEFAULT]: a field of SAMPLES (header: name,d_min_mm,d_max_mm,a,b,
+# generation_friction_deg,suction_min_kPa,suction_max_kPa and optionally confining_stress_kPa (default 10),
+# consolidate_kPa (the stresses after the expansion, ';' between them; default none); '#' comments). DEFAULT
+# when the column is absent or the cell empty.
+sample_field() {
+  awk -F, -v s="$1" -v f="$2" -v d="${3:-}" '/^#/ { next } !h { for (i = 1; i <= NF; i++) c[$i] = i; h = 1; next }
+    $1 == s { v = (f in c) ? $c[f] : ""; print (v == "" ? d : v); found = 1 } END { if (!found) exit 1 }' "$samples"
+}
+# The samples in SAMPLES' order; $WETDEM_STUDY_SAMPLES (names, blanks between) keeps only those.
+sample_names() {
+  awk -F, -v keep=" ${WETDEM_STUDY_SAMPLES:-} " '/^#/ { next } !h { h = 1; next }
+    NF && (keep == "  " || index(keep, " " $1 " ")) { print $1 }' "$samples"
+}
+
+# keep_or_write FILE.new FILE: FILE is kept when equal to FILE.new (its runs stay valid); 0 when kept.
+keep_or_write() {
+  if cmp -s "$1" "$2"; then
+    rm -f "$1"
+    return 0
+  fi
+  mv "$1" "$2"
+  return 1
+}
+
+prepare() { # DIR SAMPLE SEED
+  sed -e "s|@NAME@|prepare|" -e "s|@SEED@|$3|" -e "s|@COUNT@|$count|" \
+    -e "s|@D_MIN@|$(sample_field "$2" d_min_mm)|" -e "s|@D_MAX@|$(sample_field "$2" d_max_mm)|" \
+    -e "s|@A@|$(sample_field "$2" a)|" -e "s|@B@|$(sample_field "$2" b)|" \
+    -e "s|@FRICTION@|$(sample_field "$2" generation_friction_deg)|" \
+    -e "s|@CONFINING@|$(sample_field "$2" confining_stress_kPa 10)|" \
+    -e "s|@CONSOLIDATE@|$(sample_field "$2" consolidate_kPa | sed 's/;/, /g')|" "$here/prepare.toml.in" >"$1/prepare.toml.new"
+  sed -i '/^consolidate_kPa = \[\]$/d' "$1/prepare.toml.new"
+  if keep_or_write "$1/prepare.toml.new" "$1/prepare.toml" && [ -f "$1/prepare.h5" ]; then return 0; fi
+  rm -f "$1/prepare.h5" "$1/prepare.cpu"
+  echo "study.sh: preparing $1 ($count spheres)" >&2
+  timed "$1/prepare.cpu" "$wetdem" run "$1/prepare.toml" --out "$1" --quiet --timing "$1/prepare.timing.json" >/dev/null
+}
+
+# reading_keys READING: law network angle_rule numbering max_me
+reading_keys() {
+  case "$1" in
+    platform) echo "table contacts yade-id-order largest-first auto" ;;
+    platform-generation) echo "table contacts yade-id-order generation auto" ;;
+    platform-shuffled) echo "table contacts yade-id-order shuffled auto" ;;
+    platform-m8) echo "table contacts yade-id-order largest-first 8" ;;
+    platform-toroidal) echo "toroidal contacts yade-id-order largest-first auto" ;;
+    physical) echo "table within-rupture own generation auto" ;;
+    physical-m8) echo "table within-rupture own generation 8" ;;
+    physical-toroidal-m8) echo "toroidal within-rupture own generation 8" ;;
+    *) echo "study.sh: unknown reading '$1'" >&2; exit 2 ;;
+  esac
+}
+
+run_reading() { # DIR SAMPLE SEED READING
+  set -- "$1" "$2" "$3" "$4" $(reading_keys "$4")
+  max_me=$9
+  [ "$max_me" = auto ] && max_me='"auto"'
+  sed -e "s|@NAME@|$4|" -e "s|@SEED@|$3|" -e "s|@LAW@|$5|" -e "s|@TABLE@|../bridge-table.h5|" -e "s|@NETWORK@|$6|" \
+    -e "s|@ANGLE_RULE@|$7|" -e "s|@NUMBERING@|$8|" -e "s|@MAX_ME@|$max_me|" \
+    -e "s|@SUCTION_MIN@|$(sample_field "$2" suction_min_kPa)|" -e "s|@SUCTION_MAX@|$(sample_field "$2" suction_max_kPa)|" \
+    "$here/reading.toml.in" >"$1/$4.toml.new"
+  [ "$5" = table ] || sed -i '/^table_file/d' "$1/$4.toml.new"
+  if keep_or_write "$1/$4.toml.new" "$1/$4.toml" && [ -f "$1/$4.csv" ] && [ ! -f "$1/$4.restart.h5" ]; then
+    return 0
+  fi
+  if [ -f "$1/$4.restart.h5" ]; then
+    timed "$1/$4.cpu" "$wetdem" run "$1/$4.toml" --resume "$1" --quiet >/dev/null
+  else
+    rm -f "$1/$4.csv" "$1/$4.h5" "$1/$4.cpu"
+    timed "$1/$4.cpu" "$wetdem" run "$1/$4.toml" --out "$1" --quiet --timing "$1/$4.timing.json" >/dev/null
+  fi
+}
+
+[ -f "$table" ] || "$wetdem" bridge-table --out "$table" --ratio-max 12 --ratio-nodes 27 >/dev/null
+for seed in $seeds; do
+  for s in $(sample_names); do
+    dir="$out/$s-s$seed"
+    mkdir -p "$dir"
+    prepare "$dir" "$s" "$seed"
+    for r in $readings; do
+      run_reading "$dir" "$s" "$seed" "$r"
+    done
+  done
+done
+
+# The fits and the tables: every (sample, seed, reading) whose curve is there.
+first_row() { # CSV COLUMN: the column's value on the first data row
+  awk -F, -v c="$2" '/^#/ { next } !h { for (i = 1; i <= NF; i++) if ($i == c) k = i; h = 1; next }
+    { print (k ? $k : "nan"); exit }' "$1"
+}
+cpu_of() { [ -f "$1" ] && awk '{ s += $2 } END { printf "%.1f", s }' "$1" || echo nan; }
+# fit_suffix FIT, fit_options FIT: the two readings of the fit (free: saturated and residual fitted, as every
+# wetdem case; sr: eq. (14) with Theta = Sr, i.e. saturated 1 and residual 0 held).
+fit_suffix() { [ "$1" = sr ] && echo "-fit-sr" || echo ""; }
+fit_options() { [ "$1" = sr ] && echo "--fix-saturated 1 --fix-residual 0" || echo ""; }
+echo "$key,seed,reading,fit,alpha_per_cm,n,r_squared,air_entry_kPa,saturated,residual,porosity,bridges_first,saturation_first,prepare_cpu_s,reading_cpu_s" >"$out/study.csv.new"
+for seed in $seeds; do
+  for r in $readings; do
+    args=""
+    for s in $(sample_names); do
+      [ -f "$out/$s-s$seed/$r.csv" ] && [ ! -f "$out/$s-s$seed/$r.restart.h5" ] && args="$args $s=$out/$s-s$seed/$r.csv"
+    done
+    [ -n "$args" ] || continue
+    for fit in free sr; do
+      vg="$out/vg-$r-s$seed$(fit_suffix $fit).csv"
+      # shellcheck disable=SC2086
+      sh "$scripts/vg_table.sh" "$wetdem" "$vg" --key="$key" --fit="$(fit_options $fit)" $args
+      awk -F, -v seed="$seed" -v r="$r" -v fit="$fit" \
+        'NR > 1 { print $1 "," seed "," r "," fit "," $2 "," $3 "," $4 "," $5 "," $6 "," $7 }' "$vg" |
+        while IFS=, read -r s rest; do
+          d="$out/$s-s$seed"
+          echo "$s,${rest},$(first_row "$d/$r.csv" porosity),$(first_row "$d/$r.csv" bridges),$(first_row "$d/$r.csv" saturation),$(cpu_of "$d/prepare.cpu"),$(cpu_of "$d/$r.cpu")"
+        done >>"$out/study.csv.new"
+    done
+  done
+done
+mv "$out/study.csv.new" "$out/study.csv"
+
+band() { # GROUP FIT READINGS...
+  group=$1
+  fit=$2
+  shift 2
+  awk -F, -v key="$key" -v fit="$fit" -v list=" $* " 'NR == 1 { next } $4 == fit && index(list, " " $3 " ") {
+      s = $1; if (!(s in n)) { order[++m] = s; amin[s] = amax[s] = $5; nmin[s] = nmax[s] = $6 }
+      n[s]++; if ($5 < amin[s]) amin[s] = $5; if ($5 > amax[s]) amax[s] = $5
+      if ($6 < nmin[s]) nmin[s] = $6; if ($6 > nmax[s]) nmax[s] = $6 }
+    END { print key ",alpha_per_cm_min,alpha_per_cm_max,n_min,n_max,members"
+      for (i = 1; i <= m; i++) { s = order[i]; print s "," amin[s] "," amax[s] "," nmin[s] "," nmax[s] "," n[s] } }' \
+    "$out/study.csv" >"$out/band-$group$(fit_suffix "$fit").csv"
+}
+for fit in free sr; do
+  band platform "$fit" platform platform-generation platform-shuffled platform-m8
+  band physical "$fit" physical physical-m8
+done
+
+# Into OUT: the tables and the curves (the snapshots and .h5 files stay in WORK).
+if [ "$result_dir" != "$out" ]; then
+  mkdir -p "$result_dir"
+  cp "$out"/*.csv "$result_dir"/
+  for d in "$out"/*-s*/; do
+    name=$(basename "$d")
+    mkdir -p "$result_dir/$name"
+    cp "$d"*.csv "$result_dir/$name"/ 2>/dev/null || true
+  done
+fi
