@@ -4,12 +4,17 @@
 // fast servo (1e-4 strain per step), then tiled periodically (k x k x k copies of the cell) to reach the
 // size:
 //   1000 = 1000 x 1,  10000 = 1250 x 8,  40000 = 5000 x 8,  100008 = 3704 x 27.
-// Counters: particle-steps/s, pair evaluations/s (Verlet-list pairs, skin included), contacts/s.
-// BoxStep: the same 1000- and 5000-sphere packings expanded in a box with rigid walls instead (not tiled):
-// the cost of the walls, beside Step at the same size.
+// Counters: particle-steps/s, pair evaluations/s (Verlet-list pairs, skin included), contacts/s. Every
+// iteration is 10 steps: last_only:0 calls step() 10 times (every StepStats diagnostic at every step, what
+// each step cost before diagnostics were computed on demand), last_only:1 one run(10) (the diagnostics at its
+// last step only, as relax() computes them at its checks). Beside each run: its CPU time per step
+// ("ns/query") and its ratio to the first run of its N (Step/N:n/threads:1/last_only:0), measured in the same
+// process. BoxStep: the same 1000- and 5000-sphere packings expanded in a box with rigid walls instead (not
+// tiled): the cost of the walls, beside Step at the same size.
 #include "dem/deterministic_sum.hpp"
 #include "dem/packing_random.hpp"
 #include "dem/preparation.hpp"
+#include "ratio_reporter.hpp"
 
 #include <benchmark/benchmark.h>
 #include <map>
@@ -46,6 +51,10 @@ Packing tile(const Packing& base, int k) {
   return out;
 }
 
+// Every iteration runs this many steps: one by one with all diagnostics (step(), diagnostics:every) or as
+// one run() that computes them at its last step only (diagnostics:last).
+constexpr int steps_per_iteration = 10;
+
 const Packing& packing(std::int64_t n) {
   static std::map<std::int64_t, Packing> cache;
   const auto it = cache.find(n);
@@ -65,17 +74,24 @@ const Packing& box_packing(std::int64_t n) {
 
 void run_steps(benchmark::State& state, const Packing& pk) {
   const int threads = static_cast<int>(state.range(1));
+  const bool every_step = state.range(2) == 0;
   omp_set_num_threads(threads);
   parallel_min_items() = threads > 1 ? 0 : 4096;
   Simulation sim(pk, ContactLaw{});
   sim.run(200); // settle the list and the contacts
   double pairs = 0.0, contacts = 0.0;
   for (auto _ : state) {
-    sim.step();
-    pairs += static_cast<double>(sim.pair_state().pairs.size());
-    contacts += static_cast<double>(sim.stats().contacts);
+    if (every_step) {
+      for (int s = 0; s < steps_per_iteration; ++s)
+        sim.step();
+    } else {
+      sim.run(steps_per_iteration);
+    }
+    pairs += steps_per_iteration * static_cast<double>(sim.pair_state().pairs.size());
+    contacts += steps_per_iteration * static_cast<double>(sim.stats().contacts);
   }
-  const auto steps = static_cast<double>(state.iterations());
+  state.counters["batch"] = steps_per_iteration; // the ratio reporter's CPU time per step
+  const auto steps = steps_per_iteration * static_cast<double>(state.iterations());
   state.counters["particle_steps/s"] =
       benchmark::Counter(steps * static_cast<double>(sim.particles().size()), benchmark::Counter::kIsRate);
   state.counters["pair_evals/s"] = benchmark::Counter(pairs, benchmark::Counter::kIsRate);
@@ -96,15 +112,17 @@ void BoxStep(benchmark::State& state) {
 } // namespace
 
 BENCHMARK(Step)
-    ->ArgsProduct({{1000, 10000, 40000, 100008}, {1, 2}})
-    ->ArgNames({"N", "threads"})
+    ->ArgsProduct({{1000, 10000, 40000, 100008}, {1, 2}, {0, 1}})
+    ->ArgNames({"N", "threads", "last_only"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
 BENCHMARK(BoxStep)
-    ->ArgsProduct({{1000, 5000}, {1, 2}})
-    ->ArgNames({"N", "threads"})
+    ->ArgsProduct({{1000, 5000}, {1, 2}, {0, 1}})
+    ->ArgNames({"N", "threads", "last_only"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
-BENCHMARK_MAIN();
+int main(int argc, char** argv) {
+  return wetdem::bench::run_with_ratios(argc, argv, wetdem::bench::RatioMeasure::cpu_per_batch_item);
+}

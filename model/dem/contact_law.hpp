@@ -62,15 +62,27 @@ inline void rotate_shear(Vec3& fs, const Vec3& n) {
 
 // One step of a contact with overlap > 0: the incremental shear force fs -= kt dt vt (vt: the tangential
 // velocity of the contact point the force acts on, relative to its partner), capped at the Coulomb limit
-// mu fn of eq. (3). Returns fn = kn overlap and the energy stored in both springs.
-inline ContactResponse contact_step(const ContactSprings& k, double mu, double overlap, const Vec3& vt,
-                                    double dt, Vec3& fs) {
+// mu fn of eq. (3). Returns fn = kn overlap.
+inline double contact_force_step(const ContactSprings& k, double mu, double overlap, const Vec3& vt,
+                                 double dt, Vec3& fs) {
   fs -= k.kt * dt * vt;
   const double fn = k.kn * overlap;
   const double fs_max = mu * fn; // eq. (3), Coulomb limit
   const double fs_norm = fs.norm();
   if (fs_norm > fs_max) fs *= fs_max / fs_norm;
-  return {fn, 0.5 * fn * overlap + (k.kt > 0.0 ? 0.5 * fs.squaredNorm() / k.kt : 0.0)};
+  return fn;
+}
+
+// The energy stored in both springs of a contact with normal force fn and shear force fs, J.
+inline double contact_energy(const ContactSprings& k, double overlap, double fn, const Vec3& fs) {
+  return 0.5 * fn * overlap + (k.kt > 0.0 ? 0.5 * fs.squaredNorm() / k.kt : 0.0);
+}
+
+// contact_force_step with the energy of the springs after it.
+inline ContactResponse contact_step(const ContactSprings& k, double mu, double overlap, const Vec3& vt,
+                                    double dt, Vec3& fs) {
+  const double fn = contact_force_step(k, mu, overlap, vt, dt, fs);
+  return {fn, contact_energy(k, overlap, fn, fs)};
 }
 
 } // namespace wetdem::dem

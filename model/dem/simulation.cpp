@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace wetdem::dem {
 
@@ -141,13 +144,41 @@ void Simulation::build_incidence() {
   wall_torque_.assign(state_.wall_contacts.size(), Vec3::Zero());
 }
 
-Simulation::Totals Simulation::contact_forces() {
-  const Particles& p = packing_.particles;
+// The pair loop can add each pair's force to its two particles as it goes (no per-pair store and gather)
+// when it runs on one thread: the per-particle sums then take the same terms in the same (pair) order as
+// gather_forces() does, so the forces are the same bit for bit. Several threads store and gather.
+bool Simulation::scatter_in_pair_order() const {
+#ifdef _OPENMP
+  return omp_get_max_threads() == 1 || !go_parallel(state_.pairs.size());
+#else
+  return true;
+#endif
+}
+
+Simulation::Totals Simulation::contact_forces(Diagnostics level, bool scatter) {
+  if (scatter) packing_.particles.clear_forces();
+  switch (level) {
+  case Diagnostics::dynamics:
+    return scatter ? contact_forces<Diagnostics::dynamics, true>()
+                   : contact_forces<Diagnostics::dynamics, false>();
+  case Diagnostics::servo:
+    return scatter ? contact_forces<Diagnostics::servo, true>() : contact_forces<Diagnostics::servo, false>();
+  case Diagnostics::full:
+    break;
+  }
+  return contact_forces<Diagnostics::full, false>(); // stored: decoupled_axes() reads the pair forces
+}
+
+// Wang & Li (2015) eqs. (1)-(3) per pair. D: which sums (Totals) the step needs; Scatter: add the forces to
+// the particles in pair order (one thread) instead of storing them for gather_forces(). Every level and
+// both ways compute the same forces with the same operations.
+template <Simulation::Diagnostics D, bool Scatter> Simulation::Totals Simulation::contact_forces() {
+  Particles& p = packing_.particles;
   const PeriodicCell& cell = packing_.cell;
   const Vec3 rate = cell.strain_rate();
   const double mu = law_.friction_coefficient();
   const double dt = dt_;
-  return deterministic_sum(state_.pairs.size(), Totals{}, [&](std::size_t c, Totals& t) {
+  const auto pair = [&](std::size_t c, Totals& t) {
     const Pair& pr = state_.pairs[c];
     const Vec3 l = cell.branch(p.position[pr.i], p.position[pr.j], pr.shift);
     const double ri = p.radius[pr.i], rj = p.radius[pr.j];
@@ -155,10 +186,16 @@ Simulation::Totals Simulation::contact_forces() {
     const double overlap = ri + rj - d;
     Vec3& fs = state_.shear_force[c];
     if (overlap <= 0.0) {
-      fs.setZero(); // contact lost: history ends
-      pair_force_[c].setZero();
-      pair_torque_i_[c].setZero();
-      pair_torque_j_[c].setZero();
+      fs.setZero();            // contact lost: history ends
+      if constexpr (Scatter) { // the zero terms gather_forces() adds (they can turn a -0 into +0)
+        p.force[pr.j] += Vec3::Zero();
+        p.torque[pr.i] += Vec3::Zero();
+        p.torque[pr.j] += Vec3::Zero();
+      } else {
+        pair_force_[c].setZero();
+        pair_torque_i_[c].setZero();
+        pair_torque_j_[c].setZero();
+      }
       return;
     }
     const Vec3 n = l / d;
@@ -169,20 +206,48 @@ Simulation::Totals Simulation::contact_forces() {
     const Vec3 vrel = (p.velocity[pr.j] - aj * p.angular_velocity[pr.j].cross(n)) -
                       (p.velocity[pr.i] + ai * p.angular_velocity[pr.i].cross(n)) + rate.cwiseProduct(l);
     const Vec3 vt = vrel - vrel.dot(n) * n;
-    const ContactResponse res = contact_step(k, mu, overlap, vt, dt, fs); // shear force on j
-    const double fn = res.normal_force;
+    const double fn = contact_force_step(k, mu, overlap, vt, dt, fs); // shear force on j
     const Vec3 f = fn * n + fs;
-    pair_force_[c] = f;
-    pair_torque_i_[c] = -ai * n.cross(fs);
-    pair_torque_j_[c] = -aj * n.cross(fs);
-    t.stress_sum.noalias() += f * l.transpose();
-    const Vec3 l2 = l.cwiseProduct(l);
-    t.axial_stiffness += k.kn * l2.cwiseProduct(l2) / (d * d);
-    t.iso_stiffness += k.kn * d * d / 3.0;
-    t.elastic_energy += res.elastic_energy;
-    t.force_sum += f.norm();
-    t.contacts += 1.0;
-  });
+    if constexpr (Scatter) { // gather_forces() order: i's reaction and torque, then j's
+      p.force[pr.i] -= f;
+      p.torque[pr.i] += -ai * n.cross(fs);
+      p.force[pr.j] += f;
+      p.torque[pr.j] += -aj * n.cross(fs);
+    } else {
+      pair_force_[c] = f;
+      pair_torque_i_[c] = -ai * n.cross(fs);
+      pair_torque_j_[c] = -aj * n.cross(fs);
+    }
+    if constexpr (D != Diagnostics::dynamics) {
+      t.stress_sum.noalias() += f * l.transpose();
+      const Vec3 l2 = l.cwiseProduct(l);
+      t.axial_stiffness += k.kn * l2.cwiseProduct(l2) / (d * d);
+      t.iso_stiffness += k.kn * d * d / 3.0;
+    }
+    if constexpr (D == Diagnostics::full) {
+      t.elastic_energy += contact_energy(k, overlap, fn, fs);
+      t.force_sum += f.norm();
+      t.contacts += 1.0;
+    }
+  };
+  const std::size_t np = state_.pairs.size();
+  if constexpr (D != Diagnostics::dynamics) {
+    return deterministic_sum(np, Totals{}, pair); // the sums in fixed chunks, any thread count
+  } else {
+    Totals none; // not touched at this level
+    if constexpr (Scatter) {
+      for (std::size_t c = 0; c < np; ++c)
+        pair(c, none);
+    } else {
+      // Fixed-size arithmetic only: nothing in this region can throw.
+#pragma omp parallel for schedule(static) if (go_parallel(np))
+      for (std::int64_t c = 0; c < static_cast<std::int64_t>(np); ++c) {
+        Totals unused;
+        pair(static_cast<std::size_t>(c), unused);
+      }
+    }
+    return none;
+  }
 }
 
 void Simulation::gather_forces() {
@@ -245,13 +310,13 @@ void Simulation::move_walls() {
   packing_.cell.set_box(cell.origin() - 0.5 * change, cell.lengths() + change);
 }
 
-void Simulation::integrate() {
+void Simulation::integrate(bool kinetic_energy) {
   Particles& p = packing_.particles;
   const double dt = dt_, alpha = params_.damping;
   const auto damp = [alpha](const Vec3& f, const Vec3& v) {
     Vec3 out = f;
-    for (int k = 0; k < 3; ++k)
-      out[k] -= alpha * std::abs(f[k]) * (v[k] > 0.0 ? 1.0 : (v[k] < 0.0 ? -1.0 : 0.0));
+    for (int k = 0; k < 3; ++k) // sign(v) as 1, -1 or 0 without branches
+      out[k] -= alpha * std::abs(f[k]) * static_cast<double>((v[k] > 0.0) - (v[k] < 0.0));
     return out;
   };
   const auto n = static_cast<std::int64_t>(p.size());
@@ -266,6 +331,7 @@ void Simulation::integrate() {
     }
     p.position[i] += dt * p.velocity[i]; // fixed particles move with their prescribed velocity
   }
+  if (!kinetic_energy) return;
   // Physical (reported) kinetic energy: the true masses.
   stats_.kinetic_energy = deterministic_sum(p.size(), 0.0, [&](std::size_t i, double& e) {
     e += 0.5 * (p.mass[i] * p.velocity[i].squaredNorm() + p.inertia[i] * p.angular_velocity[i].squaredNorm());
@@ -278,26 +344,13 @@ void Simulation::integrate() {
                                          });
 }
 
-void Simulation::step() {
-  if (pair_list_stale(packing_.particles, packing_.cell, state_, skin_, list_range())) rebuild();
-  const Totals t = contact_forces();
-  gather_forces();
-  const bool walls = !packing_.cell.periodic();
-  const WallTotals w = walls ? wall_forces() : WallTotals{};
-  StressAccumulator extra_stress;
-  if (extra_)
-    extra_->add(ForceContext{packing_.cell, state_.pairs, time_, dt_}, packing_.particles, extra_stress);
-  const double V = packing_.cell.volume();
-  stats_.contact_stress = t.stress_sum / V;
-  stats_.stress = (t.stress_sum + extra_stress.sum) / V;
-  stats_.elastic_energy = t.elastic_energy + w.elastic_energy;
-  stats_.contacts = static_cast<std::size_t>(t.contacts);
-  if (walls) {
-    stats_.boundary_stress = boundary_stress(w, packing_.cell);
-    stats_.wall_force = w.normal_force;
-    stats_.wall_stress = w.stress_sum / V;
-    stats_.wall_contacts = static_cast<std::size_t>(w.contacts);
-  }
+Simulation::Diagnostics Simulation::lean_diagnostics() const {
+  return servo_.mode == ServoMode::none ? Diagnostics::dynamics : Diagnostics::servo;
+}
+
+// Mean |net force| on the free particles over the mean interaction force: contacts (sphere-sphere and
+// sphere-wall) and the extra pair forces (capillary bridges) together.
+void Simulation::unbalanced_force(const Totals& t, const WallTotals& w) {
   const Particles& p = packing_.particles;
   double free = 0.0;
   const double net = deterministic_sum(p.size(), 0.0, [&](std::size_t i, double& s) {
@@ -305,8 +358,6 @@ void Simulation::step() {
   });
   for (auto f : p.fixed)
     free += f ? 0.0 : 1.0;
-  // Mean interaction force: contacts (sphere-sphere and sphere-wall) and the extra pair forces (capillary
-  // bridges) together.
   const double count = t.contacts + w.contacts + (extra_ ? static_cast<double>(extra_->force_count()) : 0.0);
   const double mean_contact =
       count > 0.0 ? (t.force_sum + w.force_sum + (extra_ ? extra_->force_magnitude_sum() : 0.0)) / count
@@ -314,8 +365,41 @@ void Simulation::step() {
   stats_.unbalanced_force = net == 0.0 ? 0.0 // nothing pulls anywhere: balanced (e.g. a symmetric lattice)
                             : mean_contact > 0.0 && free > 0.0 ? (net / free) / mean_contact
                                                                : std::numeric_limits<double>::infinity();
+}
+
+void Simulation::step() {
+  step(Diagnostics::full);
+}
+
+void Simulation::step(Diagnostics level) {
+  if (pair_list_stale(packing_.particles, packing_.cell, state_, skin_, list_range())) rebuild();
+  // Full steps keep the pair forces (decoupled_axes() reads them); the others scatter on one thread.
+  const bool scatter = level != Diagnostics::full && scatter_in_pair_order();
+  const Totals t = contact_forces(level, scatter);
+  if (!scatter) gather_forces();
+  const bool walls = !packing_.cell.periodic();
+  const WallTotals w = walls ? wall_forces() : WallTotals{};
+  StressAccumulator extra_stress;
+  if (extra_)
+    extra_->add(ForceContext{packing_.cell, state_.pairs, time_, dt_}, packing_.particles, extra_stress);
+  const double V = packing_.cell.volume();
+  if (level != Diagnostics::dynamics) {
+    stats_.contact_stress = t.stress_sum / V;
+    stats_.stress = (t.stress_sum + extra_stress.sum) / V;
+  }
+  if (walls) {
+    stats_.boundary_stress = boundary_stress(w, packing_.cell);
+    stats_.wall_force = w.normal_force;
+    stats_.wall_stress = w.stress_sum / V;
+    stats_.wall_contacts = static_cast<std::size_t>(w.contacts);
+  }
+  if (level == Diagnostics::full) {
+    stats_.elastic_energy = t.elastic_energy + w.elastic_energy;
+    stats_.contacts = static_cast<std::size_t>(t.contacts);
+    unbalanced_force(t, w);
+  }
   servo_update(t, w);
-  integrate();
+  integrate(level == Diagnostics::full);
   if (servo_.mode == ServoMode::cell) {
     if (walls)
       move_walls();
@@ -360,7 +444,7 @@ void Simulation::scale_geometry(double s) {
 
 void Simulation::run(std::int64_t steps) {
   for (std::int64_t s = 0; s < steps; ++s)
-    step();
+    step(s + 1 == steps ? Diagnostics::full : lean_diagnostics());
 }
 
 std::vector<Vec3> Simulation::decoupled_axes() const {
@@ -444,7 +528,9 @@ RelaxResult Simulation::relax(const EquilibriumCriterion& c, std::int64_t max_st
   RelaxResult r;
   bool checked = false;
   while (r.steps < max_steps) {
-    step();
+    // The criterion and the result read the stats of the checks and of the last step only.
+    const std::int64_t next = r.steps + 1;
+    step(next % c.check_every == 0 || next == max_steps ? Diagnostics::full : lean_diagnostics());
     ++r.steps;
     if (r.steps % c.check_every != 0) continue;
     r.min_unbalanced_force =

@@ -147,7 +147,10 @@ public:
   // radius expansion to bring the sizes back to the target distribution.
   void scale_geometry(double s);
 
+  // One step with every diagnostic of StepStats computed.
   void step();
+  // `steps` steps; StepStats (stats(), decoupled_spin_energy()) are those of the last one. The steps before
+  // it compute only what the dynamics needs (see Diagnostics), with the same forces and motion bit for bit.
   void run(std::int64_t steps);
   // Steps until the criterion holds at a check, or max_steps.
   RelaxResult relax(const EquilibriumCriterion& c, std::int64_t max_steps);
@@ -156,7 +159,8 @@ public:
   // The spin energy (true inertia) that no force of the last step depends on, of the free particles:
   // - no sphere-sphere or wall contact and no torque: nothing turns the sphere (capillary bridges pull along
   //   the branch), so its angular velocity stays until a contact forms: all of its spin;
-  // - exactly one contact, whose normal n the torque is perpendicular to: the spin about n, I (omega.n)^2 / 2,
+  // - exactly one contact, whose normal n the torque is perpendicular to: the spin about n, I (omega.n)^2 /
+  // 2,
   //   which makes no slip at that contact (omega x n = 0 for omega || n) and so enters no force; the
   //   contact's torque -a n x f_s has no component along n to slow it (only the per-axis local damping does,
   //   weakly).
@@ -194,15 +198,26 @@ public:
 
 private:
   struct Totals;
+  // What a step computes besides the forces and the motion (model only what is asked for):
+  //   dynamics: nothing else (no servo; the steps between the checks of relax() and before the last of
+  //   run()); servo:    the contact stress and the affine stiffnesses the stress servo needs every step;
+  //   full:     every StepStats field (step(), the last step of run(), every check of relax()).
+  // The forces, torques and motion are the same bit for bit at every level.
+  enum class Diagnostics { dynamics, servo, full };
+  Diagnostics lean_diagnostics() const; // what a step between reports needs: servo or dynamics
+  void step(Diagnostics level);
+  template <Diagnostics D, bool Scatter> Totals contact_forces();
   double list_range() const;
   void rebuild();
   void build_incidence();
-  Totals contact_forces();
+  Totals contact_forces(Diagnostics level, bool scatter);
+  bool scatter_in_pair_order() const;
   void gather_forces();
   void servo_update(const Totals& t, const WallTotals& w);
   WallTotals wall_forces();
   void move_walls();
-  void integrate();
+  void integrate(bool kinetic_energy);
+  void unbalanced_force(const Totals& t, const WallTotals& w);
   void refresh_timestep();
   void refresh_inertia();
   // Per particle, the spin axis that no force acts through (decoupled_spin_energy): NaN = none (coupled),
