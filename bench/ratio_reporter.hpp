@@ -28,7 +28,9 @@ public:
       const double t = value(r);
       const auto [it, inserted] = baseline_.emplace(family, std::make_pair(name, t));
       if (measure_ == RatioMeasure::cpu_per_batch_item)
-        std::printf("    CPU %8.1f ns/query, ratio to %-28s %7.3f\n", t, it->second.first.c_str(),
+        std::printf("    CPU %8.3f %s/%s, ratio to %-28s %7.3f\n", t,
+                    benchmark::GetTimeUnitString(r.time_unit),
+                    r.time_unit == benchmark::kNanosecond ? "query" : "item", it->second.first.c_str(),
                     t / it->second.second);
       else
         std::printf("    ratio to baseline %-40s %8.3f%s\n", it->second.first.c_str(), t / it->second.second,

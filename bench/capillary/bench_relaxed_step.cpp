@@ -5,7 +5,8 @@
 // 0.5 deg, then tiled periodically to the size (1000 = 1000 x 1, 10000 = 1250 x 8), held at 10 kPa by the
 // cell servo; table law, drying path, variant reduce, suction 2 kPa; 300 steps with the bridges before
 // timing. Families (the first run of each is its baseline, every run prints its ratio to it):
-//   RelaxedStep/N/capillary/threads   one DEM step, without (capillary:0) and with the bridges
+//   RelaxedStep/N/capillary/threads/last_only   10 DEM steps, without (capillary:0) and with the bridges, by
+//                                     step() (last_only:0) or run(10) (last_only:1); CPU time per step
 //   CapillaryAdd/N/threads            the bridges alone (CapillaryPairForces::add on the step's pair list)
 // Counters: bridges, Verlet candidates. The table law reads WETDEM_BRIDGE_TABLE if set;
 // WETDEM_BENCH_PACKINGS=DIR keeps the prepared packings in DIR.
@@ -27,6 +28,9 @@ using namespace wetdem;
 
 namespace {
 constexpr double suction = 2000.0; // Pa
+// Each RelaxedStep iteration: this many steps, by step() (every diagnostic, last_only:0) or one run()
+// (diagnostics at its last step only, as relax() between its checks; last_only:1).
+constexpr int steps_per_iteration = 10;
 
 dem::Packing expanded(std::size_t n) {
   dem::RandomPackingSpec spec;
@@ -105,10 +109,18 @@ void counters(benchmark::State& state, const Relaxed& r) {
 
 void RelaxedStep(benchmark::State& state) {
   set_threads(static_cast<int>(state.range(2)));
+  const bool every_step = state.range(3) == 0;
   Relaxed r(state.range(0), state.range(1) == 1);
-  for (auto _ : state)
-    r.sim.step();
+  for (auto _ : state) {
+    if (every_step) {
+      for (int s = 0; s < steps_per_iteration; ++s)
+        r.sim.step();
+    } else {
+      r.sim.run(steps_per_iteration);
+    }
+  }
   counters(state, r);
+  state.counters["batch"] = steps_per_iteration; // the ratio reporter's CPU time per step
   set_threads(omp_get_num_procs());
 }
 
@@ -127,8 +139,8 @@ void CapillaryAdd(benchmark::State& state) {
 } // namespace
 
 BENCHMARK(RelaxedStep)
-    ->ArgsProduct({{1000, 10000}, {0, 1}, {1, 2}})
-    ->ArgNames({"N", "capillary", "threads"})
+    ->ArgsProduct({{1000, 10000}, {0, 1}, {1, 2}, {0, 1}})
+    ->ArgNames({"N", "capillary", "threads", "last_only"})
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(CapillaryAdd)
@@ -138,5 +150,5 @@ BENCHMARK(CapillaryAdd)
     ->UseRealTime();
 
 int main(int argc, char** argv) {
-  return wetdem::bench::run_with_ratios(argc, argv);
+  return wetdem::bench::run_with_ratios(argc, argv, wetdem::bench::RatioMeasure::cpu_per_batch_item);
 }

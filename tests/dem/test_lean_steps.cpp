@@ -1,7 +1,7 @@
-// Diagnostics on demand: the steps that report nothing (run() before its last step, relax() between its checks)
-// skip the energies and force sums and, on one thread, add each pair's forces to its particles as they come
-// (no store and gather); the trajectory must be the one of step(), which computes every diagnostic and
-// gathers the stored pair forces, bit for bit (reference: step() itself, the same build).
+// Diagnostics on demand: the steps that report nothing (run() before its last step, relax() between its
+// checks) skip the energies and force sums and, on one thread, add each pair's forces to its particles as
+// they come (no store and gather); the trajectory must be the one of step(), which computes every diagnostic
+// and gathers the stored pair forces, bit for bit (reference: step() itself, the same build).
 #include "dem/packing_random.hpp"
 #include "dem/simulation.hpp"
 #include "same_state.hpp"
