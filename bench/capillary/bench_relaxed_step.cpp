@@ -11,17 +11,16 @@
 // Counters: bridges, Verlet candidates. The table law reads WETDEM_BRIDGE_TABLE if set;
 // WETDEM_BENCH_PACKINGS=DIR keeps the prepared packings in DIR.
 #include "bench_law.hpp"
+#include "bench_packings.hpp"
 #include "capillary/capillary_forces.hpp"
 #include "dem/deterministic_sum.hpp"
 #include "dem/packing_random.hpp"
-#include "dem/preparation.hpp"
 #include "packing_text.hpp"
 #include "ratio_reporter.hpp"
 
 #include <cstdlib>
 #include <filesystem>
 #include <map>
-#include <numbers>
 #include <omp.h>
 
 using namespace wetdem;
@@ -36,34 +35,14 @@ dem::Packing expanded(std::size_t n) {
   dem::RandomPackingSpec spec;
   spec.count = n;
   spec.seed = 2015;
-  dem::Simulation sim(dem::random_loose_packing(dem::SizeDistribution::beta(1e-4, 2e-4, 1, 1), spec),
-                      dem::ContactLaw{});
-  dem::ContactLaw generation;
-  generation.friction_angle = 0.5 * std::numbers::pi / 180.0;
-  sim.set_law(generation);
-  dem::EquilibriumCriterion c;
-  c.unbalanced_force = 0.05;
-  c.stress_tolerance = 0.05;
-  dem::expand_radii_to_stress(sim, 10e3, c, 200000, 1e-4);
-  return sim.packing();
-}
-
-dem::Packing tiled(const dem::Packing& base, int k) {
-  dem::Packing out{dem::Particles{}, dem::PeriodicCell(base.cell.lengths() * k)};
-  for (int a = 0; a < k; ++a)
-    for (int b = 0; b < k; ++b)
-      for (int c = 0; c < k; ++c)
-        for (std::size_t i = 0; i < base.particles.size(); ++i)
-          out.particles.add(base.cell.wrap(base.particles.position[i]) +
-                                base.cell.image_offset(dem::Shift(a, b, c)),
-                            base.particles.radius[i]);
-  return out;
+  return bench::expanded_to_stress(
+      dem::random_loose_packing(dem::SizeDistribution::beta(1e-4, 2e-4, 1, 1), spec), 10e3, 200000);
 }
 
 dem::Packing prepared(std::int64_t n) {
   const std::map<std::int64_t, std::pair<std::size_t, int>> recipe{{1000, {1000, 1}}, {10000, {1250, 2}}};
   const auto [base, k] = recipe.at(n);
-  return tiled(expanded(base), k);
+  return bench::tiled(expanded(base), k, k, k);
 }
 
 // Prepared once per process; with WETDEM_BENCH_PACKINGS=DIR kept in DIR/relaxed-N.txt across runs (the

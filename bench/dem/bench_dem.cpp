@@ -11,9 +11,9 @@
 // ("ns/query") and its ratio to the first run of its N (Step/N:n/threads:1/last_only:0), measured in the same
 // process. BoxStep: the same 1000- and 5000-sphere packings expanded in a box with rigid walls instead (not
 // tiled): the cost of the walls, beside Step at the same size.
+#include "bench_packings.hpp"
 #include "dem/deterministic_sum.hpp"
 #include "dem/packing_random.hpp"
-#include "dem/preparation.hpp"
 #include "ratio_reporter.hpp"
 
 #include <benchmark/benchmark.h>
@@ -28,27 +28,8 @@ Packing dense_base(std::size_t n, Boundary boundary = Boundary::periodic) {
   spec.count = n;
   spec.seed = 2015;
   spec.boundary = boundary;
-  Simulation sim(random_loose_packing(SizeDistribution::beta(1.6e-4, 2.4e-4, 1, 1), spec), ContactLaw{});
-  ContactLaw gen;
-  gen.friction_angle = 0.5 * 3.141592653589793 / 180.0;
-  sim.set_law(gen);
-  EquilibriumCriterion c;
-  c.unbalanced_force = 0.05;
-  c.stress_tolerance = 0.05;
-  expand_radii_to_stress(sim, 10e3, c, 200000, 1e-4);
-  return sim.packing();
-}
-
-Packing tile(const Packing& base, int k) {
-  Packing out{Particles{}, PeriodicCell(base.cell.lengths() * k)};
-  for (int a = 0; a < k; ++a)
-    for (int b = 0; b < k; ++b)
-      for (int c = 0; c < k; ++c) {
-        const Vec3 offset = base.cell.image_offset(Shift(a, b, c));
-        for (std::size_t i = 0; i < base.particles.size(); ++i)
-          out.particles.add(base.cell.wrap(base.particles.position[i]) + offset, base.particles.radius[i]);
-      }
-  return out;
+  return wetdem::bench::expanded_to_stress(
+      random_loose_packing(SizeDistribution::beta(1.6e-4, 2.4e-4, 1, 1), spec), 10e3, 200000);
 }
 
 // Every iteration runs this many steps: one by one with all diagnostics (step(), diagnostics:every) or as
@@ -62,7 +43,7 @@ const Packing& packing(std::int64_t n) {
   const std::map<std::int64_t, std::pair<std::size_t, int>> recipe{
       {1000, {1000, 1}}, {10000, {1250, 2}}, {40000, {5000, 2}}, {100008, {3704, 3}}};
   const auto [base, k] = recipe.at(n);
-  return cache.emplace(n, tile(dense_base(base), k)).first->second;
+  return cache.emplace(n, wetdem::bench::tiled(dense_base(base), k, k, k)).first->second;
 }
 
 const Packing& box_packing(std::int64_t n) {

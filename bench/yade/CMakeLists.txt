@@ -1,7 +1,7 @@
 # The wetdem/Yade benchmarks (bench/yade/run.sh; README "Performance") and the packings and DEM side of the
 # wetdem/LAMMPS benchmark (bench/lammps/run.sh). Not ctest tests.
 add_library(wetdem_yade_bench STATIC packing_text.cpp detection_range.cpp)
-target_include_directories(wetdem_yade_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(wetdem_yade_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/bench)
 target_link_libraries(wetdem_yade_bench PUBLIC wetdem::model PRIVATE wetdem_warnings)
 
 add_executable(yade_prep yade_prep.cpp)

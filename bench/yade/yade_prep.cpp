@@ -10,6 +10,7 @@
 //                                                     periodically (KX KY KZ N spheres)
 //   yade_prep tile --packing P.txt --tile KX,KY,KZ --out FILE     a packing file tiled the same way
 // Yade's capillary tables come from `wetdem bridge-yade-tables` (the one writer of that format).
+#include "bench_packings.hpp"
 #include "core/errors.hpp"
 #include "dem/packing_lattice.hpp"
 #include "dem/packing_random.hpp"
@@ -21,7 +22,6 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
-#include <numbers>
 #include <vector>
 
 namespace {
@@ -36,35 +36,20 @@ dem::Packing loose(std::size_t n, double r_min, double r_max, double fraction, s
   return dem::random_loose_packing(psd, spec);
 }
 
-// Radius expansion to `stress` Pa at 0.5 deg generation friction, equilibrium at unbalanced force 0.05 and
-// stress within 5 % (the preparation of bench/capillary/bench_relaxed_step).
+// Radius expansion (bench/bench_packings.hpp, the preparation of bench/capillary/bench_relaxed_step),
+// reported.
 dem::Packing expanded(dem::Packing start, double stress) {
-  dem::Simulation sim(std::move(start), dem::ContactLaw{});
-  dem::ContactLaw generation;
-  generation.friction_angle = 0.5 * std::numbers::pi / 180.0;
-  sim.set_law(generation);
-  dem::EquilibriumCriterion c;
-  c.unbalanced_force = 0.05;
-  c.stress_tolerance = 0.05;
-  const dem::PreparationResult r = dem::expand_radii_to_stress(sim, stress, c, 400000, 1e-4);
+  dem::PreparationResult r;
+  dem::Packing p = bench::expanded_to_stress(std::move(start), stress, 400000, &r);
   std::printf("yade_prep: radius expansion to %g Pa: %s after %lld steps\n", stress,
               r.converged ? "converged" : "NOT converged", static_cast<long long>(r.steps));
-  return sim.packing();
+  return p;
 }
 
 dem::Packing tiled(const dem::Packing& base, const std::vector<int>& k) {
   if (k.size() != 3 || *std::min_element(k.begin(), k.end()) < 1)
     throw InputError("--tile: expected KX,KY,KZ, each >= 1");
-  const dem::Vec3 copies(k[0], k[1], k[2]);
-  dem::Packing out{dem::Particles{}, dem::PeriodicCell(base.cell.lengths().cwiseProduct(copies))};
-  for (int a = 0; a < k[0]; ++a)
-    for (int b = 0; b < k[1]; ++b)
-      for (int c = 0; c < k[2]; ++c)
-        for (std::size_t i = 0; i < base.particles.size(); ++i)
-          out.particles.add(base.cell.wrap(base.particles.position[i]) +
-                                base.cell.image_offset(dem::Shift(a, b, c)),
-                            base.particles.radius[i]);
-  return out;
+  return bench::tiled(base, k[0], k[1], k[2]);
 }
 
 void report(const dem::Packing& p) {
