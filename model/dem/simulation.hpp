@@ -159,11 +159,10 @@ public:
   // The spin energy (true inertia) that no force of the last step depends on, of the free particles:
   // - no sphere-sphere or wall contact and no torque: nothing turns the sphere (capillary bridges pull along
   //   the branch), so its angular velocity stays until a contact forms: all of its spin;
-  // - exactly one contact, whose normal n the torque is perpendicular to: the spin about n, I (omega.n)^2 /
-  // 2,
-  //   which makes no slip at that contact (omega x n = 0 for omega || n) and so enters no force; the
-  //   contact's torque -a n x f_s has no component along n to slow it (only the per-axis local damping does,
-  //   weakly).
+  // - exactly one contact, whose normal n the torque is perpendicular to: the spin about n,
+  //   I (omega.n)^2 / 2, which makes no slip at that contact (omega x n = 0 for omega || n) and so enters
+  //   no force; the contact's torque -a n x f_s has no component along n to slow it (only the per-axis
+  //   local damping does, weakly).
   // Counted, such spins hold the kinetic criterion at force balance for ever: measured at the 10 kPa step of
   // the 1000-sphere speed/accuracy study, smooth rule, after 30,000 steps, unbalanced force 1e-12, 57 % of
   // the rotational energy in 2 contact-free spheres and 43 % in the axial spin of 3 one-contact spheres
@@ -199,9 +198,9 @@ public:
 private:
   struct Totals;
   // What a step computes besides the forces and the motion (model only what is asked for):
-  //   dynamics: nothing else (no servo; the steps between the checks of relax() and before the last of
-  //   run()); servo:    the contact stress and the affine stiffnesses the stress servo needs every step;
-  //   full:     every StepStats field (step(), the last step of run(), every check of relax()).
+  // - dynamics: nothing else (no servo; the steps between the checks of relax(), before the last of run());
+  // - servo: the contact stress and the affine stiffnesses the stress servo needs every step;
+  // - full: every StepStats field (step(), the last step of run(), every check of relax()).
   // The forces, torques and motion are the same bit for bit at every level.
   enum class Diagnostics { dynamics, servo, full };
   Diagnostics lean_diagnostics() const; // what a step between reports needs: servo or dynamics
