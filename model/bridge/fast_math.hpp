@@ -40,9 +40,9 @@ inline double fast_log(double x) {
 struct CosSin {
   double cos, sin;
 };
-inline CosSin fast_cos_sin(double x) {
-  constexpr double half_pi = 1.57079632679489661923;
-  if (!(x >= 0.0 && x <= half_pi)) return {std::cos(x), std::sin(x)};
+// The series of fast_cos_sin() for x in [0, pi/2], without its range branch (a loop over it vectorises; the
+// same operations, so the same bits).
+inline CosSin fast_cos_sin_in_range(double x) {
   // pi/4 in two parts (pi/4 = hi + lo to 2^-107): t = (x - hi) - lo, exact to an ulp of t.
   constexpr double quarter_pi_hi = 0.78539816339744828, quarter_pi_lo = 3.0616169978683830e-17;
   const double t = (x - quarter_pi_hi) - quarter_pi_lo, t2 = t * t;
@@ -66,5 +66,22 @@ inline CosSin fast_cos_sin(double x) {
   constexpr double inv_sqrt2 = 0.70710678118654752440;
   return {(c - s) * inv_sqrt2, (c + s) * inv_sqrt2};
 }
+inline bool in_fast_cos_sin_range(double x) {
+  return x >= 0.0 && x <= 1.57079632679489661923; // [0, pi/2]
+}
+inline CosSin fast_cos_sin(double x) {
+  if (!in_fast_cos_sin_range(x)) return {std::cos(x), std::sin(x)};
+  return fast_cos_sin_in_range(x);
+}
+
+// The target clones of the vectorised kernels (table_kernels.cpp, capillary/fusion.cpp) where GCC targets
+// x86-64: AVX2 (4 doubles a vector) and the baseline, picked at load time. Neither uses FMA (avx2 does not
+// imply fma), and the element operations and their order are those of the scalar code: the same bits on any
+// CPU.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define WETDEM_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define WETDEM_VECTOR_CLONES
+#endif
 
 } // namespace wetdem::bridge

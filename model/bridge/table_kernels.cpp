@@ -186,28 +186,23 @@ template <class Rows>
 }
 } // namespace
 
-// The lookups, each compiled twice where GCC targets x86-64: for AVX2 (4 doubles a vector: the direct path's
-// 3-D contraction takes half the instructions) and for the baseline, picked at load time by the CPU. Neither
-// uses FMA (avx2 does not imply fma; table.cpp is built with -ffp-contract=off) and the element operations
-// and their order are the same, so both round identically: the results do not depend on the CPU.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define WETDEM_TABLE_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define WETDEM_TABLE_CLONES
-#endif
-WETDEM_TABLE_CLONES BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q) {
+// The lookups, each compiled twice where GCC targets x86-64 (WETDEM_VECTOR_CLONES, fast_math.hpp): for AVX2
+// (the direct path's 3-D contraction takes half the instructions) and for the baseline. Neither uses FMA
+// (this file is built with -ffp-contract=off), so both round identically: the results do not depend on the
+// CPU.
+WETDEM_VECTOR_CLONES BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q) {
   const DirectRows rows(t, s);
   return finish(rows, plan(t, rows, q), q);
 }
-WETDEM_TABLE_CLONES BridgeState slice_lookup(const SuctionSlice& slice, const Query& q) {
+WETDEM_VECTOR_CLONES BridgeState slice_lookup(const SuctionSlice& slice, const Query& q) {
   const SliceRows rows{&slice};
   return finish(rows, plan(*slice.table, rows, q), q);
 }
 
 // Through the pair's memo (key already matched): true with `out` set when the rupture gap decides or the w
 // stencil's first node is the memo's, false when the memo must be refilled.
-WETDEM_TABLE_CLONES bool memo_lookup(const BridgeTable& t, const PairMemo& m, const Query& q,
-                                     BridgeState& out) {
+WETDEM_VECTOR_CLONES bool memo_lookup(const BridgeTable& t, const PairMemo& m, const Query& q,
+                                      BridgeState& out) {
   const double rupture = m.values[memo::rupture];
   if (q.gap > rupture) {
     out = BridgeState{};
@@ -220,16 +215,16 @@ WETDEM_TABLE_CLONES bool memo_lookup(const BridgeTable& t, const PairMemo& m, co
   return true;
 }
 
-WETDEM_TABLE_CLONES BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q,
-                                                     bool new_key) {
+WETDEM_VECTOR_CLONES BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q,
+                                                      bool new_key) {
   return fill_memo(*slice.table, SliceRows{&slice}, m, q, new_key);
 }
-WETDEM_TABLE_CLONES BridgeState fill_memo_direct(const BridgeTable& t, double s, PairMemo& m, const Query& q,
-                                                 bool new_key) {
+WETDEM_VECTOR_CLONES BridgeState fill_memo_direct(const BridgeTable& t, double s, PairMemo& m, const Query& q,
+                                                  bool new_key) {
   return fill_memo(t, DirectRows(t, s), m, q, new_key);
 }
 
-WETDEM_TABLE_CLONES void finish_block(const BridgeTable& t, const Block& b, BridgeState* out) {
+WETDEM_VECTOR_CLONES void finish_block(const BridgeTable& t, const Block& b, BridgeState* out) {
   Plan p[block_size];
   if (b.slice) {
     const SliceRows rows{b.slice};

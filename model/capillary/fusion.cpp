@@ -95,68 +95,158 @@ double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionA
                    : std::min(b.angle_i[k], b.angle_j[k]);
 }
 
+namespace {
+// One particle's bridge ends for its pair loop, gathered into contiguous arrays (structure of arrays, one per
+// thread, grown as needed; 64-bit lanes throughout, so the loops vectorise alike): the branch direction seen
+// from the particle, the end's test angle, its cosine and sine, its bridge, and the pair loop's counts. The
+// arrays are padded to a multiple of 4 with ends that are never counted.
+class ParticleCaps {
+public:
+  static constexpr std::size_t lanes = 4;
+  double *ux = nullptr, *uy = nullptr, *uz = nullptr, *angle = nullptr, *cs = nullptr, *sn = nullptr;
+  std::int64_t *bridge = nullptr, *count = nullptr, *rare = nullptr;
+
+  // The ends inc.end[lo, hi) of one particle; returns their count (the arrays hold it rounded up to lanes).
+  [[gnu::always_inline]] std::size_t gather(const BridgeIncidence& inc, std::size_t lo, std::size_t hi,
+                                            const BridgeEnds& b, FusionAngleRule rule) {
+    const std::size_t n = hi - lo, padded = (n + lanes - 1) / lanes * lanes;
+    reserve(padded);
+    for (std::size_t y = 0; y < n; ++y) {
+      const std::uint32_t e = inc.end[lo + y], k = e / 2;
+      const double sign = e % 2 == 1 ? -1.0 : 1.0; // the j end sees the branch vector reversed
+      ux[y] = sign * b.normal[k].x();
+      uy[y] = sign * b.normal[k].y();
+      uz[y] = sign * b.normal[k].z();
+      angle[y] = fusion_test_angle(b, k, e % 2 == 1, rule);
+      bridge[y] = k;
+    }
+    for (std::size_t y = n; y < padded; ++y) { // padding: its counts are never read
+      ux[y] = uy[y] = uz[y] = angle[y] = 0.0;
+      bridge[y] = -1;
+    }
+    return n;
+  }
+
+private:
+  std::vector<double> values_;
+  std::vector<std::int64_t> ints_;
+  std::size_t capacity_ = 0;
+  void reserve(std::size_t n) {
+    if (n <= capacity_) return;
+    capacity_ = std::max<std::size_t>(2 * n, 64);
+    values_.resize(6 * capacity_);
+    ints_.resize(3 * capacity_);
+    ux = values_.data();
+    uy = ux + capacity_;
+    uz = uy + capacity_;
+    angle = uz + capacity_;
+    cs = angle + capacity_;
+    sn = cs + capacity_;
+    bridge = ints_.data();
+    count = bridge + capacity_;
+    rare = count + capacity_;
+  }
+};
+
+inline std::size_t padded(std::size_t n) {
+  return (n + ParticleCaps::lanes - 1) / ParticleCaps::lanes * ParticleCaps::lanes;
+}
+
+// Cosine and sine of the angles (error <= 1e-15: caps_meet's 1e-12 band holds); a vector loop, the rare angle
+// outside [0, pi/2] redone by fast_cos_sin (its std::cos / std::sin branch).
+[[gnu::always_inline]] inline void cos_sin(ParticleCaps& c, std::size_t n) {
+  std::int64_t outside = 0;
+  const std::size_t np = padded(n);
+#pragma omp simd reduction(| : outside)
+  for (std::size_t y = 0; y < np; ++y) {
+    const bridge::CosSin v = bridge::fast_cos_sin_in_range(c.angle[y]);
+    c.cs[y] = v.cos;
+    c.sn[y] = v.sin;
+    outside |= (c.angle[y] >= 0.0 ? 0 : 1) | (c.angle[y] <= 0.5 * std::numbers::pi ? 0 : 1); // [0, pi/2]
+  }
+  if (outside == 0) [[likely]]
+    return;
+  for (std::size_t y = 0; y < n; ++y) {
+    const bridge::CosSin v = bridge::fast_cos_sin(c.angle[y]);
+    c.cs[y] = v.cos;
+    c.sn[y] = v.sin;
+  }
+}
+
+// The number of other bridges' caps meeting the cap of end x, one by one (caps_meet, with its exact form
+// near the boundary).
+int overlaps_exactly(const ParticleCaps& c, std::size_t n, std::size_t x) {
+  int count = 0;
+  for (std::size_t y = 0; y < n; ++y)
+    if (c.bridge[y] != c.bridge[x])
+      count += caps_meet(c.ux[x] * c.ux[y] + c.uy[x] * c.uy[y] + c.uz[x] * c.uz[y], c.angle[x], c.angle[y],
+                         c.cs[x], c.sn[x], c.cs[y], c.sn[y]);
+  return count;
+}
+
+// Every end's count of the other bridges' caps meeting its cap, into c.count: for each end y, a vector loop
+// over all ends x (the pair test is symmetric to the bit: the dot product's and the cosine form's products
+// commute; the full square instead of the triangle needs no reduction across lanes). c.rare marks an end
+// with a pair within caps_meet's band or with angles summing to pi or more: its count is redone by
+// overlaps_exactly().
+[[gnu::always_inline]] inline void overlaps(ParticleCaps& c, std::size_t n) {
+  const std::size_t np = padded(n);
+  for (std::size_t x = 0; x < np; ++x)
+    c.count[x] = c.rare[x] = 0;
+  for (std::size_t y = 0; y < n; ++y) {
+    const double yx = c.ux[y], yy = c.uy[y], yz = c.uz[y], ay = c.angle[y], cy = c.cs[y], sy = c.sn[y];
+    const std::int64_t by = c.bridge[y];
+#pragma omp simd
+    for (std::size_t x = 0; x < np; ++x) {
+      const double dot = c.ux[x] * yx + c.uy[x] * yy + c.uz[x] * yz;
+      const double margin = std::clamp(dot, -1.0, 1.0) - (c.cs[x] * cy - c.sn[x] * sy);
+      const std::int64_t other = c.bridge[x] != by ? 1 : 0; // not a sphere's bridge to its own image
+      const std::int64_t near = std::abs(margin) > 1e-12 ? 0 : 1,
+                         wide = c.angle[x] + ay >= std::numbers::pi ? 1 : 0;
+      c.count[x] += margin > 0.0 ? other : 0;
+      c.rare[x] |= (near | wide) & other;
+    }
+  }
+}
+
+// The overlap counts of the ends of particles [p_lo, p_hi), each end's count written at its end code.
+WETDEM_VECTOR_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds& b,
+                                          FusionAngleRule rule, std::size_t p_lo, std::size_t p_hi,
+                                          ParticleCaps& caps, int* end_overlaps) {
+  for (std::size_t p = p_lo; p < p_hi; ++p) {
+    const std::size_t lo = inc.offset[p], n = caps.gather(inc, lo, inc.offset[p + 1], b, rule);
+    cos_sin(caps, n);
+    overlaps(caps, n);
+    for (std::size_t x = 0; x < n; ++x)
+      end_overlaps[inc.end[lo + x]] =
+          caps.rare[x] != 0 ? overlaps_exactly(caps, n, x) : static_cast<int>(caps.count[x]);
+  }
+}
+} // namespace
+
 void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::vector<int>& m,
                           FusionAngleRule rule) {
   incidence_.update(particle_count, b);
-  const BridgeIncidence& inc = incidence_;
-  // Structure of arrays in incidence order: slot x holds one bridge end on its particle with the branch
-  // direction seen from that particle, the end's filling angle, its cosine and sine. The pair loop of a
-  // particle then streams over contiguous slots.
-  const std::size_t slots = inc.end.size();
-  for (auto* v : {&ux_, &uy_, &uz_, &angle_, &cos_, &sin_})
-    v->resize(slots);
-  overlaps_.resize(slots);
+  end_overlaps_.resize(2 * b.size());
   m.resize(b.size());
-  const auto ns = static_cast<std::int64_t>(slots), np = static_cast<std::int64_t>(particle_count),
+  // Per particle, its ends gathered into contiguous arrays; each end's count written only while its particle
+  // is processed (race-free, and integers: the same for any thread count or order).
+  constexpr std::size_t chunk = 256; // particles
+  const auto chunks = static_cast<std::int64_t>((particle_count + chunk - 1) / chunk),
              nb = static_cast<std::int64_t>(b.size());
-  // The pair loop of one particle's slots [lo, hi): the slot's own values in registers, its count local.
-  const auto count_overlaps = [end = inc.end.data(), ux = ux_.data(), uy = uy_.data(), uz = uz_.data(),
-                               angle = angle_.data(), cs = cos_.data(), sn = sin_.data(),
-                               overlaps = overlaps_.data()](std::size_t lo, std::size_t hi) {
-    for (std::size_t x = lo; x < hi; ++x) {
-      const std::uint32_t a = end[x] / 2;
-      const double xx = ux[x], xy = uy[x], xz = uz[x], ax = angle[x], cx = cs[x], sx = sn[x];
-      int n = 0;
-      for (std::size_t y = x + 1; y < hi; ++y) {
-        if (end[y] / 2 == a) continue; // a sphere bridged to its own periodic image: one bridge
-        const int meet = caps_meet(xx * ux[y] + xy * uy[y] + xz * uz[y], ax, angle[y], cx, sx, cs[y], sn[y]);
-        n += meet;
-        overlaps[y] += meet;
-      }
-      overlaps[x] += n;
-    }
-  };
-#pragma omp parallel if (dem::go_parallel(slots))
+#pragma omp parallel if (dem::go_parallel(incidence_.end.size()))
   {
-    // The last angle's cosine and sine, per thread: equal spheres at equal gaps (lattices) share them.
-    double last = std::numeric_limits<double>::quiet_NaN(), last_cos = 1.0, last_sin = 0.0;
-#pragma omp for schedule(static)
-    for (std::int64_t sx = 0; sx < ns; ++sx) {
-      const auto x = static_cast<std::size_t>(sx);
-      const std::size_t e = inc.end[x], k = e / 2;
-      const double sign = e % 2 == 1 ? -1.0 : 1.0; // the j end sees the branch vector reversed
-      ux_[x] = sign * b.normal[k].x();
-      uy_[x] = sign * b.normal[k].y();
-      uz_[x] = sign * b.normal[k].z();
-      const double a = fusion_test_angle(b, k, e % 2 == 1, rule);
-      if (a != last) {
-        last = a;
-        const bridge::CosSin cs = bridge::fast_cos_sin(a); // error <= 1e-15: caps_meet's 1e-12 band holds
-        last_cos = cs.cos;
-        last_sin = cs.sin;
-      }
-      angle_[x] = a;
-      cos_[x] = last_cos;
-      sin_[x] = last_sin;
-      overlaps_[x] = 0;
+    ParticleCaps caps;
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t c = 0; c < chunks; ++c) {
+      const auto lo = static_cast<std::size_t>(c) * chunk;
+      count_particles(incidence_, b, rule, lo, std::min(lo + chunk, particle_count), caps,
+                      end_overlaps_.data());
     }
-#pragma omp for schedule(dynamic, 256)
-    for (std::int64_t p = 0; p < np; ++p)
-      count_overlaps(inc.offset[static_cast<std::size_t>(p)], inc.offset[static_cast<std::size_t>(p) + 1]);
 #pragma omp for schedule(static) nowait // the region's end is the barrier
     for (std::int64_t sk = 0; sk < nb; ++sk) {
       const auto k = static_cast<std::size_t>(sk);
-      m[k] = overlaps_[inc.slot[2 * k]] + overlaps_[inc.slot[2 * k + 1]];
+      m[k] = end_overlaps_[2 * k] + end_overlaps_[2 * k + 1];
     }
   }
 }

@@ -78,10 +78,7 @@ public:
 
 private:
   BridgeIncidence incidence_;
-  // Per slot of the incidence: the branch direction seen from the slot's particle, the end's filling angle,
-  // its cosine and sine, and the number of overlapping ends.
-  std::vector<double> ux_, uy_, uz_, angle_, cos_, sin_;
-  std::vector<int> overlaps_;
+  std::vector<int> end_overlaps_; // per bridge end (2 k + 0 / 1): the ends overlapping it on its particle
 };
 
 // Mean fusion number Me over the bridges (0 when there are none).

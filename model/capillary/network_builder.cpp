@@ -41,7 +41,7 @@ std::uint64_t pair_key(int i, int j) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) | static_cast<std::uint32_t>(j);
 }
 
-// The last rupture gap a thread computed, by radii (equal spheres share it).
+// The last rupture gap a block computed, by radii (equal spheres share it).
 struct LastRupture {
   double ri = std::numeric_limits<double>::quiet_NaN(), rj = ri, gap = ri;
 };
@@ -62,119 +62,196 @@ double NetworkBuilder::rupture_gap(const bridge::BridgeLaw& law, std::size_t k, 
   return gap;
 }
 
+void NetworkBuilder::prepare_rupture_filter(const bridge::BridgeLaw& law, double suction,
+                                            const CapillarySettings& s, std::size_t n) {
+  if (rupture_law_ != &law || rupture_suction_ != suction || rupture_angle_ != s.contact_angle ||
+      rupture_gamma_ != s.surface_tension) { // another law or suction: no gap kept applies
+    rupture_ri_.clear();
+    rupture_rj_.clear();
+    rupture_law_ = &law;
+    rupture_suction_ = suction;
+    rupture_angle_ = s.contact_angle;
+    rupture_gamma_ = s.surface_tension;
+  }
+  rupture_ri_.resize(n, std::numeric_limits<double>::quiet_NaN());
+  rupture_rj_.resize(n, std::numeric_limits<double>::quiet_NaN());
+  rupture_.resize(n);
+  memo_.resize(n);
+}
+
+// Exceptions must not leave an OpenMP region: the failure of the lowest candidate index is kept and
+// rethrown, whatever the thread count.
+struct detail::FirstFailure {
+  std::size_t candidate;
+  std::exception_ptr error;
+  void keep(std::size_t k, std::exception_ptr e) {
+#pragma omp critical(wetdem_bridge_failure)
+    if (k < candidate) {
+      candidate = k;
+      error = std::move(e);
+    }
+  }
+};
+
+// The candidates from k on (below hi) that may hold a bridge, into the block until it is full: the queries
+// (gap 0 for touching or overlapping spheres: a contact), their memos with the rupture filter; returns the
+// candidate to go on from.
+std::size_t NetworkBuilder::fill_block(const bridge::BridgeLaw& law, std::span<const double> radius,
+                                       const CandidatePairs& pairs, double suction,
+                                       const CapillarySettings& s, std::size_t k, std::size_t hi,
+                                       detail::QueryBlock& block) {
+  LastRupture last;
+  block.n = 0;
+  for (; k < hi && block.n < detail::QueryBlock::capacity; ++k) {
+    const double ri = radius[static_cast<std::size_t>(pairs.i[k])],
+                 rj = radius[static_cast<std::size_t>(pairs.j[k])];
+    const double distance = pairs.branch[k].norm();
+    double gap = distance - ri - rj;
+    if (gap <= s.contact_tolerance * std::min(ri, rj)) gap = 0.0; // touching or overlapping: a contact
+    if (s.path == WettingPath::wetting && gap > 0.0) continue;
+    if (s.network == BridgeNetworkRule::contacts && gap > 0.0 &&
+        !std::binary_search(held_.begin(), held_.end(), pair_key(pairs.i[k], pairs.j[k])))
+      continue; // apart and not holding a bridge: none forms without contact
+    if (rupture_filter_ && gap > 0.0) {
+      if (!(last.ri == ri && last.rj == rj)) last = {ri, rj, rupture_gap(law, k, ri, rj, suction, s)};
+      if (gap > last.gap * (1.0 + 1e-9)) continue; // past rupture: no bridge
+    }
+    const std::size_t q = block.n++;
+    block.query[q] = bridge::BridgeQuery{ri, rj, gap, suction, s.contact_angle, s.surface_tension};
+    if (rupture_filter_) block.memo[q] = &memo_[k];
+    block.candidate[q] = k;
+    block.distance[q] = distance;
+  }
+  return k;
+}
+
+namespace {
+// The law's answers for the block; false (the failure kept) if a query fails: the error path only finds the
+// block's first failing query one by one.
+bool evaluate_block(const bridge::BridgeLaw& law, bool with_memos, detail::QueryBlock& block,
+                    detail::FirstFailure& failure) {
+  const std::span<const bridge::BridgeQuery> queries(block.query, block.n);
+  const std::span<bridge::BridgeState> states(block.state, block.n);
+  try {
+    if (with_memos)
+      law.evaluate_pairs(queries, states, std::span<bridge::PairMemo* const>(block.memo, block.n));
+    else
+      law.evaluate_many(queries, states);
+    return true;
+  } catch (...) {
+    std::size_t k_fail = block.candidate[0];
+    std::exception_ptr e = std::current_exception();
+    for (std::size_t q = 0; q < block.n; ++q)
+      try {
+        (void)law.evaluate(queries[q]);
+      } catch (...) {
+        k_fail = block.candidate[q];
+        e = std::current_exception();
+        break;
+      }
+    failure.keep(k_fail, e);
+    return false;
+  }
+}
+
+// The block's bridges into `net` from position o on, in candidate order; returns their count. The normal is
+// the branch over its length (Eigen's normalized(), bit for bit, without its second square root).
+std::size_t write_bridges(const detail::QueryBlock& block, const CandidatePairs& pairs, std::size_t o,
+                          BridgeNetwork& net) {
+  const std::size_t first = o;
+  for (std::size_t q = 0; q < block.n; ++q) {
+    const bridge::BridgeState& b = block.state[q];
+    if (!b.exists) continue;
+    const std::size_t k = block.candidate[q];
+    const double d = block.distance[q];
+    net.ends.i[o] = pairs.i[k];
+    net.ends.j[o] = pairs.j[k];
+    net.ends.normal[o] = d > 0.0 ? Eigen::Vector3d(pairs.branch[k] / d) : pairs.branch[k];
+    net.ends.angle_i[o] = b.filling_angle_1;
+    net.ends.angle_j[o] = b.filling_angle_2;
+    net.branch[o] = pairs.branch[k];
+    net.pendular_volume[o] = b.volume;
+    net.pendular_force[o] = b.force;
+    ++o;
+  }
+  return o - first;
+}
+
+// Bridges [from, from + count) moved to position to <= from.
+void move_bridges(BridgeNetwork& net, std::size_t from, std::size_t to, std::size_t count) {
+  if (from == to || count == 0) return;
+  const auto move = [&](auto& v) {
+    std::copy(v.begin() + static_cast<std::ptrdiff_t>(from),
+              v.begin() + static_cast<std::ptrdiff_t>(from + count),
+              v.begin() + static_cast<std::ptrdiff_t>(to));
+  };
+  move(net.ends.i);
+  move(net.ends.j);
+  move(net.ends.normal);
+  move(net.ends.angle_i);
+  move(net.ends.angle_j);
+  move(net.branch);
+  move(net.pendular_volume);
+  move(net.pendular_force);
+}
+} // namespace
+
+// One thread's share [lo, hi) of the candidates, a block at a time; its bridges written in candidate order
+// from position lo on. Returns their count; a failure ends the share.
+std::size_t NetworkBuilder::evaluate_share(const bridge::BridgeLaw& law, std::span<const double> radius,
+                                           const CandidatePairs& pairs, double suction,
+                                           const CapillarySettings& s, std::size_t lo, std::size_t hi,
+                                           detail::QueryBlock& block, detail::FirstFailure& failure,
+                                           BridgeNetwork& net) {
+  std::size_t written = 0;
+  for (std::size_t k = lo; k < hi;) {
+    k = fill_block(law, radius, pairs, suction, s, k, hi, block);
+    if (!evaluate_block(law, rupture_filter_, block, failure)) break;
+    written += write_bridges(block, pairs, lo + written, net);
+  }
+  return written;
+}
+
 void NetworkBuilder::evaluate_and_compact(const bridge::BridgeLaw& law, std::span<const double> radius,
                                           const CandidatePairs& pairs, double suction,
                                           const CapillarySettings& s, BridgeNetwork& net) {
   const std::size_t n = pairs.size();
-  queries_.resize(n);
-  states_.resize(n);
-  candidate_.resize(n);
-  if (rupture_filter_) {
-    if (rupture_law_ != &law || rupture_suction_ != suction || rupture_angle_ != s.contact_angle ||
-        rupture_gamma_ != s.surface_tension) { // another law or suction: no gap kept applies
-      rupture_ri_.clear();
-      rupture_rj_.clear();
-      rupture_law_ = &law;
-      rupture_suction_ = suction;
-      rupture_angle_ = s.contact_angle;
-      rupture_gamma_ = s.surface_tension;
-    }
-    rupture_ri_.resize(n, std::numeric_limits<double>::quiet_NaN());
-    rupture_rj_.resize(n, std::numeric_limits<double>::quiet_NaN());
-    rupture_.resize(n);
-    memo_.resize(n);
-    memo_of_.resize(n);
-  }
+  if (rupture_filter_) prepare_rupture_filter(law, suction, s, n);
   const int threads = dem::go_parallel(n) ? omp_get_max_threads() : 1;
-  for (auto* v : {&share_begin_, &share_queries_, &share_bridges_})
-    v->assign(static_cast<std::size_t>(threads), 0);
-  resize_bridges(net, n); // room for every candidate (one barrier less in the region below)
-  // Exceptions must not leave an OpenMP region: the failure of the lowest pair index is kept and rethrown,
-  // whatever the thread count.
-  std::size_t first_failure = n;
-  std::exception_ptr failure;
+  blocks_.resize(static_cast<std::size_t>(threads));
+  share_bridges_.assign(static_cast<std::size_t>(threads), 0);
+  resize_bridges(net, n); // room for every candidate: each share writes from its own first candidate on
+  detail::FirstFailure failure{n, nullptr};
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
     const auto t = static_cast<std::size_t>(omp_get_thread_num()),
                nt = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t lo = n * t / nt, hi = n * (t + 1) / nt;
-    std::size_t nq = 0;
-    LastRupture last;
-    for (std::size_t k = lo; k < hi; ++k) {
-      const double ri = radius[static_cast<std::size_t>(pairs.i[k])],
-                   rj = radius[static_cast<std::size_t>(pairs.j[k])];
-      double gap = pairs.branch[k].norm() - ri - rj;
-      if (gap <= s.contact_tolerance * std::min(ri, rj)) gap = 0.0; // touching or overlapping: a contact
-      if (s.path == WettingPath::wetting && gap > 0.0) continue;
-      if (s.network == BridgeNetworkRule::contacts && gap > 0.0 &&
-          !std::binary_search(held_.begin(), held_.end(), pair_key(pairs.i[k], pairs.j[k])))
-        continue; // apart and not holding a bridge: none forms without contact
-      if (rupture_filter_ && gap > 0.0) {
-        if (!(last.ri == ri && last.rj == rj)) last = {ri, rj, rupture_gap(law, k, ri, rj, suction, s)};
-        if (gap > last.gap * (1.0 + 1e-9)) continue; // past rupture: no bridge
-      }
-      queries_[lo + nq] = bridge::BridgeQuery{ri, rj, gap, suction, s.contact_angle, s.surface_tension};
-      if (rupture_filter_) memo_of_[lo + nq] = &memo_[k];
-      candidate_[lo + nq++] = k;
-    }
-    try {
-      const auto queries = std::span(std::as_const(queries_)).subspan(lo, nq);
-      const auto states = std::span(states_).subspan(lo, nq);
-      if (rupture_filter_)
-        law.evaluate_pairs(queries, states, std::span(std::as_const(memo_of_)).subspan(lo, nq));
-      else
-        law.evaluate_many(queries, states);
-    } catch (...) {
-      // The error path only: find the share's first failing query one by one.
-      std::size_t k_fail = candidate_[lo];
-      std::exception_ptr e = std::current_exception();
-      for (std::size_t q = 0; q < nq; ++q)
-        try {
-          (void)law.evaluate(queries_[lo + q]);
-        } catch (...) {
-          k_fail = candidate_[lo + q];
-          e = std::current_exception();
-          break;
-        }
-#pragma omp critical(wetdem_bridge_failure)
-      if (k_fail < first_failure) {
-        first_failure = k_fail;
-        failure = e;
-      }
-      nq = 0;
-    }
-    std::size_t nb = 0;
-    for (std::size_t q = 0; q < nq; ++q)
-      nb += states_[lo + q].exists ? 1 : 0;
-    share_begin_[t] = lo;
-    share_queries_[t] = nq;
-    share_bridges_[t] = nb;
+    const auto share = [n, nt](std::size_t u) { return n * u / nt; };
+    share_bridges_[t] =
+        evaluate_share(law, radius, pairs, suction, s, share(t), share(t + 1), blocks_[t], failure, net);
 #pragma omp barrier
-    // Compaction in candidate order: each thread writes its own bridges after those of the lower shares
-    // (deterministic); `net` holds room for every candidate and is cut to the bridges afterwards.
-    std::size_t o = 0;
-    for (std::size_t u = 0; u < t; ++u)
-      o += share_bridges_[u];
-    for (std::size_t q = lo; q < lo + nq; ++q) {
-      const bridge::BridgeState& b = states_[q];
-      if (!b.exists) continue;
-      const std::size_t k = candidate_[q];
-      net.ends.i[o] = pairs.i[k];
-      net.ends.j[o] = pairs.j[k];
-      net.ends.normal[o] = pairs.branch[k].normalized();
-      net.ends.angle_i[o] = b.filling_angle_1;
-      net.ends.angle_j[o] = b.filling_angle_2;
-      net.branch[o] = pairs.branch[k];
-      net.pendular_volume[o] = b.volume;
-      net.pendular_force[o] = b.force;
-      ++o;
+    // Compaction in candidate order: each share's bridges after those of the lower shares. With two threads
+    // the second share's target lies past the first share's bridges; with more a target may cover a lower
+    // share's bridges not yet moved, so one thread moves them all in order.
+    const auto target = [this](std::size_t u) {
+      std::size_t o = 0;
+      for (std::size_t v = 0; v < u; ++v)
+        o += share_bridges_[v];
+      return o;
+    };
+    if (nt <= 2) {
+      move_bridges(net, share(t), target(t), share_bridges_[t]);
+    } else {
+#pragma omp single
+      for (std::size_t u = 1; u < nt; ++u)
+        move_bridges(net, share(u), target(u), share_bridges_[u]);
     }
   }
   std::size_t total = 0;
   for (std::size_t b : share_bridges_)
     total += b;
   resize_bridges(net, total);
-  if (failure) rethrow_with_pair(failure, pairs, radius, first_failure, suction);
+  if (failure.error) rethrow_with_pair(failure.error, pairs, radius, failure.candidate, suction);
 }
 
 void NetworkBuilder::update_held_pairs(const BridgeNetwork& net) {

@@ -3,8 +3,10 @@
 // every suction of a fixed skeleton -- with its storage kept between builds: no allocation once sized, the
 // fusion incidence rebuilt only when the bridges' particle pairs change. Results are bitwise those of
 // build_bridge_forces / build_bridge_network (bridge_network.hpp, which call this) for any thread count:
-//   1. per thread, over its contiguous share of the candidates: the queries, then law.evaluate_many();
-//   2. compaction in candidate order (per-thread counts, prefix sum, each thread writes its own bridges);
+//   1. per thread, over its contiguous share of the candidates, a block at a time: the queries, then
+//      law.evaluate_many() (or evaluate_pairs() with the memos), the block's bridges written in candidate
+//      order after the share's earlier ones;
+//   2. compaction: each share's bridges moved down after those of the lower shares (none on one thread);
 //   3. fusion numbers (fusion.hpp, FusionCounter; a regularised rule: fusion_regularised.hpp) and the fusion
 //      rule's forces (its row of fusion_rules()).
 #include "capillary/bridge_network.hpp"
@@ -14,6 +16,22 @@
 #include <vector>
 
 namespace wetdem::capillary {
+
+namespace detail {
+// One thread's block of filtered candidates: their queries, the law's answers, the memos (with the rupture
+// filter), the candidate indices and branch lengths. Blocks instead of arrays over every candidate: a block
+// stays in cache and costs no memory per candidate.
+struct QueryBlock {
+  static constexpr std::size_t capacity = 256;
+  std::size_t n = 0;
+  bridge::BridgeQuery query[capacity];
+  bridge::BridgeState state[capacity];
+  bridge::PairMemo* memo[capacity];
+  std::size_t candidate[capacity];
+  double distance[capacity];
+};
+struct FirstFailure; // the failure of the lowest candidate index, over the threads (network_builder.cpp)
+} // namespace detail
 
 class NetworkBuilder {
 public:
@@ -47,16 +65,22 @@ private:
   void evaluate_and_compact(const bridge::BridgeLaw& law, std::span<const double> radius,
                             const CandidatePairs& pairs, double suction, const CapillarySettings& s,
                             BridgeNetwork& net);
+  void prepare_rupture_filter(const bridge::BridgeLaw& law, double suction, const CapillarySettings& s,
+                              std::size_t n);
+  std::size_t evaluate_share(const bridge::BridgeLaw& law, std::span<const double> radius,
+                             const CandidatePairs& pairs, double suction, const CapillarySettings& s,
+                             std::size_t lo, std::size_t hi, detail::QueryBlock& block,
+                             detail::FirstFailure& failure, BridgeNetwork& net);
+  std::size_t fill_block(const bridge::BridgeLaw& law, std::span<const double> radius,
+                         const CandidatePairs& pairs, double suction, const CapillarySettings& s,
+                         std::size_t k, std::size_t hi, detail::QueryBlock& block);
   double rupture_gap(const bridge::BridgeLaw& law, std::size_t k, double ri, double rj, double suction,
                      const CapillarySettings& s);
 
   bool rupture_filter_;
-  std::vector<bridge::BridgeQuery> queries_; // per thread share: its queries first, in candidate order
-  std::vector<bridge::BridgeState> states_;  // the law's answers, same positions
-  std::vector<std::size_t> candidate_;       // the candidate of each query
-  std::vector<bridge::PairMemo> memo_;       // with the rupture filter: per candidate index
-  std::vector<bridge::PairMemo*> memo_of_;   // the memo of each query, same positions as queries_
-  std::vector<std::size_t> share_begin_, share_queries_, share_bridges_; // per thread
+  std::vector<detail::QueryBlock> blocks_; // per thread
+  std::vector<bridge::PairMemo> memo_;     // with the rupture filter: per candidate index
+  std::vector<std::size_t> share_bridges_; // per thread
   // Rupture filter: per candidate, the radii its rupture gap was computed for, and the gap.
   std::vector<double> rupture_ri_, rupture_rj_, rupture_;
   const bridge::BridgeLaw* rupture_law_ = nullptr;
