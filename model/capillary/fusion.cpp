@@ -96,35 +96,73 @@ double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionA
 }
 
 namespace {
+// The test angle, its cosine and sine of every bridge end (code 2 k + 0 / 1), in end order: long loops that
+// vectorise. Error of the cosine and sine <= 1e-15: caps_meet's 1e-12 band holds; the rare angle outside
+// [0, pi/2] is redone by fast_cos_sin (its std::cos / std::sin branch).
+WETDEM_VECTOR_CLONES void end_angles(const BridgeEnds& b, FusionAngleRule rule, double* angle, double* cs,
+                                     double* sn) {
+  const std::size_t nb = b.size(), ne = 2 * nb;
+  if (rule == FusionAngleRule::own) {
+    for (std::size_t k = 0; k < nb; ++k) {
+      angle[2 * k] = b.angle_i[k];
+      angle[2 * k + 1] = b.angle_j[k];
+    }
+  } else {
+    for (std::size_t k = 0; k < nb; ++k) {
+      angle[2 * k] = fusion_test_angle(b, k, false, rule);
+      angle[2 * k + 1] = fusion_test_angle(b, k, true, rule);
+    }
+  }
+  std::int64_t outside = 0;
+#pragma omp simd reduction(| : outside)
+  for (std::size_t e = 0; e < ne; ++e) {
+    const bridge::CosSin v = bridge::fast_cos_sin_in_range(angle[e]);
+    cs[e] = v.cos;
+    sn[e] = v.sin;
+    outside |= (angle[e] >= 0.0 ? 0 : 1) | (angle[e] <= 0.5 * std::numbers::pi ? 0 : 1); // [0, pi/2]
+  }
+  if (outside == 0) [[likely]]
+    return;
+  for (std::size_t e = 0; e < ne; ++e)
+    if (!bridge::in_fast_cos_sin_range(angle[e])) {
+      const bridge::CosSin v = bridge::fast_cos_sin(angle[e]);
+      cs[e] = v.cos;
+      sn[e] = v.sin;
+    }
+}
+
 // One particle's bridge ends for its pair loop, gathered into contiguous arrays (structure of arrays, one per
-// thread, grown as needed; 64-bit lanes throughout, so the loops vectorise alike): the branch direction seen
+// thread, grown as needed; 64-bit lanes throughout, so the pair loop vectorises): the branch direction seen
 // from the particle, the end's test angle, its cosine and sine, its bridge, and the pair loop's counts. The
-// arrays are padded to a multiple of 4 with ends that are never counted.
+// arrays are padded to a multiple of `lanes` with ends whose counts are never read.
 class ParticleCaps {
 public:
   static constexpr std::size_t lanes = 4;
   double *ux = nullptr, *uy = nullptr, *uz = nullptr, *angle = nullptr, *cs = nullptr, *sn = nullptr;
   std::int64_t *bridge = nullptr, *count = nullptr, *rare = nullptr;
 
-  // The ends inc.end[lo, hi) of one particle; returns their count (the arrays hold it rounded up to lanes).
-  [[gnu::always_inline]] std::size_t gather(const BridgeIncidence& inc, std::size_t lo, std::size_t hi,
-                                            const BridgeEnds& b, FusionAngleRule rule) {
-    const std::size_t n = hi - lo, padded = (n + lanes - 1) / lanes * lanes;
-    reserve(padded);
+  // The ends inc.end[lo, hi) of one particle; returns their count rounded up to lanes.
+  [[gnu::always_inline]] std::size_t gather(const BridgeIncidence& inc, std::size_t lo, std::size_t n,
+                                            const BridgeEnds& b, const double* end_angle,
+                                            const double* end_cos, const double* end_sin) {
+    reserve(n + lanes);
     for (std::size_t y = 0; y < n; ++y) {
       const std::uint32_t e = inc.end[lo + y], k = e / 2;
       const double sign = e % 2 == 1 ? -1.0 : 1.0; // the j end sees the branch vector reversed
       ux[y] = sign * b.normal[k].x();
       uy[y] = sign * b.normal[k].y();
       uz[y] = sign * b.normal[k].z();
-      angle[y] = fusion_test_angle(b, k, e % 2 == 1, rule);
+      angle[y] = end_angle[e];
+      cs[y] = end_cos[e];
+      sn[y] = end_sin[e];
       bridge[y] = k;
     }
-    for (std::size_t y = n; y < padded; ++y) { // padding: its counts are never read
-      ux[y] = uy[y] = uz[y] = angle[y] = 0.0;
-      bridge[y] = -1;
+    for (std::size_t l = 0; l < lanes; ++l) { // the padding (a fixed count: no call to memset)
+      ux[n + l] = uy[n + l] = uz[n + l] = angle[n + l] = sn[n + l] = 0.0;
+      cs[n + l] = 1.0;
+      bridge[n + l] = -1;
     }
-    return n;
+    return (n + lanes - 1) / lanes * lanes;
   }
 
 private:
@@ -148,31 +186,6 @@ private:
   }
 };
 
-inline std::size_t padded(std::size_t n) {
-  return (n + ParticleCaps::lanes - 1) / ParticleCaps::lanes * ParticleCaps::lanes;
-}
-
-// Cosine and sine of the angles (error <= 1e-15: caps_meet's 1e-12 band holds); a vector loop, the rare angle
-// outside [0, pi/2] redone by fast_cos_sin (its std::cos / std::sin branch).
-[[gnu::always_inline]] inline void cos_sin(ParticleCaps& c, std::size_t n) {
-  std::int64_t outside = 0;
-  const std::size_t np = padded(n);
-#pragma omp simd reduction(| : outside)
-  for (std::size_t y = 0; y < np; ++y) {
-    const bridge::CosSin v = bridge::fast_cos_sin_in_range(c.angle[y]);
-    c.cs[y] = v.cos;
-    c.sn[y] = v.sin;
-    outside |= (c.angle[y] >= 0.0 ? 0 : 1) | (c.angle[y] <= 0.5 * std::numbers::pi ? 0 : 1); // [0, pi/2]
-  }
-  if (outside == 0) [[likely]]
-    return;
-  for (std::size_t y = 0; y < n; ++y) {
-    const bridge::CosSin v = bridge::fast_cos_sin(c.angle[y]);
-    c.cs[y] = v.cos;
-    c.sn[y] = v.sin;
-  }
-}
-
 // The number of other bridges' caps meeting the cap of end x, one by one (caps_meet, with its exact form
 // near the boundary).
 int overlaps_exactly(const ParticleCaps& c, std::size_t n, std::size_t x) {
@@ -184,39 +197,40 @@ int overlaps_exactly(const ParticleCaps& c, std::size_t n, std::size_t x) {
   return count;
 }
 
-// Every end's count of the other bridges' caps meeting its cap, into c.count: for each end y, a vector loop
-// over all ends x (the pair test is symmetric to the bit: the dot product's and the cosine form's products
-// commute; the full square instead of the triangle needs no reduction across lanes). c.rare marks an end
-// with a pair within caps_meet's band or with angles summing to pi or more: its count is redone by
+// End y's pair tests against all ends x < np, added to c.count and c.rare (set by the first pass): a vector
+// loop over x. The test is symmetric to the bit (the dot product's and the cosine form's products commute),
+// so the full square gives each end its count without a reduction across lanes. c.rare marks an end with a
+// pair within caps_meet's band or with angles summing to pi or more: its count is redone by
 // overlaps_exactly().
-[[gnu::always_inline]] inline void overlaps(ParticleCaps& c, std::size_t n) {
-  const std::size_t np = padded(n);
-  for (std::size_t x = 0; x < np; ++x)
-    c.count[x] = c.rare[x] = 0;
-  for (std::size_t y = 0; y < n; ++y) {
-    const double yx = c.ux[y], yy = c.uy[y], yz = c.uz[y], ay = c.angle[y], cy = c.cs[y], sy = c.sn[y];
-    const std::int64_t by = c.bridge[y];
+template <bool first>
+[[gnu::always_inline]] inline void pair_pass(ParticleCaps& c, std::size_t y, std::size_t np) {
+  const double yx = c.ux[y], yy = c.uy[y], yz = c.uz[y], ay = c.angle[y], cy = c.cs[y], sy = c.sn[y];
+  const std::int64_t by = c.bridge[y];
 #pragma omp simd
-    for (std::size_t x = 0; x < np; ++x) {
-      const double dot = c.ux[x] * yx + c.uy[x] * yy + c.uz[x] * yz;
-      const double margin = std::clamp(dot, -1.0, 1.0) - (c.cs[x] * cy - c.sn[x] * sy);
-      const std::int64_t other = c.bridge[x] != by ? 1 : 0; // not a sphere's bridge to its own image
-      const std::int64_t near = std::abs(margin) > 1e-12 ? 0 : 1,
-                         wide = c.angle[x] + ay >= std::numbers::pi ? 1 : 0;
-      c.count[x] += margin > 0.0 ? other : 0;
-      c.rare[x] |= (near | wide) & other;
-    }
+  for (std::size_t x = 0; x < np; ++x) {
+    const double dot = c.ux[x] * yx + c.uy[x] * yy + c.uz[x] * yz;
+    const double margin = std::clamp(dot, -1.0, 1.0) - (c.cs[x] * cy - c.sn[x] * sy);
+    const std::int64_t other = c.bridge[x] != by ? 1 : 0; // not a sphere's bridge to its own image
+    const std::int64_t near = std::abs(margin) > 1e-12 ? 0 : 1,
+                       wide = c.angle[x] + ay >= std::numbers::pi ? 1 : 0;
+    const std::int64_t meet = margin > 0.0 ? other : 0, rare = (near | wide) & other;
+    c.count[x] = first ? meet : c.count[x] + meet;
+    c.rare[x] = first ? rare : c.rare[x] | rare;
   }
 }
 
 // The overlap counts of the ends of particles [p_lo, p_hi), each end's count written at its end code.
 WETDEM_VECTOR_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds& b,
-                                          FusionAngleRule rule, std::size_t p_lo, std::size_t p_hi,
-                                          ParticleCaps& caps, int* end_overlaps) {
+                                          const double* angle, const double* cs, const double* sn,
+                                          std::size_t p_lo, std::size_t p_hi, ParticleCaps& caps,
+                                          int* end_overlaps) {
   for (std::size_t p = p_lo; p < p_hi; ++p) {
-    const std::size_t lo = inc.offset[p], n = caps.gather(inc, lo, inc.offset[p + 1], b, rule);
-    cos_sin(caps, n);
-    overlaps(caps, n);
+    const std::size_t lo = inc.offset[p], n = inc.offset[p + 1] - lo;
+    if (n == 0) continue;
+    const std::size_t np = caps.gather(inc, lo, n, b, angle, cs, sn);
+    pair_pass<true>(caps, 0, np);
+    for (std::size_t y = 1; y < n; ++y)
+      pair_pass<false>(caps, y, np);
     for (std::size_t x = 0; x < n; ++x)
       end_overlaps[inc.end[lo + x]] =
           caps.rare[x] != 0 ? overlaps_exactly(caps, n, x) : static_cast<int>(caps.count[x]);
@@ -227,8 +241,11 @@ WETDEM_VECTOR_CLONES void count_particles(const BridgeIncidence& inc, const Brid
 void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::vector<int>& m,
                           FusionAngleRule rule) {
   incidence_.update(particle_count, b);
+  for (auto* v : {&end_angle_, &end_cos_, &end_sin_})
+    v->resize(2 * b.size());
   end_overlaps_.resize(2 * b.size());
   m.resize(b.size());
+  end_angles(b, rule, end_angle_.data(), end_cos_.data(), end_sin_.data());
   // Per particle, its ends gathered into contiguous arrays; each end's count written only while its particle
   // is processed (race-free, and integers: the same for any thread count or order).
   constexpr std::size_t chunk = 256; // particles
@@ -240,8 +257,8 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
 #pragma omp for schedule(dynamic, 1)
     for (std::int64_t c = 0; c < chunks; ++c) {
       const auto lo = static_cast<std::size_t>(c) * chunk;
-      count_particles(incidence_, b, rule, lo, std::min(lo + chunk, particle_count), caps,
-                      end_overlaps_.data());
+      count_particles(incidence_, b, end_angle_.data(), end_cos_.data(), end_sin_.data(), lo,
+                      std::min(lo + chunk, particle_count), caps, end_overlaps_.data());
     }
 #pragma omp for schedule(static) nowait // the region's end is the barrier
     for (std::int64_t sk = 0; sk < nb; ++sk) {

@@ -78,7 +78,10 @@ public:
 
 private:
   BridgeIncidence incidence_;
-  std::vector<int> end_overlaps_; // per bridge end (2 k + 0 / 1): the ends overlapping it on its particle
+  // Per bridge end (code 2 k + 0 / 1): its test angle, the angle's cosine and sine, and the number of other
+  // ends overlapping it on its particle.
+  std::vector<double> end_angle_, end_cos_, end_sin_;
+  std::vector<int> end_overlaps_;
 };
 
 // Mean fusion number Me over the bridges (0 when there are none).
