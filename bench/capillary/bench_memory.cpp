@@ -3,7 +3,8 @@
 //   fixed skeleton (the path of capillary::run_suction_test, suction_test.cpp): the particles, the candidate
 //     pairs, the bridge network at one suction through a kept capillary::NetworkBuilder (built twice);
 //   relaxed skeleton: a dem::Simulation (its Verlet state), then capillary::CapillaryPairForces attached and
-//     stepped (the DEM hook: the builder with the rupture filter, one bridge::PairMemo per candidate).
+//     stepped (the DEM hook: the builder with the rupture filter, one bridge::PairMemo per candidate if the
+//     law keeps pair memos, as the table law does).
 // Each stage prints the growth of the resident set (/proc/self/statm) and the peak above the stage's start
 // (VmHWM, reset through /proc/self/clear_refs), both in bytes per item, next to the bytes the code's arrays
 // account for (sizeof of the stored types times their counts, below; resident: the network's room for a
@@ -79,21 +80,21 @@ using V3 = Eigen::Vector3d;
 constexpr double particle_bytes =
     5 * sizeof(V3) + 3 * sizeof(double) + sizeof(std::uint8_t);  // dem::Particles
 constexpr double candidate_bytes = 2 * sizeof(int) + sizeof(V3); // CandidatePairs
-// NetworkBuilder per candidate: queries_, states_, candidate_, and the network's room for every candidate
-// (BridgeEnds i, j, normal, angle_i, angle_j; branch, pendular_volume, pendular_force).
-constexpr double builder_candidate_bytes = sizeof(bridge::BridgeQuery) + sizeof(bridge::BridgeState) +
-                                           sizeof(std::size_t) + 2 * sizeof(int) + 2 * sizeof(V3) +
-                                           4 * sizeof(double);
+// NetworkBuilder per candidate: the network's room for every candidate (BridgeEnds i, j, normal, angle_i,
+// angle_j; branch, pendular_volume, pendular_force); its queries and the law's answers are held a block at a
+// time (capillary::detail::QueryBlock, one per thread: a fixed size).
+constexpr double builder_candidate_bytes = 2 * sizeof(int) + 2 * sizeof(V3) + 4 * sizeof(double);
 // Of that room the normal and branch (Eigen vectors, not initialised) are written only where a bridge is
 // compacted: a candidate without a bridge leaves them untouched, never resident.
 constexpr double unwritten_room_bytes = 2 * sizeof(V3);
-// With the rupture filter: rupture_ri_, rupture_rj_, rupture_, memo_, memo_of_.
-constexpr double filter_candidate_bytes =
-    3 * sizeof(double) + sizeof(bridge::PairMemo) + sizeof(bridge::PairMemo*);
-// Per bridge: force, fusion; BridgeIncidence end, slot (2 ends), i_, j_; FusionCounter's 6 doubles and
-// overlaps per end. build() adds added_volume and air.added_volume.
+// With the rupture filter: rupture_ri_, rupture_rj_, rupture_, and memo_ if the law keeps pair memos.
+double filter_candidate_bytes(const bridge::BridgeLaw& law) {
+  return 3 * sizeof(double) + (law.pair_memo_values() > 0 ? sizeof(bridge::PairMemo) : 0);
+}
+// Per bridge: force, fusion; BridgeIncidence end, slot (2 ends), i_, j_; FusionCounter per end: test angle,
+// its cosine and sine, overlaps. build() adds added_volume and air.added_volume.
 constexpr double bridge_bytes = sizeof(double) + sizeof(int) + 4 * sizeof(std::uint32_t) + 2 * sizeof(int) +
-                                2 * (6 * sizeof(double) + sizeof(int));
+                                2 * (3 * sizeof(double) + sizeof(int));
 constexpr double swcc_bridge_bytes = bridge_bytes + 2 * sizeof(double);
 constexpr double builder_particle_bytes = sizeof(std::uint32_t); // BridgeIncidence offset
 // dem::Simulation: PairState reference_position, reference_radius; incidence_start_.
@@ -101,7 +102,9 @@ constexpr double dem_particle_bytes = sizeof(V3) + sizeof(double) + sizeof(std::
 // Per Verlet pair: Pair, shear_force; pair_force_, pair_torque_i_, pair_torque_j_; incidence_ (2 ends).
 constexpr double dem_pair_bytes = sizeof(dem::Pair) + 4 * sizeof(V3) + 2 * sizeof(std::int64_t);
 // CapillaryPairForces per Verlet pair: its CandidatePairs copy plus the filtered builder.
-constexpr double hook_pair_bytes = candidate_bytes + builder_candidate_bytes + filter_candidate_bytes;
+double hook_pair_bytes(const bridge::BridgeLaw& law) {
+  return candidate_bytes + builder_candidate_bytes + filter_candidate_bytes(law);
+}
 
 struct Row {
   const char* stage;
@@ -202,7 +205,7 @@ void relaxed_skeleton(int n, double skin, const char* name, const bridge::Bridge
   out.hook_grown = p.grown();
   out.hook_peak = p.peak();
   const double accounted =
-      accounted_per_bridge(hook_pair_bytes, out.verlet, bridge_bytes, out.hook_bridges, out.particles);
+      accounted_per_bridge(hook_pair_bytes(law), out.verlet, bridge_bytes, out.hook_bridges, out.particles);
   print(n, name,
         {"CapillaryPairForces, 3 steps", out.hook_bridges, p.grown(), p.peak(), accounted, "bridge"});
 }
@@ -212,7 +215,8 @@ void slope(const char* what, double dy, double dx, double accounted) {
 }
 
 // Slopes between two sizes (b larger): fixed overheads cancel. Narrow: every candidate a bridge.
-void print_slopes(const Sample& a, const Sample& b, const Sample* wa, const Sample* wb) {
+void print_slopes(const bridge::BridgeLaw& law, const Sample& a, const Sample& b, const Sample* wa,
+                  const Sample* wb) {
   std::printf("\nslopes between %.0f and %.0f spheres (bytes per item)          measured accounted\n",
               a.particles, b.particles);
   const double dn = b.particles - a.particles;
@@ -228,10 +232,12 @@ void print_slopes(const Sample& a, const Sample& b, const Sample* wa, const Samp
         particle_bytes + dem_particle_bytes + dem_pair_bytes * (b.verlet - a.verlet) / dn);
   slope("relaxed: CapillaryPairForces, per bridge (= pair, narrow)", b.hook_grown - a.hook_grown,
         b.hook_bridges - a.hook_bridges,
-        hook_pair_bytes + bridge_bytes + builder_particle_bytes * dn / (b.hook_bridges - a.hook_bridges));
+        hook_pair_bytes(law) + bridge_bytes +
+            builder_particle_bytes * dn / (b.hook_bridges - a.hook_bridges));
   slope("relaxed: CapillaryPairForces peak, per bridge", b.hook_peak - a.hook_peak,
         b.hook_bridges - a.hook_bridges,
-        hook_pair_bytes + bridge_bytes + builder_particle_bytes * dn / (b.hook_bridges - a.hook_bridges));
+        hook_pair_bytes(law) + bridge_bytes +
+            builder_particle_bytes * dn / (b.hook_bridges - a.hook_bridges));
   for (const auto& [narrow, wide] : {std::pair{&a, wa}, std::pair{&b, wb}}) {
     if (!wide) continue;
     std::printf("wide against narrow at %.0f spheres (the 6 n^3 candidates past rupture):\n",
@@ -243,7 +249,7 @@ void print_slopes(const Sample& a, const Sample& b, const Sample* wa, const Samp
     const double dsim = wide->sim_grown - narrow->sim_grown, dp = wide->verlet - narrow->verlet;
     slope("relaxed: dem::Simulation, per extra Verlet pair", dsim, dp, dem_pair_bytes);
     slope("relaxed: CapillaryPairForces, per extra Verlet pair", wide->hook_grown - narrow->hook_grown, dp,
-          hook_pair_bytes - unwritten_room_bytes);
+          hook_pair_bytes(law) - unwritten_room_bytes);
   }
 }
 
@@ -273,10 +279,11 @@ int main(int argc, char** argv) {
   if (sizes.empty()) sizes = {20, 50, 100};
   const auto law = make_law();
   std::printf("accounted: particle %.0f B, DEM per particle %.0f B, Verlet pair %.0f B; candidate %.0f B, "
-              "builder per candidate %.0f B (+%.0f B with the rupture filter; PairMemo %zu B), per bridge "
+              "builder per candidate %.0f B (+%.0f B with the rupture filter and this law; PairMemo %zu B), "
+              "per bridge "
               "%.0f B (SWCC %.0f B)\n",
               particle_bytes, dem_particle_bytes, dem_pair_bytes, candidate_bytes, builder_candidate_bytes,
-              filter_candidate_bytes, sizeof(bridge::PairMemo), bridge_bytes, swcc_bridge_bytes);
+              filter_candidate_bytes(*law), sizeof(bridge::PairMemo), bridge_bytes, swcc_bridge_bytes);
   std::printf(
       "  n    range  stage                                   items per        grown      peak accounted"
       "  (bytes per item)\n");
@@ -293,7 +300,7 @@ int main(int argc, char** argv) {
   }
   if (sizes.size() >= 2) {
     const std::size_t a = sizes.size() - 2, b = sizes.size() - 1;
-    print_slopes(narrow[a], narrow[b], wide[a] ? &*wide[a] : nullptr, wide[b] ? &*wide[b] : nullptr);
+    print_slopes(*law, narrow[a], narrow[b], wide[a] ? &*wide[a] : nullptr, wide[b] ? &*wide[b] : nullptr);
   }
   std::printf("maximum resident set of the process: %.1f MB\n", 1e-6 * std::max(process_peak, peak_bytes()));
   return 0;

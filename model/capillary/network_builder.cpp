@@ -76,7 +76,7 @@ void NetworkBuilder::prepare_rupture_filter(const bridge::BridgeLaw& law, double
   rupture_ri_.resize(n, std::numeric_limits<double>::quiet_NaN());
   rupture_rj_.resize(n, std::numeric_limits<double>::quiet_NaN());
   rupture_.resize(n);
-  memo_.resize(n);
+  memo_.resize(law.pair_memo_values() > 0 ? n : 0); // a law that keeps nothing per pair: no memos
 }
 
 // Exceptions must not leave an OpenMP region: the failure of the lowest candidate index is kept and
@@ -118,7 +118,7 @@ std::size_t NetworkBuilder::fill_block(const bridge::BridgeLaw& law, std::span<c
     }
     const std::size_t q = block.n++;
     block.query[q] = bridge::BridgeQuery{ri, rj, gap, suction, s.contact_angle, s.surface_tension};
-    if (rupture_filter_) block.memo[q] = &memo_[k];
+    if (!memo_.empty()) block.memo[q] = &memo_[k];
     block.candidate[q] = k;
     block.distance[q] = distance;
   }
@@ -206,7 +206,7 @@ std::size_t NetworkBuilder::evaluate_share(const bridge::BridgeLaw& law, std::sp
   std::size_t written = 0;
   for (std::size_t k = lo; k < hi;) {
     k = fill_block(law, radius, pairs, suction, s, k, hi, block);
-    if (!evaluate_block(law, rupture_filter_, block, failure)) break;
+    if (!evaluate_block(law, !memo_.empty(), block, failure)) break;
     written += write_bridges(block, pairs, lo + written, net);
   }
   return written;

@@ -79,7 +79,7 @@ private:
 
   bool rupture_filter_;
   std::vector<detail::QueryBlock> blocks_; // per thread
-  std::vector<bridge::PairMemo> memo_;     // with the rupture filter: per candidate index
+  std::vector<bridge::PairMemo> memo_;     // rupture filter, a law keeping pair memos: per candidate
   std::vector<std::size_t> share_bridges_; // per thread
   // Rupture filter: per candidate, the radii its rupture gap was computed for, and the gap.
   std::vector<double> rupture_ri_, rupture_rj_, rupture_;
