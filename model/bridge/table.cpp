@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <string>
 
@@ -81,7 +82,8 @@ struct ScaledQueries {
   double suction = std::nan(""), tension = std::nan(""), angle = std::nan(""), su_over_gamma = 0;
   bool run_ok = false;
   Pair pair{};
-  bool accept(const BridgeTable& t, const BridgeQuery& q) {
+  // The query's run checks and its pair in units of the smaller sphere, all but the ratio k.
+  void scale(const BridgeTable& t, const BridgeQuery& q) {
     if (!(q.suction == suction && q.surface_tension == tension && q.contact_angle == angle)) {
       suction = q.suction;
       tension = q.surface_tension;
@@ -92,9 +94,16 @@ struct ScaledQueries {
     pair.first_small = q.r1 <= q.r2;
     pair.rs = pair.first_small ? q.r1 : q.r2;
     pair.rl = pair.first_small ? q.r2 : q.r1;
-    pair.k = pair.rl / pair.rs;
     pair.s = su_over_gamma * pair.rs;
+  }
+  // After scale(): the ratio and the pair's checks.
+  bool accept_scaled(const BridgeTable& t, const BridgeQuery& q) {
+    pair.k = pair.rl / pair.rs;
     return run_ok && pair_inputs_ok(q) && in_table(t, pair.k, pair.s);
+  }
+  bool accept(const BridgeTable& t, const BridgeQuery& q) {
+    scale(t, q);
+    return accept_scaled(t, q);
   }
 };
 
@@ -168,17 +177,26 @@ void TableLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<Br
   SliceRun run{thread_slice_cache()};
   for (std::size_t i = 0; i < queries.size(); ++i) {
     const BridgeQuery& q = queries[i];
-    if (!scaled.accept(table_, q)) [[unlikely]] {
+    scaled.scale(table_, q);
+    PairMemo& m = *memos[i];
+    const bool same_key = m.owner == id_ && m.values[memo::key] == scaled.pair.rs &&
+                          m.values[memo::key + 1] == scaled.pair.rl &&
+                          m.values[memo::key + 2] == scaled.pair.s;
+    // The memo's key passed the pair's checks when it was filled: only the run's and the gap's remain (the
+    // memo path does not read the ratio k).
+    if (same_key && scaled.run_ok && std::isfinite(q.gap) && q.gap >= 0.0 &&
+        memo_lookup(table_, m,
+                    {std::numeric_limits<double>::quiet_NaN(), scaled.pair.rs, q.gap, q.surface_tension,
+                     scaled.pair.first_small},
+                    out[i]))
+      continue;
+    if (!scaled.accept_scaled(table_, q)) [[unlikely]] {
       out[i] = evaluate(q); // throws evaluate's InputError (the same checks failed)
       run.slice = nullptr;
       continue;
     }
     const auto [first_small, rs, rl, k, s] = scaled.pair;
     const Query query{k, rs, q.gap, q.surface_tension, first_small};
-    PairMemo& m = *memos[i];
-    const bool same_key = m.owner == id_ && m.values[memo::key] == rs && m.values[memo::key + 1] == rl &&
-                          m.values[memo::key + 2] == s;
-    if (same_key && memo_lookup(table_, m, query, out[i])) continue;
     if (!same_key) {
       m.owner = id_;
       m.values[memo::key] = rs;
