@@ -92,7 +92,7 @@ std::vector<LawCase> laws() {
 }
 } // namespace
 
-TEST_CASE("a reused builder gives the networks of fresh builds, filtered or not, on 1 and 2 threads",
+TEST_CASE("a reused builder gives the networks of fresh builds, filtered or not, on 1, 2 and 3 threads",
           "[capillary][builder]") {
   // Reference: build_bridge_network() on one thread, fresh for every suction; the builders are kept across
   // the suctions of a drying path and back (bridges appear, rupture and reappear).
@@ -112,7 +112,7 @@ TEST_CASE("a reused builder gives the networks of fresh builds, filtered or not,
       for (double su : suctions)
         fresh.push_back(build_bridge_network(*lc.law, p.particles.radius, pairs, su, s, 8.0, pore));
     }
-    for (int threads : {1, 2})
+    for (int threads : {1, 2, 3}) // 3: the builder's compaction moves the shares one after the other
       for (bool filter : {false, true}) {
         CAPTURE(threads, filter);
         Threads t(threads);
