@@ -66,8 +66,9 @@ double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionA
 std::vector<int> fusion_numbers(std::size_t particle_count, const BridgeEnds& bridges,
                                 FusionAngleRule rule = FusionAngleRule::own);
 
-// The same with storage kept between calls (no allocation once sized; the incidence is rebuilt only when the
-// bridges' particle pairs change): for the DEM, which asks every step.
+// The same with storage kept between calls (the per-bridge arrays not reallocated once sized, only a small
+// per-thread scratch of one particle's ends per call; the incidence is rebuilt only when the bridges'
+// particle pairs change): for the DEM, which asks every step.
 class FusionCounter {
 public:
   // m is resized to bridges.size(); the same numbers as fusion_numbers().
