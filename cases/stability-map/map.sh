@@ -16,10 +16,11 @@
 #   map.csv        one row per cell: cell,variant,span,angle_deg,tolerance,r_su_over_gamma,suction_Pa,settled,
 #                  relaxation_steps,unbalanced_force,residual_over_tolerance,kinetic_ratio,saturation,
 #                  mean_fusion_number (deterministic for the seed: gated against a golden run)
-#   summary.csv    per group (variant/tT, variant/all, variant/xX over spans, angles, tolerances): cells,
+#   summary.csv    per group (variant/tT, variant/all, variant/xX, variant/spanS over the other axes): cells,
 #                  unsettled, relaxation_steps (sum), largest residual_over_tolerance
 #   checks.csv     invariant violations per check (all 0 on any toolchain; map.sh exits 1 otherwise)
 #   fig-VARIANT-settled.csv, fig-VARIANT-unsettled.csv   the cells of one rule, for the figures
+#   fig-unsettled-VARIANT-spanS.csv   per x, the unsettled cells of one rule and span (over angles, tolerances)
 #   <cell scene>.csv/.h5/.toml/.timing.json   each run (wall times: never gated)
 set -eu
 WETDEM=$1
@@ -105,10 +106,10 @@ for span in $spans; do
 done
 mv "$OUT/map.csv.tmp" "$OUT/map.csv"
 
-# summary.csv: per rule and tolerance, per rule, per rule and x
+# summary.csv: per rule and tolerance, per rule, per rule and x, per rule and span
 awk -F, 'NR == 1 { next }
   function add(g) { if (!(g in cells)) name[++n] = g; cells[g]++; steps[g] += $9; if ($8 == 0) { bad[g]++; if ($11 > worst[g]) worst[g] = $11 } }
-  { add($2 "/t" $5); add($2 "/all"); add($2 "/x" $6) }
+  { add($2 "/t" $5); add($2 "/all"); add($2 "/x" $6); add($2 "/span" $3) }
   END { print "group,cells,unsettled,relaxation_steps,largest_unsettled_residual_over_tolerance"
         for (i = 1; i <= n; i++) { g = name[i]; printf "%s,%d,%d,%d,%.17g\n", g, cells[g], bad[g], steps[g], worst[g] } }' \
   "$OUT/map.csv" >"$OUT/summary.csv"
@@ -120,6 +121,13 @@ for variant in $variants; do
     [ $state = settled ] || want=0
     awk -F, -v v="$variant" -v w="$want" 'NR == 1 { print "r_su_over_gamma,relaxation_steps,residual_over_tolerance"; next }
       $2 == v && $8 == w { print $6 "," $9 "," $11 }' "$OUT/map.csv" >"$OUT/fig-$variant-$state.csv"
+  done
+  for span in $spans; do
+    awk -F, -v v="$variant" -v s="$span" -v xs="$x" 'NR == 1 { next }
+      $2 == v && $3 == s { cells[$6]++; if ($8 == 0) bad[$6]++ }
+      END { print "r_su_over_gamma,unsettled,cells"; n = split(xs, xv, " ")
+            for (k = 1; k <= n; k++) printf "%s,%d,%d\n", xv[k], bad[xv[k]], cells[xv[k]] }' \
+      "$OUT/map.csv" >"$OUT/fig-unsettled-$variant-span$span.csv"
   done
 done
 
