@@ -213,8 +213,14 @@ for n in $sizes; do
     # a rerun into the same OUT reuses a result only if its scene file is unchanged (resumable big runs)
     [ -f "$dir/$name.toml" ] && cp "$dir/$name.toml" "$dir/$name.toml.old" || rm -f "$dir/$name.toml.old"
     write_setting "$dir" "$name" "$law" "$skeleton" "$tol" "$variant"
-    if ! cmp -s "$dir/$name.toml" "$dir/$name.toml.old" || [ ! -f "$dir/$name.timing.json" ]; then
-      rm -f "$dir/$name.csv" "$dir/$name.timing.json"
+    if ! cmp -s "$dir/$name.toml" "$dir/$name.toml.old"; then
+      rm -f "$dir/$name.csv" "$dir/$name.timing.json" "$dir/$name.restart.h5"
+      run_setting "$dir" "$name"
+    elif [ -f "$dir/$name.restart.h5" ]; then
+      # killed in a relaxed run: continue from its last finished suction step (byte-identical result)
+      "$WETDEM" run "$dir/$name.toml" --resume "$dir" --quiet --timing "$dir/$name.timing.json" >/dev/null
+    elif [ ! -f "$dir/$name.timing.json" ]; then
+      rm -f "$dir/$name.csv"
       run_setting "$dir" "$name"
     fi
     rm -f "$dir/$name.toml.old"
