@@ -1,4 +1,4 @@
-foreach(name bench_capillary bench_relaxed_step)
+foreach(name bench_capillary bench_relaxed_step bench_spatial_order)
   add_executable(${name} ${name}.cpp)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/bench)
   target_link_libraries(${name} PRIVATE wetdem::model benchmark::benchmark OpenMP::OpenMP_CXX wetdem_warnings)

@@ -1,5 +1,7 @@
 #include "capillary/capillary_forces.hpp"
 
+#include <algorithm>
+
 namespace wetdem::capillary {
 
 CapillaryPairForces::CapillaryPairForces(const bridge::BridgeLaw& law, const CapillarySettings& settings,
@@ -29,6 +31,13 @@ void CapillaryPairForces::add(const dem::ForceContext& ctx, dem::Particles& p,
     force_sum_ += network_.force[k];
     stress.add(network_.branch[k], -(network_.force[k] * network_.ends.normal[k])); // force of i on j
   }
+}
+
+void CapillaryPairForces::permute(std::span<const std::uint32_t> new_from_old) {
+  builder_.fusion_history().permute(new_from_old);
+  for (std::uint64_t& key : builder_.held_pairs()) // i * 2^32 + j, orientation kept
+    key = static_cast<std::uint64_t>(new_from_old[key >> 32]) << 32 | new_from_old[key & 0xffffffffULL];
+  std::sort(builder_.held_pairs().begin(), builder_.held_pairs().end());
 }
 
 } // namespace wetdem::capillary

@@ -22,6 +22,10 @@ public:
 
   double force_magnitude_sum() const override { return force_sum_; }
   std::size_t force_count() const override { return network_.size(); }
+  // Spatial order (dem/spatial_order.hpp): the pair histories kept by particle index -- the hysteresis
+  // rule's fused pairs, the contacts rule's held pairs -- follow the particles to their new indices (the
+  // law's pair memos and the rupture gaps are checked against their radii and need nothing).
+  void permute(std::span<const std::uint32_t> new_from_old) override;
   const BridgeNetwork& last_network() const { return network_; }
   NetworkBuilder& builder() { return builder_; } // e.g. its fusion history (hysteresis rule)
 

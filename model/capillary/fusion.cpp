@@ -90,7 +90,9 @@ std::string to_string(FusionAngleRule r) {
 
 double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionAngleRule rule) {
   if (rule == FusionAngleRule::own) return j_end ? b.angle_j[k] : b.angle_i[k];
-  const bool lower_end = j_end ? b.j[k] < b.i[k] : b.i[k] <= b.j[k]; // this end is on the lower index
+  // The i end is on the lower original id: candidates come with i <= j, and the DEM orients its pairs by
+  // original id also when its memory order differs (dem/spatial_order.hpp).
+  const bool lower_end = !j_end;
   return lower_end ? std::min(std::max(b.angle_i[k], b.angle_j[k]), 0.5 * std::numbers::pi)
                    : std::min(b.angle_i[k], b.angle_j[k]);
 }

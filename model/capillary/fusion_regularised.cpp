@@ -94,6 +94,16 @@ void RegularisedFusion::ramp(std::size_t particle_count, double band) {
   }
 }
 
+void FusionHistory::permute(std::span<const std::uint32_t> new_from_old) {
+  std::unordered_set<Pair, Hash> out;
+  out.reserve(fused_.size());
+  for (const Pair& p : fused_) {
+    const std::uint32_t a = new_from_old[p.far_a], c = new_from_old[p.far_c];
+    out.insert({new_from_old[p.particle], std::min(a, c), std::max(a, c)});
+  }
+  fused_ = std::move(out);
+}
+
 void RegularisedFusion::hysteresis(std::size_t particle_count, double band) {
   const BridgeIncidence& inc = incidence_;
   next_.fused_.clear();

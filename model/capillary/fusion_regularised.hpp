@@ -33,6 +33,7 @@
 #include "capillary/fusion.hpp"
 
 #include <cstdint>
+#include <span>
 #include <unordered_set>
 #include <vector>
 
@@ -65,6 +66,8 @@ public:
   bool started() const { return started_; } // false before the first evaluation
   bool fused(const Pair& p) const { return fused_.contains(p); }
   std::size_t size() const { return fused_.size(); }
+  // The particles moved to other indices (the DEM's spatial order): particle k is now new_from_old[k].
+  void permute(std::span<const std::uint32_t> new_from_old);
 
 private:
   friend class RegularisedFusion;

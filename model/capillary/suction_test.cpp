@@ -109,20 +109,26 @@ std::vector<SuctionRecord> run_relaxed_skeleton(dem::Packing& packing, const bri
       CapillaryPairForces bridges(law, s.capillary, su, sim.particles().max_radius());
       bridges.builder().fusion_history() = std::move(history);
       bridges.builder().held_pairs() = std::move(held);
+      // Between steps the pair histories are by original id; during the relaxation by memory slot.
+      if (sim.reordered()) bridges.permute(sim.particle_slots());
       sim.set_extra_forces(&bridges);
       if (s.observe_relaxation) sim.set_relax_observer(s.observe_relaxation(step));
       relaxed = sim.relax(m.criterion, m.max_steps);
       sim.set_extra_forces(nullptr);
+      if (sim.reordered()) bridges.permute(sim.particle_ids());
       history = std::move(bridges.builder().fusion_history());
       held = std::move(bridges.builder().held_pairs());
     }
-    const double range = bridge_search_range(law, sim.particles().max_radius(), su, s.capillary);
-    const CandidatePairs pairs = candidate_pairs(sim.packing(), range, s.capillary.contact_tolerance);
+    // The record, the observer and the result by original id (the memory order is the DEM's business).
+    const dem::Packing by_id = sim.reordered() ? sim.packing_by_id() : dem::Packing{};
+    const dem::Packing& state = sim.reordered() ? by_id : sim.packing();
+    const double range = bridge_search_range(law, state.particles.max_radius(), su, s.capillary);
+    const CandidatePairs pairs = candidate_pairs(state, range, s.capillary.contact_tolerance);
     NetworkBuilder builder;
     builder.fusion_history() = history; // the record sees the state the relaxation ended in
     builder.held_pairs() = held;
     BridgeNetwork net;
-    SuctionRecord r = measure(sim.packing(), law, s, su, max_me, pairs, builder, net);
+    SuctionRecord r = measure(state, law, s, su, max_me, pairs, builder, net);
     r.relaxation_steps = relaxed.steps;
     r.equilibrium = relaxed.converged;
     r.unbalanced_force = relaxed.unbalanced_force;
@@ -131,9 +137,9 @@ std::vector<SuctionRecord> run_relaxed_skeleton(dem::Packing& packing, const bri
     r.mean_stress = sim.stats().stress.trace() / 3.0;
     records.push_back(r);
     if (s.checkpoint) s.checkpoint(step, sim);
-    if (observe) observe(step, records.back(), net, sim.packing());
+    if (observe) observe(step, records.back(), net, state);
   }
-  packing = sim.packing();
+  packing = sim.packing_by_id();
   return records;
 }
 

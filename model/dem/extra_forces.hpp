@@ -9,6 +9,7 @@
 #include "dem/particles.hpp"
 #include "dem/stress.hpp"
 
+#include <cstdint>
 #include <span>
 
 namespace wetdem::dem {
@@ -31,6 +32,10 @@ public:
   // carry load without contact).
   virtual double force_magnitude_sum() const { return 0.0; }
   virtual std::size_t force_count() const { return 0; }
+  // The simulation moved its particles to other memory slots (spatial order, dem/spatial_order.hpp): the
+  // particle in slot k is now in slot new_from_old[k]. Whatever the forces keep by particle index (pair
+  // histories) follows. Pairs keep their orientation (by original id). Called at rebuilds only.
+  virtual void permute(std::span<const std::uint32_t> new_from_old) { (void)new_from_old; }
 };
 
 } // namespace wetdem::dem

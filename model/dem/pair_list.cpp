@@ -48,7 +48,12 @@ void rebuild_wall_contacts(const Particles& p, const PeriodicCell& cell, double 
 }
 } // namespace
 
-void rebuild_pair_list(Particles& p, const PeriodicCell& cell, double range, double skin, PairState& state) {
+Pair slot_order_key(const Pair& pr) {
+  return pr.i <= pr.j ? pr : Pair{pr.j, pr.i, Shift(-pr.shift)};
+}
+
+void rebuild_pair_list(Particles& p, const PeriodicCell& cell, double range, double skin, PairState& state,
+                       std::span<const std::uint32_t> ids) {
   // Fold positions into the cell; an old pair (i, j, s) becomes (i, j, s + moved_j - moved_i).
   std::vector<Shift> moved(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
@@ -58,7 +63,7 @@ void rebuild_pair_list(Particles& p, const PeriodicCell& cell, double range, dou
     if (state.shear_force[c] == Vec3::Zero()) continue;
     Pair pr = state.pairs[c];
     pr.shift += moved[pr.j] - moved[pr.i];
-    history.emplace_back(pr, state.shear_force[c]);
+    history.emplace_back(slot_order_key(pr), state.shear_force[c]);
   }
   std::sort(history.begin(), history.end(), [](const auto& a, const auto& b) { return a.first < b.first; });
 
@@ -71,6 +76,9 @@ void rebuild_pair_list(Particles& p, const PeriodicCell& cell, double range, dou
       ++h;
     if (h != history.end() && h->first == state.pairs[c]) state.shear_force[c] = h->second;
   }
+  if (!ids.empty()) // orientation by original id: the shear force on j is that of the same end as before
+    for (Pair& pr : state.pairs)
+      if (ids[pr.i] > ids[pr.j]) pr = Pair{pr.j, pr.i, Shift(-pr.shift)};
   state.reference_position = p.position;
   state.reference_radius = p.radius;
   state.reference_lengths = cell.lengths();

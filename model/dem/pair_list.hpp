@@ -36,7 +36,16 @@ bool pair_list_stale(const Particles& p, const PeriodicCell& cell, const PairSta
 
 // Folds the positions into the cell, finds every pair within `range` and, in a box, every sphere-wall
 // contact within `skin`; the shear force of each surviving pair (wall contact) is carried over.
-void rebuild_pair_list(Particles& p, const PeriodicCell& cell, double range, double skin, PairState& state);
+// `ids` (empty: the identity) are the particles' original ids (dem/spatial_order.hpp): each pair is then
+// oriented by them, i the lower original id (a self-image pair as found), and the list keeps find_pairs'
+// order, by slot_order_key. With the identity that is the sorted order of Pair's operator<.
+void rebuild_pair_list(Particles& p, const PeriodicCell& cell, double range, double skin, PairState& state,
+                       std::span<const std::uint32_t> ids = {});
+
+// The pair as find_pairs gives it in memory order: i <= j (i == j: the self-image pair itself), the shift
+// negated when i and j are swapped. The pair list is sorted by this key; two pairs with equal keys are the
+// same image pair.
+Pair slot_order_key(const Pair& pr);
 
 // Pairs of each particle in pair order (CSR): pairs of particle k are entries[start[k] .. start[k + 1]),
 // each the pair index + 1 when k is i of the pair and -(index + 1) when k is j. Deterministic per-particle

@@ -43,11 +43,12 @@ PreparedSample prepare_sample(const SizeDistribution& psd, const SamplePreparati
   const auto observe = [&](const std::string& stage) {
     if (plan.observe_stage) sim.set_relax_observer(plan.observe_stage(stage));
   };
-  const double r0 = sim.particles().radius[0];
+  const auto radius_of_first = [&sim] { return sim.particles().radius[sim.particle_slots()[0]]; };
+  const double r0 = radius_of_first(); // of the particle of original id 0, wherever it is in memory
   observe("radius expansion");
   out.expansion = expand_radii_to_stress(sim, plan.confining_stress, plan.criterion, plan.max_steps);
   check_stage("radius expansion", out.expansion, progress);
-  out.radius_factor = sim.particles().radius[0] / r0; // every radius grew by this factor
+  out.radius_factor = radius_of_first() / r0; // every radius grew by this factor
   if (plan.restore_sizes) sim.scale_geometry(1.0 / out.radius_factor);
   for (std::size_t k = 0; k < plan.consolidation.size(); ++k) {
     std::ostringstream stage;
@@ -60,7 +61,7 @@ PreparedSample prepare_sample(const SizeDistribution& psd, const SamplePreparati
   }
   sim.set_relax_observer({});
   sim.set_law(plan.law);
-  out.sampled = packing_gradation(sim.particles());
+  out.sampled = packing_gradation(sim.packing_by_id().particles);
   out.target = psd.gradation();
   return out;
 }

@@ -79,6 +79,10 @@ Simulation::Simulation(Packing packing, ContactLaw law, IntegrationParams params
     mean += x;
   mean /= static_cast<double>(r.size());
   skin_ = params_.skin > 0.0 ? params_.skin : 0.1 * mean;
+  ids_.resize(r.size());
+  for (std::size_t k = 0; k < ids_.size(); ++k)
+    ids_[k] = static_cast<std::uint32_t>(k);
+  slots_ = ids_;
   refresh_timestep();
   rebuild();
 }
@@ -128,9 +132,95 @@ double Simulation::list_range() const {
 }
 
 void Simulation::rebuild() {
-  rebuild_pair_list(packing_.particles, packing_.cell, list_range(), skin_, state_);
+  if (reordered()) reorder();
+  rebuild_pair_list(packing_.particles, packing_.cell, list_range(), skin_, state_,
+                    reordered() ? std::span<const std::uint32_t>(ids_) : std::span<const std::uint32_t>());
   build_incidence();
   ++rebuilds_;
+}
+
+namespace {
+// Sorts `keys` (with `values` alongside) by operator< of Key(keys[k]).
+template <class T, class V, class Key> void sort_together(std::vector<T>& keys, std::vector<V>& values, Key key) {
+  std::vector<std::uint32_t> order(keys.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+    order[k] = static_cast<std::uint32_t>(k);
+  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(keys[a]) < key(keys[b]); });
+  apply_order(keys, order);
+  apply_order(values, order);
+}
+
+// The particle indices of the pairs and wall contacts through `map` (old index -> new); pairs keep their
+// orientation, wall contacts are sorted again.
+void relabel(PairState& st, std::span<const std::uint32_t> map) {
+  for (Pair& pr : st.pairs) {
+    pr.i = map[pr.i];
+    pr.j = map[pr.j];
+  }
+  for (WallContact& w : st.wall_contacts)
+    w.particle = map[w.particle];
+  sort_together(st.wall_contacts, st.wall_shear_force, [](const WallContact& w) { return w; });
+}
+} // namespace
+
+// Morton order of the folded positions (as rebuild_pair_list folds them: its reference positions are the
+// keys' input), ties by original id: a function of the state alone (dem/spatial_order.hpp).
+void Simulation::reorder() {
+  Particles& p = packing_.particles;
+  std::vector<Vec3> folded(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i)
+    folded[i] = packing_.cell.wrap(p.position[i]);
+  const std::vector<std::uint32_t> order = morton_order(folded, ids_);
+  bool identity = true;
+  for (std::size_t k = 0; identity && k < order.size(); ++k)
+    identity = order[k] == k;
+  if (identity) return;
+  const std::vector<std::uint32_t> new_from_old = inverse_permutation(order);
+  apply_order(p, order);
+  apply_order(ids_, order);
+  slots_ = inverse_permutation(ids_);
+  // The reference positions and radii are set again by the rebuild that follows (and empty at the first); the
+  // old pairs' shear history is matched by it.
+  relabel(state_, new_from_old);
+  if (params_.density_scaling) {
+    apply_order(scaled_mass_, order);
+    apply_order(scaled_inertia_, order);
+  }
+  if (extra_) extra_->permute(new_from_old);
+}
+
+Packing Simulation::packing_by_id() const {
+  if (!reordered()) return packing_;
+  Packing out = packing_;
+  apply_order(out.particles, slots_);
+  return out;
+}
+
+PairState Simulation::pair_state_by_id() const {
+  PairState st = state_;
+  if (!reordered()) return st;
+  apply_order(st.reference_position, slots_);
+  apply_order(st.reference_radius, slots_);
+  relabel(st, ids_); // oriented by id: each pair is (i < j) or a self-image pair, as find_pairs gives
+  sort_together(st.pairs, st.shear_force, [](const Pair& pr) { return pr; });
+  return st;
+}
+
+// After restore(): the memory order of the last rebuild, from its folded positions (the reference ones).
+void Simulation::order_restored_state() {
+  const std::size_t n = packing_.particles.size();
+  for (std::size_t k = 0; k < n; ++k)
+    ids_[k] = static_cast<std::uint32_t>(k);
+  slots_ = ids_;
+  if (!reordered()) return;
+  const std::vector<std::uint32_t> order = morton_order(state_.reference_position, ids_);
+  apply_order(packing_.particles, order);
+  ids_ = order;
+  slots_ = inverse_permutation(ids_);
+  apply_order(state_.reference_position, order);
+  apply_order(state_.reference_radius, order);
+  relabel(state_, slots_);
+  sort_together(state_.pairs, state_.shear_force, slot_order_key); // find_pairs' order in memory
 }
 
 // Incidence lists in pair order: deterministic per-particle sums.
@@ -568,6 +658,8 @@ void Simulation::restore(Packing packing, const PairState& state, double time, d
                   static_cast<double>(wc.particle), "must be below the number of particles (wall below 6)");
   packing_ = std::move(packing);
   state_ = state;
+  ids_.resize(n);
+  order_restored_state();
   build_incidence();
   refresh_inertia(); // density scaling: the inertial masses of the restored radii (dt as saved)
   time_ = time;

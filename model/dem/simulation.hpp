@@ -17,6 +17,7 @@
 #include "dem/packing.hpp"
 #include "dem/pair_list.hpp"
 #include "dem/servo.hpp"
+#include "dem/spatial_order.hpp"
 #include "dem/vec.hpp"
 #include "dem/walls.hpp"
 
@@ -41,6 +42,10 @@ struct IntegrationParams {
   // enter only the dynamics (the path), never a static equilibrium (forces and stresses at rest contain no
   // mass). The Particles keep their true masses; see Simulation::inertial_mass(), StepStats::kinetic_energy.
   bool density_scaling = false;
+  // Memory order of the particles (dem/spatial_order.hpp): none keeps the packing's order (bitwise as
+  // before); morton re-sorts along a Morton curve at every neighbour-list rebuild (faster on large
+  // packings, sums in another order: results move by round-off).
+  SpatialOrder spatial_order = SpatialOrder::none;
   void validate() const; // throws InputError
 };
 
@@ -127,6 +132,16 @@ public:
   // Throws InputError on invalid law/params or an empty packing.
   Simulation(Packing packing, ContactLaw law, IntegrationParams params = {});
 
+  // Memory order. particles(), packing() and pair_state() hold the particles in their memory slots: slot k
+  // is the particle of original id particle_ids()[k] (its index in the packing the simulation was built
+  // from). With spatial_order none the slots are the ids. Outputs and every id-dependent rule use the
+  // original ids: packing_by_id(), pair_state_by_id().
+  std::span<const std::uint32_t> particle_ids() const { return ids_; }   // slot -> original id
+  std::span<const std::uint32_t> particle_slots() const { return slots_; } // original id -> slot
+  bool reordered() const { return params_.spatial_order != SpatialOrder::none; }
+  Packing packing_by_id() const;
+  PairState pair_state_by_id() const; // pairs (i, j) by original id in Pair's order, references by id
+
   Particles& particles() { return packing_.particles; }
   const Particles& particles() const { return packing_.particles; }
   PeriodicCell& cell() { return packing_.cell; }
@@ -192,6 +207,9 @@ public:
   // Restart: replaces the packing (positions as stored, not refolded) and the dynamic state exactly, so the
   // run continues bitwise as the one that was saved. Construct with the saved law and params (skin set to
   // the saved skin()), set the saved servo, then restore. Throws InputError if sizes do not match.
+  // `packing` and `state` by original id (packing_by_id(), pair_state_by_id()); with a spatial order, the
+  // memory order of the last rebuild is computed again from state.reference_position. Restore before
+  // set_extra_forces().
   void restore(Packing packing, const PairState& state, double time, double dt, std::int64_t steps,
                std::int64_t rebuilds);
 
@@ -208,6 +226,8 @@ private:
   template <Diagnostics D, bool Scatter> Totals contact_forces();
   double list_range() const;
   void rebuild();
+  void reorder(); // spatial order: the particles and all that is kept per particle or pair to Morton order
+  void order_restored_state();
   void build_incidence();
   Totals contact_forces(Diagnostics level, bool scatter);
   bool scatter_in_pair_order() const;
@@ -243,6 +263,7 @@ private:
   double time_ = 0.0;
   std::int64_t steps_ = 0;
   std::int64_t rebuilds_ = 0;
+  std::vector<std::uint32_t> ids_, slots_; // original id of each slot, slot of each original id
 };
 
 } // namespace wetdem::dem

@@ -79,7 +79,8 @@ void write_common(Hdf5Writer& w, const dem::Packing& pk, const dem::ContactLaw& 
   w.attribute("/contact_law", "friction_angle", law.friction_angle);
 }
 
-void write_dynamics(Hdf5Writer& w, const dem::Simulation& sim) {
+// st: the pair state by original id (dem::Simulation::pair_state_by_id()).
+void write_dynamics(Hdf5Writer& w, const dem::Simulation& sim, const dem::PairState& st) {
   const std::string d = "/dynamics";
   w.group(d);
   w.attribute(d, "time", sim.time());
@@ -93,7 +94,10 @@ void write_dynamics(Hdf5Writer& w, const dem::Simulation& sim) {
   w.attribute(d, "servo_target", sim.servo().target);
   w.attribute(d, "servo_gain", sim.servo().gain);
   w.attribute(d, "servo_max_strain_per_step", sim.servo().max_strain_per_step);
-  const dem::PairState& st = sim.pair_state();
+  // Written only when not the default, so that files of default runs stay as they were; absent = default.
+  if (sim.params().spatial_order != dem::SpatialOrder::none)
+    w.attribute(d, "spatial_order", dem::to_string(sim.params().spatial_order));
+  if (sim.params().density_scaling) write_integer(w, d, "density_scaling", 1);
   w.attribute(d, "range", st.range);
   write_vec3s(w, d + "/reference_position", st.reference_position);
   w.dataset(d + "/reference_radius", st.reference_radius, {st.reference_radius.size()});
@@ -235,6 +239,12 @@ Snapshot::Dynamics read_dynamics(const Hdf5Reader& r, std::size_t n, bool walls)
   dy.servo.target = r.attribute_double(d, "servo_target");
   dy.servo.gain = r.attribute_double(d, "servo_gain");
   dy.servo.max_strain_per_step = r.attribute_double(d, "servo_max_strain_per_step");
+  if (r.has_attribute(d, "spatial_order")) try {
+      dy.params.spatial_order = dem::parse_spatial_order(r.attribute_string(d, "spatial_order"));
+    } catch (const InputError& e) {
+      throw InputError(std::string("snapshot: /dynamics@spatial_order: ") + e.what());
+    }
+  if (r.has_attribute(d, "density_scaling")) dy.params.density_scaling = read_integer(r, d, "density_scaling") != 0;
   dem::PairState& st = dy.state;
   st.range = r.attribute_double(d, "range");
   st.reference_position = read_vec3s(r, d + "/reference_position", n);
@@ -271,8 +281,13 @@ void write_packing_snapshot(const std::filesystem::path& path, const dem::Packin
 void write_snapshot(const std::filesystem::path& path, const dem::Simulation& sim, const SnapshotInfo& info,
                     const SnapshotExtra& extra) {
   write_hdf5_atomically(path, [&](Hdf5Writer& w) {
-    write_common(w, sim.packing(), sim.law(), info);
-    write_dynamics(w, sim);
+    if (sim.reordered()) { // the file by original id, whatever the memory order
+      write_common(w, sim.packing_by_id(), sim.law(), info);
+      write_dynamics(w, sim, sim.pair_state_by_id());
+    } else {
+      write_common(w, sim.packing(), sim.law(), info);
+      write_dynamics(w, sim, sim.pair_state());
+    }
     if (extra) extra(w);
   });
 }

@@ -6,13 +6,15 @@
 //   /particles        position, velocity, angular_velocity (N x 3), radius (N), fixed (N, uint8); attr
 //   density /contact_law      attributes contact_modulus, stiffness_ratio, friction_angle (rad) /dynamics
 //   (only for a simulation) attributes time, dt, steps, rebuilds, skin, damping,
-//                     timestep_safety, servo_mode/target/gain/max_strain_per_step, range;
+//                     timestep_safety, servo_mode/target/gain/max_strain_per_step, range,
+//                     spatial_order (string, only when not "none"), density_scaling (1, only when on);
 //                     reference_position (N x 3), reference_radius (N), reference_lengths (3)
 //   /contacts         (only for a simulation) the Verlet pair list: ij (M x 2), shift (M x 3) (int64),
 //                     shear_force (M x 3, N, force on j; zero when not touching)
 //   /walls            (simulation in a box only) the sphere-wall list: contacts (K x 2 int64: particle, wall
 //                     0..5), shear_force (K x 3, N, on the particle); /dynamics/reference_origin (3)
-// Written through io::AtomicFile (temporary + rename): a crash never leaves a half-written file. A caller
+// Every per-particle dataset and every particle index is by original id (dem::Simulation::packing_by_id()),
+// whatever the simulation's memory order. Written through io::AtomicFile (temporary + rename): a crash never leaves a half-written file. A caller
 // (e.g. the suction test) can add its own groups through `extra` before the rename.
 #include "dem/simulation.hpp"
 #include "io/hdf5_writer.hpp"

@@ -155,12 +155,14 @@ void read_packing(SectionReader r, PackingSpec& p) {
   r.finish();
 }
 
-// The keys both DEM stages declare, [preparation] and [relaxation]: the step budget and the mass scaling.
+// The keys both DEM stages declare, [preparation] and [relaxation]: the step budget, the mass scaling and
+// the memory order.
 template <class Stage>
 void read_stage_budget(SectionReader& r, Stage& x, const SceneKey& max_steps,
                        const SceneKey& density_scaling) {
   x.max_steps = r.integer(max_steps);
   x.density_scaling = r.boolean(density_scaling);
+  x.spatial_order = choice(r, "spatial_order", "none", dem::parse_spatial_order);
 }
 
 void read_preparation(SectionReader r, PreparationSpec& x) {

@@ -60,6 +60,7 @@ struct PreparationSpec {
   std::int64_t max_steps = static_cast<std::int64_t>(key("preparation", "max_steps").fallback); // per stage
   bool density_scaling = false; // inertial masses scaled to the largest sphere's critical step (dem::
                                 // IntegrationParams::density_scaling): same equilibria, fewer steps
+  dem::SpatialOrder spatial_order = dem::SpatialOrder::none; // memory order (dem/spatial_order.hpp)
 };
 
 // [particles]
@@ -120,6 +121,7 @@ struct RelaxationSpec {
   double damping = key("relaxation", "damping").si_default();
   std::int64_t max_steps = static_cast<std::int64_t>(key("relaxation", "max_steps").fallback);
   bool density_scaling = false; // of each suction step's relaxation (not of [preparation], its own key)
+  dem::SpatialOrder spatial_order = dem::SpatialOrder::none; // of each relaxation (dem/spatial_order.hpp)
 };
 
 // [output]

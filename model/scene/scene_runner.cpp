@@ -44,6 +44,7 @@ std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions
   plan.restore_sizes = x.restore_sizes;
   plan.max_steps = x.max_steps;
   plan.integration.density_scaling = x.density_scaling;
+  plan.integration.spatial_order = x.spatial_order;
   if (s.relaxation) {
     plan.integration.damping = s.relaxation->damping;
     plan.criterion.unbalanced_force = s.relaxation->unbalanced_force;
@@ -77,7 +78,7 @@ dem::Packing build_packing(const Scene& s, const RunOptions& options,
   dem::Packing packing;
   if (p.kind == PackingSpec::Kind::random) {
     prepared = prepare_random(s, options);
-    packing = prepared->packing();
+    packing = prepared->packing_by_id();
   } else if (p.kind == PackingSpec::Kind::snapshot) {
     packing = io::read_snapshot(p.snapshot_file).packing; // the state a prepared scene ended in, bitwise
   } else if (p.kind == PackingSpec::Kind::file) {
@@ -111,6 +112,7 @@ capillary::SuctionTestSettings suction_settings(const Scene& s) {
     t.relaxation.contact = {s.contact->modulus, s.contact->stiffness_ratio, s.contact->friction_angle};
     t.relaxation.integration.damping = x.damping;
     t.relaxation.integration.density_scaling = x.density_scaling;
+    t.relaxation.integration.spatial_order = x.spatial_order;
     if (s.boundary.confining_stress > 0.0) {
       t.relaxation.servo.mode = dem::ServoMode::cell;
       t.relaxation.servo.target = s.boundary.confining_stress;

@@ -115,6 +115,21 @@ TEST_CASE("density_scaling: off by default, on per [preparation] and [relaxation
                     Contains("random.toml:20: [preparation] density_scale"));
 }
 
+TEST_CASE("spatial_order: none by default, morton per [preparation] and [relaxation], the allowed named",
+          "[scene][random][order]") {
+  const scene::Scene plain = parse(random_scene);
+  CHECK(plain.preparation->spatial_order == dem::SpatialOrder::none);
+  CHECK(parse(with("consolidate_kPa = [20]", "consolidate_kPa = [20]\nspatial_order = \"morton\""))
+            .preparation->spatial_order == dem::SpatialOrder::morton);
+  const scene::Scene r = parse(relaxed_scene("paper", "spatial_order = \"morton\""));
+  REQUIRE(r.relaxation);
+  CHECK(r.relaxation->spatial_order == dem::SpatialOrder::morton);
+  CHECK(r.preparation->spatial_order == dem::SpatialOrder::none); // each stage has its own key
+  CHECK_THROWS_WITH(
+      parse(with("consolidate_kPa = [20]", "consolidate_kPa = [20]\nspatial_order = \"hilbert\"")),
+      Contains("random.toml:20: [preparation] spatial_order") && Contains("allowed are none, morton"));
+}
+
 TEST_CASE("[relaxation] kinetic_energy: all by default, coupled on request, the allowed named",
           "[scene][random][relax]") {
   const std::string relaxed = relaxed_scene("smooth", "kinetic_ratio = 1e-6");
