@@ -9,6 +9,9 @@
 // WETDEM_BENCH_LAW=table with WETDEM_BRIDGE_TABLE; drying path, variant reduce, suction 2 kPa), no servo:
 //   {Dry,Bridge}Order/N/input/order   run(10) after 20 settling steps; CPU time per step, and its ratio to
 //                                     the family's first run (coherent input, no sort)
+//   Rebuild/N/order                   what the sort adds to a neighbour-list rebuild: a Simulation built on
+//   the
+//                                     shuffled packing (one rebuild: fold, [sort,] pair search), per build
 // Counters: pairs, bridges, rebuilds.
 #include "bench_law.hpp"
 #include "bench_packings.hpp"
@@ -30,7 +33,8 @@ constexpr int settling_steps = 20;
 const dem::Packing& tiled_packing(std::int64_t n) {
   static std::map<std::int64_t, dem::Packing> cache;
   if (const auto it = cache.find(n); it != cache.end()) return it->second;
-  const std::map<std::int64_t, std::pair<std::size_t, int>> recipe{{100008, {3704, 3}}, {1000000, {1000, 10}}};
+  const std::map<std::int64_t, std::pair<std::size_t, int>> recipe{{100008, {3704, 3}},
+                                                                   {1000000, {1000, 10}}};
   const auto [base, k] = recipe.at(n);
   dem::RandomPackingSpec spec;
   spec.count = base;
@@ -77,6 +81,16 @@ void BridgeOrder(benchmark::State& state) {
   run_order(state, true);
 }
 
+void Rebuild(benchmark::State& state) {
+  dem::IntegrationParams params;
+  params.spatial_order = state.range(1) == 1 ? dem::SpatialOrder::morton : dem::SpatialOrder::none;
+  const dem::Packing pk = input(state.range(0), true);
+  for (auto _ : state) {
+    dem::Simulation sim(pk, dem::ContactLaw{}, params);
+    benchmark::DoNotOptimize(sim.pair_state().pairs.data());
+  }
+}
+
 void arguments(benchmark::internal::Benchmark* b) {
   b->ArgNames({"N", "input", "order"})->Unit(benchmark::kMillisecond)->UseRealTime();
   for (std::int64_t n : {100008, 1000000})
@@ -88,6 +102,11 @@ void arguments(benchmark::internal::Benchmark* b) {
 
 BENCHMARK(DryOrder)->Apply(arguments);
 BENCHMARK(BridgeOrder)->Apply(arguments);
+BENCHMARK(Rebuild)
+    ->ArgsProduct({{100008, 1000000}, {0, 1}})
+    ->ArgNames({"N", "order"})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 int main(int argc, char** argv) {
   return wetdem::bench::run_with_ratios(argc, argv, wetdem::bench::RatioMeasure::cpu_per_batch_item);

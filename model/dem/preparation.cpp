@@ -11,7 +11,8 @@ PreparationResult preparation_state(const Simulation& sim, const EquilibriumCrit
   r.steps = steps;
   r.mean_stress = sim.controlled_mean_stress(); // Love-Weber (periodic) or boundary (walls)
   // By original id: the same sum as without a spatial order on the same state.
-  r.porosity = porosity(sim.reordered() ? sim.packing_by_id().particles : sim.particles(), sim.cell().volume());
+  r.porosity =
+      porosity(sim.reordered() ? sim.packing_by_id().particles : sim.particles(), sim.cell().volume());
   r.coordination = coordination_number(sim.stats().contacts, sim.particles().size());
   r.unbalanced_force = sim.stats().unbalanced_force;
   return r;

@@ -141,11 +141,13 @@ void Simulation::rebuild() {
 
 namespace {
 // Sorts `keys` (with `values` alongside) by operator< of Key(keys[k]).
-template <class T, class V, class Key> void sort_together(std::vector<T>& keys, std::vector<V>& values, Key key) {
+template <class T, class V, class Key>
+void sort_together(std::vector<T>& keys, std::vector<V>& values, Key key) {
   std::vector<std::uint32_t> order(keys.size());
   for (std::size_t k = 0; k < order.size(); ++k)
     order[k] = static_cast<std::uint32_t>(k);
-  std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(keys[a]) < key(keys[b]); });
+  std::sort(order.begin(), order.end(),
+            [&](std::uint32_t a, std::uint32_t b) { return key(keys[a]) < key(keys[b]); });
   apply_order(keys, order);
   apply_order(values, order);
 }

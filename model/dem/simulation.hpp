@@ -136,7 +136,7 @@ public:
   // is the particle of original id particle_ids()[k] (its index in the packing the simulation was built
   // from). With spatial_order none the slots are the ids. Outputs and every id-dependent rule use the
   // original ids: packing_by_id(), pair_state_by_id().
-  std::span<const std::uint32_t> particle_ids() const { return ids_; }   // slot -> original id
+  std::span<const std::uint32_t> particle_ids() const { return ids_; }     // slot -> original id
   std::span<const std::uint32_t> particle_slots() const { return slots_; } // original id -> slot
   bool reordered() const { return params_.spatial_order != SpatialOrder::none; }
   Packing packing_by_id() const;

@@ -244,7 +244,8 @@ Snapshot::Dynamics read_dynamics(const Hdf5Reader& r, std::size_t n, bool walls)
     } catch (const InputError& e) {
       throw InputError(std::string("snapshot: /dynamics@spatial_order: ") + e.what());
     }
-  if (r.has_attribute(d, "density_scaling")) dy.params.density_scaling = read_integer(r, d, "density_scaling") != 0;
+  if (r.has_attribute(d, "density_scaling"))
+    dy.params.density_scaling = read_integer(r, d, "density_scaling") != 0;
   dem::PairState& st = dy.state;
   st.range = r.attribute_double(d, "range");
   st.reference_position = read_vec3s(r, d + "/reference_position", n);

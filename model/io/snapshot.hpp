@@ -14,8 +14,9 @@
 //   /walls            (simulation in a box only) the sphere-wall list: contacts (K x 2 int64: particle, wall
 //                     0..5), shear_force (K x 3, N, on the particle); /dynamics/reference_origin (3)
 // Every per-particle dataset and every particle index is by original id (dem::Simulation::packing_by_id()),
-// whatever the simulation's memory order. Written through io::AtomicFile (temporary + rename): a crash never leaves a half-written file. A caller
-// (e.g. the suction test) can add its own groups through `extra` before the rename.
+// whatever the simulation's memory order. Written through io::AtomicFile (temporary + rename): a crash never
+// leaves a half-written file. A caller (e.g. the suction test) can add its own groups through `extra` before
+// the rename.
 #include "dem/simulation.hpp"
 #include "io/hdf5_writer.hpp"
 

@@ -38,7 +38,8 @@ Run relaxed(dem::SpatialOrder order, FusionVariant variant, int threads, std::in
 }
 } // namespace
 
-TEST_CASE("a sorted relaxed suction test is identical on 1 and 2 threads", "[capillary][order][determinism]") {
+TEST_CASE("a sorted relaxed suction test is identical on 1 and 2 threads",
+          "[capillary][order][determinism]") {
   // Reference: the 1-thread sorted run; bitwise (the order is a function of the positions, every sum has a
   // fixed order).
   const Run one = relaxed(dem::SpatialOrder::morton, FusionVariant::hysteresis, 1, 300);
@@ -53,7 +54,8 @@ TEST_CASE("a sorted relaxed suction test is identical on 1 and 2 threads", "[cap
   CHECK(one.packing.particles.position == two.packing.particles.position);
 }
 
-TEST_CASE("sorted and unsorted relaxed suction tests agree to round-off, by original id", "[capillary][order]") {
+TEST_CASE("sorted and unsorted relaxed suction tests agree to round-off, by original id",
+          "[capillary][order]") {
   // Reference: the unsorted run. Both take the same per-pair forces; only the order of the terms of the sums
   // differs, so after a few steps the states differ by round-off grown over the steps (measured below 1e-15
   // of the cell here), while a particle or a pair history on the wrong index would move results by their
@@ -66,14 +68,16 @@ TEST_CASE("sorted and unsorted relaxed suction tests agree to round-off, by orig
       CHECK(none.records[k].bridges == morton.records[k].bridges);
       CHECK(none.records[k].saturation == Approx(morton.records[k].saturation).epsilon(1e-12));
       CHECK(none.records[k].suction_stress == Approx(morton.records[k].suction_stress).epsilon(1e-12));
-      CHECK(none.records[k].mean_fusion_number == Approx(morton.records[k].mean_fusion_number).epsilon(1e-12));
+      CHECK(none.records[k].mean_fusion_number ==
+            Approx(morton.records[k].mean_fusion_number).epsilon(1e-12));
     }
     const double L = none.packing.cell.lengths().maxCoeff();
     double moved = 0.0, differ = 0.0;
     const dem::Packing start = test::small_random_packing();
     for (std::size_t i = 0; i < none.packing.particles.size(); ++i) {
       moved = std::max(moved, (none.packing.particles.position[i] - start.particles.position[i]).norm());
-      differ = std::max(differ, (none.packing.particles.position[i] - morton.packing.particles.position[i]).norm());
+      differ = std::max(differ,
+                        (none.packing.particles.position[i] - morton.packing.particles.position[i]).norm());
     }
     CHECK(moved > 1e-6 * L); // the bridges moved the particles
     CHECK(differ <= 1e-12 * L);

@@ -42,9 +42,9 @@ void load(Simulation& sim, std::int64_t expansion = 4000, std::int64_t consolida
 }
 
 bool same_state(const PairState& a, const PairState& b) {
-  return a.pairs == b.pairs && a.shear_force == b.shear_force && a.reference_position == b.reference_position &&
-         a.reference_radius == b.reference_radius && a.reference_lengths == b.reference_lengths &&
-         a.range == b.range;
+  return a.pairs == b.pairs && a.shear_force == b.shear_force &&
+         a.reference_position == b.reference_position && a.reference_radius == b.reference_radius &&
+         a.reference_lengths == b.reference_lengths && a.range == b.range;
 }
 
 fs::path scratch(const std::string& name) {
