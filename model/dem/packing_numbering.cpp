@@ -1,6 +1,7 @@
 #include "dem/packing_numbering.hpp"
 
 #include "core/errors.hpp"
+#include "dem/spatial_order.hpp"
 
 #include <algorithm>
 #include <limits>
@@ -51,15 +52,6 @@ std::vector<std::size_t> particle_order(const Particles& p, Numbering n, std::ui
   return order;
 }
 
-namespace {
-template <class T> void permute(std::vector<T>& v, const std::vector<std::size_t>& order) {
-  std::vector<T> out(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
-    out[k] = v[order[k]];
-  v = std::move(out);
-}
-} // namespace
-
 void renumber(Particles& p, const std::vector<std::size_t>& order) {
   const std::size_t n = p.size();
   std::vector<char> seen(n, 0);
@@ -70,15 +62,8 @@ void renumber(Particles& p, const std::vector<std::size_t>& order) {
   }
   require_input(ok, "particle order", static_cast<double>(order.size()),
                 "a permutation of the packing's particles");
-  permute(p.position, order);
-  permute(p.velocity, order);
-  permute(p.angular_velocity, order);
-  permute(p.force, order);
-  permute(p.torque, order);
-  permute(p.radius, order);
-  permute(p.mass, order);
-  permute(p.inertia, order);
-  permute(p.fixed, order);
+  const std::vector<std::uint32_t> slots(order.begin(), order.end()); // below 2^32: particle indices
+  apply_order(p, slots);
 }
 
 } // namespace wetdem::dem
