@@ -16,10 +16,11 @@ using namespace wetdem::dem;
 namespace fs = std::filesystem;
 
 namespace {
-Packing loose_packing() {
+Packing loose_packing(Boundary boundary = Boundary::periodic) {
   RandomPackingSpec spec;
   spec.count = 200;
   spec.seed = 3;
+  spec.boundary = boundary;
   return random_loose_packing(SizeDistribution::beta(1e-4, 3e-4, 1.5, 2.0), spec);
 }
 
@@ -77,8 +78,9 @@ TEST_CASE("morton_order sorts along the Z curve, ties by id, whatever the input 
 TEST_CASE("a sorted simulation gives its state by original id, as the unsorted one", "[dem][order]") {
   // Reference: the same packing without spatial order. At construction both fold and search the same pairs;
   // the sorted one holds them in other slots, so its state by id must be the unsorted state bit for bit.
-  const Simulation none(loose_packing(), ContactLaw{}, with_order(SpatialOrder::none));
-  const Simulation morton(loose_packing(), ContactLaw{}, with_order(SpatialOrder::morton));
+  const Boundary boundary = GENERATE(Boundary::periodic, Boundary::walls);
+  const Simulation none(loose_packing(boundary), ContactLaw{}, with_order(SpatialOrder::none));
+  const Simulation morton(loose_packing(boundary), ContactLaw{}, with_order(SpatialOrder::morton));
   bool moved = false;
   for (std::size_t k = 0; k < morton.particle_ids().size(); ++k)
     moved = moved || morton.particle_ids()[k] != k;
@@ -140,9 +142,15 @@ TEST_CASE("one step sorted and unsorted from one state: each pair's force bit fo
 
 TEST_CASE("a sorted run restarted from a snapshot continues bitwise", "[dem][order][io]") {
   // Reference: the uninterrupted sorted run. The restart computes the memory order of the last rebuild again
-  // from the snapshot's reference positions, so both run the same operations on the same bits.
-  Simulation a(loose_packing(), ContactLaw{}, with_order(SpatialOrder::morton));
+  // from the snapshot's reference positions, so both run the same operations on the same bits. In the
+  // periodic cell, and in a box with walls (wall contacts and their shear history) with density scaling
+  // (the scaled masses move with the particles; the snapshot keeps the flag).
+  const bool walls = GENERATE(false, true);
+  IntegrationParams params = with_order(SpatialOrder::morton);
+  params.density_scaling = walls;
+  Simulation a(loose_packing(walls ? Boundary::walls : Boundary::periodic), ContactLaw{}, params);
   load(a, 4000, 500);
+  if (walls) REQUIRE(!a.pair_state().wall_contacts.empty());
   const fs::path path = scratch("restart.h5");
   io::write_snapshot(path, a, {"restart", "scene"});
   Simulation b = io::restart(io::read_snapshot(path));
@@ -157,7 +165,9 @@ TEST_CASE("a sorted run restarted from a snapshot continues bitwise", "[dem][ord
   CHECK(testing::same_particles(a.particles(), b.particles()));
   CHECK(a.pair_state().pairs == b.pair_state().pairs);
   CHECK(a.pair_state().shear_force == b.pair_state().shear_force);
+  CHECK(a.pair_state().wall_shear_force == b.pair_state().wall_shear_force);
   CHECK(a.stats().stress == b.stats().stress);
+  CHECK(b.params().density_scaling == walls);
 }
 
 TEST_CASE("1 and 2 threads give bitwise identical sorted runs", "[dem][order][threads]") {
