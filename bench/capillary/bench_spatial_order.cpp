@@ -5,7 +5,7 @@
 // (bench_packings.hpp), tiled periodically: 100008 = 3704 x 27, 1000000 = 1000 x 1000. Tiled, a packing is
 // in a spatially coherent order (copy by copy); input:1 shuffles it (dem::Numbering::shuffled, seed 1), the
 // order a generator drawing positions at random gives. order:0 keeps the memory order (spatial_order none),
-// order:1 sorts (morton). Families, dry (DryOrder) and with bridges (BridgeOrder: toroidal law, or
+// order:1 sorts along the Morton curve, order:2 along the Hilbert curve. Families, dry (DryOrder) and with bridges (BridgeOrder: toroidal law, or
 // WETDEM_BENCH_LAW=table with WETDEM_BRIDGE_TABLE; drying path, variant reduce, suction 2 kPa), no servo:
 //   {Dry,Bridge}Order/N/input/order   run(10) after 20 settling steps; CPU time per step, and its ratio to
 //                                     the family's first run (coherent input, no sort)
@@ -52,7 +52,7 @@ dem::Packing input(std::int64_t n, bool shuffled) {
 
 void run_order(benchmark::State& state, bool with_bridges) {
   dem::IntegrationParams params;
-  params.spatial_order = state.range(2) == 1 ? dem::SpatialOrder::morton : dem::SpatialOrder::none;
+  params.spatial_order = static_cast<dem::SpatialOrder>(state.range(2)); // 0 none, 1 morton, 2 hilbert
   dem::Simulation sim(input(state.range(0), state.range(1) == 1), dem::ContactLaw{}, params);
   const char* law_name = std::getenv("WETDEM_BENCH_LAW");
   const auto law = bench::make_bench_law(law_name ? law_name : "toroidal");
@@ -95,7 +95,7 @@ void arguments(benchmark::internal::Benchmark* b) {
   b->ArgNames({"N", "input", "order"})->Unit(benchmark::kMillisecond)->UseRealTime();
   for (std::int64_t n : {100008, 1000000})
     for (int shuffled : {0, 1})
-      for (int order : {0, 1})
+      for (int order : {0, 1, 2})
         b->Args({n, shuffled, order});
 }
 } // namespace

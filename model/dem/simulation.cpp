@@ -172,7 +172,7 @@ void Simulation::reorder() {
   std::vector<Vec3> folded(p.size());
   for (std::size_t i = 0; i < p.size(); ++i)
     folded[i] = packing_.cell.wrap(p.position[i]);
-  const std::vector<std::uint32_t> order = morton_order(folded, ids_);
+  const std::vector<std::uint32_t> order = curve_order(folded, ids_, params_.spatial_order);
   bool identity = true;
   for (std::size_t k = 0; identity && k < order.size(); ++k)
     identity = order[k] == k;
@@ -215,7 +215,7 @@ void Simulation::order_restored_state() {
     ids_[k] = static_cast<std::uint32_t>(k);
   slots_ = ids_;
   if (!reordered()) return;
-  const std::vector<std::uint32_t> order = morton_order(state_.reference_position, ids_);
+  const std::vector<std::uint32_t> order = curve_order(state_.reference_position, ids_, params_.spatial_order);
   apply_order(packing_.particles, order);
   ids_ = order;
   slots_ = inverse_permutation(ids_);

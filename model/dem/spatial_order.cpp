@@ -3,13 +3,28 @@
 #include "core/enum_names.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace wetdem::dem {
 
 namespace {
-constexpr EnumNames<SpatialOrder, 2> spatial_order_names{
-    "spatial order", {{{SpatialOrder::none, "none"}, {SpatialOrder::morton, "morton"}}}};
+constexpr EnumNames<SpatialOrder, 3> spatial_order_names{
+    "spatial order",
+    {{{SpatialOrder::none, "none"}, {SpatialOrder::morton, "morton"}, {SpatialOrder::hilbert, "hilbert"}}}};
+
+constexpr int key_bits = 21; // per axis
+constexpr double grid_cells = 2097152.0; // 2^21
+
+// The grid cell of x along each axis.
+std::array<std::uint32_t, 3> grid_cell(const Vec3& x, const Vec3& lo, const Vec3& extent) {
+  std::array<std::uint32_t, 3> c{};
+  for (int k = 0; k < 3; ++k) {
+    const double u = extent[k] > 0.0 ? (x[k] - lo[k]) / extent[k] * grid_cells : 0.0;
+    c[k] = static_cast<std::uint32_t>(std::clamp(u, 0.0, grid_cells - 1.0));
+  }
+  return c;
+}
 
 // The 21 low bits of v spread to every third bit.
 std::uint64_t spread_bits(std::uint64_t v) {
@@ -31,17 +46,41 @@ std::string to_string(SpatialOrder o) {
 }
 
 std::uint64_t morton_key(const Vec3& x, const Vec3& lo, const Vec3& extent) {
-  constexpr double cells = 2097152.0; // 2^21
+  const auto c = grid_cell(x, lo, extent);
   std::uint64_t key = 0;
-  for (int k = 0; k < 3; ++k) {
-    const double u = extent[k] > 0.0 ? (x[k] - lo[k]) / extent[k] * cells : 0.0;
-    const auto c = static_cast<std::uint64_t>(std::clamp(u, 0.0, cells - 1.0));
-    key |= spread_bits(c) << k;
-  }
+  for (int k = 0; k < 3; ++k)
+    key |= spread_bits(c[k]) << k;
   return key;
 }
 
-std::vector<std::uint32_t> morton_order(std::span<const Vec3> position, std::span<const std::uint32_t> ids) {
+std::uint64_t hilbert_key(const Vec3& x, const Vec3& lo, const Vec3& extent) {
+  auto X = grid_cell(x, lo, extent);
+  // Skilling's AxesToTranspose: undo the excess work, then Gray-encode.
+  for (std::uint32_t q = 1u << (key_bits - 1); q > 1; q >>= 1) {
+    const std::uint32_t p = q - 1;
+    for (int i = 0; i < 3; ++i)
+      if (X[i] & q) {
+        X[0] ^= p; // invert
+      } else {     // exchange
+        const std::uint32_t t = (X[0] ^ X[i]) & p;
+        X[0] ^= t;
+        X[i] ^= t;
+      }
+  }
+  for (int i = 1; i < 3; ++i)
+    X[i] ^= X[i - 1];
+  std::uint32_t t = 0;
+  for (std::uint32_t q = 1u << (key_bits - 1); q > 1; q >>= 1)
+    if (X[2] & q) t ^= q - 1;
+  std::uint64_t key = 0; // the transposed index, most significant bit of X[0] first
+  for (int b = key_bits - 1; b >= 0; --b)
+    for (int i = 0; i < 3; ++i)
+      key = key << 1 | (((X[i] ^ t) >> b) & 1u);
+  return key;
+}
+
+std::vector<std::uint32_t> curve_order(std::span<const Vec3> position, std::span<const std::uint32_t> ids,
+                                       SpatialOrder curve) {
   const std::size_t n = position.size();
   if (n == 0) return {};
   Vec3 lo = position[0], hi = position[0];
@@ -56,7 +95,9 @@ std::vector<std::uint32_t> morton_order(std::span<const Vec3> position, std::spa
   };
   std::vector<Entry> e(n);
   for (std::size_t i = 0; i < n; ++i)
-    e[i] = {morton_key(position[i], lo, extent), ids[i], static_cast<std::uint32_t>(i)};
+    e[i] = {curve == SpatialOrder::hilbert ? hilbert_key(position[i], lo, extent)
+                                           : morton_key(position[i], lo, extent),
+            ids[i], static_cast<std::uint32_t>(i)};
   std::sort(e.begin(), e.end(), [](const Entry& a, const Entry& b) {
     return a.key != b.key ? a.key < b.key : a.id < b.id; // ids are distinct: a total order
   });

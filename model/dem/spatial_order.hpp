@@ -1,7 +1,7 @@
 #pragma once
 // Spatial order of the particles in memory (scene key spatial_order of [preparation] and [relaxation]).
-// With `morton`, the DEM re-sorts its particles along a Morton (Z-order) curve at every neighbour-list
-// rebuild, so that spheres close in space sit close in memory: the pair loop and the per-particle sums then
+// With `morton` (or `hilbert`), the DEM re-sorts its particles along a Morton (Z-order) or a Hilbert curve at
+// every neighbour-list rebuild, so that spheres close in space sit close in memory: the pair loop and the per-particle sums then
 // read nearby memory instead of jumping through the whole packing (measured: README "Performance").
 //
 // The order is a pure function of the folded positions at the rebuild: the key of each sphere is the
@@ -22,16 +22,24 @@
 
 namespace wetdem::dem {
 
-enum class SpatialOrder { none, morton };
+enum class SpatialOrder { none, morton, hilbert };
 SpatialOrder parse_spatial_order(const std::string& name); // InputError naming the allowed values
 std::string to_string(SpatialOrder o);
 
 // The Morton key of x in the box [lo, lo + extent] (21 bits per axis, 63 in all).
 std::uint64_t morton_key(const Vec3& x, const Vec3& lo, const Vec3& extent);
+// The Hilbert key of x in the same grid (Skilling 2004, "Programming the Hilbert curve"): consecutive keys
+// are neighbouring grid cells, without the Z curve's jumps.
+std::uint64_t hilbert_key(const Vec3& x, const Vec3& lo, const Vec3& extent);
 
-// order[k]: the index (into `position` and `ids`) of the particle that goes to slot k, by increasing Morton
-// key of its position in the positions' bounding box, ties by increasing ids[index].
-std::vector<std::uint32_t> morton_order(std::span<const Vec3> position, std::span<const std::uint32_t> ids);
+// order[k]: the index (into `position` and `ids`) of the particle that goes to slot k, by increasing key
+// (curve: morton or hilbert) of its position in the positions' bounding box, ties by increasing ids[index].
+std::vector<std::uint32_t> curve_order(std::span<const Vec3> position, std::span<const std::uint32_t> ids,
+                                       SpatialOrder curve);
+inline std::vector<std::uint32_t> morton_order(std::span<const Vec3> position,
+                                               std::span<const std::uint32_t> ids) {
+  return curve_order(position, ids, SpatialOrder::morton);
+}
 
 // inverse[order[k]] = k.
 std::vector<std::uint32_t> inverse_permutation(std::span<const std::uint32_t> order);

@@ -148,7 +148,7 @@ inline constexpr std::array scene_keys{
   SceneKey{"relaxation", "damping", KeyType::number, Unit::none, 0.7, "", closed_open(0, 1), "0 <= damping < 1", "Cundall local damping"},
   SceneKey{"relaxation", "max_steps", KeyType::integer, Unit::none, 200000, "", at_least(1), "a number of steps >= 1", "steps per suction at most"},
   SceneKey{"relaxation", "density_scaling", KeyType::boolean, Unit::none, 0, "", any(), "true or false", "inertial masses scaled to the largest sphere's critical step"},
-  SceneKey{"relaxation", "spatial_order", KeyType::choice, Unit::none, required, "\"none\"", any(), "none, morton", "memory order of the spheres: as numbered, or re-sorted along a Morton curve at every neighbour-list rebuild (faster on large packings; sums in another order, results move by round-off)"},
+  SceneKey{"relaxation", "spatial_order", KeyType::choice, Unit::none, required, "\"none\"", any(), "none, morton, hilbert", "memory order of the spheres: as numbered, or re-sorted along a Morton or Hilbert curve at every neighbour-list rebuild (faster on large packings; sums in another order, results move by round-off)"},
 
   SceneKey{"preparation", "confining_stress_kPa", KeyType::number, Unit::kPa, 10, "", above(0), "a radius-expansion target > 0 kPa", "mean stress the radius expansion stops at"},
   SceneKey{"preparation", "generation_friction_deg", KeyType::number, Unit::deg, 0.5, "", closed_open(0, 90), "0 <= phi < 90 degrees", "friction angle during the expansion (then [contact] friction_deg)"},
@@ -156,7 +156,7 @@ inline constexpr std::array scene_keys{
   SceneKey{"preparation", "restore_sizes", KeyType::boolean, Unit::none, 1, "", any(), "true or false", "scale back to the sampled diameters after the expansion"},
   SceneKey{"preparation", "max_steps", KeyType::integer, Unit::none, 2000000, "", at_least(1), "a number of steps >= 1", "steps per stage at most"},
   SceneKey{"preparation", "density_scaling", KeyType::boolean, Unit::none, 0, "", any(), "true or false", "density scaling of the preparation (same equilibria, fewer steps)"},
-  SceneKey{"preparation", "spatial_order", KeyType::choice, Unit::none, required, "\"none\"", any(), "none, morton", "memory order of the spheres during the preparation (as [relaxation] spatial_order)"},
+  SceneKey{"preparation", "spatial_order", KeyType::choice, Unit::none, required, "\"none\"", any(), "none, morton, hilbert", "memory order of the spheres during the preparation (as [relaxation] spatial_order)"},
 
   SceneKey{"output", "vtk", KeyType::boolean, Unit::none, 0, "", any(), "true or false", "per-step particles and bridges (VTKHDF) beside the curve"},
 };

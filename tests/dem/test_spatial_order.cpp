@@ -72,7 +72,43 @@ TEST_CASE("morton_order sorts along the Z curve, ties by id, whatever the input 
   CHECK(morton_order(twin, std::vector<std::uint32_t>{1, 0, 2}) == std::vector<std::uint32_t>{1, 0, 2});
   CHECK(inverse_permutation(std::vector<std::uint32_t>{2, 0, 1}) == std::vector<std::uint32_t>{1, 2, 0});
   CHECK(parse_spatial_order("morton") == SpatialOrder::morton);
-  CHECK_THROWS_WITH(parse_spatial_order("hilbert"), Catch::Contains("allowed are none, morton"));
+  CHECK(parse_spatial_order("hilbert") == SpatialOrder::hilbert);
+  CHECK_THROWS_WITH(parse_spatial_order("peano"), Catch::Contains("allowed are none, morton, hilbert"));
+}
+
+TEST_CASE("hilbert order visits a grid cell by cell, each next to the last", "[dem][order]") {
+  // The defining property of the Hilbert curve: on a 2^k grid, consecutive cells share a face. The points
+  // sit at cell centres of an 8^3 grid spanning the bounding box.
+  std::vector<Vec3> x;
+  std::vector<std::uint32_t> ids;
+  for (int a = 0; a < 8; ++a)
+    for (int b = 0; b < 8; ++b)
+      for (int c = 0; c < 8; ++c) {
+        x.emplace_back((c * 37 % 8) + 0.5, b + 0.5, a + 0.5); // an x order scrambled against the curve
+        ids.push_back(static_cast<std::uint32_t>(ids.size()));
+      }
+  x.emplace_back(0.0, 0.0, 0.0); // the bounding box [0, 8]^3: its corners
+  x.emplace_back(8.0, 8.0, 8.0);
+  ids.push_back(512);
+  ids.push_back(513);
+  const std::vector<std::uint32_t> order = curve_order(x, ids, SpatialOrder::hilbert);
+  int steps_of_one = 0, previous = -1;
+  for (std::uint32_t k : order) {
+    if (k >= 512) continue; // the two corners
+    if (previous >= 0) steps_of_one += (x[k] - x[static_cast<std::size_t>(previous)]).cwiseAbs().sum() == 1.0;
+    previous = static_cast<int>(k);
+  }
+  CHECK(steps_of_one == 511);
+  // Morton order jumps (e.g. from the end of one octant to the start of the next).
+  const std::vector<std::uint32_t> z = curve_order(x, ids, SpatialOrder::morton);
+  int z_steps = 0;
+  previous = -1;
+  for (std::uint32_t k : z) {
+    if (k >= 512) continue;
+    if (previous >= 0) z_steps += (x[k] - x[static_cast<std::size_t>(previous)]).cwiseAbs().sum() == 1.0;
+    previous = static_cast<int>(k);
+  }
+  CHECK(z_steps < 511);
 }
 
 TEST_CASE("a sorted simulation gives its state by original id, as the unsorted one", "[dem][order]") {
@@ -146,7 +182,7 @@ TEST_CASE("a sorted run restarted from a snapshot continues bitwise", "[dem][ord
   // periodic cell, and in a box with walls (wall contacts and their shear history) with density scaling
   // (the scaled masses move with the particles; the snapshot keeps the flag).
   const bool walls = GENERATE(false, true);
-  IntegrationParams params = with_order(SpatialOrder::morton);
+  IntegrationParams params = with_order(walls ? SpatialOrder::hilbert : SpatialOrder::morton);
   params.density_scaling = walls;
   Simulation a(loose_packing(walls ? Boundary::walls : Boundary::periodic), ContactLaw{}, params);
   load(a, 4000, 500);
