@@ -126,8 +126,9 @@ TEST_CASE("spatial_order: none by default, morton per [preparation] and [relaxat
   CHECK(r.relaxation->spatial_order == dem::SpatialOrder::morton);
   CHECK(r.preparation->spatial_order == dem::SpatialOrder::none); // each stage has its own key
   CHECK_THROWS_WITH(
-      parse(with("consolidate_kPa = [20]", "consolidate_kPa = [20]\nspatial_order = \"hilbert\"")),
-      Contains("random.toml:20: [preparation] spatial_order") && Contains("allowed are none, morton"));
+      parse(with("consolidate_kPa = [20]", "consolidate_kPa = [20]\nspatial_order = \"peano\"")),
+      Contains("random.toml:20: [preparation] spatial_order") &&
+          Contains("allowed are none, morton, hilbert"));
 }
 
 TEST_CASE("[relaxation] kinetic_energy: all by default, coupled on request, the allowed named",
