@@ -58,7 +58,7 @@ ColumnSpec read_column(const CaseReader& r) {
 
 ComparisonSpec read_comparison(const CaseReader& r) {
   r.only({"result", "reference", "key", "reference_key", "key_tolerance", "gate", "bitwise", "band", "band_k",
-          "columns"});
+          "group", "columns"});
   ComparisonSpec c;
   c.line = r.line();
   c.result = r.string("result", true);
@@ -76,6 +76,7 @@ ComparisonSpec read_comparison(const CaseReader& r) {
   if (c.band.empty() && c.band_k > 0.0)
     r.fail("band_k", r.get("band_k", false), "needs band = \"<ensemble file>\"");
   if (!c.band.empty() && c.band_k == 0.0) r.fail("band_k", r.get("band_k", false), "must be > 0");
+  c.group = r.string("group", false);
   for (const CaseReader& col : r.tables("columns", true))
     c.columns.push_back(read_column(col));
   const bool any_k =

@@ -51,6 +51,10 @@ struct ComparisonSpec {
   // (a paper value) lies in the model's own scatter at this size: inside or outside mean +- band_k sd.
   std::string band;
   double band_k = 0.0;
+  // Optional: the name of a set of runs that belong together (e.g. "platform, 3 seeds x 3 numberings"): in
+  // the report's Tables 1 and 2 the rows of every block with the same group in a case are one band, shown
+  // as mean +- sd [min, max; N runs] (report_model.hpp, paper_tables). Never changes a comparison.
+  std::string group;
 };
 
 enum class SeriesData { result, reference };

@@ -188,6 +188,7 @@ std::vector<ComparisonRow> compare_tables(const std::string& case_name, const Co
       const double sd = ensemble ? ref.number(i, sd_cols[c]) : 0.0;
       row.tolerance = ensemble ? std::max(col.k * sd, col.abs) : tolerance(col, row.reference);
       row.gate = spec.gate;
+      row.group = spec.group;
       if (!match) {
         row.value = std::nan("");
         row.deviation = std::nan("");

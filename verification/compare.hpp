@@ -44,6 +44,7 @@ struct ComparisonRow {
   // With ComparisonSpec::band: whether the reference (a paper value) lies inside the model's seed band at
   // this size (the verdict's second reading, report_model.hpp); empty without a band or a band row.
   std::optional<bool> reference_in_band;
+  std::string group; // ComparisonSpec::group of the block that made the row
 };
 
 // Which comparisons a compare step makes: bitwise goldens only where the toolchain matches (automatic), none

@@ -115,7 +115,9 @@ struct LabelSection {
 // column when its result file's name contains "platform" (cases/psd-study-paper-size: vg-platform-s1.csv),
 // else to the wetdem column. Per case a cell shows the case's first row and, when the case compares several
 // result files for that cell (its seeds, numberings and MaxMe settings), their range [min, max] with the
-// count; a row set against an ensemble band (ComparisonSpec::band) adds that band. A result file named
+// count; a row set against an ensemble band (ComparisonSpec::band) adds that band. The rows of the blocks of
+// one group (ComparisonSpec::group) are one band instead: mean +- sd [min, max; N runs], named by the group
+// (a result file counts once per group). A result file named
 // *-fit-sr* (eq. 14 fitted with Theta = Sr) is listed apart from the case's other fits. Several cases in one
 // cell are listed one after the other, each named. Empty when no case compares with those tables.
 struct PaperTable {

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <tuple>
 
@@ -27,9 +28,10 @@ bool platform_reading(const ComparisonRow& r) {
 
 // Who a value is from: the case, and the fit when the result is eq. (14) fitted with Theta = Sr (saturated 1,
 // residual 0 held: a result file named *-fit-sr*) rather than with both fitted.
+// A row of a grouped block (ComparisonSpec::group) adds the group's name.
 std::string source_label(const ComparisonRow& r) {
   const bool sr = r.result.substr(r.result.rfind('/') + 1).find("-fit-sr") != std::string::npos;
-  return r.case_name + (sr ? ", fit Theta = Sr" : "");
+  return r.case_name + (r.group.empty() ? "" : ", " + r.group) + (sr ? ", fit Theta = Sr" : "");
 }
 
 constexpr std::array<std::pair<const char*, const char*>, 4> quantities{
@@ -73,10 +75,34 @@ std::string ensemble_band(const std::string& note) {
 // counts once).
 struct Contribution {
   std::string label; // source_label
+  bool grouped = false; // the rows of a group (ComparisonSpec::group): one band
   std::vector<const ComparisonRow*> rows;
 };
 
+// A group's runs as one band: "mean +- sd [min, max; N runs]" over the finite values (sample sd, n - 1),
+// "; K missing" when some run gave no number.
+std::string band_text(const std::vector<const ComparisonRow*>& rows) {
+  std::vector<double> v;
+  for (const auto* r : rows)
+    if (std::isfinite(r->value)) v.push_back(r->value);
+  const std::size_t missing = rows.size() - v.size();
+  const std::string tail = missing ? "; " + std::to_string(missing) + " missing" : "";
+  if (v.empty()) return "—" + (tail.empty() ? "" : " [" + tail.substr(2) + "]");
+  if (v.size() == 1) return display_number(v.front(), 4) + (tail.empty() ? "" : " [1 run" + tail + "]");
+  double mean = 0.0;
+  for (double x : v)
+    mean += x / static_cast<double>(v.size());
+  double ss = 0.0;
+  for (double x : v)
+    ss += (x - mean) * (x - mean);
+  const double sd = std::sqrt(ss / static_cast<double>(v.size() - 1));
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return display_number(mean, 4) + " ± " + display_number(sd, 2) + " [" + display_number(*lo, 4) + ", " +
+         display_number(*hi, 4) + "; " + std::to_string(v.size()) + " runs" + tail + "]";
+}
+
 std::string contribution_text(const Contribution& c) {
+  if (c.grouped) return band_text(c.rows) + " (" + c.label + ")";
   const ComparisonRow& first = *c.rows.front();
   std::string s = display_number(first.value, 4);
   if (c.rows.size() > 1) {
@@ -102,7 +128,7 @@ void add_row(std::vector<Contribution>& cell, const ComparisonRow& r) {
   auto it =
       std::find_if(cell.begin(), cell.end(), [&label](const Contribution& c) { return c.label == label; });
   if (it == cell.end()) {
-    cell.push_back({label, {&r}});
+    cell.push_back({label, !r.group.empty(), {&r}});
     return;
   }
   const bool seen = std::any_of(it->rows.begin(), it->rows.end(),
@@ -147,7 +173,8 @@ std::vector<PaperTable> paper_tables(const std::vector<CaseReport>& cases) {
              "\"yade-id-order\", [packing] numbering; docs/yade.md, docs/platform-study.md): the rows of "
              "result files named *platform*. Each value names its case (its size and settings are in its "
              "section); [min, max; N runs] is the range over the case's result files for that cell (seeds, "
-             "numberings, MaxMe); an N-seed band is the case's ensemble band (mean +- k sd). \"fit Theta = "
+             "numberings, MaxMe); a named group of runs (e.g. \"platform, 3 seeds x 3 numberings\") is one "
+             "band, mean ± sd [min, max; N runs] (sample sd); an N-seed band is the case's ensemble band (mean +- k sd). \"fit Theta = "
              "Sr\": eq. (14) fitted to Sr itself (saturated 1, residual 0 held); else both are fitted.";
     t.table.head = {"sample", "quantity", "paper", "wetdem", "wetdem with the paper's platform"};
     for (const auto& [key, e] : rows)

@@ -315,3 +315,34 @@ TEST_CASE("report model: Tables 1 and 2 in three columns, the platform reading b
   CHECK(
       paper_tables({make_case("none", Label::validation, {row(ReferenceKind::paper, false, 1, 1)})}).empty());
 }
+
+TEST_CASE("report model: a group of runs in Tables 1 and 2 is one band, mean +- sd [min, max; N runs]",
+          "[verification][report][model]") {
+  auto grouped = [](const std::string& result, double value, const std::string& group) {
+    ComparisonRow r = table_row("big", result, "table1-psd1.csv", "psd1", "n", value, 2.09);
+    r.group = group;
+    return r;
+  };
+  ComparisonRow missing = grouped("vg-platform-s3.csv", 0.0, "platform, 3 seeds");
+  missing.value = std::nan("");
+  const std::vector<CaseReport> cases{make_case(
+      "big", Label::validation,
+      {grouped("vg-platform-s1.csv", 2.0, "platform, 3 seeds"),
+       grouped("vg-platform-s2.csv", 2.2, "platform, 3 seeds"),
+       grouped("vg-platform-s2.csv", 2.2, "platform, 3 seeds"), // the same file again: counts once
+       grouped("vg-platform-s4.csv", 2.4, "platform, 3 seeds"),
+       grouped("vg-platform-m8-s1.csv", 1.9, "platform MaxMe 8"),
+       grouped("vg-physical-s1.csv", 3.1, "physical, 2 seeds"), missing,
+       grouped("vg-physical-s2.csv", 3.3, "physical, 2 seeds"),
+       grouped("vg-physical-s1-fit-sr.csv", 3.0, "physical, 2 seeds")})};
+  // the missing row belongs to "platform, 3 seeds" (its group), whatever its file
+  const std::vector<PaperTable> t = paper_tables(cases);
+  REQUIRE(t.size() == 1);
+  REQUIRE(t[0].table.rows.size() == 1);
+  const auto& n = t[0].table.rows[0];
+  // mean 2.2, sd 0.2 (n - 1) over 2.0, 2.2, 2.4; one run gave no number
+  CHECK(n[4].text ==
+        "2.2 ± 0.2 [2, 2.4; 3 runs; 1 missing] (big, platform, 3 seeds); 1.9 (big, platform MaxMe 8)");
+  CHECK(n[3].text == "3.2 ± 0.14 [3.1, 3.3; 2 runs] (big, physical, 2 seeds); 3 (big, physical, 2 seeds, fit "
+                     "Theta = Sr)");
+}
