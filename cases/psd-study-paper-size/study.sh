@@ -26,11 +26,14 @@
 #   vg-<reading>-s<seed>.csv   the van Genuchten fit (cases/scripts/vg_table.sh) of every sample done,
 #                              saturated and residual fitted (as every wetdem case)
 #   vg-<reading>-s<seed>-fit-sr.csv  the same with eq. (14) read as Theta = Sr (saturated 1, residual 0)
-#   study.csv                  every (sample, seed, reading, fit): the fit, porosity, bridges and Sr at the
-#                              first suction, preparation CPU s, the reading's CPU s
-#   band-<group>[-fit-sr].csv  per sample: min and max of alpha and n over the group's members (platform:
-#                              every platform reading but toroidal, every seed; physical: physical and
-#                              physical-m8, every seed), and the member count
+#   study.csv                  every (sample, seed, reading, fit), keyed by member = <sample>/<reading>/
+#                              s<seed>/<fit>: the fit, porosity, bridges and Sr at the first suction,
+#                              preparation CPU s, the reading's CPU s
+#   band-<group>[-fit-sr].csv  per sample, over the group's members (every seed run): mean, sample sd
+#                              (n - 1), min and max of alpha, n, R^2, air entry, porosity and of the bridges and
+#                              Sr at the first suction, and the member count. Groups: each reading alone (its
+#                              seeds), and platform-numbering = platform, platform-generation and
+#                              platform-shuffled (the emulation's band over seeds and numberings)
 set -eu
 wetdem=$1
 out=$2
@@ -172,7 +175,7 @@ cpu_of() { [ -f "$1" ] && awk '{ s += $2 } END { printf "%.1f", s }' "$1" || ech
 # wetdem case; sr: eq. (14) with Theta = Sr, i.e. saturated 1 and residual 0 held).
 fit_suffix() { [ "$1" = sr ] && echo "-fit-sr" || echo ""; }
 fit_options() { [ "$1" = sr ] && echo "--fix-saturated 1 --fix-residual 0" || echo ""; }
-echo "$key,seed,reading,fit,alpha_per_cm,n,r_squared,air_entry_kPa,saturated,residual,porosity,bridges_first,saturation_first,prepare_cpu_s,reading_cpu_s" >"$out/study.csv.new"
+echo "member,$key,seed,reading,fit,alpha_per_cm,n,r_squared,air_entry_kPa,saturated,residual,porosity,bridges_first,saturation_first,prepare_cpu_s,reading_cpu_s" >"$out/study.csv.new"
 for seed in $seeds; do
   for r in $readings; do
     args=""
@@ -188,28 +191,47 @@ for seed in $seeds; do
         'NR > 1 { print $1 "," seed "," r "," fit "," $2 "," $3 "," $4 "," $5 "," $6 "," $7 }' "$vg" |
         while IFS=, read -r s rest; do
           d="$out/$s-s$seed"
-          echo "$s,${rest},$(first_row "$d/$r.csv" porosity),$(first_row "$d/$r.csv" bridges),$(first_row "$d/$r.csv" saturation),$(cpu_of "$d/prepare.cpu"),$(cpu_of "$d/$r.cpu")"
+          echo "$s/$r/s$seed/$fit,$s,${rest},$(first_row "$d/$r.csv" porosity),$(first_row "$d/$r.csv" bridges),$(first_row "$d/$r.csv" saturation),$(cpu_of "$d/prepare.cpu"),$(cpu_of "$d/$r.cpu")"
         done >>"$out/study.csv.new"
     done
   done
 done
 mv "$out/study.csv.new" "$out/study.csv"
 
-band() { # GROUP FIT READINGS...
+band() { # GROUP FIT READINGS...: band-GROUP[-fit-sr].csv from study.csv (columns: member, key, seed, reading,
+  # fit, alpha_per_cm, n, r_squared, air_entry_kPa, saturated, residual, porosity, bridges_first,
+  # saturation_first, ...)
   group=$1
   fit=$2
   shift 2
-  awk -F, -v key="$key" -v fit="$fit" -v list=" $* " 'NR == 1 { next } $4 == fit && index(list, " " $3 " ") {
-      s = $1; if (!(s in n)) { order[++m] = s; amin[s] = amax[s] = $5; nmin[s] = nmax[s] = $6 }
-      n[s]++; if ($5 < amin[s]) amin[s] = $5; if ($5 > amax[s]) amax[s] = $5
-      if ($6 < nmin[s]) nmin[s] = $6; if ($6 > nmax[s]) nmax[s] = $6 }
-    END { print key ",alpha_per_cm_min,alpha_per_cm_max,n_min,n_max,members"
-      for (i = 1; i <= m; i++) { s = order[i]; print s "," amin[s] "," amax[s] "," nmin[s] "," nmax[s] "," n[s] } }' \
-    "$out/study.csv" >"$out/band-$group$(fit_suffix "$fit").csv"
+  awk -F, -v key="$key" -v fit="$fit" -v list=" $* " -v group="$group" -v seeds="$seeds" '
+    BEGIN { nq = split("alpha_per_cm n r_squared air_entry_kPa porosity bridges_first saturation_first", q, " ")
+      split("6 7 8 9 12 13 14", col, " ") }
+    NR == 1 { next }
+    $5 == fit && index(list, " " $4 " ") {
+      s = $2; if (!(s in n)) order[++m] = s
+      k = ++n[s]; for (j = 1; j <= nq; j++) v[s, j, k] = $(col[j]) + 0 }
+    END {
+      print "# band " group " (study.sh): per " key ", over the members (readings" list "x seeds " seeds \
+        "): <q>_mean, <q>_sd (sample, n - 1; 0 for one member), <q>_min, <q>_max; fit " \
+        (fit == "sr" ? "Theta = Sr (saturated 1, residual 0 held)" : "free (saturated and residual fitted)")
+      h = key; for (j = 1; j <= nq; j++) h = h "," q[j] "_mean," q[j] "_sd," q[j] "_min," q[j] "_max"
+      print h ",members"
+      for (i = 1; i <= m; i++) { s = order[i]; line = s
+        for (j = 1; j <= nq; j++) {
+          mean = 0; lo = hi = v[s, j, 1]
+          for (k = 1; k <= n[s]; k++) { x = v[s, j, k]; mean += x; if (x < lo) lo = x; if (x > hi) hi = x }
+          mean /= n[s]; ss = 0
+          for (k = 1; k <= n[s]; k++) ss += (v[s, j, k] - mean) ^ 2
+          sd = n[s] > 1 ? sqrt(ss / (n[s] - 1)) : 0
+          line = line "," sprintf("%.10g,%.10g,%.10g,%.10g", mean, sd, lo, hi) }
+        print line "," n[s] } }' "$out/study.csv" >"$out/band-$group$(fit_suffix "$fit").csv"
 }
 for fit in free sr; do
-  band platform "$fit" platform platform-generation platform-shuffled platform-m8
-  band physical "$fit" physical physical-m8
+  band platform-numbering "$fit" platform platform-generation platform-shuffled
+  for r in $readings; do
+    band "$r" "$fit" "$r"
+  done
 done
 
 # Into OUT: the tables and the curves (the snapshots and .h5 files stay in WORK).
