@@ -18,7 +18,8 @@
 # every run, as Yade's tables come from Young-Laplace.
 #   sh study.sh WETDEM OUT SAMPLES [work=DIR] [seeds="1 2 3"] [readings="..."] [count=10000] [key=psd]
 # (environment: WETDEM_STUDY_SEEDS overrides seeds=, WETDEM_STUDY_WORK overrides work=, WETDEM_STUDY_SAMPLES
-# keeps only the samples it names)
+# keeps only the samples it names, WETDEM_STUDY_EXISTING=1 prepares nothing: a sample and seed without its
+# snapshot is skipped with a message, its readings are reported missing by the case)
 # Resumable: a snapshot or a reading whose scene is unchanged and whose run finished is kept (a killed
 # reading continues with `wetdem run --resume`; a killed preparation starts again). Writes, in WORK (and the
 # CSV files also in OUT):
@@ -157,6 +158,10 @@ run_reading() { # DIR SAMPLE SEED READING
 for seed in $seeds; do
   for s in $(sample_names); do
     dir="$out/$s-s$seed"
+    if [ -n "${WETDEM_STUDY_EXISTING:-}" ] && [ ! -f "$dir/prepare.h5" ]; then
+      echo "study.sh: $dir has no snapshot: skipped (WETDEM_STUDY_EXISTING)" >&2
+      continue
+    fi
     mkdir -p "$dir"
     prepare "$dir" "$s" "$seed"
     for r in $readings; do
