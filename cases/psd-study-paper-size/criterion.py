@@ -47,6 +47,25 @@ def main():
         names = NUMBERING if reading == "platform-numbering" else [reading]
         return [r for r in study if r[key] == sample and r["reading"] in names and r["fit"] == fit]
 
+    # The paper's layout: one row per reading and fit, one column per sample, "alpha / n" as mean +- sd.
+    samples = list(paper)
+    print("| reading, fit | " + " | ".join(samples) + " |")
+    print("|---|" + "---|" * len(samples))
+    print("| **paper** | " + " | ".join(f"{a:g} / {n:g}" for a, n in paper.values()) + " |")
+    for reading in READINGS:
+        for fit in ("free", "sr"):
+            cells = []
+            for sample in samples:
+                m = members(sample, reading, fit)
+                if not m:
+                    cells.append("-")
+                    continue
+                a = band([float(r["alpha_per_cm"]) for r in m])
+                n = band([float(r["n"]) for r in m])
+                cells.append(f"{a[0]:.3g} ± {a[1]:.1g} / {n[0]:.3g} ± {n[1]:.1g} ({len(m)})")
+            label = "Theta = Sr" if fit == "sr" else "free"
+            print(f"| {reading}, {label} | " + " | ".join(cells) + " |")
+    print()
     print("| sample | fit | reading | runs | alpha (1/cm) | alpha - paper | n | n - paper | criterion |")
     print("|---|---|---|---|---|---|---|---|---|")
     for sample, (pa, pn) in paper.items():

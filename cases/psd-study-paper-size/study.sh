@@ -154,12 +154,14 @@ run_reading() { # DIR SAMPLE SEED READING
   fi
 }
 
+not_run=""
 [ -f "$table" ] || "$wetdem" bridge-table --out "$table" --ratio-max 12 --ratio-nodes 27 >/dev/null
 for seed in $seeds; do
   for s in $(sample_names); do
     dir="$out/$s-s$seed"
     if [ -n "${WETDEM_STUDY_EXISTING:-}" ] && [ ! -f "$dir/prepare.h5" ]; then
       echo "study.sh: $dir has no snapshot: skipped (WETDEM_STUDY_EXISTING)" >&2
+      not_run="$not_run $s-s$seed"
       continue
     fi
     mkdir -p "$dir"
@@ -180,7 +182,11 @@ cpu_of() { [ -f "$1" ] && awk '{ s += $2 } END { printf "%.1f", s }' "$1" || ech
 # wetdem case; sr: eq. (14) with Theta = Sr, i.e. saturated 1 and residual 0 held).
 fit_suffix() { [ "$1" = sr ] && echo "-fit-sr" || echo ""; }
 fit_options() { [ "$1" = sr ] && echo "--fix-saturated 1 --fix-residual 0" || echo ""; }
-echo "member,$key,seed,reading,fit,alpha_per_cm,n,r_squared,air_entry_kPa,saturated,residual,porosity,bridges_first,saturation_first,prepare_cpu_s,reading_cpu_s" >"$out/study.csv.new"
+{
+  echo "# seeds: $seeds (column seed; every reading of each sample and seed: column reading)"
+  echo "# not run:${not_run:- none} (samples and seeds without a snapshot, skipped under WETDEM_STUDY_EXISTING)"
+} >"$out/study.csv.new"
+echo "member,$key,seed,reading,fit,alpha_per_cm,n,r_squared,air_entry_kPa,saturated,residual,porosity,bridges_first,saturation_first,prepare_cpu_s,reading_cpu_s" >>"$out/study.csv.new"
 for seed in $seeds; do
   for r in $readings; do
     args=""
@@ -212,7 +218,8 @@ band() { # GROUP FIT READINGS...: band-GROUP[-fit-sr].csv from study.csv (column
   awk -F, -v key="$key" -v fit="$fit" -v list=" $* " -v group="$group" -v seeds="$seeds" '
     BEGIN { nq = split("alpha_per_cm n r_squared air_entry_kPa porosity bridges_first saturation_first", q, " ")
       split("6 7 8 9 12 13 14", col, " ") }
-    NR == 1 { next }
+    /^#/ { next }
+    !h { h = 1; next }
     $5 == fit && index(list, " " $4 " ") {
       s = $2; if (!(s in n)) order[++m] = s
       k = ++n[s]; for (j = 1; j <= nq; j++) v[s, j, k] = $(col[j]) + 0 }
