@@ -74,7 +74,7 @@ std::string ensemble_band(const std::string& note) {
 // One case's rows for one cell and one fit, one per result file (a repeated comparison of the same file
 // counts once).
 struct Contribution {
-  std::string label; // source_label
+  std::string label;    // source_label
   bool grouped = false; // the rows of a group (ComparisonSpec::group): one band
   std::vector<const ComparisonRow*> rows;
 };
@@ -174,7 +174,8 @@ std::vector<PaperTable> paper_tables(const std::vector<CaseReport>& cases) {
              "result files named *platform*. Each value names its case (its size and settings are in its "
              "section); [min, max; N runs] is the range over the case's result files for that cell (seeds, "
              "numberings, MaxMe); a named group of runs (e.g. \"platform, 3 seeds x 3 numberings\") is one "
-             "band, mean ± sd [min, max; N runs] (sample sd); an N-seed band is the case's ensemble band (mean +- k sd). \"fit Theta = "
+             "band, mean ± sd [min, max; N runs] (sample sd); an N-seed band is the case's ensemble band "
+             "(mean +- k sd). \"fit Theta = "
              "Sr\": eq. (14) fitted to Sr itself (saturated 1, residual 0 held); else both are fitted.";
     t.table.head = {"sample", "quantity", "paper", "wetdem", "wetdem with the paper's platform"};
     for (const auto& [key, e] : rows)

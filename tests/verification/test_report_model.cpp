@@ -325,16 +325,16 @@ TEST_CASE("report model: a group of runs in Tables 1 and 2 is one band, mean +- 
   };
   ComparisonRow missing = grouped("vg-platform-s3.csv", 0.0, "platform, 3 seeds");
   missing.value = std::nan("");
-  const std::vector<CaseReport> cases{make_case(
-      "big", Label::validation,
-      {grouped("vg-platform-s1.csv", 2.0, "platform, 3 seeds"),
-       grouped("vg-platform-s2.csv", 2.2, "platform, 3 seeds"),
-       grouped("vg-platform-s2.csv", 2.2, "platform, 3 seeds"), // the same file again: counts once
-       grouped("vg-platform-s4.csv", 2.4, "platform, 3 seeds"),
-       grouped("vg-platform-m8-s1.csv", 1.9, "platform MaxMe 8"),
-       grouped("vg-physical-s1.csv", 3.1, "physical, 2 seeds"), missing,
-       grouped("vg-physical-s2.csv", 3.3, "physical, 2 seeds"),
-       grouped("vg-physical-s1-fit-sr.csv", 3.0, "physical, 2 seeds")})};
+  const std::vector<CaseReport> cases{
+      make_case("big", Label::validation,
+                {grouped("vg-platform-s1.csv", 2.0, "platform, 3 seeds"),
+                 grouped("vg-platform-s2.csv", 2.2, "platform, 3 seeds"),
+                 grouped("vg-platform-s2.csv", 2.2, "platform, 3 seeds"), // the same file again: counts once
+                 grouped("vg-platform-s4.csv", 2.4, "platform, 3 seeds"),
+                 grouped("vg-platform-m8-s1.csv", 1.9, "platform MaxMe 8"),
+                 grouped("vg-physical-s1.csv", 3.1, "physical, 2 seeds"), missing,
+                 grouped("vg-physical-s2.csv", 3.3, "physical, 2 seeds"),
+                 grouped("vg-physical-s1-fit-sr.csv", 3.0, "physical, 2 seeds")})};
   // the missing row belongs to "platform, 3 seeds" (its group), whatever its file
   const std::vector<PaperTable> t = paper_tables(cases);
   REQUIRE(t.size() == 1);
