@@ -54,7 +54,7 @@ struct ComparisonSpec {
   // Optional: the name of a set of runs that belong together (e.g. "platform, 3 seeds x 3 numberings"): in
   // the report's Tables 1 and 2 the rows of every block with the same group in a case are one band, shown
   // as mean +- sd [min, max; N runs] (report_model.hpp, paper_tables). Never changes a comparison.
-  std::string group;
+  std::string group{};
 };
 
 enum class SeriesData { result, reference };
