@@ -90,73 +90,182 @@ std::string to_string(FusionAngleRule r) {
 
 double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionAngleRule rule) {
   if (rule == FusionAngleRule::own) return j_end ? b.angle_j[k] : b.angle_i[k];
-  const bool lower_end = j_end ? b.j[k] < b.i[k] : b.i[k] <= b.j[k]; // this end is on the lower index
+  // The i end is on the lower original id: candidates come with i <= j, and the DEM orients its pairs by
+  // original id also when its memory order differs (dem/spatial_order.hpp).
+  const bool lower_end = !j_end;
   return lower_end ? std::min(std::max(b.angle_i[k], b.angle_j[k]), 0.5 * std::numbers::pi)
                    : std::min(b.angle_i[k], b.angle_j[k]);
 }
 
+namespace {
+// The test angle, its cosine and sine of every bridge end (code 2 k + 0 / 1), in end order: long loops that
+// vectorise. Error of the cosine and sine <= 1e-15: caps_meet's 1e-12 band holds; the rare angle outside
+// [0, pi/2] is redone by fast_cos_sin (its std::cos / std::sin branch).
+WETDEM_VECTOR_CLONES void end_angles(const BridgeEnds& b, FusionAngleRule rule, double* angle, double* cs,
+                                     double* sn) {
+  const std::size_t nb = b.size(), ne = 2 * nb;
+  if (rule == FusionAngleRule::own) {
+    for (std::size_t k = 0; k < nb; ++k) {
+      angle[2 * k] = b.angle_i[k];
+      angle[2 * k + 1] = b.angle_j[k];
+    }
+  } else {
+    for (std::size_t k = 0; k < nb; ++k) {
+      angle[2 * k] = fusion_test_angle(b, k, false, rule);
+      angle[2 * k + 1] = fusion_test_angle(b, k, true, rule);
+    }
+  }
+  std::int64_t outside = 0;
+#pragma omp simd reduction(| : outside)
+  for (std::size_t e = 0; e < ne; ++e) {
+    const bridge::CosSin v = bridge::fast_cos_sin_in_range(angle[e]);
+    cs[e] = v.cos;
+    sn[e] = v.sin;
+    outside |= (angle[e] >= 0.0 ? 0 : 1) | (angle[e] <= 0.5 * std::numbers::pi ? 0 : 1); // [0, pi/2]
+  }
+  if (outside == 0) [[likely]]
+    return;
+  for (std::size_t e = 0; e < ne; ++e)
+    if (!bridge::in_fast_cos_sin_range(angle[e])) {
+      const bridge::CosSin v = bridge::fast_cos_sin(angle[e]);
+      cs[e] = v.cos;
+      sn[e] = v.sin;
+    }
+}
+
+// One particle's bridge ends for its pair loop, gathered into contiguous arrays (structure of arrays, one per
+// thread, grown as needed; 64-bit lanes throughout, so the pair loop vectorises): the branch direction seen
+// from the particle, the end's test angle, its cosine and sine, its bridge, and the pair loop's counts. The
+// arrays are padded to a multiple of `lanes` with ends whose counts are never read.
+class ParticleCaps {
+public:
+  static constexpr std::size_t lanes = 4;
+  double *ux = nullptr, *uy = nullptr, *uz = nullptr, *angle = nullptr, *cs = nullptr, *sn = nullptr;
+  std::int64_t *bridge = nullptr, *count = nullptr, *rare = nullptr;
+
+  // The ends inc.end[lo, hi) of one particle; returns their count rounded up to lanes.
+  [[gnu::always_inline]] std::size_t gather(const BridgeIncidence& inc, std::size_t lo, std::size_t n,
+                                            const BridgeEnds& b, const double* end_angle,
+                                            const double* end_cos, const double* end_sin) {
+    reserve(n + lanes);
+    for (std::size_t y = 0; y < n; ++y) {
+      const std::uint32_t e = inc.end[lo + y], k = e / 2;
+      const double sign = e % 2 == 1 ? -1.0 : 1.0; // the j end sees the branch vector reversed
+      ux[y] = sign * b.normal[k].x();
+      uy[y] = sign * b.normal[k].y();
+      uz[y] = sign * b.normal[k].z();
+      angle[y] = end_angle[e];
+      cs[y] = end_cos[e];
+      sn[y] = end_sin[e];
+      bridge[y] = k;
+    }
+    for (std::size_t l = 0; l < lanes; ++l) { // the padding (a fixed count: no call to memset)
+      ux[n + l] = uy[n + l] = uz[n + l] = angle[n + l] = sn[n + l] = 0.0;
+      cs[n + l] = 1.0;
+      bridge[n + l] = -1;
+    }
+    return (n + lanes - 1) / lanes * lanes;
+  }
+
+private:
+  std::vector<double> values_;
+  std::vector<std::int64_t> ints_;
+  std::size_t capacity_ = 0;
+  void reserve(std::size_t n) {
+    if (n <= capacity_) return;
+    capacity_ = std::max<std::size_t>(2 * n, 64);
+    values_.resize(6 * capacity_);
+    ints_.resize(3 * capacity_);
+    ux = values_.data();
+    uy = ux + capacity_;
+    uz = uy + capacity_;
+    angle = uz + capacity_;
+    cs = angle + capacity_;
+    sn = cs + capacity_;
+    bridge = ints_.data();
+    count = bridge + capacity_;
+    rare = count + capacity_;
+  }
+};
+
+// The number of other bridges' caps meeting the cap of end x, one by one (caps_meet, with its exact form
+// near the boundary).
+int overlaps_exactly(const ParticleCaps& c, std::size_t n, std::size_t x) {
+  int count = 0;
+  for (std::size_t y = 0; y < n; ++y)
+    if (c.bridge[y] != c.bridge[x])
+      count += caps_meet(c.ux[x] * c.ux[y] + c.uy[x] * c.uy[y] + c.uz[x] * c.uz[y], c.angle[x], c.angle[y],
+                         c.cs[x], c.sn[x], c.cs[y], c.sn[y]);
+  return count;
+}
+
+// End y's pair tests against all ends x < np, added to c.count and c.rare (set by the first pass): a vector
+// loop over x. The test is symmetric to the bit (the dot product's and the cosine form's products commute),
+// so the full square gives each end its count without a reduction across lanes. c.rare marks an end with a
+// pair within caps_meet's band or with angles summing to pi or more: its count is redone by
+// overlaps_exactly().
+template <bool first>
+[[gnu::always_inline]] inline void pair_pass(ParticleCaps& c, std::size_t y, std::size_t np) {
+  const double yx = c.ux[y], yy = c.uy[y], yz = c.uz[y], ay = c.angle[y], cy = c.cs[y], sy = c.sn[y];
+  const std::int64_t by = c.bridge[y];
+#pragma omp simd
+  for (std::size_t x = 0; x < np; ++x) {
+    const double dot = c.ux[x] * yx + c.uy[x] * yy + c.uz[x] * yz;
+    const double margin = std::clamp(dot, -1.0, 1.0) - (c.cs[x] * cy - c.sn[x] * sy);
+    const std::int64_t other = c.bridge[x] != by ? 1 : 0; // not a sphere's bridge to its own image
+    const std::int64_t near = std::abs(margin) > 1e-12 ? 0 : 1,
+                       wide = c.angle[x] + ay >= std::numbers::pi ? 1 : 0;
+    const std::int64_t meet = margin > 0.0 ? other : 0, rare = (near | wide) & other;
+    c.count[x] = first ? meet : c.count[x] + meet;
+    c.rare[x] = first ? rare : c.rare[x] | rare;
+  }
+}
+
+// The overlap counts of the ends of particles [p_lo, p_hi), each end's count written at its end code.
+WETDEM_VECTOR_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds& b,
+                                          const double* angle, const double* cs, const double* sn,
+                                          std::size_t p_lo, std::size_t p_hi, ParticleCaps& caps,
+                                          int* end_overlaps) {
+  for (std::size_t p = p_lo; p < p_hi; ++p) {
+    const std::size_t lo = inc.offset[p], n = inc.offset[p + 1] - lo;
+    if (n == 0) continue;
+    const std::size_t np = caps.gather(inc, lo, n, b, angle, cs, sn);
+    pair_pass<true>(caps, 0, np);
+    for (std::size_t y = 1; y < n; ++y)
+      pair_pass<false>(caps, y, np);
+    for (std::size_t x = 0; x < n; ++x)
+      end_overlaps[inc.end[lo + x]] =
+          caps.rare[x] != 0 ? overlaps_exactly(caps, n, x) : static_cast<int>(caps.count[x]);
+  }
+}
+} // namespace
+
 void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::vector<int>& m,
                           FusionAngleRule rule) {
   incidence_.update(particle_count, b);
-  const BridgeIncidence& inc = incidence_;
-  // Structure of arrays in incidence order: slot x holds one bridge end on its particle with the branch
-  // direction seen from that particle, the end's filling angle, its cosine and sine. The pair loop of a
-  // particle then streams over contiguous slots.
-  const std::size_t slots = inc.end.size();
-  for (auto* v : {&ux_, &uy_, &uz_, &angle_, &cos_, &sin_})
-    v->resize(slots);
-  overlaps_.resize(slots);
+  for (auto* v : {&end_angle_, &end_cos_, &end_sin_})
+    v->resize(2 * b.size());
+  end_overlaps_.resize(2 * b.size());
   m.resize(b.size());
-  const auto ns = static_cast<std::int64_t>(slots), np = static_cast<std::int64_t>(particle_count),
+  end_angles(b, rule, end_angle_.data(), end_cos_.data(), end_sin_.data());
+  // Per particle, its ends gathered into contiguous arrays; each end's count written only while its particle
+  // is processed (race-free, and integers: the same for any thread count or order).
+  constexpr std::size_t chunk = 256; // particles
+  const auto chunks = static_cast<std::int64_t>((particle_count + chunk - 1) / chunk),
              nb = static_cast<std::int64_t>(b.size());
-  // The pair loop of one particle's slots [lo, hi): the slot's own values in registers, its count local.
-  const auto count_overlaps = [end = inc.end.data(), ux = ux_.data(), uy = uy_.data(), uz = uz_.data(),
-                               angle = angle_.data(), cs = cos_.data(), sn = sin_.data(),
-                               overlaps = overlaps_.data()](std::size_t lo, std::size_t hi) {
-    for (std::size_t x = lo; x < hi; ++x) {
-      const std::uint32_t a = end[x] / 2;
-      const double xx = ux[x], xy = uy[x], xz = uz[x], ax = angle[x], cx = cs[x], sx = sn[x];
-      int n = 0;
-      for (std::size_t y = x + 1; y < hi; ++y) {
-        if (end[y] / 2 == a) continue; // a sphere bridged to its own periodic image: one bridge
-        const int meet = caps_meet(xx * ux[y] + xy * uy[y] + xz * uz[y], ax, angle[y], cx, sx, cs[y], sn[y]);
-        n += meet;
-        overlaps[y] += meet;
-      }
-      overlaps[x] += n;
-    }
-  };
-#pragma omp parallel if (dem::go_parallel(slots))
+#pragma omp parallel if (dem::go_parallel(incidence_.end.size()))
   {
-    // The last angle's cosine and sine, per thread: equal spheres at equal gaps (lattices) share them.
-    double last = std::numeric_limits<double>::quiet_NaN(), last_cos = 1.0, last_sin = 0.0;
-#pragma omp for schedule(static)
-    for (std::int64_t sx = 0; sx < ns; ++sx) {
-      const auto x = static_cast<std::size_t>(sx);
-      const std::size_t e = inc.end[x], k = e / 2;
-      const double sign = e % 2 == 1 ? -1.0 : 1.0; // the j end sees the branch vector reversed
-      ux_[x] = sign * b.normal[k].x();
-      uy_[x] = sign * b.normal[k].y();
-      uz_[x] = sign * b.normal[k].z();
-      const double a = fusion_test_angle(b, k, e % 2 == 1, rule);
-      if (a != last) {
-        last = a;
-        const bridge::CosSin cs = bridge::fast_cos_sin(a); // error <= 1e-15: caps_meet's 1e-12 band holds
-        last_cos = cs.cos;
-        last_sin = cs.sin;
-      }
-      angle_[x] = a;
-      cos_[x] = last_cos;
-      sin_[x] = last_sin;
-      overlaps_[x] = 0;
+    ParticleCaps caps;
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t c = 0; c < chunks; ++c) {
+      const auto lo = static_cast<std::size_t>(c) * chunk;
+      count_particles(incidence_, b, end_angle_.data(), end_cos_.data(), end_sin_.data(), lo,
+                      std::min(lo + chunk, particle_count), caps, end_overlaps_.data());
     }
-#pragma omp for schedule(dynamic, 256)
-    for (std::int64_t p = 0; p < np; ++p)
-      count_overlaps(inc.offset[static_cast<std::size_t>(p)], inc.offset[static_cast<std::size_t>(p) + 1]);
 #pragma omp for schedule(static) nowait // the region's end is the barrier
     for (std::int64_t sk = 0; sk < nb; ++sk) {
       const auto k = static_cast<std::size_t>(sk);
-      m[k] = overlaps_[inc.slot[2 * k]] + overlaps_[inc.slot[2 * k + 1]];
+      m[k] = end_overlaps_[2 * k] + end_overlaps_[2 * k + 1];
     }
   }
 }

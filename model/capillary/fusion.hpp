@@ -66,8 +66,9 @@ double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionA
 std::vector<int> fusion_numbers(std::size_t particle_count, const BridgeEnds& bridges,
                                 FusionAngleRule rule = FusionAngleRule::own);
 
-// The same with storage kept between calls (no allocation once sized; the incidence is rebuilt only when the
-// bridges' particle pairs change): for the DEM, which asks every step.
+// The same with storage kept between calls (the per-bridge arrays not reallocated once sized, only a small
+// per-thread scratch of one particle's ends per call; the incidence is rebuilt only when the bridges'
+// particle pairs change): for the DEM, which asks every step.
 class FusionCounter {
 public:
   // m is resized to bridges.size(); the same numbers as fusion_numbers().
@@ -78,10 +79,10 @@ public:
 
 private:
   BridgeIncidence incidence_;
-  // Per slot of the incidence: the branch direction seen from the slot's particle, the end's filling angle,
-  // its cosine and sine, and the number of overlapping ends.
-  std::vector<double> ux_, uy_, uz_, angle_, cos_, sin_;
-  std::vector<int> overlaps_;
+  // Per bridge end (code 2 k + 0 / 1): its test angle, the angle's cosine and sine, and the number of other
+  // ends overlapping it on its particle.
+  std::vector<double> end_angle_, end_cos_, end_sin_;
+  std::vector<int> end_overlaps_;
 };
 
 // Mean fusion number Me over the bridges (0 when there are none).
