@@ -1,5 +1,6 @@
-// Tables 1 and 2 of Wang & Li (2015) in three columns (report_model.hpp, paper_tables): the paper, wetdem's
-// physics and wetdem with the paper's platform, from the rows the cases compare with those tables.
+// Tables 1 and 2 of Wang & Li (2015) and the porosities of Fig. 13's caption in three columns
+// (report_model.hpp, paper_tables): the paper, wetdem's physics and wetdem with the paper's platform, from
+// the rows the cases compare with those references.
 #include "report_model.hpp"
 
 #include <algorithm>
@@ -10,14 +11,15 @@
 namespace wetdem::verification {
 
 namespace {
-// 1 or 2 for a row against reference/paper/table1-*.csv or table2-*.csv (its source: "FILE (provenance)"),
-// else 0.
+// 1, 2 or 3 for a row against reference/paper/table1-*.csv, table2-*.csv or fig13-*.csv (its source: "FILE
+// (provenance)"), else 0.
 int paper_table_of(const ComparisonRow& r) {
   if (r.reference_kind != ReferenceKind::paper || r.status == Status::skipped) return 0;
   const std::string file = r.source.substr(0, r.source.find(" ("));
   const std::string name = file.substr(file.rfind('/') + 1);
   if (name.rfind("table1-", 0) == 0) return 1;
   if (name.rfind("table2-", 0) == 0) return 2;
+  if (name.rfind("fig13-", 0) == 0) return 3;
   return 0;
 }
 
@@ -50,8 +52,10 @@ std::string quantity_text(const std::string& column) {
   return i < static_cast<int>(quantities.size()) ? quantities[static_cast<std::size_t>(i)].second : column;
 }
 
-// "psd1" -> "PSD 1", Table 2's "a" -> "sample A"; anything else as written.
+// "psd1" -> "PSD 1", Table 2's "a" -> "sample A", Fig. 13's generation friction "10" -> "10 deg"; anything
+// else as written.
 std::string sample_text(int table, const std::string& key) {
+  if (table == 3) return key + " deg";
   if (key.rfind("psd", 0) == 0 && key.size() > 3) return "PSD " + key.substr(3);
   if (table == 2 && key.size() == 1 && key[0] >= 'a' && key[0] <= 'z')
     return "sample " + std::string(1, static_cast<char>(key[0] - 'a' + 'A'));
@@ -117,14 +121,25 @@ struct Entry {
 // (sample key, quantity rank, column): the table's row order.
 using EntryKey = std::tuple<std::string, int, std::string>;
 
+constexpr int table_count = 3;
+
 const char* table_title(int table) {
+  if (table == 3) return "Fig. 13: initial porosities of the four generation friction angles (section 4.2)";
   return table == 1 ? "Table 1: van Genuchten fits of the four PSDs (section 4.1)"
                     : "Table 2: van Genuchten fits of the three grain sizes (section 4.3)";
+}
+
+// What a table adds to the common note: Fig. 13's caption prints porosities only.
+const char* table_note(int table) {
+  return table == 3 ? " Fig. 13: the paper prints the porosities of samples A-D (its caption) and no VG "
+                      "parameters; the porosity is the packing's, the same in both readings of one packing "
+                      "(the fits of both readings with their bands: docs/platform-study.md)."
+                    : "";
 }
 } // namespace
 
 std::vector<PaperTable> paper_tables(const std::vector<CaseReport>& cases) {
-  std::array<std::map<EntryKey, Entry>, 2> entries;
+  std::array<std::map<EntryKey, Entry>, table_count> entries;
   for (const auto& cr : cases)
     for (const auto& r : cr.outcome.rows) {
       const int table = paper_table_of(r);
@@ -135,7 +150,7 @@ std::vector<PaperTable> paper_tables(const std::vector<CaseReport>& cases) {
       add_row(platform_reading(r) ? it->second.platform : it->second.wetdem, r);
     }
   std::vector<PaperTable> out;
-  for (int table = 1; table <= 2; ++table) {
+  for (int table = 1; table <= table_count; ++table) {
     const auto& rows = entries[static_cast<std::size_t>(table - 1)];
     if (rows.empty()) continue;
     PaperTable t;
@@ -149,6 +164,7 @@ std::vector<PaperTable> paper_tables(const std::vector<CaseReport>& cases) {
              "section); [min, max; N runs] is the range over the case's result files for that cell (seeds, "
              "numberings, MaxMe); an N-seed band is the case's ensemble band (mean +- k sd). \"fit Theta = "
              "Sr\": eq. (14) fitted to Sr itself (saturated 1, residual 0 held); else both are fitted.";
+    t.note += table_note(table);
     t.table.head = {"sample", "quantity", "paper", "wetdem", "wetdem with the paper's platform"};
     for (const auto& [key, e] : rows)
       t.table.rows.push_back({{sample_text(table, std::get<0>(key))},

@@ -315,3 +315,26 @@ TEST_CASE("report model: Tables 1 and 2 in three columns, the platform reading b
   CHECK(
       paper_tables({make_case("none", Label::validation, {row(ReferenceKind::paper, false, 1, 1)})}).empty());
 }
+
+TEST_CASE("report model: Fig. 13's porosities in three columns, after Tables 1 and 2",
+          "[verification][report][model]") {
+  const std::vector<CaseReport> cases{make_case(
+      "density", Label::validation,
+      {table_row("density", "porosity-physical-s1.csv", "fig13-porosity.csv", "10", "porosity", 0.398, 0.407),
+       table_row("density", "porosity-physical-s2.csv", "fig13-porosity.csv", "10", "porosity", 0.396, 0.407),
+       table_row("density", "porosity-platform-s1.csv", "fig13-porosity.csv", "10", "porosity", 0.398, 0.407),
+       table_row("density", "vg-platform-s1.csv", "table1-psd1.csv", "psd1", "n", 2.2, 2.09)})};
+  const std::vector<PaperTable> t = paper_tables(cases);
+  REQUIRE(t.size() == 2);
+  CHECK(t[0].title.rfind("Table 1", 0) == 0);
+  CHECK(t[1].title.rfind("Fig. 13", 0) == 0);
+  CHECK(t[1].anchor == "paper-table-3");
+  CHECK_THAT(t[1].note, Contains("no VG parameters"));
+  REQUIRE(t[1].table.rows.size() == 1);
+  const auto& porosity = t[1].table.rows[0];
+  CHECK(porosity[0].text == "10 deg");
+  CHECK(porosity[1].text == "porosity");
+  CHECK(porosity[2].text == "0.407");
+  CHECK(porosity[3].text == "0.398 [0.396, 0.398; 2 runs] (density)");
+  CHECK(porosity[4].text == "0.398 (density)");
+}
