@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <map>
 #include <tuple>
 
@@ -21,6 +22,21 @@ int paper_table_of(const ComparisonRow& r) {
   if (name.rfind("table2-", 0) == 0) return 2;
   if (name.rfind("fig13-", 0) == 0) return 3;
   return 0;
+}
+
+// Fig. 13 prints no VG parameters: its table takes the fits of the cases that compare with its porosities
+// from their golden rows (result vg-*.csv, key "friction-<angle>-deg"), with the paper's cell "not printed".
+bool fig13_fit_row(const ComparisonRow& r) {
+  const std::string name = r.result.substr(r.result.rfind('/') + 1);
+  return r.reference_kind == ReferenceKind::golden && r.status != Status::skipped &&
+         name.rfind("vg-", 0) == 0 && (r.column == "alpha_per_cm" || r.column == "n") &&
+         r.key.rfind("friction-", 0) == 0;
+}
+
+// "friction-10-deg" -> "10" (the key of Fig. 13's porosity rows).
+std::string fig13_key(const std::string& key) {
+  const std::string k = key.substr(std::string("friction-").size());
+  return k.substr(0, k.rfind("-deg"));
 }
 
 bool platform_reading(const ComparisonRow& r) {
@@ -124,7 +140,8 @@ using EntryKey = std::tuple<std::string, int, std::string>;
 constexpr int table_count = 3;
 
 const char* table_title(int table) {
-  if (table == 3) return "Fig. 13: initial porosities of the four generation friction angles (section 4.2)";
+  if (table == 3)
+    return "Fig. 13: initial porosities and VG fits of the four generation friction angles (section 4.2)";
   return table == 1 ? "Table 1: van Genuchten fits of the four PSDs (section 4.1)"
                     : "Table 2: van Genuchten fits of the three grain sizes (section 4.3)";
 }
@@ -132,23 +149,34 @@ const char* table_title(int table) {
 // What a table adds to the common note: Fig. 13's caption prints porosities only.
 const char* table_note(int table) {
   return table == 3 ? " Fig. 13: the paper prints the porosities of samples A-D (its caption) and no VG "
-                      "parameters; the porosity is the packing's, the same in both readings of one packing "
-                      "(the fits of both readings with their bands: docs/platform-study.md)."
+                      "parameters; the porosity is the packing's, the same in both readings of one packing. "
+                      "Its VG rows are the fits the case gates against its golden runs (every seed and, "
+                      "for the platform, every numbering), compared with nothing of the paper."
                     : "";
 }
 } // namespace
 
 std::vector<PaperTable> paper_tables(const std::vector<CaseReport>& cases) {
   std::array<std::map<EntryKey, Entry>, table_count> entries;
-  for (const auto& cr : cases)
+  for (const auto& cr : cases) {
+    bool fig13 = false;
     for (const auto& r : cr.outcome.rows) {
       const int table = paper_table_of(r);
       if (!table) continue;
+      fig13 = fig13 || table == 3;
       auto [it, fresh] = entries[static_cast<std::size_t>(table - 1)].try_emplace(
           {r.key, quantity_rank(r.column), r.column});
       if (fresh) it->second.paper = r.reference;
       add_row(platform_reading(r) ? it->second.platform : it->second.wetdem, r);
     }
+    if (!fig13) continue;
+    for (const auto& r : cr.outcome.rows) {
+      if (!fig13_fit_row(r)) continue;
+      auto& e = entries[2][{fig13_key(r.key), quantity_rank(r.column), r.column}];
+      e.paper = std::nan("");
+      add_row(platform_reading(r) ? e.platform : e.wetdem, r);
+    }
+  }
   std::vector<PaperTable> out;
   for (int table = 1; table <= table_count; ++table) {
     const auto& rows = entries[static_cast<std::size_t>(table - 1)];
@@ -169,7 +197,7 @@ std::vector<PaperTable> paper_tables(const std::vector<CaseReport>& cases) {
     for (const auto& [key, e] : rows)
       t.table.rows.push_back({{sample_text(table, std::get<0>(key))},
                               {quantity_text(std::get<2>(key))},
-                              {display_number(e.paper)},
+                              {std::isnan(e.paper) ? "not printed" : display_number(e.paper)},
                               reading_cell(e.wetdem),
                               reading_cell(e.platform)});
     out.push_back(std::move(t));

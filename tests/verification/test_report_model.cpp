@@ -316,6 +316,18 @@ TEST_CASE("report model: Tables 1 and 2 in three columns, the platform reading b
       paper_tables({make_case("none", Label::validation, {row(ReferenceKind::paper, false, 1, 1)})}).empty());
 }
 
+namespace {
+// A golden row of a case's VG fit (result vg-*.csv) at one generation friction angle.
+ComparisonRow fit_row(const std::string& result, const std::string& key, double value) {
+  ComparisonRow r = row(ReferenceKind::golden, true, value, value);
+  r.case_name = "density";
+  r.result = result;
+  r.column = "n";
+  r.key = key;
+  return r;
+}
+} // namespace
+
 TEST_CASE("report model: Fig. 13's porosities in three columns, after Tables 1 and 2",
           "[verification][report][model]") {
   const std::vector<CaseReport> cases{make_case(
@@ -323,15 +335,23 @@ TEST_CASE("report model: Fig. 13's porosities in three columns, after Tables 1 a
       {table_row("density", "porosity-physical-s1.csv", "fig13-porosity.csv", "10", "porosity", 0.398, 0.407),
        table_row("density", "porosity-physical-s2.csv", "fig13-porosity.csv", "10", "porosity", 0.396, 0.407),
        table_row("density", "porosity-platform-s1.csv", "fig13-porosity.csv", "10", "porosity", 0.398, 0.407),
-       table_row("density", "vg-platform-s1.csv", "table1-psd1.csv", "psd1", "n", 2.2, 2.09)})};
+       table_row("density", "vg-platform-s1.csv", "table1-psd1.csv", "psd1", "n", 2.2, 2.09),
+       fit_row("vg-platform-s1.csv", "friction-10-deg", 2.37),
+       fit_row("vg-platform-s2.csv", "friction-10-deg", 2.41),
+       fit_row("vg-physical-s1.csv", "friction-10-deg", 4.47)})};
   const std::vector<PaperTable> t = paper_tables(cases);
   REQUIRE(t.size() == 2);
   CHECK(t[0].title.rfind("Table 1", 0) == 0);
   CHECK(t[1].title.rfind("Fig. 13", 0) == 0);
   CHECK(t[1].anchor == "paper-table-3");
   CHECK_THAT(t[1].note, Contains("no VG parameters"));
-  REQUIRE(t[1].table.rows.size() == 1);
-  const auto& porosity = t[1].table.rows[0];
+  REQUIRE(t[1].table.rows.size() == 2); // 10 deg: n (a golden row of a VG fit), then porosity
+  const auto& n = t[1].table.rows[0];
+  CHECK(n[1].text == "n");
+  CHECK(n[2].text == "not printed");
+  CHECK(n[3].text == "4.47 (density)");
+  CHECK(n[4].text == "2.37 [2.37, 2.41; 2 runs] (density)");
+  const auto& porosity = t[1].table.rows[1];
   CHECK(porosity[0].text == "10 deg");
   CHECK(porosity[1].text == "porosity");
   CHECK(porosity[2].text == "0.407");
