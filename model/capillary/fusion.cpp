@@ -104,16 +104,11 @@ namespace {
 WETDEM_VECTOR_CLONES void end_angles(const BridgeEnds& b, FusionAngleRule rule, double* angle, double* cs,
                                      double* sn) {
   const std::size_t nb = b.size(), ne = 2 * nb;
-  if (rule == FusionAngleRule::own) {
-    for (std::size_t k = 0; k < nb; ++k) {
-      angle[2 * k] = b.angle_i[k];
-      angle[2 * k + 1] = b.angle_j[k];
-    }
-  } else {
-    for (std::size_t k = 0; k < nb; ++k) {
-      angle[2 * k] = fusion_test_angle(b, k, false, rule);
-      angle[2 * k + 1] = fusion_test_angle(b, k, true, rule);
-    }
+  // The one definition of each end's test angle (fusion_test_angle; the rule is loop-invariant, so the
+  // compiler unswitches this loop per rule).
+  for (std::size_t k = 0; k < nb; ++k) {
+    angle[2 * k] = fusion_test_angle(b, k, false, rule);
+    angle[2 * k + 1] = fusion_test_angle(b, k, true, rule);
   }
   std::int64_t outside = 0;
 #pragma omp simd reduction(| : outside)
