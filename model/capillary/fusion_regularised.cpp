@@ -49,7 +49,7 @@ void RegularisedFusion::prepare_slots(const BridgeEnds& b, double band) {
     ux_[x] = sign * b.normal[k].x();
     uy_[x] = sign * b.normal[k].y();
     uz_[x] = sign * b.normal[k].z();
-    const double a = j_end ? b.angle_j[k] : b.angle_i[k];
+    const double a = fusion_test_angle(b, k, j_end, FusionAngleRule::own); // the one definition (fusion.hpp)
     angle_[x] = a;
     const bridge::CosSin cs = bridge::fast_cos_sin(a), wide = bridge::fast_cos_sin(a + band);
     cos_[x] = cs.cos;
