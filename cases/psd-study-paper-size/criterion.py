@@ -4,8 +4,8 @@
     python3 criterion.py STUDY_DIR PAPER_CSV...   (STUDY_DIR: the study's work or output folder, with study.csv)
 
 For every sample of the paper files (reference/paper/table1-psd*.csv or table2-sample-*.csv) and both fits:
-the mean +- sd [min, max] of alpha and n over the seeds of each reading (and over seeds x numberings of the
-emulation), the deviation of the mean from the paper (alpha in %, n absolute), and whether it meets the
+the mean +- sd [min, max] of alpha and n over the seeds of each reading (and over seeds x numberings, and seeds x
+MaxMe 4-16 and auto, of the emulation), the deviation of the mean from the paper (alpha in %, n absolute), and whether it meets the
 criterion "n within 0.3 of the paper and alpha within 20 %"; then Sr and the bridges at the first suction
 and, for the emulation, the bridge count against wetdem's network. Reads only; prints Markdown.
 """
@@ -14,9 +14,10 @@ import math
 import statistics
 import sys
 
-READINGS = ["platform", "platform-numbering", "platform-m8", "platform-toroidal", "physical", "physical-m8",
-            "physical-toroidal-m8"]
+READINGS = ["platform", "platform-numbering", "platform-m4", "platform-m6", "platform-m8", "platform-m12", "platform-m16",
+            "platform-maxme", "platform-toroidal", "physical", "physical-m8", "physical-toroidal-m8"]
 NUMBERING = ["platform", "platform-generation", "platform-shuffled"]
+MAXME = ["platform", "platform-m4", "platform-m6", "platform-m8", "platform-m12", "platform-m16"]  # auto, 4-16
 
 
 def rows_of(path):
@@ -44,7 +45,7 @@ def main():
             paper[r[list(r.keys())[0]]] = (float(r["alpha_per_cm"]), float(r["n"]))
 
     def members(sample, reading, fit):
-        names = NUMBERING if reading == "platform-numbering" else [reading]
+        names = {"platform-numbering": NUMBERING, "platform-maxme": MAXME}.get(reading, [reading])
         return [r for r in study if r[key] == sample and r["reading"] in names and r["fit"] == fit]
 
     # The paper's layout: one row per reading and fit, one column per sample, "alpha / n" as mean +- sd.

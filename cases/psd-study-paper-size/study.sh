@@ -9,9 +9,11 @@
 #   platform-generation  the same, numbering = "generation"   (numbering band member)
 #   platform-shuffled    the same, numbering = "shuffled"     (numbering band member)
 #   platform-m8          the same as platform, MaxMe 8        (MaxMe sensitivity)
+#   platform-mK          the same as platform, MaxMe K (any whole K >= 1; the cases' MaxMe band runs K = 4, 6,
+#                        8, 12, 16 around the automatic 6.3-17.4 of the paper's samples)
 #   platform-toroidal    the same as platform, toroidal law   (the cheap alternative to the table)
 #   physical             wetdem's physics: within-rupture network, own angles, generation order, MaxMe auto
-#   physical-m8          the same, MaxMe 8                    (MaxMe sensitivity)
+#   physical-m8          the same, MaxMe 8                    (MaxMe sensitivity; physical-mK likewise)
 #   physical-toroidal-m8 the same, toroidal law, MaxMe 8      (= cases/psd-study's scenes on seed 1)
 # Bridge law `table`: one table (OUT/bridge-table.h5, named relative to each scene) from the exact
 # Young-Laplace law (`wetdem bridge-table`, ratio 1-12, the default r Su / gamma range 1e-3 - 1e6) shared by
@@ -33,8 +35,10 @@
 #   band-<group>[-fit-sr].csv  per sample, over the group's members (every seed run): mean, sample sd
 #                              (n - 1), min and max of alpha, n, R^2, air entry, porosity and of the bridges and
 #                              Sr at the first suction, and the member count. Groups: each reading alone (its
-#                              seeds), and platform-numbering = platform, platform-generation and
-#                              platform-shuffled (the emulation's band over seeds and numberings)
+#                              seeds), platform-numbering = platform, platform-generation and
+#                              platform-shuffled (the emulation's band over seeds and numberings), and, when
+#                              the readings hold platform-mK with K other than 8, platform-maxme = platform
+#                              and every platform-mK read (the emulation's MaxMe band over seeds and MaxMe)
 set -eu
 wetdem=$1
 out=$2
@@ -119,16 +123,23 @@ prepare() { # DIR SAMPLE SEED
   timed "$1/prepare.cpu" "$wetdem" run "$1/prepare.toml" --out "$1" --quiet --timing "$1/prepare.timing.json" >/dev/null
 }
 
+# max_me_of READING PREFIX: true when READING is PREFIX followed by a whole number >= 1 (MaxMe), else exits 2.
+max_me_of() {
+  case "${1#$2}" in
+    '' | *[!0-9]* | 0*) echo "study.sh: reading '$1': MaxMe must be a whole number >= 1 after '$2'" >&2; exit 2 ;;
+  esac
+}
+
 # reading_keys READING: law network angle_rule numbering max_me
 reading_keys() {
   case "$1" in
     platform) echo "table contacts yade-id-order largest-first auto" ;;
     platform-generation) echo "table contacts yade-id-order generation auto" ;;
     platform-shuffled) echo "table contacts yade-id-order shuffled auto" ;;
-    platform-m8) echo "table contacts yade-id-order largest-first 8" ;;
+    platform-m*) max_me_of "$1" platform-m && echo "table contacts yade-id-order largest-first ${1#platform-m}" ;;
     platform-toroidal) echo "toroidal contacts yade-id-order largest-first auto" ;;
     physical) echo "table within-rupture own generation auto" ;;
-    physical-m8) echo "table within-rupture own generation 8" ;;
+    physical-m*) max_me_of "$1" physical-m && echo "table within-rupture own generation ${1#physical-m}" ;;
     physical-toroidal-m8) echo "toroidal within-rupture own generation 8" ;;
     *) echo "study.sh: unknown reading '$1'" >&2; exit 2 ;;
   esac
@@ -239,8 +250,14 @@ band() { # GROUP FIT READINGS...: band-GROUP[-fit-sr].csv from study.csv (column
           line = line "," sprintf("%.10g,%.10g,%.10g,%.10g", mean, sd, lo, hi) }
         print line "," n[s] } }' "$out/study.csv" >"$out/band-$group$(fit_suffix "$fit").csv"
 }
+maxme_band=""
+for r in $readings; do
+  case "$r" in platform-m8) ;; platform-m[0-9]*) maxme_band="$maxme_band $r" ;; esac
+done
 for fit in free sr; do
   band platform-numbering "$fit" platform platform-generation platform-shuffled
+  # shellcheck disable=SC2086
+  [ -z "$maxme_band" ] || band platform-maxme "$fit" platform platform-m8 $maxme_band
   for r in $readings; do
     band "$r" "$fit" "$r"
   done

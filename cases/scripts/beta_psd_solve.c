@@ -11,8 +11,14 @@
  *        PSDs 2 and 3 well graded): the narrowest span of the symmetric family that is well graded.
  * d50 then sets dmin (x50 = 1/2 for a = b): d50 = dmin (1 + (s - 1) / 2).
  *
+ * A third argument sets another Cc (the shape sensitivity of docs/platform-study.md). Along the symmetric
+ * family a larger Cc needs a wider span at the same Cu: at Cu 6, Cc 1.1 / 1.2 / 1.3 need spans 12.4 / 15.0 /
+ * 20.1, and Cc is bounded by about 1.48 (span 200), so most of ASTM's well-graded range (1 <= Cc <= 3) is out
+ * of its reach (an asymmetric a != b would be needed; not done).
+ *
  * Build and run:  cc -O2 cases/scripts/beta_psd_solve.c -o /tmp/beta_psd_solve -lgsl -lgslcblas -lm
- *                 /tmp/beta_psd_solve 0.2 5.2     # d50 in mm, Cu
+ *                 /tmp/beta_psd_solve 0.2 5.2     # d50 in mm, Cu (Cc 1)
+ *                 /tmp/beta_psd_solve 0.1 6 2     # d50 in mm, Cu, Cc
  * Output for the paper's PSDs 2 and 3 (used in the psd-study cases, psd2 and psd3 scenes):
  *   PSD 2 (d50 0.2 mm, Cu 5.2): see the scene files' comments (printed by this program)
  *   PSD 3 (d50 0.1 mm, Cu 6.0): idem
@@ -48,14 +54,22 @@ static double a_for_cu(double target, double s) {
 }
 
 int main(int argc, char** argv) {
-  if (argc != 3) { fprintf(stderr, "usage: %s D50_MM CU\n", argv[0]); return 2; }
-  const double d50 = atof(argv[1]), target = atof(argv[2]);
-  if (!(d50 > 0.0) || !(target > 1.0)) { fprintf(stderr, "need D50_MM > 0 and CU > 1\n"); return 2; }
+  if (argc != 3 && argc != 4) { fprintf(stderr, "usage: %s D50_MM CU [CC (default 1)]\n", argv[0]); return 2; }
+  const double d50 = atof(argv[1]), target = atof(argv[2]), cc_target = argc == 4 ? atof(argv[3]) : 1.0;
+  if (!(d50 > 0.0) || !(target > 1.0) || !(cc_target > 0.0)) {
+    fprintf(stderr, "need D50_MM > 0, CU > 1 and CC > 0\n");
+    return 2;
+  }
   /* Along the family Cu(a, s) = target, Cc grows with s (a -> 0 at s = Cu gives two point masses, Cc < 1). */
   double lo = target * 1.0001, hi = 200.0;
+  if (cc(a_for_cu(target, hi), hi) < cc_target) {
+    fprintf(stderr, "Cc %g is out of reach of the symmetric family at Cu %g (Cc %g at span %g)\n", cc_target, target,
+            cc(a_for_cu(target, hi), hi), hi);
+    return 2;
+  }
   for (int i = 0; i < 100; ++i) {
     const double m = 0.5 * (lo + hi);
-    if (cc(a_for_cu(target, m), m) < 1.0) lo = m; else hi = m;
+    if (cc(a_for_cu(target, m), m) < cc_target) lo = m; else hi = m;
   }
   const double s = 0.5 * (lo + hi), a = a_for_cu(target, s);
   const double dmin = d50 / (1.0 + 0.5 * (s - 1.0)), dmax = s * dmin;
