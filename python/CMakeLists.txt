@@ -62,6 +62,12 @@ add_test(NAME "python: module against the CLI" COMMAND ${runner})
 set_tests_properties("python: module against the CLI" PROPERTIES LABELS unit
   FIXTURES_REQUIRED wetdem_python_cli_runs
   ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};WETDEM_EXE=$<TARGET_FILE:wetdem>;WETDEM_CLI_OUT=${cli_out};WETDEM_SOURCE=${PROJECT_SOURCE_DIR}")
+# OpenMP wait policy: PASSIVE unless the user set one (python/wetdem/__init__.py), as the runtime reports it.
+add_test(NAME "python: OpenMP wait policy passive unless set"
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/openmp_wait_policy.sh ${Python_EXECUTABLE}
+          ${PROJECT_SOURCE_DIR}/examples/lattice-simple-cubic.toml)
+set_tests_properties("python: OpenMP wait policy passive unless set" PROPERTIES LABELS unit
+  ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")
 # The example script end to end, without matplotlib if it is absent (it then says so and skips the figure).
 add_test(NAME "python: examples/swcc.py" COMMAND ${Python_EXECUTABLE} ${PROJECT_SOURCE_DIR}/examples/swcc.py
          ${CMAKE_CURRENT_BINARY_DIR}/example-run)

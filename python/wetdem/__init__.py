@@ -5,12 +5,20 @@ whose unit is in the name (diameter_mm, suctions_kPa, contact_angle_deg). Bad in
 wetdem's message (it names the key or value and what is allowed). Reference: docs/python.md.
 """
 import os
-import tempfile
 
-import numpy as np
+# OpenMP's wait policy, as for a plain `wetdem` command (issue #20 item 6, cli/openmp_wait_policy.hpp): PASSIVE
+# unless the user set OMP_WAIT_POLICY (any value is kept). Set before anything can load the OpenMP runtime: GCC's
+# libgomp reads it once, when it is loaded (here: with _wetdem below, or with numpy if its BLAS uses libgomp);
+# LLVM's libomp at its first parallel region. A process that loaded libgomp before importing wetdem keeps the
+# policy it had then (docs/python.md). The variable stays set for the process and its children.
+os.environ.setdefault("OMP_WAIT_POLICY", "PASSIVE")
 
-from . import _wetdem
-from ._wetdem import BridgeLaw, CheckFailure, InputError, Scene, bridge_law_names
+import tempfile  # noqa: E402  (after the wait policy, as below)
+
+import numpy as np  # noqa: E402
+
+from . import _wetdem  # noqa: E402
+from ._wetdem import BridgeLaw, CheckFailure, InputError, Scene, bridge_law_names  # noqa: E402
 
 __version__ = _wetdem.__version__
 build_commit = _wetdem.build_commit

@@ -1,0 +1,31 @@
+#!/bin/sh
+# `import wetdem` runs OpenMP with a passive wait policy unless the user set one (python/wetdem/__init__.py, as
+# the CLI: tests/cli/openmp_wait_policy.sh). The runtime's own report of its settings (OMP_DISPLAY_ENV=verbose,
+# printed when it initialises: libgomp at load, libomp at the first parallel region, hence the scene run) shows
+# what took effect: libgomp GOMP_SPINCOUNT (0 when passive), libomp KMP_BLOCKTIME (0 when passive).
+# Usage: openmp_wait_policy.sh PYTHON SCENE   (PYTHONPATH: the build's python folder)
+set -eu
+python=$1 scene=$2
+
+settings() { # $@: env assignments; prints the runtime's last report of each setting
+  env -u OMP_WAIT_POLICY "$@" OMP_NUM_THREADS=2 OMP_DISPLAY_ENV=verbose \
+    "$python" -c "import sys, wetdem; wetdem.run_scene(sys.argv[1])" "$scene" 2>&1 >/dev/null |
+    grep -E "OMP_WAIT_POLICY|GOMP_SPINCOUNT|KMP_BLOCKTIME" |
+    sed -e "s/^ *//" -e "s/ *= */=/" | awk -F= '{last[$1] = $2} END {for (k in last) print k "=" last[k]}'
+}
+fail=0
+check() { # $1 = label, $2 = settings, $3 = regex that must match a line
+  if printf '%s\n' "$2" | grep -Eq "$3"; then echo "ok: $1"; else echo "FAIL: $1: no line matches $3 in:"; printf '%s\n' "$2"; fail=1; fi
+}
+
+unset_policy=$(settings)
+[ -n "$unset_policy" ] || { echo "FAIL: the OpenMP runtime printed no settings (OMP_DISPLAY_ENV)"; exit 1; }
+check "unset: passive" "$unset_policy" "OMP_WAIT_POLICY='?PASSIVE"
+if printf '%s\n' "$unset_policy" | grep -q GOMP_SPINCOUNT; then
+  check "unset: libgomp does not spin" "$unset_policy" "GOMP_SPINCOUNT='?0'?$"
+else
+  check "unset: libomp does not spin" "$unset_policy" "KMP_BLOCKTIME='?0"
+fi
+active=$(settings OMP_WAIT_POLICY=ACTIVE)
+check "user's ACTIVE kept" "$active" "OMP_WAIT_POLICY='?ACTIVE"
+exit $fail
