@@ -1,1 +1,4 @@
 target_sources(wetdem_model PRIVATE fusion.cpp fusion_regularised.cpp air_redistribution.cpp bridge_network.cpp network_builder.cpp water_state.cpp suction_test.cpp capillary_forces.cpp)
+# fusion.cpp calls fusion_test_angle (the one definition, exported) in its pair loops: without semantic
+# interposition GCC may inline it there instead of calling it through the PLT for every bridge end.
+set_source_files_properties(fusion.cpp TARGET_DIRECTORY wetdem_model PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>")

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numbers>
 #include <numeric>
@@ -98,50 +99,45 @@ double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionA
 }
 
 namespace {
-// The test angle, its cosine and sine of every bridge end (code 2 k + 0 / 1), in end order: long loops that
-// vectorise. Error of the cosine and sine <= 1e-15: caps_meet's 1e-12 band holds; the rare angle outside
-// [0, pi/2] is redone by fast_cos_sin (its std::cos / std::sin branch).
-WETDEM_VECTOR_CLONES void end_angles(const BridgeEnds& b, FusionAngleRule rule, double* angle, double* cs,
-                                     double* sn) {
-  const std::size_t nb = b.size(), ne = 2 * nb;
-  // The one definition of each end's test angle (fusion_test_angle; the rule is loop-invariant, so the
-  // compiler unswitches this loop per rule).
-  for (std::size_t k = 0; k < nb; ++k) {
-    angle[2 * k] = fusion_test_angle(b, k, false, rule);
-    angle[2 * k + 1] = fusion_test_angle(b, k, true, rule);
-  }
+// The cosines and sines of n angles (np >= n: the padding too), a vector loop. Error <= 1e-15: caps_meet's
+// 1e-12 band holds; the rare angle outside [0, pi/2] is redone by fast_cos_sin (its std::cos / std::sin
+// branch).
+WETDEM_VECTOR_CLONES void cos_sin(const double* __restrict angle, double* __restrict cs,
+                                  double* __restrict sn, std::size_t n, std::size_t np) {
   std::int64_t outside = 0;
 #pragma omp simd reduction(| : outside)
-  for (std::size_t e = 0; e < ne; ++e) {
-    const bridge::CosSin v = bridge::fast_cos_sin_in_range(angle[e]);
-    cs[e] = v.cos;
-    sn[e] = v.sin;
-    outside |= (angle[e] >= 0.0 ? 0 : 1) | (angle[e] <= 0.5 * std::numbers::pi ? 0 : 1); // [0, pi/2]
+  for (std::size_t y = 0; y < np; ++y) {
+    const bridge::CosSin v = bridge::fast_cos_sin_in_range(angle[y]);
+    cs[y] = v.cos;
+    sn[y] = v.sin;
+    outside |= (angle[y] >= 0.0 ? 0 : 1) | (angle[y] <= 0.5 * std::numbers::pi ? 0 : 1); // [0, pi/2]
   }
   if (outside == 0) [[likely]]
     return;
-  for (std::size_t e = 0; e < ne; ++e)
-    if (!bridge::in_fast_cos_sin_range(angle[e])) {
-      const bridge::CosSin v = bridge::fast_cos_sin(angle[e]);
-      cs[e] = v.cos;
-      sn[e] = v.sin;
+  for (std::size_t y = 0; y < n; ++y)
+    if (!bridge::in_fast_cos_sin_range(angle[y])) {
+      const bridge::CosSin v = bridge::fast_cos_sin(angle[y]);
+      cs[y] = v.cos;
+      sn[y] = v.sin;
     }
 }
 
 // One particle's bridge ends for its pair loop, gathered into contiguous arrays (structure of arrays, one per
 // thread, grown as needed; 64-bit lanes throughout, so the pair loop vectorises): the branch direction seen
-// from the particle, the end's test angle, its cosine and sine, its bridge, and the pair loop's counts. The
-// arrays are padded to a multiple of `lanes` with ends whose counts are never read.
+// from the particle, the end's test angle (fusion_test_angle, the one definition), its cosine and sine, its
+// bridge (as a double: exact, and the pair loop's lanes stay doubles), and the pair loop's counts. The arrays
+// are padded to a multiple of `lanes` with ends whose counts are never read. Each bridge end belongs to one
+// particle, so each end's angle, cosine and sine are computed once per count, here (no per-end arrays).
 class ParticleCaps {
 public:
   static constexpr std::size_t lanes = 4;
-  double *ux = nullptr, *uy = nullptr, *uz = nullptr, *angle = nullptr, *cs = nullptr, *sn = nullptr;
-  std::int64_t *bridge = nullptr, *count = nullptr, *rare = nullptr;
+  double *ux = nullptr, *uy = nullptr, *uz = nullptr, *angle = nullptr, *cs = nullptr, *sn = nullptr,
+         *bridge = nullptr;
+  std::int64_t *count = nullptr, *rare = nullptr;
 
-  // The ends inc.end[lo, hi) of one particle; returns their count rounded up to lanes.
+  // The ends inc.end[lo, lo + n) of one particle; returns their count rounded up to lanes.
   [[gnu::always_inline]] std::size_t gather(const BridgeIncidence& inc, std::size_t lo, std::size_t n,
-                                            const BridgeEnds& b, const double* end_angle,
-                                            const double* end_cos, const double* end_sin) {
+                                            const BridgeEnds& b, FusionAngleRule rule) {
     reserve(n + lanes);
     for (std::size_t y = 0; y < n; ++y) {
       const std::uint32_t e = inc.end[lo + y], k = e / 2;
@@ -149,17 +145,16 @@ public:
       ux[y] = sign * b.normal[k].x();
       uy[y] = sign * b.normal[k].y();
       uz[y] = sign * b.normal[k].z();
-      angle[y] = end_angle[e];
-      cs[y] = end_cos[e];
-      sn[y] = end_sin[e];
-      bridge[y] = k;
+      angle[y] = fusion_test_angle(b, k, e % 2 == 1, rule);
+      bridge[y] = static_cast<double>(k);
     }
     for (std::size_t l = 0; l < lanes; ++l) { // the padding (a fixed count: no call to memset)
-      ux[n + l] = uy[n + l] = uz[n + l] = angle[n + l] = sn[n + l] = 0.0;
-      cs[n + l] = 1.0;
-      bridge[n + l] = -1;
+      ux[n + l] = uy[n + l] = uz[n + l] = angle[n + l] = 0.0;
+      bridge[n + l] = -1.0;
     }
-    return (n + lanes - 1) / lanes * lanes;
+    const std::size_t np = (n + lanes - 1) / lanes * lanes;
+    cos_sin(angle, cs, sn, n, np);
+    return np;
   }
 
 private:
@@ -169,16 +164,16 @@ private:
   void reserve(std::size_t n) {
     if (n <= capacity_) return;
     capacity_ = std::max<std::size_t>(2 * n, 64);
-    values_.resize(6 * capacity_);
-    ints_.resize(3 * capacity_);
+    values_.resize(7 * capacity_);
+    ints_.resize(2 * capacity_);
     ux = values_.data();
     uy = ux + capacity_;
     uz = uy + capacity_;
     angle = uz + capacity_;
     cs = angle + capacity_;
     sn = cs + capacity_;
-    bridge = ints_.data();
-    count = bridge + capacity_;
+    bridge = sn + capacity_;
+    count = ints_.data();
     rare = count + capacity_;
   }
 };
@@ -194,40 +189,57 @@ int overlaps_exactly(const ParticleCaps& c, std::size_t n, std::size_t x) {
   return count;
 }
 
-// End y's pair tests against all ends x < np, added to c.count and c.rare (set by the first pass): a vector
-// loop over x. The test is symmetric to the bit (the dot product's and the cosine form's products commute),
-// so the full square gives each end its count without a reduction across lanes. c.rare marks an end with a
-// pair within caps_meet's band or with angles summing to pi or more: its count is redone by
-// overlaps_exactly().
-template <bool first>
-[[gnu::always_inline]] inline void pair_pass(ParticleCaps& c, std::size_t y, std::size_t np) {
-  const double yx = c.ux[y], yy = c.uy[y], yz = c.uz[y], ay = c.angle[y], cy = c.cs[y], sy = c.sn[y];
-  const std::int64_t by = c.bridge[y];
-#pragma omp simd
-  for (std::size_t x = 0; x < np; ++x) {
-    const double dot = c.ux[x] * yx + c.uy[x] * yy + c.uz[x] * yz;
-    const double margin = std::clamp(dot, -1.0, 1.0) - (c.cs[x] * cy - c.sn[x] * sy);
-    const std::int64_t other = c.bridge[x] != by ? 1 : 0; // not a sphere's bridge to its own image
-    const std::int64_t near = std::abs(margin) > 1e-12 ? 0 : 1,
-                       wide = c.angle[x] + ay >= std::numbers::pi ? 1 : 0;
-    const std::int64_t meet = margin > 0.0 ? other : 0, rare = (near | wide) & other;
-    c.count[x] = first ? meet : c.count[x] + meet;
-    c.rare[x] = first ? rare : c.rare[x] | rare;
+// Four lanes of doubles (GCC / Clang vector extensions; the baseline clone splits them into SSE2 halves) and
+// their comparison masks (64-bit lanes, -1 where true).
+using Lanes = double __attribute__((vector_size(4 * sizeof(double))));
+using LaneMask = decltype(Lanes{} < Lanes{});
+static_assert(sizeof(Lanes) == ParticleCaps::lanes * sizeof(double));
+
+// The pair tests of the ends x in [xb, xb + lanes) against every end y < n, into c.count and c.rare: the
+// lanes' counts stay in registers across the y loop. Per lane the operations of caps_meet's common case, in
+// its order: dot = ux_x uy_y + ..., margin = clamp(dot, -1, 1) - (cos_x cos_y - sin_x sin_y). The test is
+// symmetric to the bit (the dot product's and the cosine form's products commute), so the full square gives
+// each end its count without a reduction across lanes. c.rare marks an end with a pair within caps_meet's
+// band or with angles summing to pi or more: its count is redone by overlaps_exactly().
+[[gnu::always_inline]] inline void lane_block(ParticleCaps& c, std::size_t xb, std::size_t n) {
+  Lanes ux, uy, uz, ax, cx, sx, bx; // (copied in: a function returning a vector would change the ABI)
+  std::memcpy(&ux, c.ux + xb, sizeof(Lanes));
+  std::memcpy(&uy, c.uy + xb, sizeof(Lanes));
+  std::memcpy(&uz, c.uz + xb, sizeof(Lanes));
+  std::memcpy(&ax, c.angle + xb, sizeof(Lanes));
+  std::memcpy(&cx, c.cs + xb, sizeof(Lanes));
+  std::memcpy(&sx, c.sn + xb, sizeof(Lanes));
+  std::memcpy(&bx, c.bridge + xb, sizeof(Lanes));
+  const Lanes lo = {-1.0, -1.0, -1.0, -1.0}, hi = {1.0, 1.0, 1.0, 1.0};
+  LaneMask count = {}, rare = {};
+  for (std::size_t y = 0; y < n; ++y) {
+    const double yx = c.ux[y], yy = c.uy[y], yz = c.uz[y], ay = c.angle[y], cy = c.cs[y], sy = c.sn[y],
+                 by = c.bridge[y];
+    const Lanes dot = ux * yx + uy * yy + uz * yz;
+    const Lanes clamped = dot < lo ? lo : (hi < dot ? hi : dot); // std::clamp(dot, -1, 1)
+    const Lanes margin = clamped - (cx * cy - sx * sy);
+    const Lanes magnitude = margin < 0.0 ? -margin : margin;
+    const LaneMask other = bx != by; // not a sphere's bridge to its own image
+    const LaneMask near = ~(magnitude > 1e-12), wide = ax + ay >= std::numbers::pi;
+    count -= (margin > 0.0) & other; // masks are -1
+    rare |= (near | wide) & other;
+  }
+  for (std::size_t l = 0; l < ParticleCaps::lanes; ++l) {
+    c.count[xb + l] = count[l];
+    c.rare[xb + l] = rare[l];
   }
 }
 
 // The overlap counts of the ends of particles [p_lo, p_hi), each end's count written at its end code.
 WETDEM_VECTOR_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds& b,
-                                          const double* angle, const double* cs, const double* sn,
-                                          std::size_t p_lo, std::size_t p_hi, ParticleCaps& caps,
-                                          int* end_overlaps) {
+                                          FusionAngleRule rule, std::size_t p_lo, std::size_t p_hi,
+                                          ParticleCaps& caps, int* end_overlaps) {
   for (std::size_t p = p_lo; p < p_hi; ++p) {
     const std::size_t lo = inc.offset[p], n = inc.offset[p + 1] - lo;
     if (n == 0) continue;
-    const std::size_t np = caps.gather(inc, lo, n, b, angle, cs, sn);
-    pair_pass<true>(caps, 0, np);
-    for (std::size_t y = 1; y < n; ++y)
-      pair_pass<false>(caps, y, np);
+    const std::size_t np = caps.gather(inc, lo, n, b, rule);
+    for (std::size_t xb = 0; xb < np; xb += ParticleCaps::lanes)
+      lane_block(caps, xb, n);
     for (std::size_t x = 0; x < n; ++x)
       end_overlaps[inc.end[lo + x]] =
           caps.rare[x] != 0 ? overlaps_exactly(caps, n, x) : static_cast<int>(caps.count[x]);
@@ -238,11 +250,8 @@ WETDEM_VECTOR_CLONES void count_particles(const BridgeIncidence& inc, const Brid
 void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::vector<int>& m,
                           FusionAngleRule rule) {
   incidence_.update(particle_count, b);
-  for (auto* v : {&end_angle_, &end_cos_, &end_sin_})
-    v->resize(2 * b.size());
   end_overlaps_.resize(2 * b.size());
   m.resize(b.size());
-  end_angles(b, rule, end_angle_.data(), end_cos_.data(), end_sin_.data());
   // Per particle, its ends gathered into contiguous arrays; each end's count written only while its particle
   // is processed (race-free, and integers: the same for any thread count or order).
   constexpr std::size_t chunk = 256; // particles
@@ -254,8 +263,8 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
 #pragma omp for schedule(dynamic, 1)
     for (std::int64_t c = 0; c < chunks; ++c) {
       const auto lo = static_cast<std::size_t>(c) * chunk;
-      count_particles(incidence_, b, end_angle_.data(), end_cos_.data(), end_sin_.data(), lo,
-                      std::min(lo + chunk, particle_count), caps, end_overlaps_.data());
+      count_particles(incidence_, b, rule, lo, std::min(lo + chunk, particle_count), caps,
+                      end_overlaps_.data());
     }
 #pragma omp for schedule(static) nowait // the region's end is the barrier
     for (std::int64_t sk = 0; sk < nb; ++sk) {

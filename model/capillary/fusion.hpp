@@ -79,9 +79,8 @@ public:
 
 private:
   BridgeIncidence incidence_;
-  // Per bridge end (code 2 k + 0 / 1): its test angle, the angle's cosine and sine, and the number of other
-  // ends overlapping it on its particle.
-  std::vector<double> end_angle_, end_cos_, end_sin_;
+  // Per bridge end (code 2 k + 0 / 1): the number of other ends overlapping it on its particle (the test
+  // angles, their cosines and sines are computed per particle, in its gathered ends).
   std::vector<int> end_overlaps_;
 };
 
