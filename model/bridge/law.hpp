@@ -43,10 +43,11 @@ inline constexpr std::array<BridgeStateField, 6> bridge_state_fields{
 // candidate of a Verlet list) and hands it back with that pair's next query. Only the law instance that wrote
 // it (`owner`) reads it, and it changes only the cost, never a result. What the values mean is the law's own
 // (the table law's layout: bridge/table_kernels.hpp); each law declares how many it uses,
-// pair_memo_values(), at most `capacity`.
+// pair_memo_values(), at most `capacity`. 168 B: one is kept per DEM pair.
 struct PairMemo {
-  static constexpr int capacity = 26; // the most any law declares (the table law)
-  std::uint64_t owner = 0;            // 0: empty
+  static constexpr int capacity = 20; // the most any law declares (the table law)
+  std::uint32_t owner = 0;            // 0: empty
+  std::int32_t tag = -1;              // a small integer the law may keep (the table law: its stencil's node)
   double values[capacity] = {};
 };
 
@@ -62,7 +63,9 @@ public:
   // table's suction slice). Called by the capillary network inside its own OpenMP loop, one chunk per thread.
   virtual void evaluate_many(std::span<const BridgeQuery> queries, std::span<BridgeState> out) const;
   // As evaluate_many, with memos[i] kept by the caller for the pair of queries[i] (not shared between threads
-  // or between pairs evaluated in one call). Bitwise the results of evaluate_many; the default ignores them.
+  // or between pairs evaluated in one call). Bitwise the results of evaluate_many, except neck_radius, which
+  // a law keeping memos leaves 0 (a bridge network keeps no neck radius; the table law's memo holds the four
+  // fields a network keeps); the default ignores the memos.
   virtual void evaluate_pairs(std::span<const BridgeQuery> queries, std::span<BridgeState> out,
                               std::span<PairMemo* const> memos) const;
   // How many of PairMemo::values evaluate_pairs() uses (0: it keeps nothing per pair).

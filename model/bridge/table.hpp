@@ -107,7 +107,8 @@ public:
   void evaluate_many(std::span<const BridgeQuery> queries, std::span<BridgeState> out) const override;
   // The DEM step's path: a pair whose radii and suction stay keeps its rupture gap and the ratio- and
   // suction-interpolated values of its gap stencil in its memo, so while the gap stays within one w interval
-  // a lookup is the 1-D cubic in w alone. Bitwise equal to evaluate() on each query.
+  // a lookup is the 1-D cubic in w alone. Bitwise equal to evaluate() on each query but for the neck radius
+  // (0: the memo holds the four fields a network keeps).
   void evaluate_pairs(std::span<const BridgeQuery> queries, std::span<BridgeState> out,
                       std::span<PairMemo* const> memos) const override;
   int pair_memo_values() const override; // bridge/table_kernels.hpp memo::size
@@ -117,7 +118,8 @@ public:
 
 private:
   BridgeTable table_;
-  std::uint64_t id_; // identifies this law's slices in the per-thread cache
+  std::uint64_t id_;         // identifies this law's slices in the per-thread cache
+  std::uint32_t memo_owner_; // id_ in 32 bits (PairMemo::owner; checked to fit)
 };
 
 } // namespace wetdem::bridge

@@ -156,8 +156,26 @@ template <class Rows>
   return from_row(along_ratio(rows, p.unit_ratio, p.sk, p.sw.first, buffer), p.sw, p.rupture, q);
 }
 
+// The last contraction of a memo's row (fields 0-3 of 4 w nodes, memo::row_fields apart): from_row's
+// operations for those fields, the neck radius left 0.
+[[gnu::always_inline]] inline BridgeState from_memo_row(const double* row, const Stencil& sw, double rupture,
+                                                        const Query& q) {
+  constexpr int f = memo::row_fields;
+  double v[f];
+  for (int i = 0; i < f; ++i)
+    v[i] = combine(sw.weight, row[i], row[f + i], row[2 * f + i], row[3 * f + i]);
+  BridgeState out;
+  out.rupture_gap = rupture;
+  out.exists = true;
+  out.volume = (v[0] * v[0]) * (v[0] * v[0]) * (q.rs * q.rs * q.rs);
+  out.force = (v[1] * v[1]) * (q.gamma * q.rs);
+  out.filling_angle_1 = q.first_small ? v[2] : v[3];
+  out.filling_angle_2 = q.first_small ? v[3] : v[2];
+  return out;
+}
+
 // Refills the memo from the rows (all of it for a new key, else the stencil's values) and looks up: the
-// operations of plan() and finish(), so bitwise their result.
+// operations of plan() and finish(), so bitwise their result (but for the neck radius, 0).
 template <class Rows>
 [[gnu::always_inline]] inline BridgeState fill_memo(const BridgeTable& t, const Rows& rows, PairMemo& m,
                                                     const Query& q, bool new_key) {
@@ -165,10 +183,9 @@ template <class Rows>
   if (new_key) {
     p = plan(t, rows, q);
     m.values[memo::rupture] = p.rupture;
-    m.values[memo::ln_ratio] = p.x;
-  } else {
+  } else { // plan() with the rupture gap from the memo (ln k again: fast_log is deterministic)
     p.unit_ratio = q.k == 1.0;
-    p.x = m.values[memo::ln_ratio];
+    p.x = p.unit_ratio ? 0.0 : fast_log(q.k);
     p.rupture = m.values[memo::rupture];
     p.exists = !(q.gap > p.rupture);
     if (p.exists) {
@@ -176,13 +193,16 @@ template <class Rows>
       if (!p.unit_ratio) p.sk = stencil(t.ln_ratio, p.x);
     }
   }
-  m.values[memo::tag] = -1;
+  m.tag = -1;
   if (!p.exists) return finish(rows, p, q);
   double buffer[5][row_values];
   const double* a = along_ratio(rows, p.unit_ratio, p.sk, p.sw.first, buffer);
-  std::copy(a, a + row_values, m.values + memo::row);
-  m.values[memo::tag] = p.sw.first;
-  return from_row(m.values + memo::row, p.sw, p.rupture, q);
+  double* row = m.values + memo::row;
+  for (int node = 0; node < 4; ++node)
+    for (int i = 0; i < memo::row_fields; ++i)
+      row[node * memo::row_fields + i] = a[node * nf + i];
+  m.tag = p.sw.first;
+  return from_memo_row(row, p.sw, p.rupture, q);
 }
 } // namespace
 
@@ -199,10 +219,11 @@ WETDEM_VECTOR_CLONES BridgeState slice_lookup(const SuctionSlice& slice, const Q
   return finish(rows, plan(*slice.table, rows, q), q);
 }
 
+namespace {
 // Through the pair's memo (key already matched): true with `out` set when the rupture gap decides or the w
 // stencil's first node is the memo's, false when the memo must be refilled.
-WETDEM_VECTOR_CLONES bool memo_lookup(const BridgeTable& t, const PairMemo& m, const Query& q,
-                                      BridgeState& out) {
+[[gnu::always_inline]] inline bool lookup_in_memo(const BridgeTable& t, const PairMemo& m, const Query& q,
+                                                  BridgeState& out) {
   const double rupture = m.values[memo::rupture];
   if (q.gap > rupture) {
     out = BridgeState{};
@@ -210,9 +231,18 @@ WETDEM_VECTOR_CLONES bool memo_lookup(const BridgeTable& t, const PairMemo& m, c
     return true;
   }
   const Stencil sw = stencil(t.w, std::sqrt(1.0 - q.gap / rupture));
-  if (sw.first != m.values[memo::tag]) return false;
-  out = from_row(m.values + memo::row, sw, rupture, q);
+  if (sw.first != m.tag) return false;
+  out = from_memo_row(m.values + memo::row, sw, rupture, q);
   return true;
+}
+} // namespace
+
+// lookup_in_memo() of each query of the block in one loop (no call per query: the processor overlaps their
+// square roots and divisions).
+WETDEM_VECTOR_CLONES void memo_lookup_block(const BridgeTable& t, const MemoHits& h, BridgeState* out,
+                                            bool* miss) {
+  for (int i = 0; i < h.n; ++i)
+    if (!lookup_in_memo(t, *h.memo[i], h.q[i], out[h.slot[i]])) miss[h.slot[i]] = true;
 }
 
 WETDEM_VECTOR_CLONES BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q,

@@ -19,23 +19,35 @@ struct Query {
   bool first_small;
 };
 
-// The table law's pair memo (law.hpp PairMemo::values): the pair's key {r_s, r_l, s} from `key`, its rupture
-// gap (SI), ln k, and from `row` the values along_ratio() gives for the w stencil starting at node `tag`
-// (-1: none held).
+// The table law's pair memo (law.hpp PairMemo): `tag` the first node of the w stencil held (-1: none), and in
+// `values` the pair's key {r_s, r_l, s} from `key`, its rupture gap (SI), and from `row` the values
+// along_ratio() gives for that stencil, fields 0-3 of its 4 w nodes (node by node, `row_fields` each; the
+// neck radius, field 4, is not kept: evaluate_pairs leaves it 0).
 namespace memo {
-constexpr int tag = 0, key = 1, rupture = 4, ln_ratio = 5, row = 6;
-constexpr int size = row + row_values; // TableLaw::pair_memo_values()
+constexpr int key = 0, rupture = 3, row = 4;
+constexpr int row_fields = 4;              // volume, force, the two filling angles
+constexpr int size = row + 4 * row_fields; // TableLaw::pair_memo_values()
 static_assert(size <= PairMemo::capacity);
+static_assert(row_fields < nf); // the neck radius is the table's last field
 } // namespace memo
 
 // A lookup at s = Su r_s / gamma straight from the table, and one from a slice at its suction.
 BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q);
 BridgeState slice_lookup(const SuctionSlice& slice, const Query& q);
-// Through the pair's memo (key already matched): true with `out` set when the rupture gap decides or the w
-// stencil's first node is the memo's, false when the memo must be refilled.
-bool memo_lookup(const BridgeTable& t, const PairMemo& m, const Query& q, BridgeState& out);
+// Queries whose memo keys matched, for memo_lookup_block: their memos, queries (the ratio k not read) and
+// positions in the caller's output.
+struct MemoHits {
+  static constexpr int capacity = 64;
+  int n = 0;
+  const PairMemo* memo[capacity];
+  Query q[capacity];
+  int slot[capacity];
+};
+// Each through its memo (key already matched): out[slot] set (neck radius 0) where the rupture gap decides or
+// the w stencil's first node is the memo's, else miss[slot] = true (the memo must be refilled).
+void memo_lookup_block(const BridgeTable& t, const MemoHits& h, BridgeState* out, bool* miss);
 // Refill the memo (all of it for a new key, else the stencil's values) and look up: bitwise the result of
-// slice_lookup / direct_lookup.
+// slice_lookup / direct_lookup but for the neck radius (0).
 BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q, bool new_key);
 BridgeState fill_memo_direct(const BridgeTable& t, double s, PairMemo& m, const Query& q, bool new_key);
 

@@ -12,19 +12,10 @@ CapillaryPairForces::CapillaryPairForces(const bridge::BridgeLaw& law, const Cap
 
 void CapillaryPairForces::add(const dem::ForceContext& ctx, dem::Particles& p,
                               dem::StressAccumulator& stress) {
-  const std::size_t n = ctx.pairs.size();
-  pairs_.i.resize(n);
-  pairs_.j.resize(n);
-  pairs_.branch.resize(n);
-  for (std::size_t k = 0; k < n; ++k) { // serial: too cheap for a parallel region (a barrier under load)
-    const dem::Pair& pr = ctx.pairs[k];
-    pairs_.i[k] = static_cast<int>(pr.i);
-    pairs_.j[k] = static_cast<int>(pr.j);
-    pairs_.branch[k] = ctx.cell.branch(p.position[pr.i], p.position[pr.j], pr.shift);
-  }
   // Forces need only the law, fusion and eq. (6); eq. (5) (volumes) is left to the record of the relaxed
   // state.
-  builder_.build_forces(law_, p.radius, pairs_, suction_, settings_, network_);
+  builder_.build_forces(law_, p.radius, CandidateView(ctx.pairs, ctx.cell, p.position), suction_, settings_,
+                        network_);
   add_capillary_forces(network_, builder_.incidence(), p.force);
   force_sum_ = 0.0;
   for (std::size_t k = 0; k < network_.size(); ++k) { // serial, bridge order: deterministic sums

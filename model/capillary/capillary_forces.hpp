@@ -33,7 +33,6 @@ private:
   const bridge::BridgeLaw& law_;
   CapillarySettings settings_;
   double suction_, range_;
-  CandidatePairs pairs_;
   NetworkBuilder builder_{true};
   BridgeNetwork network_;
   double force_sum_ = 0.0;

@@ -54,8 +54,9 @@ void check_ends(std::size_t particle_count, const BridgeEnds& b) {
 }
 } // namespace
 
-void BridgeIncidence::update(std::size_t particle_count, const BridgeEnds& b) {
-  if (particle_count == particles_ && b.i == i_ && b.j == j_) return; // the same pairs: rows unchanged
+void BridgeIncidence::update(std::size_t particle_count, const BridgeEnds& b, bool with_slots) {
+  if (particle_count == particles_ && (slot.size() == 2 * b.size()) == with_slots && b.i == i_ && b.j == j_)
+    return; // the same pairs: rows unchanged
   check_ends(particle_count, b);
   offset.assign(particle_count + 1, 0);
   for (std::size_t k = 0; k < b.size(); ++k) {
@@ -64,13 +65,13 @@ void BridgeIncidence::update(std::size_t particle_count, const BridgeEnds& b) {
   }
   std::partial_sum(offset.begin(), offset.end(), offset.begin());
   end.resize(2 * b.size());
-  slot.resize(2 * b.size());
+  slot.resize(with_slots ? 2 * b.size() : 0);
   std::vector<std::uint32_t> fill(offset.begin(), offset.end() - 1);
   for (std::size_t k = 0; k < b.size(); ++k)
     for (std::size_t side = 0; side < 2; ++side) {
       const auto e = static_cast<std::uint32_t>(2 * k + side);
       const auto p = static_cast<std::size_t>(side == 0 ? b.i[k] : b.j[k]);
-      slot[e] = fill[p];
+      if (with_slots) slot[e] = fill[p];
       end[fill[p]++] = e;
     }
   particles_ = particle_count;
@@ -249,7 +250,7 @@ WETDEM_VECTOR_CLONES void count_particles(const BridgeIncidence& inc, const Brid
 
 void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::vector<int>& m,
                           FusionAngleRule rule) {
-  incidence_.update(particle_count, b);
+  incidence_.update(particle_count, b, false); // the count reads no slots
   end_overlaps_.resize(2 * b.size());
   m.resize(b.size());
   // Per particle, its ends gathered into contiguous arrays; each end's count written only while its particle

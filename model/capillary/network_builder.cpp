@@ -15,16 +15,16 @@
 namespace wetdem::capillary {
 
 namespace {
-[[noreturn]] void rethrow_with_pair(const std::exception_ptr& e, const CandidatePairs& pairs,
+[[noreturn]] void rethrow_with_pair(const std::exception_ptr& e, const CandidateView& pairs,
                                     std::span<const double> radius, std::size_t k, double suction) {
   try {
     std::rethrow_exception(e);
   } catch (const InputError& err) {
     std::ostringstream msg;
     msg.precision(9);
-    msg << err.what() << " [bridge between particles " << pairs.i[k] << " and " << pairs.j[k] << ": radii "
-        << radius[static_cast<std::size_t>(pairs.i[k])] << ", "
-        << radius[static_cast<std::size_t>(pairs.j[k])] << " m, distance " << pairs.branch[k].norm()
+    msg << err.what() << " [bridge between particles " << pairs.i(k) << " and " << pairs.j(k) << ": radii "
+        << radius[static_cast<std::size_t>(pairs.i(k))] << ", "
+        << radius[static_cast<std::size_t>(pairs.j(k))] << " m, distance " << pairs.branch(k).norm()
         << " m, suction " << suction << " Pa]";
     throw InputError(msg.str());
   }
@@ -73,10 +73,15 @@ void NetworkBuilder::prepare_rupture_filter(const bridge::BridgeLaw& law, double
     rupture_angle_ = s.contact_angle;
     rupture_gamma_ = s.surface_tension;
   }
-  rupture_ri_.resize(n, std::numeric_limits<double>::quiet_NaN());
-  rupture_rj_.resize(n, std::numeric_limits<double>::quiet_NaN());
-  rupture_.resize(n);
-  memo_.resize(law.pair_memo_values() > 0 ? n : 0); // a law that keeps nothing per pair: no memos
+  // A law keeping pair memos holds each pair's rupture gap in its memo and answers a pair past it from there:
+  // it gets memos instead of gaps (no bridge changes: past rupture every law gives exists = false). A law
+  // that keeps nothing per pair: gaps, no memos.
+  const bool memos = law.pair_memo_values() > 0;
+  filter_gaps_ = !memos;
+  rupture_ri_.resize(memos ? 0 : n, std::numeric_limits<double>::quiet_NaN());
+  rupture_rj_.resize(memos ? 0 : n, std::numeric_limits<double>::quiet_NaN());
+  rupture_.resize(memos ? 0 : n);
+  memo_.resize(memos ? n : 0);
 }
 
 // Exceptions must not leave an OpenMP region: the failure of the lowest candidate index is kept and
@@ -97,22 +102,23 @@ struct detail::FirstFailure {
 // (gap 0 for touching or overlapping spheres: a contact), their memos with the rupture filter; returns the
 // candidate to go on from.
 std::size_t NetworkBuilder::fill_block(const bridge::BridgeLaw& law, std::span<const double> radius,
-                                       const CandidatePairs& pairs, double suction,
+                                       const CandidateView& pairs, double suction,
                                        const CapillarySettings& s, std::size_t k, std::size_t hi,
                                        detail::QueryBlock& block) {
   LastRupture last;
   block.n = 0;
   for (; k < hi && block.n < detail::QueryBlock::capacity; ++k) {
-    const double ri = radius[static_cast<std::size_t>(pairs.i[k])],
-                 rj = radius[static_cast<std::size_t>(pairs.j[k])];
-    const double distance = pairs.branch[k].norm();
+    const int pi = pairs.i(k), pj = pairs.j(k);
+    const double ri = radius[static_cast<std::size_t>(pi)], rj = radius[static_cast<std::size_t>(pj)];
+    const Eigen::Vector3d branch = pairs.branch(k);
+    const double distance = branch.norm();
     double gap = distance - ri - rj;
     if (gap <= s.contact_tolerance * std::min(ri, rj)) gap = 0.0; // touching or overlapping: a contact
     if (s.path == WettingPath::wetting && gap > 0.0) continue;
     if (s.network == BridgeNetworkRule::contacts && gap > 0.0 &&
-        !std::binary_search(held_.begin(), held_.end(), pair_key(pairs.i[k], pairs.j[k])))
+        !std::binary_search(held_.begin(), held_.end(), pair_key(pi, pj)))
       continue; // apart and not holding a bridge: none forms without contact
-    if (rupture_filter_ && gap > 0.0) {
+    if (filter_gaps_ && gap > 0.0) {
       if (!(last.ri == ri && last.rj == rj)) last = {ri, rj, rupture_gap(law, k, ri, rj, suction, s)};
       if (gap > last.gap * (1.0 + 1e-9)) continue; // past rupture: no bridge
     }
@@ -121,6 +127,7 @@ std::size_t NetworkBuilder::fill_block(const bridge::BridgeLaw& law, std::span<c
     if (!memo_.empty()) block.memo[q] = &memo_[k];
     block.candidate[q] = k;
     block.distance[q] = distance;
+    block.branch[q] = branch;
   }
   return k;
 }
@@ -156,7 +163,7 @@ bool evaluate_block(const bridge::BridgeLaw& law, bool with_memos, detail::Query
 
 // The block's bridges into `net` from position o on, in candidate order; returns their count. The normal is
 // the branch over its length (Eigen's normalized(), bit for bit, without its second square root).
-std::size_t write_bridges(const detail::QueryBlock& block, const CandidatePairs& pairs, std::size_t o,
+std::size_t write_bridges(const detail::QueryBlock& block, const CandidateView& pairs, std::size_t o,
                           BridgeNetwork& net) {
   const std::size_t first = o;
   for (std::size_t q = 0; q < block.n; ++q) {
@@ -164,12 +171,13 @@ std::size_t write_bridges(const detail::QueryBlock& block, const CandidatePairs&
     if (!b.exists) continue;
     const std::size_t k = block.candidate[q];
     const double d = block.distance[q];
-    net.ends.i[o] = pairs.i[k];
-    net.ends.j[o] = pairs.j[k];
-    net.ends.normal[o] = d > 0.0 ? Eigen::Vector3d(pairs.branch[k] / d) : pairs.branch[k];
+    const Eigen::Vector3d& branch = block.branch[q];
+    net.ends.i[o] = pairs.i(k);
+    net.ends.j[o] = pairs.j(k);
+    net.ends.normal[o] = d > 0.0 ? Eigen::Vector3d(branch / d) : branch;
     net.ends.angle_i[o] = b.filling_angle_1;
     net.ends.angle_j[o] = b.filling_angle_2;
-    net.branch[o] = pairs.branch[k];
+    net.branch[o] = branch;
     net.pendular_volume[o] = b.volume;
     net.pendular_force[o] = b.force;
     ++o;
@@ -199,7 +207,7 @@ void move_bridges(BridgeNetwork& net, std::size_t from, std::size_t to, std::siz
 // One thread's share [lo, hi) of the candidates, a block at a time; its bridges written in candidate order
 // from position lo on. Returns their count; a failure ends the share.
 std::size_t NetworkBuilder::evaluate_share(const bridge::BridgeLaw& law, std::span<const double> radius,
-                                           const CandidatePairs& pairs, double suction,
+                                           const CandidateView& pairs, double suction,
                                            const CapillarySettings& s, std::size_t lo, std::size_t hi,
                                            detail::QueryBlock& block, detail::FirstFailure& failure,
                                            BridgeNetwork& net) {
@@ -213,9 +221,10 @@ std::size_t NetworkBuilder::evaluate_share(const bridge::BridgeLaw& law, std::sp
 }
 
 void NetworkBuilder::evaluate_and_compact(const bridge::BridgeLaw& law, std::span<const double> radius,
-                                          const CandidatePairs& pairs, double suction,
+                                          const CandidateView& pairs, double suction,
                                           const CapillarySettings& s, BridgeNetwork& net) {
   const std::size_t n = pairs.size();
+  filter_gaps_ = false;
   if (rupture_filter_) prepare_rupture_filter(law, suction, s, n);
   const int threads = dem::go_parallel(n) ? omp_get_max_threads() : 1;
   blocks_.resize(static_cast<std::size_t>(threads));
@@ -262,7 +271,7 @@ void NetworkBuilder::update_held_pairs(const BridgeNetwork& net) {
 }
 
 void NetworkBuilder::build_forces(const bridge::BridgeLaw& law, std::span<const double> radius,
-                                  const CandidatePairs& pairs, double suction, const CapillarySettings& s,
+                                  const CandidateView& pairs, double suction, const CapillarySettings& s,
                                   BridgeNetwork& net) {
   require_positive("suction", suction);
   evaluate_and_compact(law, radius, pairs, suction, s, net);
@@ -294,7 +303,7 @@ void NetworkBuilder::build_forces(const bridge::BridgeLaw& law, std::span<const 
 }
 
 void NetworkBuilder::build(const bridge::BridgeLaw& law, std::span<const double> radius,
-                           const CandidatePairs& pairs, double suction, const CapillarySettings& s,
+                           const CandidateView& pairs, double suction, const CapillarySettings& s,
                            double max_me, double pore_volume, BridgeNetwork& net) {
   build_forces(law, radius, pairs, suction, s, net);
   // Eq. (5) only for the rules that redistribute the air (with the fusion number the rule uses); the others

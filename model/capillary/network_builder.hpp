@@ -10,12 +10,40 @@
 //   3. fusion numbers (fusion.hpp, FusionCounter; a regularised rule: fusion_regularised.hpp) and the fusion
 //      rule's forces (its row of fusion_rules()).
 #include "capillary/bridge_network.hpp"
+#include "dem/cell.hpp"
+#include "dem/neighbours.hpp"
 
 #include <cstdint>
 #include <span>
 #include <vector>
 
 namespace wetdem::capillary {
+
+// The candidates of one build, read where they are: a CandidatePairs, or the DEM's pair list with the
+// particles' positions and the cell, each image pair's branch x_j - x_i computed as the DEM computes it
+// (PeriodicCell::branch) when the build reads it, no copy of the list kept.
+class CandidateView {
+public:
+  CandidateView(const CandidateView& pairs) : pairs_(&pairs), n_(pairs.size()) {} // NOLINT: implicit
+  CandidateView(std::span<const dem::Pair> pairs, const dem::PeriodicCell& cell,
+                std::span<const Eigen::Vector3d> position)
+      : dem_(pairs), cell_(&cell), position_(position), n_(pairs.size()) {}
+  std::size_t size() const { return n_; }
+  int i(std::size_t k) const { return pairs_ ? pairs_->i[k] : static_cast<int>(dem_[k].i); }
+  int j(std::size_t k) const { return pairs_ ? pairs_->j[k] : static_cast<int>(dem_[k].j); }
+  Eigen::Vector3d branch(std::size_t k) const {
+    if (pairs_) return pairs_->branch[k];
+    const dem::Pair& p = dem_[k];
+    return cell_->branch(position_[p.i], position_[p.j], p.shift);
+  }
+
+private:
+  const CandidatePairs* pairs_ = nullptr;
+  std::span<const dem::Pair> dem_;
+  const dem::PeriodicCell* cell_ = nullptr;
+  std::span<const Eigen::Vector3d> position_;
+  std::size_t n_;
+};
 
 namespace detail {
 // One thread's block of filtered candidates: their queries, the law's answers, the memos (with the rupture
@@ -29,6 +57,7 @@ struct QueryBlock {
   bridge::PairMemo* memo[capacity];
   std::size_t candidate[capacity];
   double distance[capacity];
+  Eigen::Vector3d branch[capacity];
 };
 struct FirstFailure; // the failure of the lowest candidate index, over the threads (network_builder.cpp)
 } // namespace detail
@@ -40,13 +69,15 @@ public:
   // gives exists = false (the BridgeLaw contract of rupture_gap). The rupture gaps are kept per candidate
   // index and reused while its two radii, the law and the suction are unchanged, so the filter pays when the
   // same candidates come again (the DEM's Verlet list between rebuilds), not in a single build.
+  // With a law that keeps pair memos (BridgeLaw::pair_memo_values() > 0) each candidate gets a memo instead,
+  // which holds its rupture gap (a candidate past it costs the law a comparison).
   explicit NetworkBuilder(bool rupture_filter = false) : rupture_filter_(rupture_filter) {}
 
   // The same network as build_bridge_forces(), into `net` (its storage reused; air and added_volume emptied).
-  void build_forces(const bridge::BridgeLaw& law, std::span<const double> radius, const CandidatePairs& pairs,
+  void build_forces(const bridge::BridgeLaw& law, std::span<const double> radius, const CandidateView& pairs,
                     double suction, const CapillarySettings& s, BridgeNetwork& net);
   // The same network as build_bridge_network(), into `net`.
-  void build(const bridge::BridgeLaw& law, std::span<const double> radius, const CandidatePairs& pairs,
+  void build(const bridge::BridgeLaw& law, std::span<const double> radius, const CandidateView& pairs,
              double suction, const CapillarySettings& s, double max_me, double pore_volume,
              BridgeNetwork& net);
 
@@ -63,21 +94,22 @@ public:
 private:
   void update_held_pairs(const BridgeNetwork& net);
   void evaluate_and_compact(const bridge::BridgeLaw& law, std::span<const double> radius,
-                            const CandidatePairs& pairs, double suction, const CapillarySettings& s,
+                            const CandidateView& pairs, double suction, const CapillarySettings& s,
                             BridgeNetwork& net);
   void prepare_rupture_filter(const bridge::BridgeLaw& law, double suction, const CapillarySettings& s,
                               std::size_t n);
   std::size_t evaluate_share(const bridge::BridgeLaw& law, std::span<const double> radius,
-                             const CandidatePairs& pairs, double suction, const CapillarySettings& s,
+                             const CandidateView& pairs, double suction, const CapillarySettings& s,
                              std::size_t lo, std::size_t hi, detail::QueryBlock& block,
                              detail::FirstFailure& failure, BridgeNetwork& net);
   std::size_t fill_block(const bridge::BridgeLaw& law, std::span<const double> radius,
-                         const CandidatePairs& pairs, double suction, const CapillarySettings& s,
+                         const CandidateView& pairs, double suction, const CapillarySettings& s,
                          std::size_t k, std::size_t hi, detail::QueryBlock& block);
   double rupture_gap(const bridge::BridgeLaw& law, std::size_t k, double ri, double rj, double suction,
                      const CapillarySettings& s);
 
   bool rupture_filter_;
+  bool filter_gaps_ = false; // this build filters by the kept rupture gaps (the filter, a law without memos)
   std::vector<detail::QueryBlock> blocks_; // per thread
   std::vector<bridge::PairMemo> memo_;     // rupture filter, a law keeping pair memos: per candidate
   std::vector<std::size_t> share_bridges_; // per thread

@@ -21,10 +21,14 @@ using wetdem::bridge::test::small_table;
 
 namespace {
 
-bool same(const BridgeState& a, const BridgeState& b) {
+// Every field but the neck radius, which the table law's evaluate_pairs leaves 0 (law.hpp).
+bool same_but_neck(const BridgeState& a, const BridgeState& b) {
   return a.exists == b.exists && a.volume == b.volume && a.force == b.force &&
          a.filling_angle_1 == b.filling_angle_1 && a.filling_angle_2 == b.filling_angle_2 &&
-         a.neck_radius == b.neck_radius && a.rupture_gap == b.rupture_gap;
+         a.rupture_gap == b.rupture_gap;
+}
+bool same(const BridgeState& a, const BridgeState& b) {
+  return same_but_neck(a, b) && a.neck_radius == b.neck_radius;
 }
 
 struct Pair {
@@ -70,7 +74,7 @@ std::size_t run_steps(const std::vector<Pair>& start, double drift, std::mt19937
     law.evaluate_pairs(qs, out, memo_of);
     for (std::size_t p = 0; p < qs.size(); ++p) {
       const BridgeState ref = reference.evaluate(qs[p]);
-      differ += same(out[p], ref) ? 0 : 1;
+      differ += same_but_neck(out[p], ref) && out[p].neck_radius == 0.0 ? 0 : 1;
       existing += ref.exists ? 1 : 0;
     }
   }
@@ -79,9 +83,10 @@ std::size_t run_steps(const std::vector<Pair>& start, double drift, std::mt19937
 } // namespace
 
 TEST_CASE("table evaluate_pairs equals evaluate bitwise through every memo state", "[bridge][table]") {
-  // Exact equality: a memo holds the rupture gap and the very values along_ratio() computes for the stencil,
-  // and the last contraction is the same code. Drifts of 1e-4 (mostly hits) to 0.05 (the stencil moving most
-  // steps) of the rupture gap per step; equal spheres, two sizes and continuous radii.
+  // Exact equality (every field but the neck radius, left 0): a memo holds the rupture gap and the very
+  // values along_ratio() computes for the stencil, and the last contraction performs the same operations.
+  // Drifts of 1e-4 (mostly hits) to 0.05 (the stencil moving most steps) of the rupture gap per step; equal
+  // spheres, two sizes and continuous radii.
   std::mt19937_64 rng(12345);
   for (const auto& [name, continuous, sizes] : {std::tuple{"equal", false, std::vector<double>{1.3}},
                                                 std::tuple{"two sizes", false, std::vector<double>{1.0, 2.2}},
