@@ -87,23 +87,25 @@ constexpr double builder_candidate_bytes = 2 * sizeof(int) + 2 * sizeof(V3) + 4 
 // Of that room the normal and branch (Eigen vectors, not initialised) are written only where a bridge is
 // compacted: a candidate without a bridge leaves them untouched, never resident.
 constexpr double unwritten_room_bytes = 2 * sizeof(V3);
-// With the rupture filter: rupture_ri_, rupture_rj_, rupture_, and memo_ if the law keeps pair memos.
+// With the rupture filter: memo_ if the law keeps pair memos (each holds its pair's rupture gap), else
+// rupture_ri_, rupture_rj_, rupture_.
 double filter_candidate_bytes(const bridge::BridgeLaw& law) {
-  return 3 * sizeof(double) + (law.pair_memo_values() > 0 ? sizeof(bridge::PairMemo) : 0);
+  return law.pair_memo_values() > 0 ? sizeof(bridge::PairMemo) : 3 * sizeof(double);
 }
-// Per bridge: force, fusion; BridgeIncidence end, slot (2 ends), i_, j_; FusionCounter per end: test angle,
-// its cosine and sine, overlaps. build() adds added_volume and air.added_volume.
-constexpr double bridge_bytes = sizeof(double) + sizeof(int) + 4 * sizeof(std::uint32_t) + 2 * sizeof(int) +
-                                2 * (3 * sizeof(double) + sizeof(int));
+// Per bridge: force, fusion; BridgeIncidence end (2 ends; no slots for a counting rule), i_, j_;
+// FusionCounter per end: overlaps (the test angles, cosines and sines are per-thread scratch of one
+// particle). build() adds added_volume and air.added_volume.
+constexpr double bridge_bytes =
+    sizeof(double) + sizeof(int) + 2 * sizeof(std::uint32_t) + 2 * sizeof(int) + 2 * sizeof(int);
 constexpr double swcc_bridge_bytes = bridge_bytes + 2 * sizeof(double);
 constexpr double builder_particle_bytes = sizeof(std::uint32_t); // BridgeIncidence offset
 // dem::Simulation: PairState reference_position, reference_radius; incidence_start_.
 constexpr double dem_particle_bytes = sizeof(V3) + sizeof(double) + sizeof(std::uint32_t);
 // Per Verlet pair: Pair, shear_force; pair_force_, pair_torque_i_, pair_torque_j_; incidence_ (2 ends).
 constexpr double dem_pair_bytes = sizeof(dem::Pair) + 4 * sizeof(V3) + 2 * sizeof(std::int64_t);
-// CapillaryPairForces per Verlet pair: its CandidatePairs copy plus the filtered builder.
+// CapillaryPairForces per Verlet pair: the filtered builder (it reads the DEM's pair list, no copy).
 double hook_pair_bytes(const bridge::BridgeLaw& law) {
-  return candidate_bytes + builder_candidate_bytes + filter_candidate_bytes(law);
+  return builder_candidate_bytes + filter_candidate_bytes(law);
 }
 
 struct Row {

@@ -178,54 +178,37 @@ void TableLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<Br
                 static_cast<double>(memos.size()), "must equal the number of queries");
   ScaledQueries scaled;
   SliceRun run{thread_slice_cache()};
-  const auto same_key = [&](const PairMemo& m) {
-    return m.owner == memo_owner_ && m.values[memo::key] == scaled.pair.rs &&
-           m.values[memo::key + 1] == scaled.pair.rl && m.values[memo::key + 2] == scaled.pair.s;
-  };
-  MemoHits hits;
-  bool miss[MemoHits::capacity];
-  for (std::size_t lo = 0; lo < queries.size(); lo += MemoHits::capacity) {
-    const std::size_t hi = std::min(queries.size(), lo + MemoHits::capacity);
-    // 1. The queries whose memo holds their key, through the memo in one loop. The memo's key passed the
-    // pair's checks when it was filled: only the run's and the gap's remain (the memo path does not read the
-    // ratio k).
-    hits.n = 0;
-    for (std::size_t i = lo; i < hi; ++i) {
-      const BridgeQuery& q = queries[i];
-      scaled.scale(table_, q);
-      const int slot = static_cast<int>(i - lo);
-      miss[slot] = !(same_key(*memos[i]) && scaled.run_ok && std::isfinite(q.gap) && q.gap >= 0.0);
-      if (miss[slot]) continue;
-      hits.memo[hits.n] = memos[i];
-      hits.q[hits.n] = {std::numeric_limits<double>::quiet_NaN(), scaled.pair.rs, q.gap, q.surface_tension,
-                        scaled.pair.first_small};
-      hits.slot[hits.n++] = slot;
+  for (std::size_t i = 0; i < queries.size(); ++i) {
+    const BridgeQuery& q = queries[i];
+    scaled.scale(table_, q);
+    PairMemo& m = *memos[i];
+    const bool same_key = m.owner == memo_owner_ && m.values[memo::key] == scaled.pair.rs &&
+                          m.values[memo::key + 1] == scaled.pair.rl &&
+                          m.values[memo::key + 2] == scaled.pair.s;
+    // The memo's key passed the pair's checks when it was filled: only the run's and the gap's remain (the
+    // memo path does not read the ratio k).
+    if (same_key && scaled.run_ok && std::isfinite(q.gap) && q.gap >= 0.0 &&
+        memo_lookup(table_, m,
+                    {std::numeric_limits<double>::quiet_NaN(), scaled.pair.rs, q.gap, q.surface_tension,
+                     scaled.pair.first_small},
+                    out[i]))
+      continue;
+    if (!scaled.accept_scaled(table_, q)) [[unlikely]] {
+      out[i] = evaluate(q); // throws evaluate's InputError (the same checks failed)
+      run.slice = nullptr;
+      continue;
     }
-    memo_lookup_block(table_, hits, out.data() + lo, miss);
-    // 2. The others, in order: the memo (re)filled.
-    for (std::size_t i = lo; i < hi; ++i) {
-      if (!miss[i - lo]) continue;
-      const BridgeQuery& q = queries[i];
-      scaled.scale(table_, q);
-      PairMemo& m = *memos[i];
-      const bool new_key = !same_key(m);
-      if (!scaled.accept_scaled(table_, q)) [[unlikely]] {
-        out[i] = evaluate(q); // throws evaluate's InputError (the same checks failed)
-        run.slice = nullptr;
-        continue;
-      }
-      const auto [first_small, rs, rl, k, s] = scaled.pair;
-      const Query query{k, rs, q.gap, q.surface_tension, first_small};
-      if (new_key) {
-        m.owner = memo_owner_;
-        m.values[memo::key] = rs;
-        m.values[memo::key + 1] = rl;
-        m.values[memo::key + 2] = s;
-      }
-      if (!run.holds(s)) run.find(table_, id_, s);
-      out[i] = run.slice ? fill_memo_from_slice(*run.slice, m, query, new_key)
-                         : fill_memo_direct(table_, s, m, query, new_key);
+    const auto [first_small, rs, rl, k, s] = scaled.pair;
+    const Query query{k, rs, q.gap, q.surface_tension, first_small};
+    if (!same_key) {
+      m.owner = memo_owner_;
+      m.values[memo::key] = rs;
+      m.values[memo::key + 1] = rl;
+      m.values[memo::key + 2] = s;
     }
+    if (!run.holds(s)) run.find(table_, id_, s);
+    out[i] = run.slice ? fill_memo_from_slice(*run.slice, m, query, !same_key)
+                       : fill_memo_direct(table_, s, m, query, !same_key);
   }
 }
 

@@ -219,11 +219,10 @@ WETDEM_VECTOR_CLONES BridgeState slice_lookup(const SuctionSlice& slice, const Q
   return finish(rows, plan(*slice.table, rows, q), q);
 }
 
-namespace {
 // Through the pair's memo (key already matched): true with `out` set when the rupture gap decides or the w
 // stencil's first node is the memo's, false when the memo must be refilled.
-[[gnu::always_inline]] inline bool lookup_in_memo(const BridgeTable& t, const PairMemo& m, const Query& q,
-                                                  BridgeState& out) {
+WETDEM_VECTOR_CLONES bool memo_lookup(const BridgeTable& t, const PairMemo& m, const Query& q,
+                                      BridgeState& out) {
   const double rupture = m.values[memo::rupture];
   if (q.gap > rupture) {
     out = BridgeState{};
@@ -234,15 +233,6 @@ namespace {
   if (sw.first != m.tag) return false;
   out = from_memo_row(m.values + memo::row, sw, rupture, q);
   return true;
-}
-} // namespace
-
-// lookup_in_memo() of each query of the block in one loop (no call per query: the processor overlaps their
-// square roots and divisions).
-WETDEM_VECTOR_CLONES void memo_lookup_block(const BridgeTable& t, const MemoHits& h, BridgeState* out,
-                                            bool* miss) {
-  for (int i = 0; i < h.n; ++i)
-    if (!lookup_in_memo(t, *h.memo[i], h.q[i], out[h.slot[i]])) miss[h.slot[i]] = true;
 }
 
 WETDEM_VECTOR_CLONES BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q,

@@ -34,18 +34,9 @@ static_assert(row_fields < nf); // the neck radius is the table's last field
 // A lookup at s = Su r_s / gamma straight from the table, and one from a slice at its suction.
 BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q);
 BridgeState slice_lookup(const SuctionSlice& slice, const Query& q);
-// Queries whose memo keys matched, for memo_lookup_block: their memos, queries (the ratio k not read) and
-// positions in the caller's output.
-struct MemoHits {
-  static constexpr int capacity = 64;
-  int n = 0;
-  const PairMemo* memo[capacity];
-  Query q[capacity];
-  int slot[capacity];
-};
-// Each through its memo (key already matched): out[slot] set (neck radius 0) where the rupture gap decides or
-// the w stencil's first node is the memo's, else miss[slot] = true (the memo must be refilled).
-void memo_lookup_block(const BridgeTable& t, const MemoHits& h, BridgeState* out, bool* miss);
+// Through the pair's memo (key already matched): true with `out` set (neck radius 0) when the rupture gap
+// decides or the w stencil's first node is the memo's, false when the memo must be refilled.
+bool memo_lookup(const BridgeTable& t, const PairMemo& m, const Query& q, BridgeState& out);
 // Refill the memo (all of it for a new key, else the stencil's values) and look up: bitwise the result of
 // slice_lookup / direct_lookup but for the neck radius (0).
 BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q, bool new_key);

@@ -33,9 +33,9 @@ class BridgeIncidence {
 public:
   std::vector<std::uint32_t> offset, end;
   std::vector<std::uint32_t> slot; // slot[e]: the position of end e in `end` (empty unless asked for)
-  // Builds the rows for these bridges (and `slot` if `with_slots`); kept as they are when the bridges join the
-  // same particle pairs, in the same order, as at the last update (a DEM step between pair-list rebuilds),
-  // which costs a comparison. Throws InputError if an end is not an existing particle.
+  // Builds the rows for these bridges (and `slot` if `with_slots`); kept as they are when the bridges join
+  // the same particle pairs, in the same order, as at the last update (a DEM step between pair-list
+  // rebuilds), which costs a comparison. Throws InputError if an end is not an existing particle.
   void update(std::size_t particle_count, const BridgeEnds& bridges, bool with_slots = true);
 
 private:

@@ -102,9 +102,8 @@ struct detail::FirstFailure {
 // (gap 0 for touching or overlapping spheres: a contact), their memos with the rupture filter; returns the
 // candidate to go on from.
 std::size_t NetworkBuilder::fill_block(const bridge::BridgeLaw& law, std::span<const double> radius,
-                                       const CandidateView& pairs, double suction,
-                                       const CapillarySettings& s, std::size_t k, std::size_t hi,
-                                       detail::QueryBlock& block) {
+                                       const CandidateView& pairs, double suction, const CapillarySettings& s,
+                                       std::size_t k, std::size_t hi, detail::QueryBlock& block) {
   LastRupture last;
   block.n = 0;
   for (; k < hi && block.n < detail::QueryBlock::capacity; ++k) {

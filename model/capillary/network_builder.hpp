@@ -24,7 +24,7 @@ namespace wetdem::capillary {
 // (PeriodicCell::branch) when the build reads it, no copy of the list kept.
 class CandidateView {
 public:
-  CandidateView(const CandidateView& pairs) : pairs_(&pairs), n_(pairs.size()) {} // NOLINT: implicit
+  CandidateView(const CandidatePairs& pairs) : pairs_(&pairs), n_(pairs.size()) {} // NOLINT: implicit
   CandidateView(std::span<const dem::Pair> pairs, const dem::PeriodicCell& cell,
                 std::span<const Eigen::Vector3d> position)
       : dem_(pairs), cell_(&cell), position_(position), n_(pairs.size()) {}
