@@ -127,13 +127,15 @@ template <class Rows>
   return buffer[4];
 }
 
-// The last contraction (along w) of an existing bridge and its scaling to SI.
-[[gnu::always_inline]] inline BridgeState from_row(const double* along_k, const Stencil& sw, double rupture,
-                                                   const Query& q) {
-  double f[nf];
-  for (int i = 0; i < 4; ++i) // fields 0-3 as one vector, then field 4 (the loop of 5 is not vectorised)
-    f[i] = combine(sw.weight, along_k[i], along_k[nf + i], along_k[2 * nf + i], along_k[3 * nf + i]);
-  f[4] = combine(sw.weight, along_k[4], along_k[nf + 4], along_k[2 * nf + 4], along_k[3 * nf + 4]);
+// Fields 0-3 (volume, force, the two filling angles) of an existing bridge: the last contraction (along w)
+// of 4 nodes `stride` apart, scaled to SI; the neck radius left 0.
+template <int stride>
+[[gnu::always_inline]] inline BridgeState four_fields(const double* along_k, const Stencil& sw,
+                                                      double rupture, const Query& q) {
+  double f[4];
+  for (int i = 0; i < 4; ++i) // one vector
+    f[i] =
+        combine(sw.weight, along_k[i], along_k[stride + i], along_k[2 * stride + i], along_k[3 * stride + i]);
   BridgeState out;
   out.rupture_gap = rupture;
   out.exists = true;
@@ -141,7 +143,16 @@ template <class Rows>
   out.force = (f[1] * f[1]) * (q.gamma * q.rs);
   out.filling_angle_1 = q.first_small ? f[2] : f[3];
   out.filling_angle_2 = q.first_small ? f[3] : f[2];
-  out.neck_radius = f[4] * q.rs;
+  return out;
+}
+
+// The last contraction (along w) of an existing bridge and its scaling to SI: fields 0-3, then field 4 (the
+// neck radius).
+[[gnu::always_inline]] inline BridgeState from_row(const double* along_k, const Stencil& sw, double rupture,
+                                                   const Query& q) {
+  BridgeState out = four_fields<nf>(along_k, sw, rupture, q);
+  out.neck_radius =
+      combine(sw.weight, along_k[4], along_k[nf + 4], along_k[2 * nf + 4], along_k[3 * nf + 4]) * q.rs;
   return out;
 }
 
@@ -160,18 +171,8 @@ template <class Rows>
 // operations for those fields, the neck radius left 0.
 [[gnu::always_inline]] inline BridgeState from_memo_row(const double* row, const Stencil& sw, double rupture,
                                                         const Query& q) {
-  constexpr int f = memo::row_fields;
-  double v[f];
-  for (int i = 0; i < f; ++i)
-    v[i] = combine(sw.weight, row[i], row[f + i], row[2 * f + i], row[3 * f + i]);
-  BridgeState out;
-  out.rupture_gap = rupture;
-  out.exists = true;
-  out.volume = (v[0] * v[0]) * (v[0] * v[0]) * (q.rs * q.rs * q.rs);
-  out.force = (v[1] * v[1]) * (q.gamma * q.rs);
-  out.filling_angle_1 = q.first_small ? v[2] : v[3];
-  out.filling_angle_2 = q.first_small ? v[3] : v[2];
-  return out;
+  static_assert(memo::row_fields == 4);
+  return four_fields<memo::row_fields>(row, sw, rupture, q);
 }
 
 // Refills the memo from the rows (all of it for a new key, else the stencil's values) and looks up: the
