@@ -68,7 +68,10 @@ ScaledState interpolate_bridge(const BridgeTable& t, double k, double gap, doubl
   return to_scaled(direct_lookup(t, s, {k, 1.0, gap, 1.0, true}));
 }
 
-TableLaw::TableLaw(BridgeTable table) : table_(std::move(table)), id_(next_table_id++) {}
+TableLaw::TableLaw(BridgeTable table)
+    : table_(std::move(table)), id_(next_table_id++), memo_owner_(static_cast<std::uint32_t>(id_)) {
+  if (id_ != memo_owner_) throw InputError("table law: more than 2^32 - 1 table laws made in one process");
+}
 
 namespace {
 // The batch calls' checks: the quick tests of suction, surface tension and contact angle once per run of
@@ -179,7 +182,7 @@ void TableLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<Br
     const BridgeQuery& q = queries[i];
     scaled.scale(table_, q);
     PairMemo& m = *memos[i];
-    const bool same_key = m.owner == id_ && m.values[memo::key] == scaled.pair.rs &&
+    const bool same_key = m.owner == memo_owner_ && m.values[memo::key] == scaled.pair.rs &&
                           m.values[memo::key + 1] == scaled.pair.rl &&
                           m.values[memo::key + 2] == scaled.pair.s;
     // The memo's key passed the pair's checks when it was filled: only the run's and the gap's remain (the
@@ -198,7 +201,7 @@ void TableLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<Br
     const auto [first_small, rs, rl, k, s] = scaled.pair;
     const Query query{k, rs, q.gap, q.surface_tension, first_small};
     if (!same_key) {
-      m.owner = id_;
+      m.owner = memo_owner_;
       m.values[memo::key] = rs;
       m.values[memo::key + 1] = rl;
       m.values[memo::key + 2] = s;

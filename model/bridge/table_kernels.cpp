@@ -127,13 +127,15 @@ template <class Rows>
   return buffer[4];
 }
 
-// The last contraction (along w) of an existing bridge and its scaling to SI.
-[[gnu::always_inline]] inline BridgeState from_row(const double* along_k, const Stencil& sw, double rupture,
-                                                   const Query& q) {
-  double f[nf];
-  for (int i = 0; i < 4; ++i) // fields 0-3 as one vector, then field 4 (the loop of 5 is not vectorised)
-    f[i] = combine(sw.weight, along_k[i], along_k[nf + i], along_k[2 * nf + i], along_k[3 * nf + i]);
-  f[4] = combine(sw.weight, along_k[4], along_k[nf + 4], along_k[2 * nf + 4], along_k[3 * nf + 4]);
+// Fields 0-3 (volume, force, the two filling angles) of an existing bridge: the last contraction (along w)
+// of 4 nodes `stride` apart, scaled to SI; the neck radius left 0.
+template <int stride>
+[[gnu::always_inline]] inline BridgeState four_fields(const double* along_k, const Stencil& sw,
+                                                      double rupture, const Query& q) {
+  double f[4];
+  for (int i = 0; i < 4; ++i) // one vector
+    f[i] =
+        combine(sw.weight, along_k[i], along_k[stride + i], along_k[2 * stride + i], along_k[3 * stride + i]);
   BridgeState out;
   out.rupture_gap = rupture;
   out.exists = true;
@@ -141,7 +143,16 @@ template <class Rows>
   out.force = (f[1] * f[1]) * (q.gamma * q.rs);
   out.filling_angle_1 = q.first_small ? f[2] : f[3];
   out.filling_angle_2 = q.first_small ? f[3] : f[2];
-  out.neck_radius = f[4] * q.rs;
+  return out;
+}
+
+// The last contraction (along w) of an existing bridge and its scaling to SI: fields 0-3, then field 4 (the
+// neck radius).
+[[gnu::always_inline]] inline BridgeState from_row(const double* along_k, const Stencil& sw, double rupture,
+                                                   const Query& q) {
+  BridgeState out = four_fields<nf>(along_k, sw, rupture, q);
+  out.neck_radius =
+      combine(sw.weight, along_k[4], along_k[nf + 4], along_k[2 * nf + 4], along_k[3 * nf + 4]) * q.rs;
   return out;
 }
 
@@ -156,8 +167,16 @@ template <class Rows>
   return from_row(along_ratio(rows, p.unit_ratio, p.sk, p.sw.first, buffer), p.sw, p.rupture, q);
 }
 
+// The last contraction of a memo's row (fields 0-3 of 4 w nodes, memo::row_fields apart): from_row's
+// operations for those fields, the neck radius left 0.
+[[gnu::always_inline]] inline BridgeState from_memo_row(const double* row, const Stencil& sw, double rupture,
+                                                        const Query& q) {
+  static_assert(memo::row_fields == 4);
+  return four_fields<memo::row_fields>(row, sw, rupture, q);
+}
+
 // Refills the memo from the rows (all of it for a new key, else the stencil's values) and looks up: the
-// operations of plan() and finish(), so bitwise their result.
+// operations of plan() and finish(), so bitwise their result (but for the neck radius, 0).
 template <class Rows>
 [[gnu::always_inline]] inline BridgeState fill_memo(const BridgeTable& t, const Rows& rows, PairMemo& m,
                                                     const Query& q, bool new_key) {
@@ -165,10 +184,9 @@ template <class Rows>
   if (new_key) {
     p = plan(t, rows, q);
     m.values[memo::rupture] = p.rupture;
-    m.values[memo::ln_ratio] = p.x;
-  } else {
+  } else { // plan() with the rupture gap from the memo (ln k again: fast_log is deterministic)
     p.unit_ratio = q.k == 1.0;
-    p.x = m.values[memo::ln_ratio];
+    p.x = p.unit_ratio ? 0.0 : fast_log(q.k);
     p.rupture = m.values[memo::rupture];
     p.exists = !(q.gap > p.rupture);
     if (p.exists) {
@@ -176,13 +194,16 @@ template <class Rows>
       if (!p.unit_ratio) p.sk = stencil(t.ln_ratio, p.x);
     }
   }
-  m.values[memo::tag] = -1;
+  m.tag = -1;
   if (!p.exists) return finish(rows, p, q);
   double buffer[5][row_values];
   const double* a = along_ratio(rows, p.unit_ratio, p.sk, p.sw.first, buffer);
-  std::copy(a, a + row_values, m.values + memo::row);
-  m.values[memo::tag] = p.sw.first;
-  return from_row(m.values + memo::row, p.sw, p.rupture, q);
+  double* row = m.values + memo::row;
+  for (int node = 0; node < 4; ++node)
+    for (int i = 0; i < memo::row_fields; ++i)
+      row[node * memo::row_fields + i] = a[node * nf + i];
+  m.tag = p.sw.first;
+  return from_memo_row(row, p.sw, p.rupture, q);
 }
 } // namespace
 
@@ -210,8 +231,8 @@ WETDEM_VECTOR_CLONES bool memo_lookup(const BridgeTable& t, const PairMemo& m, c
     return true;
   }
   const Stencil sw = stencil(t.w, std::sqrt(1.0 - q.gap / rupture));
-  if (sw.first != m.values[memo::tag]) return false;
-  out = from_row(m.values + memo::row, sw, rupture, q);
+  if (sw.first != m.tag) return false;
+  out = from_memo_row(m.values + memo::row, sw, rupture, q);
   return true;
 }
 
