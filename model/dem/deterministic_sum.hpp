@@ -22,9 +22,10 @@ inline bool go_parallel(std::size_t items) {
   return items >= parallel_min_items();
 }
 
-// term(k, acc) adds term k into acc (acc starts value-initialised: T{} or a zero matrix via `zero`). An
-// exception thrown by a term is rethrown after the parallel loop (core/parallel_errors.hpp).
-template <class T, class Term> T deterministic_sum(std::size_t n, const T& zero, Term term) {
+// chunk(lo, hi, acc) adds the terms lo .. hi - 1 into acc, in order (acc starts value-initialised: T{} or a
+// zero matrix via `zero`); the chunks are [c sum_chunk, (c + 1) sum_chunk). An exception thrown by a chunk is
+// rethrown after the parallel loop (core/parallel_errors.hpp).
+template <class T, class Chunk> T deterministic_chunk_sum(std::size_t n, const T& zero, Chunk chunk) {
   const std::size_t chunks = (n + sum_chunk - 1) / sum_chunk;
   std::vector<T> partial(chunks, zero);
   ParallelErrors errors;
@@ -32,10 +33,8 @@ template <class T, class Term> T deterministic_sum(std::size_t n, const T& zero,
   for (std::int64_t c = 0; c < static_cast<std::int64_t>(chunks); ++c)
     errors.run(c, [&] {
       const std::size_t lo = static_cast<std::size_t>(c) * sum_chunk;
-      const std::size_t hi = std::min(n, lo + sum_chunk);
       T acc = zero;
-      for (std::size_t k = lo; k < hi; ++k)
-        term(k, acc);
+      chunk(lo, std::min(n, lo + sum_chunk), acc);
       partial[static_cast<std::size_t>(c)] = acc;
     });
   errors.rethrow();
@@ -43,6 +42,14 @@ template <class T, class Term> T deterministic_sum(std::size_t n, const T& zero,
   for (const T& p : partial)
     total += p;
   return total;
+}
+
+// term(k, acc) adds term k into acc: deterministic_chunk_sum term by term.
+template <class T, class Term> T deterministic_sum(std::size_t n, const T& zero, Term term) {
+  return deterministic_chunk_sum(n, zero, [&](std::size_t lo, std::size_t hi, T& acc) {
+    for (std::size_t k = lo; k < hi; ++k)
+      term(k, acc);
+  });
 }
 
 } // namespace wetdem::dem

@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "dem/deterministic_sum.hpp"
+#include "dem/pair_kernel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -215,7 +216,8 @@ void Simulation::order_restored_state() {
     ids_[k] = static_cast<std::uint32_t>(k);
   slots_ = ids_;
   if (!reordered()) return;
-  const std::vector<std::uint32_t> order = curve_order(state_.reference_position, ids_, params_.spatial_order);
+  const std::vector<std::uint32_t> order =
+      curve_order(state_.reference_position, ids_, params_.spatial_order);
   apply_order(packing_.particles, order);
   ids_ = order;
   slots_ = inverse_permutation(ids_);
@@ -261,81 +263,74 @@ Simulation::Totals Simulation::contact_forces(Diagnostics level, bool scatter) {
   return contact_forces<Diagnostics::full, false>(); // stored: decoupled_axes() reads the pair forces
 }
 
-// Wang & Li (2015) eqs. (1)-(3) per pair. D: which sums (Totals) the step needs; Scatter: add the forces to
-// the particles in pair order (one thread) instead of storing them for gather_forces(). Every level and
-// both ways compute the same forces with the same operations.
+// Wang & Li (2015) eqs. (1)-(3) per pair, a block of pairs at a time (dem/pair_kernel.hpp: vectorised, the
+// scalar law's operations per pair). D: which sums (Totals) the step needs; Scatter: add the forces to the
+// particles in pair order (one thread) instead of storing them for gather_forces(). Every level and both
+// ways compute the same forces with the same operations.
 template <Simulation::Diagnostics D, bool Scatter> Simulation::Totals Simulation::contact_forces() {
   Particles& p = packing_.particles;
-  const PeriodicCell& cell = packing_.cell;
-  const Vec3 rate = cell.strain_rate();
-  const double mu = law_.friction_coefficient();
-  const double dt = dt_;
-  const auto pair = [&](std::size_t c, Totals& t) {
-    const Pair& pr = state_.pairs[c];
-    const Vec3 l = cell.branch(p.position[pr.i], p.position[pr.j], pr.shift);
-    const double ri = p.radius[pr.i], rj = p.radius[pr.j];
-    const double d = l.norm();
-    const double overlap = ri + rj - d;
-    Vec3& fs = state_.shear_force[c];
-    if (overlap <= 0.0) {
-      fs.setZero();            // contact lost: history ends
-      if constexpr (Scatter) { // the zero terms gather_forces() adds (they can turn a -0 into +0)
-        p.force[pr.j] += Vec3::Zero();
-        p.torque[pr.i] += Vec3::Zero();
-        p.torque[pr.j] += Vec3::Zero();
-      } else {
-        pair_force_[c].setZero();
-        pair_torque_i_[c].setZero();
-        pair_torque_j_[c].setZero();
+  const PairKernelInput in{state_.pairs.data(),
+                           p.position.data(),
+                           p.velocity.data(),
+                           p.angular_velocity.data(),
+                           p.radius.data(),
+                           state_.shear_force.data(),
+                           packing_.cell.lengths(),
+                           packing_.cell.strain_rate(),
+                           law_,
+                           law_.friction_coefficient(),
+                           dt_};
+  // The pairs lo .. hi - 1 in pair order, their sums into t.
+  const auto pairs = [&](std::size_t lo, std::size_t hi, Totals& t) {
+    PairBlock b;
+    for (std::size_t s = lo; s < hi; s += PairBlock::lanes) {
+      const std::size_t n = std::min(PairBlock::lanes, hi - s);
+      contact_block(in, s, n, b);
+      for (std::size_t k = 0; k < n; ++k) {
+        const Pair& pr = state_.pairs[s + k];
+        if constexpr (Scatter) { // gather_forces() order: i's reaction and torque, then j's (+0 if no
+                                 // contact)
+          p.force[pr.i] -= b.force(k);
+          p.torque[pr.i] += b.torque_i(k);
+          p.force[pr.j] += b.force(k);
+          p.torque[pr.j] += b.torque_j(k);
+        } else {
+          pair_force_[s + k] = b.force(k);
+          pair_torque_i_[s + k] = b.torque_i(k);
+          pair_torque_j_[s + k] = b.torque_j(k);
+        }
+        if constexpr (D != Diagnostics::dynamics) {
+          if (!b.touch[k]) continue;
+          const Vec3 f = b.force(k), l = b.branch(k);
+          const double d = b.d[k], kn = b.kn[k];
+          t.stress_sum.noalias() += f * l.transpose();
+          const Vec3 l2 = l.cwiseProduct(l);
+          t.axial_stiffness += kn * l2.cwiseProduct(l2) / (d * d);
+          t.iso_stiffness += kn * d * d / 3.0;
+          if constexpr (D == Diagnostics::full) {
+            t.elastic_energy += contact_energy({kn, b.kt[k]}, b.overlap[k], b.fn[k], b.shear(k));
+            t.force_sum += f.norm();
+            t.contacts += 1.0;
+          }
+        }
       }
-      return;
-    }
-    const Vec3 n = l / d;
-    const ContactSprings k = law_.springs(ri, rj);                 // eqs. (1), (2)
-    const double ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap; // centre to contact point
-    rotate_shear(fs, n);                                           // carried into the new tangent plane
-    // Velocity of j's contact point relative to i's, including the cell's homogeneous strain rate.
-    const Vec3 vrel = (p.velocity[pr.j] - aj * p.angular_velocity[pr.j].cross(n)) -
-                      (p.velocity[pr.i] + ai * p.angular_velocity[pr.i].cross(n)) + rate.cwiseProduct(l);
-    const Vec3 vt = vrel - vrel.dot(n) * n;
-    const double fn = contact_force_step(k, mu, overlap, vt, dt, fs); // shear force on j
-    const Vec3 f = fn * n + fs;
-    if constexpr (Scatter) { // gather_forces() order: i's reaction and torque, then j's
-      p.force[pr.i] -= f;
-      p.torque[pr.i] += -ai * n.cross(fs);
-      p.force[pr.j] += f;
-      p.torque[pr.j] += -aj * n.cross(fs);
-    } else {
-      pair_force_[c] = f;
-      pair_torque_i_[c] = -ai * n.cross(fs);
-      pair_torque_j_[c] = -aj * n.cross(fs);
-    }
-    if constexpr (D != Diagnostics::dynamics) {
-      t.stress_sum.noalias() += f * l.transpose();
-      const Vec3 l2 = l.cwiseProduct(l);
-      t.axial_stiffness += k.kn * l2.cwiseProduct(l2) / (d * d);
-      t.iso_stiffness += k.kn * d * d / 3.0;
-    }
-    if constexpr (D == Diagnostics::full) {
-      t.elastic_energy += contact_energy(k, overlap, fn, fs);
-      t.force_sum += f.norm();
-      t.contacts += 1.0;
     }
   };
   const std::size_t np = state_.pairs.size();
   if constexpr (D != Diagnostics::dynamics) {
-    return deterministic_sum(np, Totals{}, pair); // the sums in fixed chunks, any thread count
+    return deterministic_chunk_sum(np, Totals{}, pairs); // the sums in fixed chunks, any thread count
   } else {
     Totals none; // not touched at this level
     if constexpr (Scatter) {
-      for (std::size_t c = 0; c < np; ++c)
-        pair(c, none);
+      pairs(0, np, none);
     } else {
+      const auto chunks = static_cast<std::int64_t>((np + sum_chunk - 1) / sum_chunk);
       // Fixed-size arithmetic only: nothing in this region can throw.
 #pragma omp parallel for schedule(static) if (go_parallel(np))
-      for (std::int64_t c = 0; c < static_cast<std::int64_t>(np); ++c) {
+      for (std::int64_t c = 0; c < chunks; ++c) {
         Totals unused;
-        pair(static_cast<std::size_t>(c), unused);
+        const auto lo = static_cast<std::size_t>(c) * sum_chunk;
+        pairs(lo, std::min(np, lo + sum_chunk), unused);
       }
     }
     return none;
