@@ -231,6 +231,12 @@ void Simulation::order_restored_state() {
 void Simulation::build_incidence() {
   const std::size_t np = state_.pairs.size();
   incidence_.build(state_.pairs, packing_.particles.size());
+  first_pair_.assign(packing_.particles.size(), static_cast<std::uint32_t>(np));
+  for (std::size_t k = 0; k < first_pair_.size(); ++k) // incidence lists are in pair order
+    if (incidence_.start[k] < incidence_.start[k + 1]) {
+      const std::int64_t e = incidence_.entries[incidence_.start[k]];
+      first_pair_[k] = static_cast<std::uint32_t>((e > 0 ? e : -e) - 1);
+    }
   pair_force_.assign(np, Vec3::Zero());
   pair_torque_i_.assign(np, Vec3::Zero());
   pair_torque_j_.assign(np, Vec3::Zero());
@@ -238,10 +244,9 @@ void Simulation::build_incidence() {
   wall_torque_.assign(state_.wall_contacts.size(), Vec3::Zero());
 }
 
-// The pair loop can add each pair's force to its two particles as it goes (no per-pair store and gather)
-// when it runs on one thread: the per-particle sums then take the same terms in the same (pair) order as
-// gather_forces() does, so the forces are the same bit for bit. Several threads store and gather.
-bool Simulation::scatter_in_pair_order() const {
+// One thread: the pair loop adds each pair's force to its two particles as it goes (no per-pair store and
+// gather); the per-particle sums then take the same terms in the same (pair) order as gather_forces() does.
+bool Simulation::one_thread() const {
 #ifdef _OPENMP
   return omp_get_max_threads() == 1 || !go_parallel(state_.pairs.size());
 #else
@@ -249,25 +254,26 @@ bool Simulation::scatter_in_pair_order() const {
 #endif
 }
 
-Simulation::Totals Simulation::contact_forces(Diagnostics level, bool scatter) {
-  if (scatter) packing_.particles.clear_forces();
+Simulation::Totals Simulation::contact_forces(Diagnostics level, ForceSink sink) {
+  if (sink != ForceSink::store) packing_.particles.clear_forces();
   switch (level) {
   case Diagnostics::dynamics:
-    return scatter ? contact_forces<Diagnostics::dynamics, true>()
-                   : contact_forces<Diagnostics::dynamics, false>();
+    return sink == ForceSink::scatter ? contact_forces<Diagnostics::dynamics, ForceSink::scatter>()
+                                      : contact_forces<Diagnostics::dynamics, ForceSink::split>();
   case Diagnostics::servo:
-    return scatter ? contact_forces<Diagnostics::servo, true>() : contact_forces<Diagnostics::servo, false>();
+    return sink == ForceSink::scatter ? contact_forces<Diagnostics::servo, ForceSink::scatter>()
+                                      : contact_forces<Diagnostics::servo, ForceSink::split>();
   case Diagnostics::full:
     break;
   }
-  return contact_forces<Diagnostics::full, false>(); // stored: decoupled_axes() reads the pair forces
+  return contact_forces<Diagnostics::full, ForceSink::store>(); // decoupled_axes() reads the pair forces
 }
 
 // Wang & Li (2015) eqs. (1)-(3) per pair, a block of pairs at a time (dem/pair_kernel.hpp: vectorised, the
-// scalar law's operations per pair). D: which sums (Totals) the step needs; Scatter: add the forces to the
-// particles in pair order (one thread) instead of storing them for gather_forces(). Every level and both
-// ways compute the same forces with the same operations.
-template <Simulation::Diagnostics D, bool Scatter> Simulation::Totals Simulation::contact_forces() {
+// scalar law's operations per pair). D: which sums (Totals) the step needs; S: where the forces go
+// (ForceSink). Every level and every sink compute the same forces with the same operations.
+template <Simulation::Diagnostics D, Simulation::ForceSink S>
+Simulation::Totals Simulation::contact_forces() {
   Particles& p = packing_.particles;
   const PairKernelInput in{state_.pairs.data(),
                            p.position.data(),
@@ -280,24 +286,35 @@ template <Simulation::Diagnostics D, bool Scatter> Simulation::Totals Simulation
                            law_,
                            law_.friction_coefficient(),
                            dt_};
-  // The pairs lo .. hi - 1 in pair order, their sums into t.
-  const auto pairs = [&](std::size_t lo, std::size_t hi, Totals& t) {
+  // The pairs lo .. hi - 1 in pair order, their sums into t; own: the first pair of the caller's range
+  // (split).
+  const auto pairs = [&](std::size_t lo, std::size_t hi, Totals& t, std::size_t own) {
     PairBlock b;
     for (std::size_t s = lo; s < hi; s += PairBlock::lanes) {
       const std::size_t n = std::min(PairBlock::lanes, hi - s);
       contact_block(in, s, n, b);
       for (std::size_t k = 0; k < n; ++k) {
         const Pair& pr = state_.pairs[s + k];
-        if constexpr (Scatter) { // gather_forces() order: i's reaction and torque, then j's (+0 if no
-                                 // contact)
-          p.force[pr.i] -= b.force(k);
-          p.torque[pr.i] += b.torque_i(k);
-          p.force[pr.j] += b.force(k);
-          p.torque[pr.j] += b.torque_j(k);
-        } else {
+        if constexpr (S == ForceSink::store) {
           pair_force_[s + k] = b.force(k);
           pair_torque_i_[s + k] = b.torque_i(k);
           pair_torque_j_[s + k] = b.torque_j(k);
+        } else { // gather_forces() order: i's reaction and torque, then j's (+0 terms if no contact)
+          const bool direct_i = S == ForceSink::scatter || first_pair_[pr.i] >= own;
+          const bool direct_j = S == ForceSink::scatter || first_pair_[pr.j] >= own;
+          if (direct_i) {
+            p.force[pr.i] -= b.force(k);
+            p.torque[pr.i] += b.torque_i(k);
+          }
+          if (direct_j) {
+            p.force[pr.j] += b.force(k);
+            p.torque[pr.j] += b.torque_j(k);
+          }
+          if (!(direct_i && direct_j)) { // added after the other ranges: add_deferred_forces()
+            pair_force_[s + k] = b.force(k);
+            pair_torque_i_[s + k] = b.torque_i(k);
+            pair_torque_j_[s + k] = b.torque_j(k);
+          }
         }
         if constexpr (D != Diagnostics::dynamics) {
           if (!b.touch[k]) continue;
@@ -317,23 +334,77 @@ template <Simulation::Diagnostics D, bool Scatter> Simulation::Totals Simulation
     }
   };
   const std::size_t np = state_.pairs.size();
-  if constexpr (D != Diagnostics::dynamics) {
-    return deterministic_chunk_sum(np, Totals{}, pairs); // the sums in fixed chunks, any thread count
+  const std::size_t chunks = (np + sum_chunk - 1) / sum_chunk;
+  std::vector<Totals> partial(D != Diagnostics::dynamics ? chunks : 0); // the sums per fixed chunk
+  const auto chunk = [&](std::size_t c, std::size_t own) {
+    Totals acc;
+    pairs(c * sum_chunk, std::min(np, (c + 1) * sum_chunk), acc, own);
+    if constexpr (D != Diagnostics::dynamics) partial[c] = acc;
+  };
+  if constexpr (S == ForceSink::scatter) {
+    for (std::size_t c = 0; c < chunks; ++c)
+      chunk(c, 0);
   } else {
-    Totals none; // not touched at this level
-    if constexpr (Scatter) {
-      pairs(0, np, none);
-    } else {
-      const auto chunks = static_cast<std::int64_t>((np + sum_chunk - 1) / sum_chunk);
-      // Fixed-size arithmetic only: nothing in this region can throw.
-#pragma omp parallel for schedule(static) if (go_parallel(np))
-      for (std::int64_t c = 0; c < chunks; ++c) {
-        Totals unused;
-        const auto lo = static_cast<std::size_t>(c) * sum_chunk;
-        pairs(lo, std::min(np, lo + sum_chunk), unused);
+    // Each thread a contiguous range of chunks; split_bounds_ records them for add_deferred_forces().
+    // Fixed-size arithmetic only: nothing in this region can throw.
+    int team = 1;
+#pragma omp parallel if (go_parallel(np))
+    {
+      std::size_t t = 0, threads = 1;
+#ifdef _OPENMP
+      t = static_cast<std::size_t>(omp_get_thread_num());
+      threads = static_cast<std::size_t>(omp_get_num_threads());
+      if (t == 0) team = omp_get_num_threads();
+#endif
+      const std::size_t c0 = chunks * t / threads, c1 = chunks * (t + 1) / threads;
+      for (std::size_t c = c0; c < c1; ++c)
+        chunk(c, std::min(np, c0 * sum_chunk));
+    }
+    if constexpr (S == ForceSink::split) {
+      const auto threads = static_cast<std::size_t>(team);
+      split_bounds_.resize(threads + 1);
+      for (std::size_t t = 0; t <= threads; ++t)
+        split_bounds_[t] = std::min(np, chunks * t / threads * sum_chunk);
+    }
+  }
+  Totals total; // the chunk sums in chunk order, any thread count
+  for (const Totals& c : partial)
+    total += c;
+  return total;
+}
+
+// ForceSink::split, after the pair loop: each particle's terms from the ranges after the one holding its
+// first pair (its added terms), in pair order, onto what that range added.
+void Simulation::add_deferred_forces() {
+  Particles& p = packing_.particles;
+  const auto n = static_cast<std::int64_t>(p.size());
+  // Fixed-size arithmetic only: nothing in this region can throw.
+#pragma omp parallel for schedule(static) if (go_parallel(p.size()))
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t lo = incidence_.start[k], hi = incidence_.start[k + 1];
+    if (lo == hi) continue;
+    const std::size_t first = first_pair_[k];
+    // The end of the range holding `first`: terms from there on were deferred.
+    const std::size_t end = *std::upper_bound(split_bounds_.begin(), split_bounds_.end(), first);
+    const auto pair_of = [&](std::uint32_t s) {
+      const std::int64_t e = incidence_.entries[s];
+      return static_cast<std::size_t>((e > 0 ? e : -e) - 1);
+    };
+    if (pair_of(hi - 1) < end) continue; // every term in that range: added directly
+    Vec3 f = p.force[k], t = p.torque[k];
+    for (std::uint32_t s = lo; s < hi; ++s) {
+      const std::int64_t e = incidence_.entries[s];
+      if (pair_of(s) < end) continue;
+      if (e > 0) {
+        f -= pair_force_[e - 1];
+        t += pair_torque_i_[e - 1];
+      } else {
+        f += pair_force_[-e - 1];
+        t += pair_torque_j_[-e - 1];
       }
     }
-    return none;
+    p.force[k] = f;
+    p.torque[k] = t;
   }
 }
 
@@ -460,10 +531,13 @@ void Simulation::step() {
 
 void Simulation::step(Diagnostics level) {
   if (pair_list_stale(packing_.particles, packing_.cell, state_, skin_, list_range())) rebuild();
-  // Full steps keep the pair forces (decoupled_axes() reads them); the others scatter on one thread.
-  const bool scatter = level != Diagnostics::full && scatter_in_pair_order();
-  const Totals t = contact_forces(level, scatter);
-  if (!scatter) gather_forces();
+  // Full steps keep the pair forces (decoupled_axes() reads them); the others add them as they go.
+  const ForceSink sink = level == Diagnostics::full ? ForceSink::store
+                         : one_thread()             ? ForceSink::scatter
+                                                    : ForceSink::split;
+  const Totals t = contact_forces(level, sink);
+  if (sink == ForceSink::store) gather_forces();
+  if (sink == ForceSink::split) add_deferred_forces();
   const bool walls = !packing_.cell.periodic();
   const WallTotals w = walls ? wall_forces() : WallTotals{};
   StressAccumulator extra_stress;

@@ -223,15 +223,23 @@ private:
   enum class Diagnostics { dynamics, servo, full };
   Diagnostics lean_diagnostics() const; // what a step between reports needs: servo or dynamics
   void step(Diagnostics level);
-  template <Diagnostics D, bool Scatter> Totals contact_forces();
+  // Where the pair loop puts each pair's force and torques (the per-particle sums always take them in pair
+  // order, so every way gives the same bits):
+  // - scatter: added to the particles as it goes (one thread);
+  // - split: each thread owns a contiguous range of pairs and adds them directly to the particles whose first
+  //   pair lies in its range; the other ends' terms are stored and added after it (add_deferred_forces);
+  // - store: stored for every pair and summed by gather_forces() (full steps: decoupled_axes() reads them).
+  enum class ForceSink { scatter, split, store };
+  template <Diagnostics D, ForceSink S> Totals contact_forces();
   double list_range() const;
   void rebuild();
   void reorder(); // spatial order: the particles and all that is kept per particle or pair to Morton order
   void order_restored_state();
   void build_incidence();
-  Totals contact_forces(Diagnostics level, bool scatter);
-  bool scatter_in_pair_order() const;
+  Totals contact_forces(Diagnostics level, ForceSink sink);
+  bool one_thread() const;
   void gather_forces();
+  void add_deferred_forces();
   void servo_update(const Totals& t, const WallTotals& w);
   WallTotals wall_forces();
   void move_walls();
@@ -253,6 +261,8 @@ private:
   // Per pair, this step: force on j, torque on i, torque on j.
   std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;
   Incidence incidence_;                        // pairs of each particle, in pair order
+  std::vector<std::uint32_t> first_pair_;      // per particle: its first pair (pairs.size() if none)
+  std::vector<std::size_t> split_bounds_;      // ForceSink::split: the threads' pair ranges of this step
   std::vector<Vec3> wall_force_, wall_torque_; // per wall contact, this step: on the particle
   Vec3 growth_ =
       Vec3::Zero(); // strain increment of this step (cell mode) / radius factor - 1 (radius mode, x)

@@ -42,3 +42,40 @@ TEST_CASE("1 and 2 threads give bitwise identical quasi-static runs", "[dem][thr
   CHECK(testing::same_particles(one.particles(), two.particles()));
   CHECK(one.pair_state().shear_force == two.pair_state().shear_force);
 }
+
+TEST_CASE("1, 2 and 3 threads give bitwise identical runs across the threads' pair ranges",
+          "[dem][threads]") {
+  // With several threads each owns a contiguous range of pair chunks (sum_chunk pairs) and adds the terms of
+  // the particles whose first pair lies in it directly, the others after the loop (ForceSink::split): enough
+  // pairs for 3 threads to get a range each, steps with and without a servo.
+  const auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    RandomPackingSpec spec;
+    spec.count = 2000;
+    spec.solid_fraction = 0.4;
+    spec.seed = 5;
+    IntegrationParams params;
+    params.skin = 1e-4; // a wide list: many pairs without contact between those with
+    Simulation sim(random_loose_packing(SizeDistribution::beta(1e-4, 3e-4, 1.5, 2.0), spec), ContactLaw{},
+                   params);
+    StressServo servo;
+    servo.mode = ServoMode::radius;
+    servo.target = 10e3;
+    sim.set_servo(servo);
+    sim.run(600);
+    sim.set_servo(StressServo{});
+    sim.run(100);
+    return sim;
+  };
+  const std::size_t keep = parallel_min_items();
+  parallel_min_items() = 0;
+  const Simulation one = run(1), two = run(2), three = run(3);
+  parallel_min_items() = keep;
+  REQUIRE(one.pair_state().pairs.size() > 3 * sum_chunk);
+  REQUIRE(one.stats().contacts > 0);
+  for (const Simulation* other : {&two, &three}) {
+    CHECK(one.stats().stress == other->stats().stress);
+    CHECK(testing::same_particles(one.particles(), other->particles()));
+    CHECK(one.pair_state().shear_force == other->pair_state().shear_force);
+  }
+}
