@@ -1,6 +1,8 @@
 #include "dem/pair_kernel.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace wetdem::dem {
 
@@ -118,7 +120,20 @@ WETDEM_PAIR_CLONES void compute(const Gathered& g, const PairKernelInput& in, Pa
 }
 } // namespace
 
+// The particles of the next block's j ends (random in memory; the i ends are mostly this block's) on their
+// way into the cache while this block computes. Only a hint: no result depends on it.
+void prefetch_next(const PairKernelInput& in, std::size_t next, std::size_t end) {
+  for (std::size_t c = next; c < end; ++c) {
+    const std::uint32_t j = in.pairs[c].j;
+    __builtin_prefetch(&in.position[j]);
+    __builtin_prefetch(&in.velocity[j]);
+    __builtin_prefetch(&in.angular_velocity[j]);
+    __builtin_prefetch(&in.radius[j]);
+  }
+}
+
 void contact_block(const PairKernelInput& in, std::size_t lo, std::size_t n, PairBlock& out) {
+  prefetch_next(in, lo + n, std::min(lo + n + lanes, in.count));
   Gathered g;
   gather(in, lo, n, g);
   compute(g, in, out);

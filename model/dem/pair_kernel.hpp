@@ -19,6 +19,7 @@ namespace wetdem::dem {
 // What the kernel reads (and, the shear forces, updates) for the pairs of one step.
 struct PairKernelInput {
   const Pair* pairs = nullptr;
+  std::size_t count = 0; // pairs
   const Vec3* position = nullptr;
   const Vec3* velocity = nullptr;
   const Vec3* angular_velocity = nullptr;

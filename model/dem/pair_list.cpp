@@ -1,7 +1,10 @@
 #include "dem/pair_list.hpp"
 
+#include "dem/deterministic_sum.hpp"
+
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
 namespace wetdem::dem {
@@ -12,7 +15,10 @@ bool pair_list_stale(const Particles& p, const PeriodicCell& cell, const PairSta
   const Vec3 ratio =
       cell.periodic() ? Vec3(cell.lengths().cwiseQuotient(state.reference_lengths)) : Vec3(Vec3::Ones());
   double disp2 = 0.0, growth = 0.0;
-  for (std::size_t i = 0; i < p.size(); ++i) {
+  const auto n = static_cast<std::int64_t>(p.size());
+  // Maxima: exact in any order, so any thread count. Fixed-size arithmetic only: nothing here can throw.
+#pragma omp parallel for schedule(static) reduction(max : disp2, growth) if (go_parallel(p.size()))
+  for (std::int64_t i = 0; i < n; ++i) {
     disp2 = std::max(disp2, (p.position[i] - state.reference_position[i].cwiseProduct(ratio)).squaredNorm());
     growth = std::max(growth, p.radius[i] - state.reference_radius[i]);
   }

@@ -275,17 +275,12 @@ Simulation::Totals Simulation::contact_forces(Diagnostics level, ForceSink sink)
 template <Simulation::Diagnostics D, Simulation::ForceSink S>
 Simulation::Totals Simulation::contact_forces() {
   Particles& p = packing_.particles;
-  const PairKernelInput in{state_.pairs.data(),
-                           p.position.data(),
-                           p.velocity.data(),
-                           p.angular_velocity.data(),
-                           p.radius.data(),
-                           state_.shear_force.data(),
-                           packing_.cell.lengths(),
-                           packing_.cell.strain_rate(),
-                           law_,
-                           law_.friction_coefficient(),
-                           dt_};
+  const PairKernelInput in{state_.pairs.data(),         state_.pairs.size(),
+                           p.position.data(),           p.velocity.data(),
+                           p.angular_velocity.data(),   p.radius.data(),
+                           state_.shear_force.data(),   packing_.cell.lengths(),
+                           packing_.cell.strain_rate(), law_,
+                           law_.friction_coefficient(), dt_};
   // The pairs lo .. hi - 1 in pair order, their sums into t; own: the first pair of the caller's range
   // (split).
   const auto pairs = [&](std::size_t lo, std::size_t hi, Totals& t, std::size_t own) {
