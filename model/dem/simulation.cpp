@@ -368,6 +368,21 @@ Simulation::Totals Simulation::contact_forces() {
   return total;
 }
 
+namespace {
+// One incidence entry's stored pair term added to a particle's force f and torque t: entry e > 0, the
+// particle is i of pair e - 1 (the reaction); e < 0, it is j of pair -e - 1.
+void add_pair_term(std::int64_t e, const std::vector<Vec3>& force, const std::vector<Vec3>& torque_i,
+                   const std::vector<Vec3>& torque_j, Vec3& f, Vec3& t) {
+  if (e > 0) {
+    f -= force[e - 1];
+    t += torque_i[e - 1];
+  } else {
+    f += force[-e - 1];
+    t += torque_j[-e - 1];
+  }
+}
+} // namespace
+
 // ForceSink::split, after the pair loop: each particle's terms from the ranges after the one holding its
 // first pair (its added terms), in pair order, onto what that range added.
 void Simulation::add_deferred_forces() {
@@ -387,17 +402,9 @@ void Simulation::add_deferred_forces() {
     };
     if (pair_of(hi - 1) < end) continue; // every term in that range: added directly
     Vec3 f = p.force[k], t = p.torque[k];
-    for (std::uint32_t s = lo; s < hi; ++s) {
-      const std::int64_t e = incidence_.entries[s];
-      if (pair_of(s) < end) continue;
-      if (e > 0) {
-        f -= pair_force_[e - 1];
-        t += pair_torque_i_[e - 1];
-      } else {
-        f += pair_force_[-e - 1];
-        t += pair_torque_j_[-e - 1];
-      }
-    }
+    for (std::uint32_t s = lo; s < hi; ++s)
+      if (pair_of(s) >= end)
+        add_pair_term(incidence_.entries[s], pair_force_, pair_torque_i_, pair_torque_j_, f, t);
     p.force[k] = f;
     p.torque[k] = t;
   }
@@ -411,16 +418,8 @@ void Simulation::gather_forces() {
 #pragma omp parallel for schedule(static) if (go_parallel(p.size()))
   for (std::int64_t k = 0; k < n; ++k) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (std::uint32_t s = incidence_.start[k]; s < incidence_.start[k + 1]; ++s) {
-      const std::int64_t e = incidence_.entries[s];
-      if (e > 0) { // particle is i of the pair: reaction
-        f -= pair_force_[e - 1];
-        t += pair_torque_i_[e - 1];
-      } else {
-        f += pair_force_[-e - 1];
-        t += pair_torque_j_[-e - 1];
-      }
-    }
+    for (std::uint32_t s = incidence_.start[k]; s < incidence_.start[k + 1]; ++s)
+      add_pair_term(incidence_.entries[s], pair_force_, pair_torque_i_, pair_torque_j_, f, t);
     p.force[k] = f;
     p.torque[k] = t;
   }
