@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "dem/deterministic_sum.hpp"
+#include "dem/pair_kernel.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -215,7 +216,8 @@ void Simulation::order_restored_state() {
     ids_[k] = static_cast<std::uint32_t>(k);
   slots_ = ids_;
   if (!reordered()) return;
-  const std::vector<std::uint32_t> order = curve_order(state_.reference_position, ids_, params_.spatial_order);
+  const std::vector<std::uint32_t> order =
+      curve_order(state_.reference_position, ids_, params_.spatial_order);
   apply_order(packing_.particles, order);
   ids_ = order;
   slots_ = inverse_permutation(ids_);
@@ -229,6 +231,12 @@ void Simulation::order_restored_state() {
 void Simulation::build_incidence() {
   const std::size_t np = state_.pairs.size();
   incidence_.build(state_.pairs, packing_.particles.size());
+  first_pair_.assign(packing_.particles.size(), static_cast<std::uint32_t>(np));
+  for (std::size_t k = 0; k < first_pair_.size(); ++k) // incidence lists are in pair order
+    if (incidence_.start[k] < incidence_.start[k + 1]) {
+      const std::int64_t e = incidence_.entries[incidence_.start[k]];
+      first_pair_[k] = static_cast<std::uint32_t>((e > 0 ? e : -e) - 1);
+    }
   pair_force_.assign(np, Vec3::Zero());
   pair_torque_i_.assign(np, Vec3::Zero());
   pair_torque_j_.assign(np, Vec3::Zero());
@@ -236,10 +244,9 @@ void Simulation::build_incidence() {
   wall_torque_.assign(state_.wall_contacts.size(), Vec3::Zero());
 }
 
-// The pair loop can add each pair's force to its two particles as it goes (no per-pair store and gather)
-// when it runs on one thread: the per-particle sums then take the same terms in the same (pair) order as
-// gather_forces() does, so the forces are the same bit for bit. Several threads store and gather.
-bool Simulation::scatter_in_pair_order() const {
+// One thread: the pair loop adds each pair's force to its two particles as it goes (no per-pair store and
+// gather); the per-particle sums then take the same terms in the same (pair) order as gather_forces() does.
+bool Simulation::one_thread() const {
 #ifdef _OPENMP
   return omp_get_max_threads() == 1 || !go_parallel(state_.pairs.size());
 #else
@@ -247,98 +254,159 @@ bool Simulation::scatter_in_pair_order() const {
 #endif
 }
 
-Simulation::Totals Simulation::contact_forces(Diagnostics level, bool scatter) {
-  if (scatter) packing_.particles.clear_forces();
+Simulation::Totals Simulation::contact_forces(Diagnostics level, ForceSink sink) {
+  if (sink != ForceSink::store) packing_.particles.clear_forces();
   switch (level) {
   case Diagnostics::dynamics:
-    return scatter ? contact_forces<Diagnostics::dynamics, true>()
-                   : contact_forces<Diagnostics::dynamics, false>();
+    return sink == ForceSink::scatter ? contact_forces<Diagnostics::dynamics, ForceSink::scatter>()
+                                      : contact_forces<Diagnostics::dynamics, ForceSink::split>();
   case Diagnostics::servo:
-    return scatter ? contact_forces<Diagnostics::servo, true>() : contact_forces<Diagnostics::servo, false>();
+    return sink == ForceSink::scatter ? contact_forces<Diagnostics::servo, ForceSink::scatter>()
+                                      : contact_forces<Diagnostics::servo, ForceSink::split>();
   case Diagnostics::full:
     break;
   }
-  return contact_forces<Diagnostics::full, false>(); // stored: decoupled_axes() reads the pair forces
+  return contact_forces<Diagnostics::full, ForceSink::store>(); // decoupled_axes() reads the pair forces
 }
 
-// Wang & Li (2015) eqs. (1)-(3) per pair. D: which sums (Totals) the step needs; Scatter: add the forces to
-// the particles in pair order (one thread) instead of storing them for gather_forces(). Every level and
-// both ways compute the same forces with the same operations.
-template <Simulation::Diagnostics D, bool Scatter> Simulation::Totals Simulation::contact_forces() {
+// Wang & Li (2015) eqs. (1)-(3) per pair, a block of pairs at a time (dem/pair_kernel.hpp: vectorised, the
+// scalar law's operations per pair). D: which sums (Totals) the step needs; S: where the forces go
+// (ForceSink). Every level and every sink compute the same forces with the same operations.
+template <Simulation::Diagnostics D, Simulation::ForceSink S>
+Simulation::Totals Simulation::contact_forces() {
   Particles& p = packing_.particles;
-  const PeriodicCell& cell = packing_.cell;
-  const Vec3 rate = cell.strain_rate();
-  const double mu = law_.friction_coefficient();
-  const double dt = dt_;
-  const auto pair = [&](std::size_t c, Totals& t) {
-    const Pair& pr = state_.pairs[c];
-    const Vec3 l = cell.branch(p.position[pr.i], p.position[pr.j], pr.shift);
-    const double ri = p.radius[pr.i], rj = p.radius[pr.j];
-    const double d = l.norm();
-    const double overlap = ri + rj - d;
-    Vec3& fs = state_.shear_force[c];
-    if (overlap <= 0.0) {
-      fs.setZero();            // contact lost: history ends
-      if constexpr (Scatter) { // the zero terms gather_forces() adds (they can turn a -0 into +0)
-        p.force[pr.j] += Vec3::Zero();
-        p.torque[pr.i] += Vec3::Zero();
-        p.torque[pr.j] += Vec3::Zero();
-      } else {
-        pair_force_[c].setZero();
-        pair_torque_i_[c].setZero();
-        pair_torque_j_[c].setZero();
+  const PairKernelInput in{state_.pairs.data(),         state_.pairs.size(),
+                           p.position.data(),           p.velocity.data(),
+                           p.angular_velocity.data(),   p.radius.data(),
+                           state_.shear_force.data(),   packing_.cell.lengths(),
+                           packing_.cell.strain_rate(), law_,
+                           law_.friction_coefficient(), dt_};
+  // The pairs lo .. hi - 1 in pair order, their sums into t; own: the first pair of the caller's range
+  // (split).
+  const auto pairs = [&](std::size_t lo, std::size_t hi, Totals& t, std::size_t own) {
+    PairBlock b;
+    for (std::size_t s = lo; s < hi; s += PairBlock::lanes) {
+      const std::size_t n = std::min(PairBlock::lanes, hi - s);
+      contact_block(in, s, n, b);
+      for (std::size_t k = 0; k < n; ++k) {
+        const Pair& pr = state_.pairs[s + k];
+        if constexpr (S == ForceSink::store) {
+          pair_force_[s + k] = b.force(k);
+          pair_torque_i_[s + k] = b.torque_i(k);
+          pair_torque_j_[s + k] = b.torque_j(k);
+        } else { // gather_forces() order: i's reaction and torque, then j's (+0 terms if no contact)
+          const bool direct_i = S == ForceSink::scatter || first_pair_[pr.i] >= own;
+          const bool direct_j = S == ForceSink::scatter || first_pair_[pr.j] >= own;
+          if (direct_i) {
+            p.force[pr.i] -= b.force(k);
+            p.torque[pr.i] += b.torque_i(k);
+          }
+          if (direct_j) {
+            p.force[pr.j] += b.force(k);
+            p.torque[pr.j] += b.torque_j(k);
+          }
+          if (!(direct_i && direct_j)) { // added after the other ranges: add_deferred_forces()
+            pair_force_[s + k] = b.force(k);
+            pair_torque_i_[s + k] = b.torque_i(k);
+            pair_torque_j_[s + k] = b.torque_j(k);
+          }
+        }
+        if constexpr (D != Diagnostics::dynamics) {
+          if (!b.touch[k]) continue;
+          const Vec3 f = b.force(k), l = b.branch(k);
+          const double d = b.d[k], kn = b.kn[k];
+          t.stress_sum.noalias() += f * l.transpose();
+          const Vec3 l2 = l.cwiseProduct(l);
+          t.axial_stiffness += kn * l2.cwiseProduct(l2) / (d * d);
+          t.iso_stiffness += kn * d * d / 3.0;
+          if constexpr (D == Diagnostics::full) {
+            t.elastic_energy += contact_energy({kn, b.kt[k]}, b.overlap[k], b.fn[k], b.shear(k));
+            t.force_sum += f.norm();
+            t.contacts += 1.0;
+          }
+        }
       }
-      return;
-    }
-    const Vec3 n = l / d;
-    const ContactSprings k = law_.springs(ri, rj);                 // eqs. (1), (2)
-    const double ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap; // centre to contact point
-    rotate_shear(fs, n);                                           // carried into the new tangent plane
-    // Velocity of j's contact point relative to i's, including the cell's homogeneous strain rate.
-    const Vec3 vrel = (p.velocity[pr.j] - aj * p.angular_velocity[pr.j].cross(n)) -
-                      (p.velocity[pr.i] + ai * p.angular_velocity[pr.i].cross(n)) + rate.cwiseProduct(l);
-    const Vec3 vt = vrel - vrel.dot(n) * n;
-    const double fn = contact_force_step(k, mu, overlap, vt, dt, fs); // shear force on j
-    const Vec3 f = fn * n + fs;
-    if constexpr (Scatter) { // gather_forces() order: i's reaction and torque, then j's
-      p.force[pr.i] -= f;
-      p.torque[pr.i] += -ai * n.cross(fs);
-      p.force[pr.j] += f;
-      p.torque[pr.j] += -aj * n.cross(fs);
-    } else {
-      pair_force_[c] = f;
-      pair_torque_i_[c] = -ai * n.cross(fs);
-      pair_torque_j_[c] = -aj * n.cross(fs);
-    }
-    if constexpr (D != Diagnostics::dynamics) {
-      t.stress_sum.noalias() += f * l.transpose();
-      const Vec3 l2 = l.cwiseProduct(l);
-      t.axial_stiffness += k.kn * l2.cwiseProduct(l2) / (d * d);
-      t.iso_stiffness += k.kn * d * d / 3.0;
-    }
-    if constexpr (D == Diagnostics::full) {
-      t.elastic_energy += contact_energy(k, overlap, fn, fs);
-      t.force_sum += f.norm();
-      t.contacts += 1.0;
     }
   };
   const std::size_t np = state_.pairs.size();
-  if constexpr (D != Diagnostics::dynamics) {
-    return deterministic_sum(np, Totals{}, pair); // the sums in fixed chunks, any thread count
+  const std::size_t chunks = (np + sum_chunk - 1) / sum_chunk;
+  std::vector<Totals> partial(D != Diagnostics::dynamics ? chunks : 0); // the sums per fixed chunk
+  const auto chunk = [&](std::size_t c, std::size_t own) {
+    Totals acc;
+    pairs(c * sum_chunk, std::min(np, (c + 1) * sum_chunk), acc, own);
+    if constexpr (D != Diagnostics::dynamics) partial[c] = acc;
+  };
+  if constexpr (S == ForceSink::scatter) {
+    for (std::size_t c = 0; c < chunks; ++c)
+      chunk(c, 0);
   } else {
-    Totals none; // not touched at this level
-    if constexpr (Scatter) {
-      for (std::size_t c = 0; c < np; ++c)
-        pair(c, none);
-    } else {
-      // Fixed-size arithmetic only: nothing in this region can throw.
-#pragma omp parallel for schedule(static) if (go_parallel(np))
-      for (std::int64_t c = 0; c < static_cast<std::int64_t>(np); ++c) {
-        Totals unused;
-        pair(static_cast<std::size_t>(c), unused);
-      }
+    // Each thread a contiguous range of chunks; split_bounds_ records them for add_deferred_forces().
+    // Fixed-size arithmetic only: nothing in this region can throw.
+    int team = 1;
+#pragma omp parallel if (go_parallel(np))
+    {
+      std::size_t t = 0, threads = 1;
+#ifdef _OPENMP
+      t = static_cast<std::size_t>(omp_get_thread_num());
+      threads = static_cast<std::size_t>(omp_get_num_threads());
+      if (t == 0) team = omp_get_num_threads();
+#endif
+      const std::size_t c0 = chunks * t / threads, c1 = chunks * (t + 1) / threads;
+      for (std::size_t c = c0; c < c1; ++c)
+        chunk(c, std::min(np, c0 * sum_chunk));
     }
-    return none;
+    if constexpr (S == ForceSink::split) {
+      const auto threads = static_cast<std::size_t>(team);
+      split_bounds_.resize(threads + 1);
+      for (std::size_t t = 0; t <= threads; ++t)
+        split_bounds_[t] = std::min(np, chunks * t / threads * sum_chunk);
+    }
+  }
+  Totals total; // the chunk sums in chunk order, any thread count
+  for (const Totals& c : partial)
+    total += c;
+  return total;
+}
+
+namespace {
+// One incidence entry's stored pair term added to a particle's force f and torque t: entry e > 0, the
+// particle is i of pair e - 1 (the reaction); e < 0, it is j of pair -e - 1.
+void add_pair_term(std::int64_t e, const std::vector<Vec3>& force, const std::vector<Vec3>& torque_i,
+                   const std::vector<Vec3>& torque_j, Vec3& f, Vec3& t) {
+  if (e > 0) {
+    f -= force[e - 1];
+    t += torque_i[e - 1];
+  } else {
+    f += force[-e - 1];
+    t += torque_j[-e - 1];
+  }
+}
+} // namespace
+
+// ForceSink::split, after the pair loop: each particle's terms from the ranges after the one holding its
+// first pair (its added terms), in pair order, onto what that range added.
+void Simulation::add_deferred_forces() {
+  Particles& p = packing_.particles;
+  const auto n = static_cast<std::int64_t>(p.size());
+  // Fixed-size arithmetic only: nothing in this region can throw.
+#pragma omp parallel for schedule(static) if (go_parallel(p.size()))
+  for (std::int64_t k = 0; k < n; ++k) {
+    const std::uint32_t lo = incidence_.start[k], hi = incidence_.start[k + 1];
+    if (lo == hi) continue;
+    const std::size_t first = first_pair_[k];
+    // The end of the range holding `first`: terms from there on were deferred.
+    const std::size_t end = *std::upper_bound(split_bounds_.begin(), split_bounds_.end(), first);
+    const auto pair_of = [&](std::uint32_t s) {
+      const std::int64_t e = incidence_.entries[s];
+      return static_cast<std::size_t>((e > 0 ? e : -e) - 1);
+    };
+    if (pair_of(hi - 1) < end) continue; // every term in that range: added directly
+    Vec3 f = p.force[k], t = p.torque[k];
+    for (std::uint32_t s = lo; s < hi; ++s)
+      if (pair_of(s) >= end)
+        add_pair_term(incidence_.entries[s], pair_force_, pair_torque_i_, pair_torque_j_, f, t);
+    p.force[k] = f;
+    p.torque[k] = t;
   }
 }
 
@@ -350,16 +418,8 @@ void Simulation::gather_forces() {
 #pragma omp parallel for schedule(static) if (go_parallel(p.size()))
   for (std::int64_t k = 0; k < n; ++k) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (std::uint32_t s = incidence_.start[k]; s < incidence_.start[k + 1]; ++s) {
-      const std::int64_t e = incidence_.entries[s];
-      if (e > 0) { // particle is i of the pair: reaction
-        f -= pair_force_[e - 1];
-        t += pair_torque_i_[e - 1];
-      } else {
-        f += pair_force_[-e - 1];
-        t += pair_torque_j_[-e - 1];
-      }
-    }
+    for (std::uint32_t s = incidence_.start[k]; s < incidence_.start[k + 1]; ++s)
+      add_pair_term(incidence_.entries[s], pair_force_, pair_torque_i_, pair_torque_j_, f, t);
     p.force[k] = f;
     p.torque[k] = t;
   }
@@ -465,10 +525,13 @@ void Simulation::step() {
 
 void Simulation::step(Diagnostics level) {
   if (pair_list_stale(packing_.particles, packing_.cell, state_, skin_, list_range())) rebuild();
-  // Full steps keep the pair forces (decoupled_axes() reads them); the others scatter on one thread.
-  const bool scatter = level != Diagnostics::full && scatter_in_pair_order();
-  const Totals t = contact_forces(level, scatter);
-  if (!scatter) gather_forces();
+  // Full steps keep the pair forces (decoupled_axes() reads them); the others add them as they go.
+  const ForceSink sink = level == Diagnostics::full ? ForceSink::store
+                         : one_thread()             ? ForceSink::scatter
+                                                    : ForceSink::split;
+  const Totals t = contact_forces(level, sink);
+  if (sink == ForceSink::store) gather_forces();
+  if (sink == ForceSink::split) add_deferred_forces();
   const bool walls = !packing_.cell.periodic();
   const WallTotals w = walls ? wall_forces() : WallTotals{};
   StressAccumulator extra_stress;
