@@ -62,10 +62,11 @@ add_test(NAME "python: module against the CLI" COMMAND ${runner})
 set_tests_properties("python: module against the CLI" PROPERTIES LABELS unit
   FIXTURES_REQUIRED wetdem_python_cli_runs
   ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR};WETDEM_EXE=$<TARGET_FILE:wetdem>;WETDEM_CLI_OUT=${cli_out};WETDEM_SOURCE=${PROJECT_SOURCE_DIR}")
-# OpenMP wait policy: PASSIVE unless the user set one (python/wetdem/__init__.py), as the runtime reports it.
+# OpenMP wait policy: PASSIVE unless the user set one (python/wetdem/__init__.py), as the runtime reports it
+# (the CLI's check, tests/cli/openmp_wait_policy.sh, run through the module).
 add_test(NAME "python: OpenMP wait policy passive unless set"
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/openmp_wait_policy.sh ${Python_EXECUTABLE}
-          ${PROJECT_SOURCE_DIR}/examples/lattice-simple-cubic.toml)
+  COMMAND sh ${PROJECT_SOURCE_DIR}/tests/cli/openmp_wait_policy.sh python ${Python_EXECUTABLE}
+          ${PROJECT_SOURCE_DIR}/examples/lattice-simple-cubic.toml ${CMAKE_CURRENT_BINARY_DIR}/openmp_wait_policy)
 set_tests_properties("python: OpenMP wait policy passive unless set" PROPERTIES LABELS unit
   ENVIRONMENT "PYTHONPATH=${CMAKE_CURRENT_BINARY_DIR}")
 # The example script end to end, without matplotlib if it is absent (it then says so and skips the figure).

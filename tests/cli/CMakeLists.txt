@@ -32,6 +32,6 @@ wetdem_cli_test(permeability-no-porosity RC 2 ERR "porosity"
 
 # OpenMP wait policy: PASSIVE unless the user set one (cli/openmp_wait_policy.hpp), as the runtime reports it.
 add_test(NAME "cli: OpenMP wait policy passive unless set"
-  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/openmp_wait_policy.sh $<TARGET_FILE:wetdem>
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/openmp_wait_policy.sh cli $<TARGET_FILE:wetdem>
           ${PROJECT_SOURCE_DIR}/examples/lattice-simple-cubic.toml ${CMAKE_CURRENT_BINARY_DIR}/openmp_wait_policy)
 set_tests_properties("cli: OpenMP wait policy passive unless set" PROPERTIES LABELS unit)
