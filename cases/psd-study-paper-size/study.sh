@@ -248,7 +248,8 @@ band() { # GROUP FIT READINGS...: band-GROUP[-fit-sr].csv from study.csv (column
           for (k = 1; k <= n[s]; k++) ss += (v[s, j, k] - mean) ^ 2
           sd = n[s] > 1 ? sqrt(ss / (n[s] - 1)) : 0
           line = line "," sprintf("%.10g,%.10g,%.10g,%.10g", mean, sd, lo, hi) }
-        print line "," n[s] } }' "$out/study.csv" >"$out/band-$group$(fit_suffix "$fit").csv"
+        print line "," n[s] } }' "$out/study.csv" >"$out/band-$group$(fit_suffix "$fit").csv.new"
+  mv "$out/band-$group$(fit_suffix "$fit").csv.new" "$out/band-$group$(fit_suffix "$fit").csv"
 }
 maxme_band=""
 for r in $readings; do
