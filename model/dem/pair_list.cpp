@@ -9,30 +9,40 @@
 
 namespace wetdem::dem {
 
+Vec3 reference_scale(const PeriodicCell& cell, const PairState& state) {
+  // A periodic cell maps positions affinely with its lengths; walls move alone (the particles stay).
+  return cell.periodic() ? Vec3(cell.lengths().cwiseQuotient(state.reference_lengths)) : Vec3(Vec3::Ones());
+}
+
 bool pair_list_stale(const Particles& p, const PeriodicCell& cell, const PairState& state, double skin,
                      double range) {
-  // A periodic cell maps positions affinely with its lengths; walls move alone (the particles stay).
-  const Vec3 ratio =
-      cell.periodic() ? Vec3(cell.lengths().cwiseQuotient(state.reference_lengths)) : Vec3(Vec3::Ones());
-  double disp2 = 0.0, growth = 0.0;
+  const Vec3 scale = reference_scale(cell, state);
+  double disp2 = 0.0, growth = 0.0, radius = 0.0;
   const auto n = static_cast<std::int64_t>(p.size());
   // Maxima: exact in any order, so any thread count. Fixed-size arithmetic only: nothing here can throw.
-#pragma omp parallel for schedule(static) reduction(max : disp2, growth) if (go_parallel(p.size()))
+#pragma omp parallel for schedule(static) reduction(max : disp2, growth, radius) if (go_parallel(p.size()))
   for (std::int64_t i = 0; i < n; ++i) {
-    disp2 = std::max(disp2, (p.position[i] - state.reference_position[i].cwiseProduct(ratio)).squaredNorm());
-    growth = std::max(growth, p.radius[i] - state.reference_radius[i]);
+    ListDrift d{disp2, growth, radius};
+    add_drift(p, state, scale, static_cast<std::size_t>(i), d);
+    disp2 = d.displacement2, growth = d.growth, radius = d.max_radius;
   }
+  return pair_list_stale(ListDrift{disp2, growth, radius}, cell, state, skin, range);
+}
+
+bool pair_list_stale(const ListDrift& drift, const PeriodicCell& cell, const PairState& state, double skin,
+                     double range) {
   // Worst case: two particles approach by 2 * max displacement, an affine strain shortens a pair of length
-  // up to (2 rmax + range) by |ratio - 1| of it, and both radii grow.
-  const double strain = (ratio - Vec3::Ones()).cwiseAbs().maxCoeff();
-  const double reach = 2.0 * p.max_radius() + state.range;
-  if (2.0 * std::sqrt(disp2) + strain * reach + 2.0 * growth > skin - (range - state.range)) return true;
+  // up to (2 rmax + range) by |scale - 1| of it, and both radii grow.
+  const double strain = (reference_scale(cell, state) - Vec3::Ones()).cwiseAbs().maxCoeff();
+  const double reach = 2.0 * drift.max_radius + state.range;
+  const double disp = std::sqrt(drift.displacement2), growth = drift.growth;
+  if (2.0 * disp + strain * reach + 2.0 * growth > skin - (range - state.range)) return true;
   if (cell.periodic()) return false;
   // A sphere-wall gap closes by the sphere's displacement, its growth and the wall's travel.
   const Vec3 low = (cell.origin() - state.reference_origin).cwiseAbs();
   const Vec3 high =
       (cell.origin() + cell.lengths() - state.reference_origin - state.reference_lengths).cwiseAbs();
-  return std::sqrt(disp2) + growth + std::max(low.maxCoeff(), high.maxCoeff()) > skin;
+  return disp + growth + std::max(low.maxCoeff(), high.maxCoeff()) > skin;
 }
 
 namespace {

@@ -8,6 +8,7 @@
 #include "dem/vec.hpp"
 #include "dem/walls.hpp"
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -32,6 +33,30 @@ struct PairState {
 // (displacements, affine strain of a periodic cell, radius growth, wall travel) exceeds what the skin leaves
 // beyond `range` (the range the list would be built with now).
 bool pair_list_stale(const Particles& p, const PeriodicCell& cell, const PairState& state, double skin,
+                     double range);
+
+// What pair_list_stale reads of the particles, as maxima over some of them (so any split of the particles
+// gives the same values, combined in any order): squared displacement from the reference position (scaled
+// by the cell's change since the rebuild), radius growth, radius.
+struct ListDrift {
+  double displacement2 = 0.0, growth = 0.0, max_radius = 0.0;
+  void merge(const ListDrift& o) {
+    displacement2 = std::max(displacement2, o.displacement2);
+    growth = std::max(growth, o.growth);
+    max_radius = std::max(max_radius, o.max_radius);
+  }
+};
+// The scale of the reference positions: new / reference cell lengths (periodic), else ones.
+Vec3 reference_scale(const PeriodicCell& cell, const PairState& state);
+inline void add_drift(const Particles& p, const PairState& state, const Vec3& scale, std::size_t i,
+                      ListDrift& d) {
+  d.displacement2 =
+      std::max(d.displacement2, (p.position[i] - state.reference_position[i].cwiseProduct(scale)).squaredNorm());
+  d.growth = std::max(d.growth, p.radius[i] - state.reference_radius[i]);
+  d.max_radius = std::max(d.max_radius, p.radius[i]);
+}
+// pair_list_stale from the drift of every particle.
+bool pair_list_stale(const ListDrift& drift, const PeriodicCell& cell, const PairState& state, double skin,
                      double range);
 
 // Folds the positions into the cell, finds every pair within `range` and, in a box, every sphere-wall

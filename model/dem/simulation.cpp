@@ -242,127 +242,117 @@ void Simulation::build_incidence() {
   pair_torque_j_.assign(np, Vec3::Zero());
   wall_force_.assign(state_.wall_contacts.size(), Vec3::Zero());
   wall_torque_.assign(state_.wall_contacts.size(), Vec3::Zero());
+  layout_ = ThreadLayout{}; // laid out again for the new pairs
 }
 
-// One thread: the pair loop adds each pair's force to its two particles as it goes (no per-pair store and
-// gather); the per-particle sums then take the same terms in the same (pair) order as gather_forces() does.
-bool Simulation::one_thread() const {
-#ifdef _OPENMP
-  return omp_get_max_threads() == 1 || !go_parallel(state_.pairs.size());
-#else
-  return true;
-#endif
+namespace {
+// What the leapfrog update of a particle reads besides the particle.
+struct Motion {
+  double dt = 0.0, damping = 0.0;
+  const double* mass = nullptr;    // inertial (Simulation::inertial_mass)
+  const double* inertia = nullptr; // inertial
+};
+Motion motion_of(const Simulation& sim) {
+  return {sim.timestep(), sim.params().damping, sim.inertial_mass().data(), sim.inertial_inertia().data()};
 }
 
-Simulation::Totals Simulation::contact_forces(Diagnostics level, ForceSink sink) {
-  if (sink != ForceSink::store) packing_.particles.clear_forces();
-  switch (level) {
-  case Diagnostics::dynamics:
-    return sink == ForceSink::scatter ? contact_forces<Diagnostics::dynamics, ForceSink::scatter>()
-                                      : contact_forces<Diagnostics::dynamics, ForceSink::split>();
-  case Diagnostics::servo:
-    return sink == ForceSink::scatter ? contact_forces<Diagnostics::servo, ForceSink::scatter>()
-                                      : contact_forces<Diagnostics::servo, ForceSink::split>();
-  case Diagnostics::full:
-    break;
+// Leapfrog with local non-viscous damping (Cundall & Strack 1979) of particle i; a fixed particle moves with
+// its prescribed velocity.
+inline void move_particle(Particles& p, std::size_t i, const Motion& m) {
+  const double alpha = m.damping;
+  const auto damp = [alpha](const Vec3& f, const Vec3& v) {
+    Vec3 out = f;
+    for (int k = 0; k < 3; ++k) // sign(v) as 1, -1 or 0 without branches
+      out[k] -= alpha * std::abs(f[k]) * static_cast<double>((v[k] > 0.0) - (v[k] < 0.0));
+    return out;
+  };
+  if (!p.fixed[i]) {
+    p.velocity[i] += m.dt / m.mass[i] * damp(p.force[i], p.velocity[i]);
+    p.angular_velocity[i] += m.dt / m.inertia[i] * damp(p.torque[i], p.angular_velocity[i]);
   }
-  return contact_forces<Diagnostics::full, ForceSink::store>(); // decoupled_axes() reads the pair forces
+  p.position[i] += m.dt * p.velocity[i];
+}
+} // namespace
+
+PairKernelInput Simulation::kernel_input() {
+  Particles& p = packing_.particles;
+  return PairKernelInput{state_.pairs.data(),         state_.pairs.size(),
+                         p.position.data(),           p.velocity.data(),
+                         p.angular_velocity.data(),   p.radius.data(),
+                         state_.shear_force.data(),   packing_.cell.lengths(),
+                         packing_.cell.strain_rate(), law_,
+                         law_.friction_coefficient(), dt_};
 }
 
-// Wang & Li (2015) eqs. (1)-(3) per pair, a block of pairs at a time (dem/pair_kernel.hpp: vectorised, the
-// scalar law's operations per pair). D: which sums (Totals) the step needs; S: where the forces go
-// (ForceSink). Every level and every sink compute the same forces with the same operations.
-template <Simulation::Diagnostics D, Simulation::ForceSink S>
-Simulation::Totals Simulation::contact_forces() {
+// Wang & Li (2015) eqs. (1)-(3) for the pairs lo .. hi - 1, a block of pairs at a time (dem/pair_kernel.hpp:
+// vectorised, the scalar law's operations per pair), their sums (D: which the step needs) into t in pair
+// order. Store: every pair's force and torques into pair_force_ / pair_torque_*_ (full steps); else each is
+// added to the ends whose first pair is at or after `own` (the first pair of the caller's range: the
+// particles it owns, dem/thread_layout.hpp) and stored for the others (add_deferred). Every level and sink
+// compute the same forces with the same operations.
+template <Simulation::Diagnostics D, bool Store>
+void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own,
+                            Totals& t) {
   Particles& p = packing_.particles;
-  const PairKernelInput in{state_.pairs.data(),         state_.pairs.size(),
-                           p.position.data(),           p.velocity.data(),
-                           p.angular_velocity.data(),   p.radius.data(),
-                           state_.shear_force.data(),   packing_.cell.lengths(),
-                           packing_.cell.strain_rate(), law_,
-                           law_.friction_coefficient(), dt_};
-  // The pairs lo .. hi - 1 in pair order, their sums into t; own: the first pair of the caller's range
-  // (split).
-  const auto pairs = [&](std::size_t lo, std::size_t hi, Totals& t, std::size_t own) {
-    PairBlock b;
-    for (std::size_t s = lo; s < hi; s += PairBlock::lanes) {
-      const std::size_t n = std::min(PairBlock::lanes, hi - s);
-      contact_block(in, s, n, b);
-      for (std::size_t k = 0; k < n; ++k) {
-        const Pair& pr = state_.pairs[s + k];
-        if constexpr (S == ForceSink::store) {
+  PairBlock b;
+  for (std::size_t s = lo; s < hi; s += PairBlock::lanes) {
+    const std::size_t n = std::min(PairBlock::lanes, hi - s);
+    contact_block(in, s, n, b);
+    for (std::size_t k = 0; k < n; ++k) {
+      const Pair& pr = state_.pairs[s + k];
+      if constexpr (Store) {
+        pair_force_[s + k] = b.force(k);
+        pair_torque_i_[s + k] = b.torque_i(k);
+        pair_torque_j_[s + k] = b.torque_j(k);
+      } else { // gather_forces() order: i's reaction and torque, then j's (+0 terms if no contact)
+        const bool direct_i = first_pair_[pr.i] >= own, direct_j = first_pair_[pr.j] >= own;
+        if (direct_i) {
+          p.force[pr.i] -= b.force(k);
+          p.torque[pr.i] += b.torque_i(k);
+        }
+        if (direct_j) {
+          p.force[pr.j] += b.force(k);
+          p.torque[pr.j] += b.torque_j(k);
+        }
+        if (!(direct_i && direct_j)) { // added by the owner after every range: add_deferred()
           pair_force_[s + k] = b.force(k);
           pair_torque_i_[s + k] = b.torque_i(k);
           pair_torque_j_[s + k] = b.torque_j(k);
-        } else { // gather_forces() order: i's reaction and torque, then j's (+0 terms if no contact)
-          const bool direct_i = S == ForceSink::scatter || first_pair_[pr.i] >= own;
-          const bool direct_j = S == ForceSink::scatter || first_pair_[pr.j] >= own;
-          if (direct_i) {
-            p.force[pr.i] -= b.force(k);
-            p.torque[pr.i] += b.torque_i(k);
-          }
-          if (direct_j) {
-            p.force[pr.j] += b.force(k);
-            p.torque[pr.j] += b.torque_j(k);
-          }
-          if (!(direct_i && direct_j)) { // added after the other ranges: add_deferred_forces()
-            pair_force_[s + k] = b.force(k);
-            pair_torque_i_[s + k] = b.torque_i(k);
-            pair_torque_j_[s + k] = b.torque_j(k);
-          }
         }
-        if constexpr (D != Diagnostics::dynamics) {
-          if (!b.touch[k]) continue;
-          const Vec3 f = b.force(k), l = b.branch(k);
-          const double d = b.d[k], kn = b.kn[k];
-          t.stress_sum.noalias() += f * l.transpose();
-          const Vec3 l2 = l.cwiseProduct(l);
-          t.axial_stiffness += kn * l2.cwiseProduct(l2) / (d * d);
-          t.iso_stiffness += kn * d * d / 3.0;
-          if constexpr (D == Diagnostics::full) {
-            t.elastic_energy += contact_energy({kn, b.kt[k]}, b.overlap[k], b.fn[k], b.shear(k));
-            t.force_sum += f.norm();
-            t.contacts += 1.0;
-          }
+      }
+      if constexpr (D != Diagnostics::dynamics) {
+        if (!b.touch[k]) continue;
+        const Vec3 f = b.force(k), l = b.branch(k);
+        const double d = b.d[k], kn = b.kn[k];
+        t.stress_sum.noalias() += f * l.transpose();
+        const Vec3 l2 = l.cwiseProduct(l);
+        t.axial_stiffness += kn * l2.cwiseProduct(l2) / (d * d);
+        t.iso_stiffness += kn * d * d / 3.0;
+        if constexpr (D == Diagnostics::full) {
+          t.elastic_energy += contact_energy({kn, b.kt[k]}, b.overlap[k], b.fn[k], b.shear(k));
+          t.force_sum += f.norm();
+          t.contacts += 1.0;
         }
       }
     }
-  };
-  const std::size_t np = state_.pairs.size();
-  const std::size_t chunks = (np + sum_chunk - 1) / sum_chunk;
-  std::vector<Totals> partial(D != Diagnostics::dynamics ? chunks : 0); // the sums per fixed chunk
-  const auto chunk = [&](std::size_t c, std::size_t own) {
-    Totals acc;
-    pairs(c * sum_chunk, std::min(np, (c + 1) * sum_chunk), acc, own);
-    if constexpr (D != Diagnostics::dynamics) partial[c] = acc;
-  };
-  if constexpr (S == ForceSink::scatter) {
-    for (std::size_t c = 0; c < chunks; ++c)
-      chunk(c, 0);
-  } else {
-    // Each thread a contiguous range of chunks; split_bounds_ records them for add_deferred_forces().
-    // Fixed-size arithmetic only: nothing in this region can throw.
-    int team = 1;
-#pragma omp parallel if (go_parallel(np))
-    {
-      std::size_t t = 0, threads = 1;
-#ifdef _OPENMP
-      t = static_cast<std::size_t>(omp_get_thread_num());
-      threads = static_cast<std::size_t>(omp_get_num_threads());
-      if (t == 0) team = omp_get_num_threads();
-#endif
-      const std::size_t c0 = chunks * t / threads, c1 = chunks * (t + 1) / threads;
-      for (std::size_t c = c0; c < c1; ++c)
-        chunk(c, std::min(np, c0 * sum_chunk));
-    }
-    if constexpr (S == ForceSink::split) {
-      const auto threads = static_cast<std::size_t>(team);
-      split_bounds_.resize(threads + 1);
-      for (std::size_t t = 0; t <= threads; ++t)
-        split_bounds_[t] = std::min(np, chunks * t / threads * sum_chunk);
-    }
   }
-  Totals total; // the chunk sums in chunk order, any thread count
+}
+
+// Full steps: every pair's force and torques stored (decoupled_axes() reads them), then gather_forces().
+// The sums per fixed chunk of sum_chunk pairs, added in chunk order: the same for any thread count.
+Simulation::Totals Simulation::stored_contact_forces() {
+  const PairKernelInput in = kernel_input();
+  const std::size_t np = state_.pairs.size();
+  const auto chunks = static_cast<std::int64_t>((np + sum_chunk - 1) / sum_chunk);
+  std::vector<Totals> partial(static_cast<std::size_t>(chunks));
+  // Fixed-size arithmetic only: nothing in this region can throw.
+#pragma omp parallel for schedule(static) if (go_parallel(np))
+  for (std::int64_t c = 0; c < chunks; ++c) {
+    const auto lo = static_cast<std::size_t>(c) * sum_chunk;
+    pair_range<Diagnostics::full, true>(in, lo, std::min(np, lo + sum_chunk), 0,
+                                        partial[static_cast<std::size_t>(c)]);
+  }
+  Totals total;
   for (const Totals& c : partial)
     total += c;
   return total;
@@ -381,32 +371,139 @@ void add_pair_term(std::int64_t e, const std::vector<Vec3>& force, const std::ve
     t += torque_j[-e - 1];
   }
 }
+
+// A maximum per thread, on cache lines of its own.
+struct alignas(64) PaddedDrift {
+  ListDrift drift;
+};
 } // namespace
 
-// ForceSink::split, after the pair loop: each particle's terms from the ranges after the one holding its
-// first pair (its added terms), in pair order, onto what that range added.
-void Simulation::add_deferred_forces() {
+// Particle k's terms from the pairs at or after `end` (the end of its owner's range, which added the others
+// directly), in pair order, onto what the owner added.
+void Simulation::add_deferred(std::size_t k, std::size_t end) {
   Particles& p = packing_.particles;
-  const auto n = static_cast<std::int64_t>(p.size());
+  const std::uint32_t lo = incidence_.start[k], hi = incidence_.start[k + 1];
+  const auto pair_of = [&](std::uint32_t s) {
+    const std::int64_t e = incidence_.entries[s];
+    return static_cast<std::size_t>((e > 0 ? e : -e) - 1);
+  };
+  if (lo == hi || pair_of(hi - 1) < end) return; // every term in the owner's range: added directly
+  Vec3 f = p.force[k], t = p.torque[k];
+  for (std::uint32_t s = lo; s < hi; ++s)
+    if (pair_of(s) >= end) add_pair_term(incidence_.entries[s], pair_force_, pair_torque_i_, pair_torque_j_, f, t);
+  p.force[k] = f;
+  p.torque[k] = t;
+}
+
+int Simulation::lean_team() const {
+#ifdef _OPENMP
+  return go_parallel(packing_.particles.size()) ? omp_get_max_threads() : 1;
+#else
+  return 1;
+#endif
+}
+
+// Lean steps: one parallel region (two at a rebuild), its threads as dem/thread_layout.hpp lays out. Each
+// first takes the drift of its particles; if the pair list is stale (every thread decides alike from the
+// maxima) the region ends, the list is rebuilt and a second region does the rest. Then each computes its
+// pair range, and after a barrier adds its particles' deferred terms and, with `move` (nothing else adds
+// forces this step), integrates them. A team smaller than asked (a nested region) takes the layout's
+// shares in turn.
+template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(bool move) {
+  const int team = lean_team();
+  const std::size_t align = D == Diagnostics::dynamics ? PairBlock::lanes : sum_chunk;
+  std::vector<PaddedDrift> drift(static_cast<std::size_t>(team));
+  std::vector<Totals> partial;
+  Particles& p = packing_.particles;
+  bool stale = false;
+  const auto region = [&](bool check) { // a rebuild may move every array: pointers taken here
+    if (!layout_.fits(team, align)) layout_.build(first_pair_, state_.pairs.size(), team, align);
+    const Motion motion = motion_of(*this);
+    const std::size_t np = state_.pairs.size();
+    partial.assign(D == Diagnostics::dynamics ? 0 : (np + sum_chunk - 1) / sum_chunk, Totals{});
+    const PairKernelInput in = kernel_input();
+    const std::vector<std::size_t>& bounds = layout_.bounds;
+    const Vec3 scale = reference_scale(packing_.cell, state_);
+    // Fixed-size arithmetic only: nothing in this region can throw.
+#pragma omp parallel num_threads(team) if (team > 1)
+    {
+      int first = 0, stride = 1;
+#ifdef _OPENMP
+      first = omp_get_thread_num();
+      stride = omp_get_num_threads();
+#endif
+      bool go = true;
+      if (check) {
+        for (int v = first; v < team; v += stride) {
+          ListDrift d;
+          for (const ThreadLayout::Run& r : layout_.owned(v))
+            for (std::size_t i = r.begin; i < r.end; ++i)
+              add_drift(p, state_, scale, i, d);
+          drift[static_cast<std::size_t>(v)].drift = d;
+        }
+#pragma omp barrier
+        ListDrift all;
+        for (const PaddedDrift& d : drift)
+          all.merge(d.drift);
+        go = !pair_list_stale(all, packing_.cell, state_, skin_, list_range());
+        if (first == 0) stale = !go;
+      }
+      if (go) {
+        for (int v = first; v < team; v += stride) {
+          const auto u = static_cast<std::size_t>(v);
+          for (const ThreadLayout::Run& r : layout_.owned(v))
+            for (std::size_t i = r.begin; i < r.end; ++i)
+              p.force[i] = p.torque[i] = Vec3::Zero();
+          if constexpr (D == Diagnostics::dynamics) {
+            Totals none;
+            pair_range<D, false>(in, bounds[u], bounds[u + 1], bounds[u], none);
+          } else { // the ranges are whole chunks
+            for (std::size_t lo = bounds[u]; lo < bounds[u + 1]; lo += sum_chunk)
+              pair_range<D, false>(in, lo, std::min(bounds[u + 1], lo + sum_chunk), bounds[u],
+                                   partial[lo / sum_chunk]);
+          }
+        }
+#pragma omp barrier
+        for (int v = first; v < team; v += stride) {
+          const std::size_t end = bounds[static_cast<std::size_t>(v) + 1];
+          for (const ThreadLayout::Run& r : layout_.owned(v))
+            for (std::size_t i = r.begin; i < r.end; ++i) {
+              add_deferred(i, end);
+              if (move) move_particle(p, i, motion);
+            }
+        }
+      }
+    }
+  };
+  region(true);
+  if (stale) {
+    rebuild();
+    region(false);
+  }
+  Totals total; // the chunk sums in chunk order, any thread count
+  for (const Totals& c : partial)
+    total += c;
+  return total;
+}
+
+// The integration of lean steps whose forces are not complete after the pair loop (walls, extra forces):
+// each thread its particles of the layout.
+void Simulation::integrate_owned() {
+  Particles& p = packing_.particles;
+  const Motion motion = motion_of(*this);
+  const int team = layout_.threads;
   // Fixed-size arithmetic only: nothing in this region can throw.
-#pragma omp parallel for schedule(static) if (go_parallel(p.size()))
-  for (std::int64_t k = 0; k < n; ++k) {
-    const std::uint32_t lo = incidence_.start[k], hi = incidence_.start[k + 1];
-    if (lo == hi) continue;
-    const std::size_t first = first_pair_[k];
-    // The end of the range holding `first`: terms from there on were deferred.
-    const std::size_t end = *std::upper_bound(split_bounds_.begin(), split_bounds_.end(), first);
-    const auto pair_of = [&](std::uint32_t s) {
-      const std::int64_t e = incidence_.entries[s];
-      return static_cast<std::size_t>((e > 0 ? e : -e) - 1);
-    };
-    if (pair_of(hi - 1) < end) continue; // every term in that range: added directly
-    Vec3 f = p.force[k], t = p.torque[k];
-    for (std::uint32_t s = lo; s < hi; ++s)
-      if (pair_of(s) >= end)
-        add_pair_term(incidence_.entries[s], pair_force_, pair_torque_i_, pair_torque_j_, f, t);
-    p.force[k] = f;
-    p.torque[k] = t;
+#pragma omp parallel num_threads(team) if (team > 1)
+  {
+    int first = 0, stride = 1;
+#ifdef _OPENMP
+    first = omp_get_thread_num();
+    stride = omp_get_num_threads();
+#endif
+    for (int v = first; v < team; v += stride)
+      for (const ThreadLayout::Run& r : layout_.owned(v))
+        for (std::size_t i = r.begin; i < r.end; ++i)
+          move_particle(p, i, motion);
   }
 }
 
@@ -464,25 +561,14 @@ void Simulation::move_walls() {
 
 void Simulation::integrate(bool kinetic_energy) {
   Particles& p = packing_.particles;
-  const double dt = dt_, alpha = params_.damping;
-  const auto damp = [alpha](const Vec3& f, const Vec3& v) {
-    Vec3 out = f;
-    for (int k = 0; k < 3; ++k) // sign(v) as 1, -1 or 0 without branches
-      out[k] -= alpha * std::abs(f[k]) * static_cast<double>((v[k] > 0.0) - (v[k] < 0.0));
-    return out;
-  };
   const auto n = static_cast<std::int64_t>(p.size());
-  const double* mass = inertial_mass().data();
-  const double* inertia = inertial_inertia().data();
+  const Motion motion = motion_of(*this);
+  const double* mass = motion.mass;
+  const double* inertia = motion.inertia;
   // Fixed-size arithmetic only: nothing in this region can throw.
 #pragma omp parallel for schedule(static) if (go_parallel(p.size()))
-  for (std::int64_t i = 0; i < n; ++i) {
-    if (!p.fixed[i]) {
-      p.velocity[i] += dt / mass[i] * damp(p.force[i], p.velocity[i]);
-      p.angular_velocity[i] += dt / inertia[i] * damp(p.torque[i], p.angular_velocity[i]);
-    }
-    p.position[i] += dt * p.velocity[i]; // fixed particles move with their prescribed velocity
-  }
+  for (std::int64_t i = 0; i < n; ++i)
+    move_particle(p, static_cast<std::size_t>(i), motion);
   if (!kinetic_energy) return;
   // Physical (reported) kinetic energy: the true masses.
   stats_.kinetic_energy = deterministic_sum(p.size(), 0.0, [&](std::size_t i, double& e) {
@@ -524,15 +610,24 @@ void Simulation::step() {
 }
 
 void Simulation::step(Diagnostics level) {
-  if (pair_list_stale(packing_.particles, packing_.cell, state_, skin_, list_range())) rebuild();
-  // Full steps keep the pair forces (decoupled_axes() reads them); the others add them as they go.
-  const ForceSink sink = level == Diagnostics::full ? ForceSink::store
-                         : one_thread()             ? ForceSink::scatter
-                                                    : ForceSink::split;
-  const Totals t = contact_forces(level, sink);
-  if (sink == ForceSink::store) gather_forces();
-  if (sink == ForceSink::split) add_deferred_forces();
   const bool walls = !packing_.cell.periodic();
+  // Lean steps move the particles in their pair loop's region unless walls or extra forces add to the forces
+  // first (then integrate_owned() after them).
+  const bool moved = level != Diagnostics::full && !walls && !extra_;
+  Totals t;
+  switch (level) {
+  case Diagnostics::dynamics:
+    t = lean_forces<Diagnostics::dynamics>(moved);
+    break;
+  case Diagnostics::servo:
+    t = lean_forces<Diagnostics::servo>(moved);
+    break;
+  case Diagnostics::full: // the pair forces kept (decoupled_axes() reads them)
+    if (pair_list_stale(packing_.particles, packing_.cell, state_, skin_, list_range())) rebuild();
+    t = stored_contact_forces();
+    gather_forces();
+    break;
+  }
   const WallTotals w = walls ? wall_forces() : WallTotals{};
   StressAccumulator extra_stress;
   if (extra_)
@@ -554,7 +649,10 @@ void Simulation::step(Diagnostics level) {
     unbalanced_force(t, w);
   }
   servo_update(t, w);
-  integrate(level == Diagnostics::full);
+  if (level == Diagnostics::full)
+    integrate(true);
+  else if (!moved)
+    integrate_owned();
   if (servo_.mode == ServoMode::cell) {
     if (walls)
       move_walls();

@@ -18,6 +18,7 @@
 #include "dem/pair_list.hpp"
 #include "dem/servo.hpp"
 #include "dem/spatial_order.hpp"
+#include "dem/thread_layout.hpp"
 #include "dem/vec.hpp"
 #include "dem/walls.hpp"
 
@@ -123,6 +124,7 @@ struct RelaxProgress {
 // relaxation is the same bit for bit with and without an observer.
 using RelaxObserver = std::function<void(const RelaxProgress&)>;
 class Simulation;
+struct PairKernelInput; // dem/pair_kernel.hpp
 // The progress of `sim` after `steps` of a relaxation towards `c` (dem/relax_progress.cpp).
 RelaxProgress relax_progress(const Simulation& sim, const EquilibriumCriterion& c, std::int64_t steps,
                              std::int64_t max_steps);
@@ -225,21 +227,24 @@ private:
   void step(Diagnostics level);
   // Where the pair loop puts each pair's force and torques (the per-particle sums always take them in pair
   // order, so every way gives the same bits):
-  // - scatter: added to the particles as it goes (one thread);
-  // - split: each thread owns a contiguous range of pairs and adds them directly to the particles whose first
-  //   pair lies in its range; the other ends' terms are stored and added after it (add_deferred_forces);
-  // - store: stored for every pair and summed by gather_forces() (full steps: decoupled_axes() reads them).
-  enum class ForceSink { scatter, split, store };
-  template <Diagnostics D, ForceSink S> Totals contact_forces();
+  // - lean steps (dynamics, servo): each thread's pair range adds them directly to the particles it owns
+  //   (dem/thread_layout.hpp) and stores the other ends' terms, which their owners add after it
+  //   (add_deferred); the owners then integrate (lean_forces);
+  // - full steps: stored for every pair and summed by gather_forces() (decoupled_axes() reads them).
+  template <Diagnostics D> Totals lean_forces(bool move);
+  template <Diagnostics D, bool Store>
+  void pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own, Totals& t);
+  PairKernelInput kernel_input();
+  Totals stored_contact_forces();
+  int lean_team() const;
+  void add_deferred(std::size_t k, std::size_t end);
+  void integrate_owned();
   double list_range() const;
   void rebuild();
   void reorder(); // spatial order: the particles and all that is kept per particle or pair to Morton order
   void order_restored_state();
   void build_incidence();
-  Totals contact_forces(Diagnostics level, ForceSink sink);
-  bool one_thread() const;
   void gather_forces();
-  void add_deferred_forces();
   void servo_update(const Totals& t, const WallTotals& w);
   WallTotals wall_forces();
   void move_walls();
@@ -262,7 +267,7 @@ private:
   std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;
   Incidence incidence_;                        // pairs of each particle, in pair order
   std::vector<std::uint32_t> first_pair_;      // per particle: its first pair (pairs.size() if none)
-  std::vector<std::size_t> split_bounds_;      // ForceSink::split: the threads' pair ranges of this step
+  ThreadLayout layout_;                        // lean steps: each thread's pairs and particles
   std::vector<Vec3> wall_force_, wall_torque_; // per wall contact, this step: on the particle
   Vec3 growth_ =
       Vec3::Zero(); // strain increment of this step (cell mode) / radius factor - 1 (radius mode, x)
