@@ -290,7 +290,7 @@ PairKernelInput Simulation::kernel_input() {
 // added to the ends whose first pair is at or after `own` (the first pair of the caller's range: the
 // particles it owns, dem/thread_layout.hpp) and stored for the others (add_deferred). Every level and sink
 // compute the same forces with the same operations.
-template <Simulation::Diagnostics D, bool Store>
+template <Simulation::Diagnostics D, Simulation::PairSink S>
 void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own,
                             Totals& t) {
   Particles& p = packing_.particles;
@@ -300,12 +300,13 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
     contact_block(in, s, n, b);
     for (std::size_t k = 0; k < n; ++k) {
       const Pair& pr = state_.pairs[s + k];
-      if constexpr (Store) {
+      if constexpr (S == PairSink::store) {
         pair_force_[s + k] = b.force(k);
         pair_torque_i_[s + k] = b.torque_i(k);
         pair_torque_j_[s + k] = b.torque_j(k);
       } else { // gather_forces() order: i's reaction and torque, then j's (+0 terms if no contact)
-        const bool direct_i = first_pair_[pr.i] >= own, direct_j = first_pair_[pr.j] >= own;
+        const bool direct_i = S == PairSink::all || first_pair_[pr.i] >= own;
+        const bool direct_j = S == PairSink::all || first_pair_[pr.j] >= own;
         if (direct_i) {
           p.force[pr.i] -= b.force(k);
           p.torque[pr.i] += b.torque_i(k);
@@ -349,7 +350,7 @@ Simulation::Totals Simulation::stored_contact_forces() {
 #pragma omp parallel for schedule(static) if (go_parallel(np))
   for (std::int64_t c = 0; c < chunks; ++c) {
     const auto lo = static_cast<std::size_t>(c) * sum_chunk;
-    pair_range<Diagnostics::full, true>(in, lo, std::min(np, lo + sum_chunk), 0,
+    pair_range<Diagnostics::full, PairSink::store>(in, lo, std::min(np, lo + sum_chunk), 0,
                                         partial[static_cast<std::size_t>(c)]);
   }
   Totals total;
@@ -378,16 +379,19 @@ struct alignas(64) PaddedDrift {
 };
 } // namespace
 
-// Particle k's terms from the pairs at or after `end` (the end of its owner's range, which added the others
-// directly), in pair order, onto what the owner added.
-void Simulation::add_deferred(std::size_t k, std::size_t end) {
+// Particle k's terms from the pair ranges after the one holding its first pair (whose thread, its owner,
+// added the others directly), in pair order, onto what the owner added.
+void Simulation::add_deferred(std::size_t k) {
   Particles& p = packing_.particles;
   const std::uint32_t lo = incidence_.start[k], hi = incidence_.start[k + 1];
+  if (lo == hi) return;
   const auto pair_of = [&](std::uint32_t s) {
     const std::int64_t e = incidence_.entries[s];
     return static_cast<std::size_t>((e > 0 ? e : -e) - 1);
   };
-  if (lo == hi || pair_of(hi - 1) < end) return; // every term in the owner's range: added directly
+  // The end of the owner's range: terms from there on were deferred.
+  const std::size_t end = *std::upper_bound(layout_.bounds.begin(), layout_.bounds.end(), first_pair_[k]);
+  if (pair_of(hi - 1) < end) return; // every term in the owner's range: added directly
   Vec3 f = p.force[k], t = p.torque[k];
   for (std::uint32_t s = lo; s < hi; ++s)
     if (pair_of(s) >= end) add_pair_term(incidence_.entries[s], pair_force_, pair_torque_i_, pair_torque_j_, f, t);
@@ -403,12 +407,13 @@ int Simulation::lean_team() const {
 #endif
 }
 
-// Lean steps: one parallel region (two at a rebuild), its threads as dem/thread_layout.hpp lays out. Each
-// first takes the drift of its particles; if the pair list is stale (every thread decides alike from the
-// maxima) the region ends, the list is rebuilt and a second region does the rest. Then each computes its
-// pair range, and after a barrier adds its particles' deferred terms and, with `move` (nothing else adds
-// forces this step), integrates them. A team smaller than asked (a nested region) takes the layout's
-// shares in turn.
+// Lean steps: one parallel region (two at a rebuild), its threads laid out as dem/thread_layout.hpp says.
+// Each first takes the drift of its share of the particles; if the pair list is stale (every thread decides
+// alike from the maxima) the region ends, the list is rebuilt and a second region does the rest. Then each
+// zeroes the particles it owns and computes its pair range; after a barrier it adds the deferred terms of its
+// share of the particles and, with `move` (nothing else adds forces this step), integrates them. The shares
+// are the ones the drift check of the next step reads (their data stay in that core's cache). A team smaller
+// than asked (a nested region) takes the layout's threads in turn.
 template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(bool move) {
   const int team = lean_team();
   const std::size_t align = D == Diagnostics::dynamics ? PairBlock::lanes : sum_chunk;
@@ -424,6 +429,9 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
     const PairKernelInput in = kernel_input();
     const std::vector<std::size_t>& bounds = layout_.bounds;
     const Vec3 scale = reference_scale(packing_.cell, state_);
+    const auto share = [&](int v) { // thread v's particles: share(v) .. share(v + 1) - 1
+      return p.size() * static_cast<std::size_t>(v) / static_cast<std::size_t>(team);
+    };
     // Fixed-size arithmetic only: nothing in this region can throw.
 #pragma omp parallel num_threads(team) if (team > 1)
     {
@@ -436,9 +444,8 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
       if (check) {
         for (int v = first; v < team; v += stride) {
           ListDrift d;
-          for (const ThreadLayout::Run& r : layout_.owned(v))
-            for (std::size_t i = r.begin; i < r.end; ++i)
-              add_drift(p, state_, scale, i, d);
+          for (std::size_t i = share(v); i < share(v + 1); ++i)
+            add_drift(p, state_, scale, i, d);
           drift[static_cast<std::size_t>(v)].drift = d;
         }
 #pragma omp barrier
@@ -454,24 +461,26 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
           for (const ThreadLayout::Run& r : layout_.owned(v))
             for (std::size_t i = r.begin; i < r.end; ++i)
               p.force[i] = p.torque[i] = Vec3::Zero();
+          const auto range = [&](std::size_t lo, std::size_t hi, Totals& t) {
+            if (team == 1)
+              pair_range<D, PairSink::all>(in, lo, hi, 0, t);
+            else
+              pair_range<D, PairSink::owned>(in, lo, hi, bounds[u], t);
+          };
           if constexpr (D == Diagnostics::dynamics) {
             Totals none;
-            pair_range<D, false>(in, bounds[u], bounds[u + 1], bounds[u], none);
+            range(bounds[u], bounds[u + 1], none);
           } else { // the ranges are whole chunks
             for (std::size_t lo = bounds[u]; lo < bounds[u + 1]; lo += sum_chunk)
-              pair_range<D, false>(in, lo, std::min(bounds[u + 1], lo + sum_chunk), bounds[u],
-                                   partial[lo / sum_chunk]);
+              range(lo, std::min(bounds[u + 1], lo + sum_chunk), partial[lo / sum_chunk]);
           }
         }
 #pragma omp barrier
-        for (int v = first; v < team; v += stride) {
-          const std::size_t end = bounds[static_cast<std::size_t>(v) + 1];
-          for (const ThreadLayout::Run& r : layout_.owned(v))
-            for (std::size_t i = r.begin; i < r.end; ++i) {
-              add_deferred(i, end);
-              if (move) move_particle(p, i, motion);
-            }
-        }
+        for (int v = first; v < team; v += stride)
+          for (std::size_t i = share(v); i < share(v + 1); ++i) {
+            if (team > 1) add_deferred(i);
+            if (move) move_particle(p, i, motion);
+          }
       }
     }
   };
@@ -487,8 +496,8 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
 }
 
 // The integration of lean steps whose forces are not complete after the pair loop (walls, extra forces):
-// each thread its particles of the layout.
-void Simulation::integrate_owned() {
+// each thread its share of the particles, as lean_forces() moves them.
+void Simulation::integrate_lean() {
   Particles& p = packing_.particles;
   const Motion motion = motion_of(*this);
   const int team = layout_.threads;
@@ -501,9 +510,9 @@ void Simulation::integrate_owned() {
     stride = omp_get_num_threads();
 #endif
     for (int v = first; v < team; v += stride)
-      for (const ThreadLayout::Run& r : layout_.owned(v))
-        for (std::size_t i = r.begin; i < r.end; ++i)
-          move_particle(p, i, motion);
+      for (std::size_t i = p.size() * static_cast<std::size_t>(v) / static_cast<std::size_t>(team);
+           i < p.size() * static_cast<std::size_t>(v + 1) / static_cast<std::size_t>(team); ++i)
+        move_particle(p, i, motion);
   }
 }
 
@@ -612,7 +621,7 @@ void Simulation::step() {
 void Simulation::step(Diagnostics level) {
   const bool walls = !packing_.cell.periodic();
   // Lean steps move the particles in their pair loop's region unless walls or extra forces add to the forces
-  // first (then integrate_owned() after them).
+  // first (then integrate_lean() after them).
   const bool moved = level != Diagnostics::full && !walls && !extra_;
   Totals t;
   switch (level) {
@@ -652,7 +661,7 @@ void Simulation::step(Diagnostics level) {
   if (level == Diagnostics::full)
     integrate(true);
   else if (!moved)
-    integrate_owned();
+    integrate_lean();
   if (servo_.mode == ServoMode::cell) {
     if (walls)
       move_walls();

@@ -227,18 +227,19 @@ private:
   void step(Diagnostics level);
   // Where the pair loop puts each pair's force and torques (the per-particle sums always take them in pair
   // order, so every way gives the same bits):
-  // - lean steps (dynamics, servo): each thread's pair range adds them directly to the particles it owns
-  //   (dem/thread_layout.hpp) and stores the other ends' terms, which their owners add after it
-  //   (add_deferred); the owners then integrate (lean_forces);
-  // - full steps: stored for every pair and summed by gather_forces() (decoupled_axes() reads them).
+  // - owned (lean steps, several threads): added directly to the particles the range's thread owns
+  //   (dem/thread_layout.hpp), stored for the others, which are added after every range (add_deferred);
+  // - all (lean steps, one thread): added to both particles as it goes;
+  // - store (full steps): stored for every pair and summed by gather_forces() (decoupled_axes() reads them).
+  enum class PairSink { owned, all, store };
   template <Diagnostics D> Totals lean_forces(bool move);
-  template <Diagnostics D, bool Store>
+  template <Diagnostics D, PairSink S>
   void pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own, Totals& t);
   PairKernelInput kernel_input();
   Totals stored_contact_forces();
   int lean_team() const;
-  void add_deferred(std::size_t k, std::size_t end);
-  void integrate_owned();
+  void add_deferred(std::size_t k);
+  void integrate_lean();
   double list_range() const;
   void rebuild();
   void reorder(); // spatial order: the particles and all that is kept per particle or pair to Morton order

@@ -1,11 +1,11 @@
 #pragma once
 // Who does what in the parallel region of a lean DEM step (dem/simulation.hpp): thread t computes the pairs
-// bounds[t] .. bounds[t + 1] - 1 and owns the particles whose first pair (in pair order) lies in that range,
-// plus the pair-less particles of its share of the indices. The owner zeroes its particles' forces, adds
-// their terms of its own pairs as the pair loop goes, then (after a barrier) the terms the later ranges
-// stored, and integrates them: each particle's force is summed in pair order, as one thread sums it, and the
-// particles' data stay in the cache of the core that writes them. The layout depends on the pair list and
-// the team alone; no result depends on it.
+// bounds[t] .. bounds[t + 1] - 1 (equal counts) and owns the particles whose first pair (in pair order) lies
+// in that range, plus the pair-less particles of its share of the indices. The owner zeroes its particles'
+// forces and adds their terms of its own pairs as the pair loop goes; the terms of later ranges are stored
+// and added, after a barrier, in pair order by whichever thread moves the particle (an equal share of the
+// indices each): every particle's force is summed in pair order, as one thread sums it. The layout depends on
+// the pair list and the team alone; no result depends on it.
 #include <cstddef>
 #include <cstdint>
 #include <span>
