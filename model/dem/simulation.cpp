@@ -379,22 +379,16 @@ struct alignas(64) PaddedDrift {
 };
 } // namespace
 
-// Particle k's terms from the pair ranges after the one holding its first pair (whose thread, its owner,
-// added the others directly), in pair order, onto what the owner added.
-void Simulation::add_deferred(std::size_t k) {
+// Particle k's terms from the pairs at or after `end` (the end of the range of its owner, which added the
+// others directly), in pair order, onto what the owner added.
+void Simulation::add_deferred(std::size_t k, std::size_t end) {
   Particles& p = packing_.particles;
-  const std::uint32_t lo = incidence_.start[k], hi = incidence_.start[k + 1];
-  if (lo == hi) return;
-  const auto pair_of = [&](std::uint32_t s) {
-    const std::int64_t e = incidence_.entries[s];
-    return static_cast<std::size_t>((e > 0 ? e : -e) - 1);
-  };
-  // The end of the owner's range: terms from there on were deferred.
-  const std::size_t end = *std::upper_bound(layout_.bounds.begin(), layout_.bounds.end(), first_pair_[k]);
-  if (pair_of(hi - 1) < end) return; // every term in the owner's range: added directly
   Vec3 f = p.force[k], t = p.torque[k];
-  for (std::uint32_t s = lo; s < hi; ++s)
-    if (pair_of(s) >= end) add_pair_term(incidence_.entries[s], pair_force_, pair_torque_i_, pair_torque_j_, f, t);
+  for (std::uint32_t s = incidence_.start[k]; s < incidence_.start[k + 1]; ++s) {
+    const std::int64_t e = incidence_.entries[s];
+    if (static_cast<std::size_t>((e > 0 ? e : -e) - 1) >= end)
+      add_pair_term(e, pair_force_, pair_torque_i_, pair_torque_j_, f, t);
+  }
   p.force[k] = f;
   p.torque[k] = t;
 }
@@ -422,16 +416,14 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
   Particles& p = packing_.particles;
   bool stale = false;
   const auto region = [&](bool check) { // a rebuild may move every array: pointers taken here
-    if (!layout_.fits(team, align)) layout_.build(first_pair_, state_.pairs.size(), team, align);
+    if (!layout_.fits(team, align)) layout_.build(first_pair_, incidence_, state_.pairs.size(), team, align);
     const Motion motion = motion_of(*this);
     const std::size_t np = state_.pairs.size();
     partial.assign(D == Diagnostics::dynamics ? 0 : (np + sum_chunk - 1) / sum_chunk, Totals{});
     const PairKernelInput in = kernel_input();
     const std::vector<std::size_t>& bounds = layout_.bounds;
     const Vec3 scale = reference_scale(packing_.cell, state_);
-    const auto share = [&](int v) { // thread v's particles: share(v) .. share(v + 1) - 1
-      return p.size() * static_cast<std::size_t>(v) / static_cast<std::size_t>(team);
-    };
+    const auto share = [&](int v) { return layout_.shares[static_cast<std::size_t>(v)]; };
     // Fixed-size arithmetic only: nothing in this region can throw.
 #pragma omp parallel num_threads(team) if (team > 1)
     {
@@ -476,11 +468,13 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
           }
         }
 #pragma omp barrier
-        for (int v = first; v < team; v += stride)
-          for (std::size_t i = share(v); i < share(v + 1); ++i) {
-            if (team > 1) add_deferred(i);
-            if (move) move_particle(p, i, motion);
-          }
+        for (int v = first; v < team; v += stride) {
+          for (const ThreadLayout::Deferred& d : layout_.deferred_of(v))
+            add_deferred(d.particle, d.end);
+          if (move)
+            for (std::size_t i = share(v); i < share(v + 1); ++i)
+              move_particle(p, i, motion);
+        }
       }
     }
   };
@@ -510,8 +504,8 @@ void Simulation::integrate_lean() {
     stride = omp_get_num_threads();
 #endif
     for (int v = first; v < team; v += stride)
-      for (std::size_t i = p.size() * static_cast<std::size_t>(v) / static_cast<std::size_t>(team);
-           i < p.size() * static_cast<std::size_t>(v + 1) / static_cast<std::size_t>(team); ++i)
+      for (std::size_t i = layout_.shares[static_cast<std::size_t>(v)];
+           i < layout_.shares[static_cast<std::size_t>(v) + 1]; ++i)
         move_particle(p, i, motion);
   }
 }

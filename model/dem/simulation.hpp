@@ -238,7 +238,7 @@ private:
   PairKernelInput kernel_input();
   Totals stored_contact_forces();
   int lean_team() const;
-  void add_deferred(std::size_t k);
+  void add_deferred(std::size_t k, std::size_t end);
   void integrate_lean();
   double list_range() const;
   void rebuild();

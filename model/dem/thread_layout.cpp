@@ -1,11 +1,19 @@
 #include "dem/thread_layout.hpp"
 
+#include "dem/pair_list.hpp"
+
 #include <algorithm>
 
 namespace wetdem::dem {
 
-void ThreadLayout::build(std::span<const std::uint32_t> first_pair, std::size_t pairs, int team,
-                         std::size_t alignment) {
+namespace {
+std::size_t pair_of(std::int64_t entry) {
+  return static_cast<std::size_t>((entry > 0 ? entry : -entry) - 1);
+}
+} // namespace
+
+void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incidence& incidence,
+                         std::size_t pairs, int team, std::size_t alignment) {
   threads = team;
   align = alignment;
   const auto nt = static_cast<std::size_t>(team);
@@ -15,24 +23,46 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, std::size_t 
     bounds[t] = std::min(pairs, units * t / nt * alignment);
   const std::size_t n = first_pair.size();
   std::vector<std::vector<Run>> by_thread(nt);
+  std::vector<double> work(n + 1, 0.0); // prefix: the phase-after-the-barrier work of particles below k
+  deferred.clear();
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t fp = first_pair[k];
     // The range holding fp (the last bound <= fp: empty ranges have equal bounds), or the index share.
-    const std::size_t t =
-        fp < pairs ? static_cast<std::size_t>(std::upper_bound(bounds.begin(), bounds.end(), fp) - bounds.begin()) - 1
-                   : k * nt / n;
-    std::vector<Run>& r = by_thread[t];
+    const std::size_t owner =
+        fp < pairs
+            ? static_cast<std::size_t>(std::upper_bound(bounds.begin(), bounds.end(), fp) - bounds.begin()) - 1
+            : k * nt / n;
+    std::vector<Run>& r = by_thread[owner];
     const auto i = static_cast<std::uint32_t>(k);
     if (!r.empty() && r.back().end == i)
       ++r.back().end;
     else
       r.push_back({i, i + 1});
+    double terms = 0.0;
+    const std::size_t end = bounds[owner + 1];
+    for (std::uint32_t s = incidence.start[k]; s < incidence.start[k + 1]; ++s)
+      terms += pair_of(incidence.entries[s]) >= end ? 1.0 : 0.0;
+    if (terms > 0.0) deferred.push_back({i, static_cast<std::uint32_t>(end)});
+    work[k + 1] = work[k] + 1.0 + deferred_work * terms;
   }
-  runs.clear();
+  owned_runs.clear();
   run_start.assign(1, 0);
   for (const std::vector<Run>& r : by_thread) {
-    runs.insert(runs.end(), r.begin(), r.end());
-    run_start.push_back(runs.size());
+    owned_runs.insert(owned_runs.end(), r.begin(), r.end());
+    run_start.push_back(owned_runs.size());
+  }
+  // Shares of equal work: shares[t] the first k with work below it >= t / nt of the total.
+  shares.assign(nt + 1, n);
+  deferred_start.assign(nt + 1, deferred.size());
+  shares[0] = deferred_start[0] = 0;
+  for (std::size_t t = 1; t < nt; ++t) {
+    const double goal = work[n] * static_cast<double>(t) / static_cast<double>(nt);
+    shares[t] = static_cast<std::size_t>(std::lower_bound(work.begin(), work.end(), goal) - work.begin());
+    shares[t] = std::min(std::max(shares[t], shares[t - 1]), n);
+    deferred_start[t] = static_cast<std::size_t>(
+        std::lower_bound(deferred.begin(), deferred.end(), shares[t],
+                         [](const Deferred& d, std::size_t k) { return d.particle < k; }) -
+        deferred.begin());
   }
 }
 

@@ -1,11 +1,13 @@
 #pragma once
-// Who does what in the parallel region of a lean DEM step (dem/simulation.hpp): thread t computes the pairs
-// bounds[t] .. bounds[t + 1] - 1 (equal counts) and owns the particles whose first pair (in pair order) lies
-// in that range, plus the pair-less particles of its share of the indices. The owner zeroes its particles'
-// forces and adds their terms of its own pairs as the pair loop goes; the terms of later ranges are stored
-// and added, after a barrier, in pair order by whichever thread moves the particle (an equal share of the
-// indices each): every particle's force is summed in pair order, as one thread sums it. The layout depends on
-// the pair list and the team alone; no result depends on it.
+// Who does what in the parallel region of a lean DEM step (dem/simulation.hpp). Thread t:
+// - computes the pairs bounds[t] .. bounds[t + 1] - 1 (equal counts) and owns the particles whose first pair
+//   (in pair order) lies in that range, plus the pair-less particles of its index share: it zeroes their
+//   forces and adds their terms of its pairs as the pair loop goes, storing the other ends' terms;
+// - after a barrier, takes the particles shares[t] .. shares[t + 1] - 1: adds the stored (deferred) terms
+//   of those listed in `deferred`, in pair order onto what their owner added, checks the pair list's drift
+//   and integrates them. The shares balance particles and deferred terms.
+// Every particle's force is thus summed in pair order, as one thread sums it. The layout depends on the pair
+// list and the team alone; no result depends on it.
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -13,22 +15,42 @@
 
 namespace wetdem::dem {
 
+struct Incidence;
+
 struct ThreadLayout {
   struct Run {
     std::uint32_t begin, end; // particles begin .. end - 1
   };
+  struct Deferred {
+    std::uint32_t particle; // has terms from pairs at or after `end`, the end of its owner's range
+    std::uint32_t end;
+  };
+  // A deferred term's cost against a particle's (its integration and drift check), for the shares: about
+  // the same (measured on 10,000 relaxed spheres). Only the split depends on it, never a result.
+  static constexpr double deferred_work = 1.0;
+
   std::vector<std::size_t> bounds;    // threads + 1 pair indices; multiples of `align` but the last
-  std::vector<Run> runs;              // the owned particles as runs of consecutive indices, by thread
+  std::vector<Run> owned_runs;        // the owned particles as runs of consecutive indices, by thread
   std::vector<std::size_t> run_start; // threads + 1: thread t's runs are run_start[t] .. run_start[t + 1] - 1
-  int threads = 0;                    // 0: not built
+  std::vector<std::size_t> shares;    // threads + 1 particle indices
+  std::vector<Deferred> deferred;     // by particle
+  std::vector<std::size_t> deferred_start; // threads + 1: thread t's share of `deferred`
+  int threads = 0;                         // 0: not built
   std::size_t align = 0;
 
-  // first_pair[k]: particle k's first pair (`pairs` if it has none).
-  void build(std::span<const std::uint32_t> first_pair, std::size_t pairs, int team, std::size_t alignment);
+  // first_pair[k]: particle k's first pair (`pairs` if it has none); `incidence`: the pairs of each particle
+  // in pair order.
+  void build(std::span<const std::uint32_t> first_pair, const Incidence& incidence, std::size_t pairs,
+             int team, std::size_t alignment);
   bool fits(int team, std::size_t alignment) const { return threads == team && align == alignment; }
-  std::span<const Run> owned(int t) const {
-    return {runs.data() + run_start[static_cast<std::size_t>(t)],
-            runs.data() + run_start[static_cast<std::size_t>(t) + 1]};
+  std::span<const Run> owned(int t) const { return slice(owned_runs, run_start, t); }
+  std::span<const Deferred> deferred_of(int t) const { return slice(deferred, deferred_start, t); }
+
+private:
+  template <class T>
+  static std::span<const T> slice(const std::vector<T>& v, const std::vector<std::size_t>& start, int t) {
+    const auto u = static_cast<std::size_t>(t);
+    return {v.data() + start[u], v.data() + start[u + 1]};
   }
 };
 
