@@ -3,8 +3,10 @@
 #include "core/errors.hpp"
 #include "dem/deterministic_sum.hpp"
 #include "dem/pair_kernel.hpp"
+#include "dem/team_barrier.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #ifdef _OPENMP
@@ -414,7 +416,10 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
   std::vector<PaddedDrift> drift(static_cast<std::size_t>(team));
   std::vector<Totals> partial;
   Particles& p = packing_.particles;
-  bool stale = false;
+  bool stale = false, spun_out = false;
+  // The team's barriers spin up to barrier_spin, or not at all for a while after one outlasted it.
+  const std::chrono::nanoseconds spin = barrier_rest_ > 0 ? std::chrono::nanoseconds(0) : barrier_spin;
+  if (barrier_rest_ > 0) --barrier_rest_;
   const auto region = [&](bool check) { // a rebuild may move every array: pointers taken here
     if (!layout_.fits(team, align)) layout_.build(first_pair_, incidence_, state_.pairs.size(), team, align);
     const Motion motion = motion_of(*this);
@@ -424,6 +429,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
     const std::vector<std::size_t>& bounds = layout_.bounds;
     const Vec3 scale = reference_scale(packing_.cell, state_);
     const auto share = [&](int v) { return layout_.shares[static_cast<std::size_t>(v)]; };
+    TeamBarrier barrier(team, spin);
     // Fixed-size arithmetic only: nothing in this region can throw.
 #pragma omp parallel num_threads(team) if (team > 1)
     {
@@ -432,6 +438,13 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
       first = omp_get_thread_num();
       stride = omp_get_num_threads();
 #endif
+      const auto sync = [&] { // every thread of the team takes the same branch
+        if (stride == team)
+          barrier.wait();
+        else {
+#pragma omp barrier
+        }
+      };
       bool go = true;
       if (check) {
         for (int v = first; v < team; v += stride) {
@@ -440,7 +453,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
             add_drift(p, state_, scale, i, d);
           drift[static_cast<std::size_t>(v)].drift = d;
         }
-#pragma omp barrier
+        sync();
         ListDrift all;
         for (const PaddedDrift& d : drift)
           all.merge(d.drift);
@@ -467,7 +480,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
               range(lo, std::min(bounds[u + 1], lo + sum_chunk), partial[lo / sum_chunk]);
           }
         }
-#pragma omp barrier
+        sync();
         for (int v = first; v < team; v += stride) {
           for (const ThreadLayout::Deferred& d : layout_.deferred_of(v))
             add_deferred(d.particle, d.end);
@@ -475,14 +488,17 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
             for (std::size_t i = share(v); i < share(v + 1); ++i)
               move_particle(p, i, motion);
         }
+        sync(); // the region's own end barrier then finds every thread there
       }
     }
+    spun_out = spun_out || barrier.spun_out();
   };
   region(true);
   if (stale) {
     rebuild();
     region(false);
   }
+  if (spun_out) barrier_rest_ = barrier_rest_steps;
   Totals total; // the chunk sums in chunk order, any thread count
   for (const Totals& c : partial)
     total += c;

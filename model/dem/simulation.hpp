@@ -23,6 +23,7 @@
 #include "dem/walls.hpp"
 
 #include <array>
+#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <span>
@@ -269,6 +270,11 @@ private:
   Incidence incidence_;                        // pairs of each particle, in pair order
   std::vector<std::uint32_t> first_pair_;      // per particle: its first pair (pairs.size() if none)
   ThreadLayout layout_;                        // lean steps: each thread's pairs and particles
+  // Lean steps' barriers (dem/team_barrier.hpp): spin up to barrier_spin; after a step in which a wait
+  // outlasted it (a partner without a core), barrier_rest_steps steps block at once.
+  static constexpr std::chrono::nanoseconds barrier_spin{50000};
+  static constexpr int barrier_rest_steps = 64;
+  int barrier_rest_ = 0;
   std::vector<Vec3> wall_force_, wall_torque_; // per wall contact, this step: on the particle
   Vec3 growth_ =
       Vec3::Zero(); // strain increment of this step (cell mode) / radius factor - 1 (radius mode, x)

@@ -1,0 +1,34 @@
+#include "dem/team_barrier.hpp"
+
+namespace wetdem::dem {
+
+namespace {
+inline void relax_cpu() {
+#if defined(__x86_64__) || defined(__i386__)
+  __builtin_ia32_pause();
+#endif
+}
+} // namespace
+
+void TeamBarrier::wait() {
+  const std::uint32_t gen = generation_.load(std::memory_order_acquire);
+  if (arrived_.fetch_add(1, std::memory_order_acq_rel) + 1 == team_) { // the last: release the others
+    arrived_.store(0, std::memory_order_relaxed);
+    generation_.store(gen + 1, std::memory_order_release);
+    generation_.notify_all();
+    return;
+  }
+  if (spin_.count() > 0) {
+    const auto until = std::chrono::steady_clock::now() + spin_;
+    for (unsigned k = 1;; ++k) {
+      if (generation_.load(std::memory_order_acquire) != gen) return;
+      relax_cpu();
+      if (k % 64 == 0 && std::chrono::steady_clock::now() > until) break;
+    }
+    spun_out_.store(true, std::memory_order_relaxed);
+  }
+  for (std::uint32_t g = gen; g == gen; g = generation_.load(std::memory_order_acquire))
+    generation_.wait(gen, std::memory_order_acquire);
+}
+
+} // namespace wetdem::dem
