@@ -18,6 +18,16 @@
 
 namespace wetdem::dem {
 
+// Eqs. (1)-(2), the one definition both the scalar law (ContactLaw) and the vectorised pair kernel
+// (dem/pair_kernel.cpp, whose lanes must give the scalar law's bits) use: kn of two spheres of radii r1, r2
+// and modulus E, and ks = alpha kn.
+inline double pair_normal_stiffness(double young, double r1, double r2) {
+  return 2.0 * young * r1 * r2 / (r1 + r2); // eq. (1)
+}
+inline double tangential_stiffness(double stiffness_ratio, double kn) {
+  return stiffness_ratio * kn; // eq. (2)
+}
+
 // The two springs of one contact, N/m.
 struct ContactSprings {
   double kn = 0.0; // normal, eq. (1)
@@ -31,16 +41,18 @@ struct ContactLaw {
 
   // Throws InputError unless E > 0, alpha >= 0 and 0 <= phi < pi/2.
   void validate() const;
-  double normal_stiffness(double r1, double r2) const { return 2.0 * young * r1 * r2 / (r1 + r2); } // eq. (1)
+  double normal_stiffness(double r1, double r2) const { return pair_normal_stiffness(young, r1, r2); }
   // Eq. (1) against a plane (R2 -> infinity): 2 E r, also the bound of kn over every partner of a sphere.
   double plane_normal_stiffness(double r) const { return 2.0 * young * r; }
-  double shear_stiffness(double r1, double r2) const { return stiffness_ratio * normal_stiffness(r1, r2); }
+  double shear_stiffness(double r1, double r2) const {
+    return tangential_stiffness(stiffness_ratio, normal_stiffness(r1, r2));
+  }
   ContactSprings springs(double r1, double r2) const { return with_shear(normal_stiffness(r1, r2)); }
   ContactSprings plane_springs(double r) const { return with_shear(plane_normal_stiffness(r)); }
   double friction_coefficient() const; // eq. (3)
 
 private:
-  ContactSprings with_shear(double kn) const { return {kn, stiffness_ratio * kn}; } // eq. (2)
+  ContactSprings with_shear(double kn) const { return {kn, tangential_stiffness(stiffness_ratio, kn)}; }
 };
 
 // What the kernel returns for one contact in this step.

@@ -60,7 +60,7 @@ void gather(const PairKernelInput& in, std::size_t lo, std::size_t n, Gathered& 
 WETDEM_PAIR_CLONES void compute(const Gathered& g, const PairKernelInput& in, PairBlock& b) {
   const double Lx = in.lengths.x(), Ly = in.lengths.y(), Lz = in.lengths.z();
   const double rx = in.strain_rate.x(), ry = in.strain_rate.y(), rz = in.strain_rate.z();
-  const double two_young = 2.0 * in.law.young, alpha = in.law.stiffness_ratio;
+  const double young = in.law.young, alpha = in.law.stiffness_ratio;
   const double mu = in.friction, dt = in.dt;
 #pragma omp simd
   for (std::size_t k = 0; k < lanes; ++k) {
@@ -73,8 +73,8 @@ WETDEM_PAIR_CLONES void compute(const Gathered& g, const PairKernelInput& in, Pa
     const double overlap = (ri + rj) - d;
     const bool touch = !(overlap <= 0.0);
     const double nx = lx / d, ny = ly / d, nz = lz / d;
-    const double kn = two_young * ri * rj / (ri + rj); // eq. (1)
-    const double kt = alpha * kn;                      // eq. (2)
+    const double kn = pair_normal_stiffness(young, ri, rj); // eq. (1), as ContactLaw
+    const double kt = tangential_stiffness(alpha, kn);      // eq. (2)
     const double ai = ri - 0.5 * overlap, aj = rj - 0.5 * overlap;
     // rotate_shear: the shear force into the new tangent plane, magnitude kept
     double fx = g.fsx[k], fy = g.fsy[k], fz = g.fsz[k];
