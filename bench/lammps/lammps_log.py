@@ -81,6 +81,18 @@ def table(path):
               % (pk, par, ' '.join(ratios), ' '.join(cpu), loads[0], loads[-1]))
 
 
+    print('\nwetdem 2 threads against 1 per repetition (speed-up), and the ceiling of the machine at that time: two '
+          'independent 1-thread runs at once, 2 x 1-thread / their time:')
+    for pk in sorted({k[0] for k in runs}):
+        one, two, pair = (runs.get((pk, c, p), []) for c, p in (('wetdem', '1'), ('wetdem', '2'), ('wetdem-2x1', '2')))
+        by = lambda rs: {r['repetition']: float(r['ms_per_step']) for r in rs}
+        o, t, q = by(one), by(two), by(pair)
+        speed = ['%.2f' % (o[k] / t[k]) for k in sorted(o) if k in t]
+        ceil = ['%.2f' % (2 * o[k] / q[k]) for k in sorted(o) if k in q]
+        if speed:
+            print('  %-14s speed-up %s; ceiling %s' % (pk, ' '.join(speed), ' '.join(ceil) or '-'))
+
+
 def main(argv):
     p = argparse.ArgumentParser()
     p.add_argument('log', nargs='?')

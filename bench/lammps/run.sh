@@ -14,7 +14,8 @@
 # (wetdem's), rebuild when a sphere moved half a skin (wetdem's rule), dt of wetdem's rule; 1 and 2 MPI ranks
 # (mpirun -np R, OMP_NUM_THREADS=1). wetdem: bench_dem_packing --suction 0 (dry), 1 and 2 OpenMP threads.
 # Per packing and repetition the runs alternate (LAMMPS 1 rank, wetdem 1 thread, LAMMPS 2 ranks, wetdem 2
-# threads), each with the load logged. Printed: ms per step, the pair-list size of both (must agree: the same
+# threads, then two 1-thread wetdem runs at once: the machine's ceiling for 2 workers), each with the load
+# logged. Printed: ms per step, the pair-list size of both (must agree: the same
 # pairs), the rebuilds, LAMMPS's timing breakdown (Pair, Neigh, Comm, Modify = integration, Other) and, with
 # --profile, wetdem's own split from `perf record` (the top symbols, one thread).
 # The physics differ where gran/hooke/history cannot follow wetdem (constant kn at the mean size instead of
@@ -41,7 +42,7 @@ while [[ $# -gt 0 ]]; do
     --profile) profile=1; shift ;;
     --out) out="$2"; shift 2 ;;
     --packing-dir) packing_dir="$2"; shift 2 ;;
-    -h|--help) sed -n '2,26p' "${BASH_SOURCE[0]}"; exit 0 ;;
+    -h|--help) sed -n '2,23p' "${BASH_SOURCE[0]}"; exit 0 ;;
     *) echo "run.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -110,6 +111,26 @@ with open(summary, 'a') as f:
             % (pk, rep, r, ms, cpu, row['list_pairs'], row['rebuilds'], l.split()[1]))
 PY
     done
+    # The machine's own ceiling for 2 workers: two independent 1-thread wetdem runs at once (no
+    # synchronisation, only the shared caches, memory and host): 2 x (1-thread time / their time).
+    l=$(load)
+    pids=()
+    for k in a b; do
+      OMP_NUM_THREADS=1 "$wetdem" --packing "$txt" --suction 0 --warmup "$nwarm" --steps "$nsteps" \
+        --out "$out/wetdem_${pk}_2x1${k}_r$rep.csv" > /dev/null & pids+=($!)
+    done
+    wait "${pids[@]}"
+    python3 - "$out/wetdem_${pk}_2x1a_r$rep.csv" "$out/wetdem_${pk}_2x1b_r$rep.csv" "$pk" "$rep" "$l" "$summary" <<'PY'
+import csv, sys
+rows = [next(csv.DictReader(open(f))) for f in sys.argv[1:3]]
+pk, rep, l, summary = sys.argv[3:7]
+ms = max(float(r['step_wall_s']) for r in rows) * 1e3
+cpu = max(float(r['step_cpu_s']) for r in rows) * 1e3
+print('run.sh: %s rep %s wetdem    2 x 1 thread at once: %8.3f ms/step (the slower; %.3f CPU) (%s)' % (pk, rep, ms, cpu, l))
+with open(summary, 'a') as f:
+    f.write('%s,%s,wetdem-2x1,2,%.6g,%.6g,%s,%s,,,,,,%s\n'
+            % (pk, rep, ms, cpu, rows[0]['list_pairs'], rows[0]['rebuilds'], l.split()[1]))
+PY
   done
   if [[ $profile -eq 1 ]]; then
     echo "run.sh: $pk, wetdem's split (perf record, 1 thread, $(load))"
