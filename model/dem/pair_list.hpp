@@ -50,8 +50,8 @@ struct ListDrift {
 Vec3 reference_scale(const PeriodicCell& cell, const PairState& state);
 inline void add_drift(const Particles& p, const PairState& state, const Vec3& scale, std::size_t i,
                       ListDrift& d) {
-  d.displacement2 =
-      std::max(d.displacement2, (p.position[i] - state.reference_position[i].cwiseProduct(scale)).squaredNorm());
+  d.displacement2 = std::max(d.displacement2,
+                             (p.position[i] - state.reference_position[i].cwiseProduct(scale)).squaredNorm());
   d.growth = std::max(d.growth, p.radius[i] - state.reference_radius[i]);
   d.max_radius = std::max(d.max_radius, p.radius[i]);
 }

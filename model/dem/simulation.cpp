@@ -353,7 +353,7 @@ Simulation::Totals Simulation::stored_contact_forces() {
   for (std::int64_t c = 0; c < chunks; ++c) {
     const auto lo = static_cast<std::size_t>(c) * sum_chunk;
     pair_range<Diagnostics::full, PairSink::store>(in, lo, std::min(np, lo + sum_chunk), 0,
-                                        partial[static_cast<std::size_t>(c)]);
+                                                   partial[static_cast<std::size_t>(c)]);
   }
   Totals total;
   for (const Totals& c : partial)

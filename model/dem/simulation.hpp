@@ -267,9 +267,9 @@ private:
   PairState state_;
   // Per pair, this step: force on j, torque on i, torque on j.
   std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;
-  Incidence incidence_;                        // pairs of each particle, in pair order
-  std::vector<std::uint32_t> first_pair_;      // per particle: its first pair (pairs.size() if none)
-  ThreadLayout layout_;                        // lean steps: each thread's pairs and particles
+  Incidence incidence_;                   // pairs of each particle, in pair order
+  std::vector<std::uint32_t> first_pair_; // per particle: its first pair (pairs.size() if none)
+  ThreadLayout layout_;                   // lean steps: each thread's pairs and particles
   // Lean steps' barriers (dem/team_barrier.hpp): spin up to barrier_spin; after a step in which a wait
   // outlasted it (a partner without a core), barrier_rest_steps steps block at once.
   static constexpr std::chrono::nanoseconds barrier_spin{50000};

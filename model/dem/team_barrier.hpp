@@ -15,7 +15,8 @@ namespace wetdem::dem {
 class TeamBarrier {
 public:
   // `team` threads call wait(); each spins at most `spin` per wait.
-  TeamBarrier(int team, std::chrono::nanoseconds spin) : team_(static_cast<std::uint32_t>(team)), spin_(spin) {}
+  TeamBarrier(int team, std::chrono::nanoseconds spin)
+      : team_(static_cast<std::uint32_t>(team)), spin_(spin) {}
   TeamBarrier(const TeamBarrier&) = delete;
   TeamBarrier& operator=(const TeamBarrier&) = delete;
 

@@ -30,7 +30,8 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
     // The range holding fp (the last bound <= fp: empty ranges have equal bounds), or the index share.
     const std::size_t owner =
         fp < pairs
-            ? static_cast<std::size_t>(std::upper_bound(bounds.begin(), bounds.end(), fp) - bounds.begin()) - 1
+            ? static_cast<std::size_t>(std::upper_bound(bounds.begin(), bounds.end(), fp) - bounds.begin()) -
+                  1
             : k * nt / n;
     std::vector<Run>& r = by_thread[owner];
     const auto i = static_cast<std::uint32_t>(k);
