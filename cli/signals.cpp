@@ -7,6 +7,7 @@
 #include <atomic>
 #include <csignal>
 #include <cstring>
+#include <pthread.h>
 #include <unistd.h>
 
 namespace wetdem::cli {
@@ -81,8 +82,15 @@ void install_signal_handlers(OnSignal mode) {
 }
 
 void set_interrupt_note(const std::string& before, const std::string& after) {
+  // The note changes as a run proceeds: SIGINT and SIGTERM wait while it is copied (no torn message).
+  sigset_t block, previous;
+  sigemptyset(&block);
+  sigaddset(&block, SIGINT);
+  sigaddset(&block, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &block, &previous);
   copy(note_after, after);
   copy(note_before, before);
+  pthread_sigmask(SIG_SETMASK, &previous, nullptr);
 }
 
 void set_interrupt_count(long count) {

@@ -21,10 +21,11 @@ struct RunCliOptions {
   std::string out = ".";
   bool vtk = false;
   bool quiet = false;
-  std::string timing;              // JSON file for the wall time per phase (empty: none)
-  std::string resume;              // the output folder of a killed run to continue (empty: a new run)
-  std::string progress = "lines";  // lines | bar | none
-  double progress_interval = -1.0; // s between reports; < 0: 2 s for lines, 0.2 s for a bar
+  std::string timing;                // JSON file for the wall time per phase (empty: none)
+  std::string resume;                // the output folder of a killed run to continue (empty: a new run)
+  std::string progress = "lines";    // lines | bar | none
+  double progress_interval = -1.0;   // s between reports; < 0: 2 s for lines, 0.2 s for a bar
+  double checkpoint_interval = 60.0; // s between a preparation's checkpoints
 };
 
 // Progress on stderr (--progress): plain lines (every ~2 s within a long phase), or on a terminal a bar
@@ -85,11 +86,22 @@ int run_run(const RunCliOptions& o) {
   opts.out_dir = o.resume.empty() ? o.out : o.resume;
   opts.resume = !o.resume.empty();
   opts.vtk = o.vtk || s.output.vtk;
-  // SIGINT/SIGTERM (cli/signals.hpp): the finished steps are on disk; the message says how to continue.
-  set_interrupt_note(std::string("the first "), " suction step(s) are kept in " + opts.out_dir.string() +
-                                                    "; continue with: wetdem run " + o.scene + " --resume " +
-                                                    opts.out_dir.string());
-  opts.steps_done = [](std::size_t done, std::size_t) { set_interrupt_count(static_cast<long>(done)); };
+  // SIGINT/SIGTERM (cli/signals.hpp): what is on disk and how to continue. Before the first checkpoint of
+  // a preparation or the suction test's start, nothing; then the preparation's last checkpoint; then the
+  // finished suction steps.
+  opts.checkpoint_interval = o.checkpoint_interval;
+  const std::string resume_hint =
+      "; continue with: wetdem run " + o.scene + " --resume " + opts.out_dir.string();
+  set_interrupt_note("nothing to resume yet (a preparation writes its first checkpoint after " +
+                         std::to_string(static_cast<long>(o.checkpoint_interval)) + " s): run it again",
+                     "");
+  opts.preparation_checkpoint = [resume_hint, dir = opts.out_dir.string()](const std::string& where) {
+    set_interrupt_note("the preparation's checkpoint (" + where + ") is kept in " + dir + resume_hint, "");
+  };
+  opts.steps_done = [resume_hint, dir = opts.out_dir.string()](std::size_t done, std::size_t) {
+    set_interrupt_note("the first ", " suction step(s) are kept in " + dir + resume_hint);
+    set_interrupt_count(static_cast<long>(done));
+  };
   const std::string mode = o.quiet ? "none" : o.progress;
   std::shared_ptr<ProgressPrinter> printer;
   if (mode != "none") {
@@ -132,6 +144,11 @@ void add_run_command(CLI::App& app, Action& action) {
          "Seconds between progress reports within a phase (default 2 for lines, 0.2 for a bar; 0: at "
          "every equilibrium check)")
       ->check(CLI::Range(0.0, 3600.0));
+  sub->add_option("--checkpoint-interval", o->checkpoint_interval,
+                  "Seconds of wall time between the checkpoints a random packing's preparation writes to "
+                  "<scene>.restart.h5 (0: at every equilibrium check); --resume continues from the last")
+      ->check(CLI::Range(0.0, 86400.0))
+      ->capture_default_str();
   sub->add_option("--timing", o->timing,
                   "Write the wall time per phase (packing, suction test; seconds) to this JSON file");
 }

@@ -20,13 +20,13 @@ PreparationResult preparation_state(const Simulation& sim, const EquilibriumCrit
 
 namespace {
 PreparationResult servo_run(Simulation& sim, ServoMode mode, double target, const EquilibriumCriterion& c,
-                            std::int64_t max_steps, double max_strain_per_step) {
+                            std::int64_t max_steps, double max_strain_per_step, const RelaxResult& done) {
   StressServo servo;
   servo.mode = mode;
   servo.target = target;
   servo.max_strain_per_step = max_strain_per_step;
   sim.set_servo(servo);
-  const RelaxResult rr = sim.relax(c, max_steps);
+  const RelaxResult rr = sim.relax(c, max_steps, done);
   PreparationResult r = preparation_state(sim, c, rr.steps);
   r.converged = rr.converged;
   sim.set_servo(StressServo{});
@@ -35,13 +35,15 @@ PreparationResult servo_run(Simulation& sim, ServoMode mode, double target, cons
 } // namespace
 
 PreparationResult expand_radii_to_stress(Simulation& sim, double target, const EquilibriumCriterion& c,
-                                         std::int64_t max_steps, double max_strain_per_step) {
-  return servo_run(sim, ServoMode::radius, target, c, max_steps, max_strain_per_step);
+                                         std::int64_t max_steps, double max_strain_per_step,
+                                         const RelaxResult& done) {
+  return servo_run(sim, ServoMode::radius, target, c, max_steps, max_strain_per_step, done);
 }
 
 PreparationResult consolidate_to_stress(Simulation& sim, double target, const EquilibriumCriterion& c,
-                                        std::int64_t max_steps, double max_strain_per_step) {
-  return servo_run(sim, ServoMode::cell, target, c, max_steps, max_strain_per_step);
+                                        std::int64_t max_steps, double max_strain_per_step,
+                                        const RelaxResult& done) {
+  return servo_run(sim, ServoMode::cell, target, c, max_steps, max_strain_per_step, done);
 }
 
 } // namespace wetdem::dem

@@ -16,6 +16,18 @@
 
 namespace wetdem::dem {
 
+// Where a preparation stands at a checkpoint: the stage (0 the radius expansion, k >= 1 consolidation k), the
+// steps that stage's relaxation ran and its smallest unbalanced force so far, and the radius of the particle
+// of original id 0 before the expansion (the expansion's radius factor is measured against it).
+struct PreparationCheckpoint {
+  int stage = 0;
+  RelaxResult stage_so_far; // steps, min_unbalanced_force
+  double first_radius = 0.0;
+  double radius_factor = 1.0; // the expansion's common radius growth, once it finished (stage >= 1)
+  // The stages before `stage` as they ended (the expansion, then consolidations; for the progress lines).
+  std::vector<PreparationResult> finished;
+};
+
 struct SamplePreparation {
   RandomPackingSpec packing; // count, initial solid fraction, seed, density
   ContactLaw law;            // working law (its friction angle is applied at the end)
@@ -29,6 +41,9 @@ struct SamplePreparation {
   // Progress (optional): the observer of each stage's relaxation ("radius expansion", "consolidation 1/2
   // (100 kPa)"); it only reads, the sample is the same bit for bit with or without it.
   std::function<RelaxObserver(const std::string& stage)> observe_stage;
+  // Checkpoints (optional): called at the checks of each stage's relaxation that did not hold, with the
+  // simulation and where the preparation stands (what resume_preparation() continues from). It only reads.
+  std::function<void(const Simulation&, const PreparationCheckpoint&)> checkpoint;
 };
 
 struct PreparedSample {
@@ -44,6 +59,11 @@ struct PreparedSample {
 // `progress` (optional) receives one line per stage.
 PreparedSample prepare_sample(const SizeDistribution& psd, const SamplePreparation& plan,
                               const std::function<void(const std::string&)>& progress = {});
+// The same preparation continued from a checkpoint: `sim` the simulation restored from it (io::restart),
+// `at` where it stood. The sample is bitwise the one prepare_sample() gives without the interruption.
+PreparedSample resume_preparation(std::unique_ptr<Simulation> sim, const PreparationCheckpoint& at,
+                                  const SizeDistribution& psd, const SamplePreparation& plan,
+                                  const std::function<void(const std::string&)>& progress = {});
 
 // Gradation (d10, d50, d60, Cu) of the spheres of a packing.
 Gradation packing_gradation(const Particles& p);

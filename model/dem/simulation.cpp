@@ -678,10 +678,16 @@ bool Simulation::at_equilibrium(const EquilibriumCriterion& c) const {
   return true;
 }
 
-RelaxResult Simulation::relax(const EquilibriumCriterion& c, std::int64_t max_steps) {
+RelaxResult Simulation::relax(const EquilibriumCriterion& c, std::int64_t max_steps,
+                              const RelaxResult& done) {
   c.validate();
+  require_input(done.steps >= 0 && done.steps % c.check_every == 0 && done.steps <= max_steps,
+                "relaxation steps done", static_cast<double>(done.steps),
+                "a multiple of check_every, at most max_steps (a checkpoint's)");
   RelaxResult r;
-  bool checked = false;
+  r.steps = done.steps;
+  r.min_unbalanced_force = done.min_unbalanced_force;
+  bool checked = done.steps > 0;
   while (r.steps < max_steps) {
     // The criterion and the result read the stats of the checks and of the last step only.
     const std::int64_t next = r.steps + 1;
@@ -696,6 +702,7 @@ RelaxResult Simulation::relax(const EquilibriumCriterion& c, std::int64_t max_st
       r.converged = true;
       break;
     }
+    if (relax_checkpoint_) relax_checkpoint_(r);
   }
   r.unbalanced_force = stats_.unbalanced_force;
   r.kinetic_ratio =

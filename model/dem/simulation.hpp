@@ -122,6 +122,9 @@ struct RelaxProgress {
 // Called at every check of relax() when set (none: one test per check, no other cost). It only reads: a
 // relaxation is the same bit for bit with and without an observer.
 using RelaxObserver = std::function<void(const RelaxProgress&)>;
+// Where a relaxation stands at a check that did not hold (steps, min_unbalanced_force so far): what
+// Simulation::relax() takes to continue it.
+using RelaxCheckpoint = std::function<void(const RelaxResult&)>;
 class Simulation;
 // The progress of `sim` after `steps` of a relaxation towards `c` (dem/relax_progress.cpp).
 RelaxProgress relax_progress(const Simulation& sim, const EquilibriumCriterion& c, std::int64_t steps,
@@ -167,10 +170,15 @@ public:
   // `steps` steps; StepStats (stats(), decoupled_spin_energy()) are those of the last one. The steps before
   // it compute only what the dynamics needs (see Diagnostics), with the same forces and motion bit for bit.
   void run(std::int64_t steps);
-  // Steps until the criterion holds at a check, or max_steps.
-  RelaxResult relax(const EquilibriumCriterion& c, std::int64_t max_steps);
+  // Steps until the criterion holds at a check, or max_steps. `done`: the relaxation continues one that ran
+  // done.steps (a multiple of c.check_every, stopped at a check that did not hold: a RelaxCheckpoint's) with
+  // done.min_unbalanced_force, on the state restored from then (io::restart): bitwise the same steps.
+  RelaxResult relax(const EquilibriumCriterion& c, std::int64_t max_steps, const RelaxResult& done = {});
   bool at_equilibrium(const EquilibriumCriterion& c) const;
   void set_relax_observer(RelaxObserver observer) { relax_observer_ = std::move(observer); }
+  // Called at every check of relax() at which the criterion did not hold (where a relaxation may be continued
+  // from; none: no cost). It only reads, like the observer.
+  void set_relax_checkpoint(RelaxCheckpoint checkpoint) { relax_checkpoint_ = std::move(checkpoint); }
   // The spin energy (true inertia) that no force of the last step depends on, of the free particles:
   // - no sphere-sphere or wall contact and no torque: nothing turns the sphere (capillary bridges pull along
   //   the branch), so its angular velocity stays until a contact forms: all of its spin;
@@ -256,7 +264,8 @@ private:
   IntegrationParams params_;
   StressServo servo_;
   ExtraPairForces* extra_ = nullptr;
-  RelaxObserver relax_observer_; // progress reports (optional)
+  RelaxObserver relax_observer_;     // progress reports (optional)
+  RelaxCheckpoint relax_checkpoint_; // checkpoints of a relaxation (optional)
   PairState state_;
   // Per pair, this step: force on j, torque on i, torque on j.
   std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;

@@ -13,6 +13,7 @@
 #include "io/suction_curve.hpp"
 #include "io/vtkhdf.hpp"
 #include "scene/packing_file.hpp"
+#include "scene/restart_file.hpp"
 #include "scene/size_distribution.hpp"
 
 #include <chrono>
@@ -27,7 +28,10 @@ namespace wetdem::scene {
 namespace {
 // kind = "random": loose packing, radius expansion, consolidations, working friction
 // (dem/sample_preparation).
-std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions& options) {
+// Checkpoints go to <scene>.restart.h5 at most every options.checkpoint_interval seconds; `resume`
+// continues from one.
+std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions& options,
+                                                const RestartState* resume) {
   const PackingSpec& p = s.packing;
   const PreparationSpec& x = *s.preparation;
   dem::SamplePreparation plan;
@@ -60,7 +64,22 @@ std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions
   if (options.progress)
     options.progress("generation: " + std::to_string(p.count) +
                      " spheres by random sequential addition, then the radius expansion");
-  dem::PreparedSample prep = dem::prepare_sample(psd, plan, options.progress);
+  const std::filesystem::path restart = restart_file(options.out_dir, s);
+  auto last = std::chrono::steady_clock::now();
+  plan.checkpoint = [&](const dem::Simulation& sim, const dem::PreparationCheckpoint& at) {
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last).count() < options.checkpoint_interval) return;
+    write_preparation_restart(restart, s, sim, at);
+    last = now;
+    if (options.preparation_checkpoint)
+      options.preparation_checkpoint(std::string(at.stage == 0 ? "radius expansion" : "consolidation ") +
+                                     (at.stage == 0 ? "" : std::to_string(at.stage)) + ", step " +
+                                     std::to_string(at.stage_so_far.steps));
+  };
+  dem::PreparedSample prep =
+      resume ? dem::resume_preparation(std::make_unique<dem::Simulation>(io::restart(resume->snapshot)),
+                                       *resume->preparation, psd, plan, options.progress)
+             : dem::prepare_sample(psd, plan, options.progress);
   if (options.progress) {
     char buf[200];
     std::snprintf(buf, sizeof buf,
@@ -72,12 +91,12 @@ std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions
   return std::move(prep.sim);
 }
 
-dem::Packing build_packing(const Scene& s, const RunOptions& options,
+dem::Packing build_packing(const Scene& s, const RunOptions& options, const RestartState* resume,
                            std::unique_ptr<dem::Simulation>& prepared) {
   const PackingSpec& p = s.packing;
   dem::Packing packing;
   if (p.kind == PackingSpec::Kind::random) {
-    prepared = prepare_random(s, options);
+    prepared = prepare_random(s, options, resume);
     packing = prepared->packing_by_id();
   } else if (p.kind == PackingSpec::Kind::snapshot) {
     packing = io::read_snapshot(p.snapshot_file).packing; // the state a prepared scene ended in, bitwise
@@ -176,23 +195,6 @@ std::filesystem::path curve_file(const std::filesystem::path& dir, const Scene& 
   return dir / (s.name + ext);
 }
 
-void write_restart(const std::filesystem::path& file, const Scene& s, const dem::Packing* packing,
-                   const dem::Simulation* sim, std::size_t steps_done, double max_me) {
-  const io::SnapshotExtra extra = [&](io::Hdf5Writer& w) {
-    w.group("/restart");
-    const std::int64_t done = static_cast<std::int64_t>(steps_done);
-    w.attribute("/restart", "steps_done", std::span<const std::int64_t>(&done, 1));
-    w.attribute("/restart", "max_me", max_me);
-  };
-  const io::SnapshotInfo info{s.name, s.text};
-  if (sim) {
-    io::write_snapshot(file, *sim, info, extra);
-  } else {
-    const ContactSpec c = s.contact.value_or(ContactSpec{50e6, 0.4, 30.0 * std::numbers::pi / 180.0});
-    io::write_packing_snapshot(file, *packing, {c.modulus, c.stiffness_ratio, c.friction_angle}, info, extra);
-  }
-}
-
 // --vtk: the step's particles and bridges (io/vtkhdf.hpp) and the two series over the steps so far, each
 // step's suction its time value (step k is the file NNNN = k; a resumed run's records hold the earlier ones).
 void write_vtk_step(const std::filesystem::path& dir, const std::string& scene, std::size_t step,
@@ -207,29 +209,6 @@ void write_vtk_step(const std::filesystem::path& dir, const std::string& scene, 
       files.emplace_back(io::vtkhdf_step_name(scene, what, k), records[k].suction);
     io::write_vtkhdf_series(dir / io::vtkhdf_series_name(scene, what), files);
   }
-}
-
-struct RestartState {
-  io::Snapshot snapshot;
-  std::size_t steps_done = 0;
-  double max_me = 0.0;
-};
-
-RestartState read_restart(const std::filesystem::path& file, const Scene& s) {
-  if (!std::filesystem::exists(file))
-    throw InputError("--resume: no restart file " + file.string() +
-                     " (nothing to resume there: the run completed or never started a suction step)");
-  RestartState r;
-  r.snapshot = io::read_snapshot(file);
-  if (r.snapshot.info.scene_text != s.text)
-    throw InputError("--resume: " + file.string() + " was written by a run of another scene text than " +
-                     s.file + " (resume with the scene file the run started from)");
-  const io::Hdf5Reader h5(file);
-  const auto done = h5.attribute_integers("/restart", "steps_done");
-  if (done.size() != 1 || done[0] < 0) throw InputError(file.string() + ": /restart@steps_done is damaged");
-  r.steps_done = static_cast<std::size_t>(done[0]);
-  r.max_me = h5.attribute_double("/restart", "max_me");
-  return r;
 }
 
 io::RunMetadata run_metadata(const Scene& s, const capillary::SuctionTestSettings& settings) {
@@ -337,13 +316,20 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
   const std::filesystem::path restart = restart_file(options.out_dir, s);
   std::optional<RestartState> resumed;
   if (options.resume) {
-    if (!s.suction_test) throw InputError("--resume: " + s.file + " has no [suction_test] to continue");
     resumed = read_restart(restart, s);
+    if (!resumed->preparation && !s.suction_test)
+      throw InputError("--resume: " + s.file + " has no [suction_test] to continue");
+    if (resumed->preparation && s.packing.kind != PackingSpec::Kind::random)
+      throw InputError("--resume: " + restart.string() + " holds a preparation, but [packing] of " + s.file +
+                       " is not kind = \"random\"");
   }
   RunSummary summary;
   std::unique_ptr<dem::Simulation> prepared;
   const auto t_packing = std::chrono::steady_clock::now();
-  dem::Packing packing = resumed ? resumed->snapshot.packing : build_packing(s, options, prepared);
+  dem::Packing packing = resumed && !resumed->preparation
+                             ? resumed->snapshot.packing
+                             : build_packing(s, options, resumed ? &*resumed : nullptr, prepared);
+  if (resumed && resumed->preparation) resumed.reset(); // the preparation is done: the test starts afresh
   summary.packing_seconds = seconds_since(t_packing);
   summary.particles = packing.particles.size();
   summary.porosity = dem::porosity(packing.particles, packing.cell.volume());
@@ -353,6 +339,8 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
       io::write_snapshot(file, *prepared, {s.name, s.text});
       summary.written.push_back(file);
     }
+    std::error_code ec;
+    std::filesystem::remove(restart, ec); // a preparation's checkpoint: the sample is final
     summary.packing = packing;
     return summary;
   }

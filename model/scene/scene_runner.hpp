@@ -25,13 +25,20 @@ struct RunOptions {
   bool resume = false;
   // Called with the number of finished suction steps (kept on disk) as the run proceeds.
   std::function<void(std::size_t done, std::size_t steps)> steps_done;
+  // A random packing's preparation writes a checkpoint to the restart file at most this often (seconds of
+  // wall time; 0: at every check of its relaxations that did not hold), and tells `preparation_checkpoint`
+  // where it stands ("radius expansion, step 12000").
+  double checkpoint_interval = 60.0;
+  std::function<void(const std::string& where)> preparation_checkpoint;
 };
 
-// A suction test survives a kill (docs/faults.md): after each finished step the curve files <scene>.csv and
-// <scene>.h5 are rewritten atomically with the steps done so far, and <scene>.restart.h5 holds what the next
-// step needs (the packing before the test; on a relaxed skeleton the whole simulation after the step, with
-// the steps done and MaxMe). `resume` continues from it; the final files equal an uninterrupted run's byte
-// for byte, and the restart file is removed when the run completes.
+// A run survives a kill (docs/faults.md). A random packing's preparation writes checkpoints (the simulation
+// within its stage, every checkpoint_interval seconds) to <scene>.restart.h5; after each finished suction
+// step the curve files <scene>.csv and <scene>.h5 are rewritten atomically with the steps done so far, and
+// <scene>.restart.h5 holds what the next step needs (the packing before the test; on a relaxed skeleton the
+// whole simulation after the step, with the steps done and MaxMe). `resume` continues from it
+// (scene/restart_file.hpp); the final files equal an uninterrupted run's byte for byte, and the restart file
+// is removed when the run completes.
 std::filesystem::path restart_file(const std::filesystem::path& out_dir, const Scene& scene);
 
 struct RunSummary {
