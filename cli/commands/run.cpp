@@ -95,8 +95,8 @@ int run_run(const RunCliOptions& o) {
   set_interrupt_note("nothing to resume yet (a preparation writes its first checkpoint after " +
                          std::to_string(static_cast<long>(o.checkpoint_interval)) + " s): run it again",
                      "");
-  opts.preparation_checkpoint = [resume_hint, dir = opts.out_dir.string()](const std::string& where) {
-    set_interrupt_note("the preparation's checkpoint (" + where + ") is kept in " + dir + resume_hint, "");
+  opts.checkpoint_written = [resume_hint, dir = opts.out_dir.string()](const std::string& kept) {
+    set_interrupt_note(kept + " kept in " + dir + resume_hint, "");
   };
   opts.steps_done = [resume_hint, dir = opts.out_dir.string()](std::size_t done, std::size_t) {
     set_interrupt_note("the first ", " suction step(s) are kept in " + dir + resume_hint);
@@ -145,8 +145,9 @@ void add_run_command(CLI::App& app, Action& action) {
          "every equilibrium check)")
       ->check(CLI::Range(0.0, 3600.0));
   sub->add_option("--checkpoint-interval", o->checkpoint_interval,
-                  "Seconds of wall time between the checkpoints a random packing's preparation writes to "
-                  "<scene>.restart.h5 (0: at every equilibrium check); --resume continues from the last")
+                  "Seconds of wall time between the checkpoints that a random packing's preparation and "
+                  "each relaxation of a relaxed skeleton write to <scene>.restart.h5 (0: at every "
+                  "equilibrium check); --resume continues from the last")
       ->check(CLI::Range(0.0, 86400.0))
       ->capture_default_str();
   sub->add_option("--timing", o->timing,

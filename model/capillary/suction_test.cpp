@@ -113,7 +113,15 @@ std::vector<SuctionRecord> run_relaxed_skeleton(dem::Packing& packing, const bri
       if (sim.reordered()) bridges.permute(sim.particle_slots());
       sim.set_extra_forces(&bridges);
       if (s.observe_relaxation) sim.set_relax_observer(s.observe_relaxation(step));
-      relaxed = sim.relax(m.criterion, m.max_steps);
+      if (s.checkpoint_within && within_checkpoints_possible(s.capillary))
+        sim.set_relax_checkpoint(
+            [&s, &sim, step](const dem::RelaxResult& so_far) { s.checkpoint_within(step, sim, so_far); });
+      const bool resumed_within = s.resume_simulation && step == s.first_step && s.resume_within.steps > 0;
+      require_input(!resumed_within || within_checkpoints_possible(s.capillary), "resume within a relaxation",
+                    static_cast<double>(s.resume_within.steps),
+                    "not with fusion variant hysteresis or network contacts");
+      relaxed = sim.relax(m.criterion, m.max_steps, resumed_within ? s.resume_within : dem::RelaxResult{});
+      sim.set_relax_checkpoint({});
       sim.set_extra_forces(nullptr);
       if (sim.reordered()) bridges.permute(sim.particle_ids());
       history = std::move(bridges.builder().fusion_history());
@@ -162,6 +170,10 @@ std::vector<SuctionRecord> run_fixed_skeleton(dem::Packing& packing, const bridg
   return records;
 }
 } // namespace
+
+bool within_checkpoints_possible(const CapillarySettings& c) {
+  return c.variant != FusionVariant::hysteresis && c.network != BridgeNetworkRule::contacts;
+}
 
 std::vector<SuctionRecord> run_suction_test(dem::Packing& packing, const bridge::BridgeLaw& law,
                                             const SuctionTestSettings& s, const StepObserver& observe) {

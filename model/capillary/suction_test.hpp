@@ -35,14 +35,27 @@ struct SuctionTestSettings {
   // Resume of a killed run (wetdem run --resume, docs/faults.md): the steps before first_step are done; a
   // relaxed skeleton continues from resume_simulation (its state after step first_step - 1, restarted from
   // a snapshot, bitwise) with resume_max_me (the MaxMe resolved on the initial skeleton).
+  // resume_within: the relaxation of step first_step had run that far (a checkpoint within it; no steps:
+  // it starts afresh), resume_simulation holding the state then.
   std::size_t first_step = 0;
   const dem::Simulation* resume_simulation = nullptr;
   double resume_max_me = 0.0;
+  dem::RelaxResult resume_within;
   // Relaxed skeleton: called after each step with the simulation as it stands (a restart snapshot).
   std::function<void(std::size_t step, const dem::Simulation&)> checkpoint;
+  // Relaxed skeleton (optional): called at the checks of step's relaxation that did not hold, with the
+  // simulation and how far the relaxation ran (what resume_within continues); it only reads. Not for the
+  // rules whose state runs along the relaxation and is not in a snapshot (fusion variant hysteresis, network
+  // contacts: within_checkpoints_possible() is false).
+  std::function<void(std::size_t step, const dem::Simulation&, const dem::RelaxResult&)> checkpoint_within;
   // Relaxed skeleton, progress (optional): the observer of step's relaxation (it only reads).
   std::function<dem::RelaxObserver(std::size_t step)> observe_relaxation;
 };
+
+// Whether a relaxed skeleton's relaxation can be continued from a checkpoint within it: not when the
+// hysteresis rule's fused pairs or the contacts rule's held pairs change along it (they are not in a
+// snapshot).
+bool within_checkpoints_possible(const CapillarySettings& c);
 
 // Called after each suction step, e.g. to write per-step output (VTK, HDF5).
 using StepObserver =

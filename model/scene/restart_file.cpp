@@ -49,11 +49,16 @@ dem::PreparationCheckpoint read_preparation(const io::Hdf5Reader& h5, const std:
 } // namespace
 
 void write_restart(const std::filesystem::path& file, const Scene& s, const dem::Packing* packing,
-                   const dem::Simulation* sim, std::size_t steps_done, double max_me) {
+                   const dem::Simulation* sim, std::size_t steps_done, double max_me,
+                   const dem::RelaxResult* within) {
   const io::SnapshotExtra extra = [&](io::Hdf5Writer& w) {
     w.group("/restart");
     write_integer(w, "steps_done", static_cast<std::int64_t>(steps_done));
     w.attribute("/restart", "max_me", max_me);
+    if (within) {
+      write_integer(w, "relax_steps", within->steps);
+      w.attribute("/restart", "relax_min_unbalanced_force", within->min_unbalanced_force);
+    }
   };
   const io::SnapshotInfo info{s.name, s.text};
   if (sim) {
@@ -105,6 +110,13 @@ RestartState read_restart(const std::filesystem::path& file, const Scene& s) {
   }
   r.steps_done = static_cast<std::size_t>(read_integer(h5, file, "steps_done", 0));
   r.max_me = h5.attribute_double("/restart", "max_me");
+  if (h5.has_attribute("/restart", "relax_steps")) {
+    if (!r.snapshot.dynamics)
+      throw InputError(file.string() +
+                       ": a checkpoint within a relaxation must hold a simulation (/dynamics)");
+    r.within.steps = read_integer(h5, file, "relax_steps", 1);
+    r.within.min_unbalanced_force = h5.attribute_double("/restart", "relax_min_unbalanced_force");
+  }
   return r;
 }
 

@@ -26,6 +26,22 @@
 namespace wetdem::scene {
 
 namespace {
+// At most one checkpoint per options.checkpoint_interval seconds of wall time (0: every one offered).
+class CheckpointClock {
+public:
+  explicit CheckpointClock(double interval) : interval_(interval) {}
+  bool due() {
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_).count() < interval_) return false;
+    last_ = now;
+    return true;
+  }
+
+private:
+  double interval_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
 // kind = "random": loose packing, radius expansion, consolidations, working friction
 // (dem/sample_preparation).
 // Checkpoints go to <scene>.restart.h5 at most every options.checkpoint_interval seconds; `resume`
@@ -65,16 +81,15 @@ std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions
     options.progress("generation: " + std::to_string(p.count) +
                      " spheres by random sequential addition, then the radius expansion");
   const std::filesystem::path restart = restart_file(options.out_dir, s);
-  auto last = std::chrono::steady_clock::now();
+  CheckpointClock clock(options.checkpoint_interval);
   plan.checkpoint = [&](const dem::Simulation& sim, const dem::PreparationCheckpoint& at) {
-    const auto now = std::chrono::steady_clock::now();
-    if (std::chrono::duration<double>(now - last).count() < options.checkpoint_interval) return;
+    if (!clock.due()) return;
     write_preparation_restart(restart, s, sim, at);
-    last = now;
-    if (options.preparation_checkpoint)
-      options.preparation_checkpoint(std::string(at.stage == 0 ? "radius expansion" : "consolidation ") +
-                                     (at.stage == 0 ? "" : std::to_string(at.stage)) + ", step " +
-                                     std::to_string(at.stage_so_far.steps));
+    if (options.checkpoint_written)
+      options.checkpoint_written(
+          "the preparation's checkpoint (" +
+          std::string(at.stage == 0 ? "radius expansion" : "consolidation " + std::to_string(at.stage)) +
+          ", step " + std::to_string(at.stage_so_far.steps) + ") is");
   };
   dem::PreparedSample prep =
       resume ? dem::resume_preparation(std::make_unique<dem::Simulation>(io::restart(resume->snapshot)),
@@ -251,10 +266,11 @@ void resume_suction_test(const RestartState& resumed, const Scene& s, const std:
   require_input(first == 0 || s.fusion.variant != capillary::FusionVariant::hysteresis, "--resume",
                 static_cast<double>(first),
                 "a run with [fusion] variant = \"hysteresis\" cannot resume mid-path; run it again");
-  if (relaxed && first > 0) {
+  if (relaxed && (first > 0 || resumed.within.steps > 0)) {
     simulation.emplace(io::restart(resumed.snapshot));
     settings.resume_simulation = &*simulation;
     settings.resume_max_me = resumed.max_me;
+    settings.resume_within = resumed.within;
   }
 }
 
@@ -367,6 +383,17 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
   if (options.steps_done) options.steps_done(records.size(), original.suctions.size());
   const dem::Simulation* checkpoint_sim = nullptr;
   if (relaxed) observe_relaxations(settings, options, checkpoint_sim);
+  CheckpointClock clock(options.checkpoint_interval);
+  if (relaxed)
+    settings.checkpoint_within = [&](std::size_t step, const dem::Simulation& sim,
+                                     const dem::RelaxResult& at) {
+      if (!clock.due()) return;
+      write_restart(restart, s, nullptr, &sim, step, initial_max_me, &at);
+      if (options.checkpoint_written)
+        options.checkpoint_written("the first " + std::to_string(step) +
+                                   " suction step(s) and a checkpoint of relaxation " +
+                                   std::to_string(step + 1) + " (step " + std::to_string(at.steps) + ") are");
+    };
   const StepWriter write_step{s,       options,        original,       restart, meta,
                               records, checkpoint_sim, initial_max_me, start};
   capillary::run_suction_test(packing, *law, settings, write_step);

@@ -25,11 +25,12 @@ struct RunOptions {
   bool resume = false;
   // Called with the number of finished suction steps (kept on disk) as the run proceeds.
   std::function<void(std::size_t done, std::size_t steps)> steps_done;
-  // A random packing's preparation writes a checkpoint to the restart file at most this often (seconds of
-  // wall time; 0: at every check of its relaxations that did not hold), and tells `preparation_checkpoint`
-  // where it stands ("radius expansion, step 12000").
+  // A random packing's preparation and each relaxation of a relaxed skeleton write a checkpoint to the
+  // restart file at most this often (seconds of wall time; 0: at every check of a relaxation that did not
+  // hold), and tell `checkpoint_written` what is kept ("the preparation's checkpoint (radius expansion,
+  // step 12000) is").
   double checkpoint_interval = 60.0;
-  std::function<void(const std::string& where)> preparation_checkpoint;
+  std::function<void(const std::string& kept)> checkpoint_written;
 };
 
 // A run survives a kill (docs/faults.md). A random packing's preparation writes checkpoints (the simulation

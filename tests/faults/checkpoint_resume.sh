@@ -1,11 +1,13 @@
-# A random packing's preparation survives a kill (issue #20 notes; docs/faults.md "Checkpoints of a
-# preparation"): killed inside the radius expansion and inside the consolidation, `wetdem run --resume`
-# continues from the last checkpoint and the final files equal an uninterrupted run's byte for byte; the
-# checkpoints themselves change nothing; SIGTERM says what is kept; a mechanics-only scene resumes too.
+# Checkpoints within long phases survive a kill (docs/faults.md "Runs that survive"): killed inside a random
+# packing's radius expansion, inside its consolidation and inside a relaxed skeleton's relaxation, `wetdem
+# run --resume` continues from the last checkpoint and the final files equal an uninterrupted run's byte for
+# byte; the checkpoints themselves change nothing; SIGTERM says what is kept; a mechanics-only scene resumes
+# too; a rule whose state runs along a relaxation (hysteresis) writes no checkpoint within it.
 source "$(dirname "$0")/lib.sh"
 toml=$SCENES/prepare-resume.toml
 name=prepare-resume
-stage_of() { h5dump -a /restart/stage "$1" 2>/dev/null | sed -n 's/.*(0): *\([0-9]*\).*/\1/p'; }
+attr() { h5dump -a /restart/$1 "$2" 2>/dev/null | sed -n 's/.*(0): *\([0-9]*\).*/\1/p'; }
+stage_of() { attr stage "$1"; }
 "$W" run "$toml" --out ref --quiet >/dev/null || fail "uninterrupted run"
 "$W" run "$toml" --out every --quiet --checkpoint-interval 0 >/dev/null || fail "run with a checkpoint at every check"
 cmp -s every/$name.csv ref/$name.csv && cmp -s every/$name.h5 ref/$name.h5 &&
@@ -71,4 +73,36 @@ expect 0 "wrote" -- "$W" run mech.toml --resume mech --quiet
 cmp -s mech/$name.h5 mech-ref/$name.h5 && pass "mechanics-only: resumed snapshot byte-identical" ||
   fail "mechanics-only: resumed snapshot differs"
 [[ ! -f mech/$name.restart.h5 ]] && pass "mechanics-only: restart file removed" || fail "mechanics-only: restart left"
+
+# Inside a relaxed skeleton's relaxation: the same packing relaxed at 2 and 10 kPa (the second relaxation
+# about 1000 steps, 20 checks), killed in the second once its checkpoint is 300 steps in.
+sed -e 's/^fixed = true/fixed = false/' -e 's/skeleton = "fixed"/skeleton = "relaxed"/' \
+  -e 's/^name = "prepare-resume"/name = "relaxed-random"/' "$toml" >relaxed.toml
+printf '[relaxation]\nunbalanced_force = 0.001\nmax_steps = 20000\n' >>relaxed.toml
+"$W" run relaxed.toml --out rel-ref --quiet >/dev/null || fail "relaxed uninterrupted run"
+"$W" run relaxed.toml --out rel --quiet --checkpoint-interval 0 >/dev/null 2>rel.err &
+pid=$!
+while kill -0 $pid 2>/dev/null && ! [[ "$(attr steps_done rel/relaxed-random.restart.h5)" == 1 &&
+  "$(attr relax_steps rel/relaxed-random.restart.h5)" -ge 300 ]]; do sleep 0.01; done
+kill -TERM $pid 2>/dev/null
+wait $pid
+echo "killed in relaxation 2 at step $(attr relax_steps rel/relaxed-random.restart.h5)"
+grep -q "interrupted by SIGTERM; the first 1 suction step(s) and a checkpoint of relaxation 2 (step [0-9]*) are kept in rel; continue with" \
+  rel.err && pass "SIGTERM in a relaxation: message names the checkpoint" || fail "relaxation SIGTERM: $(cat rel.err)"
+expect 0 "wrote" -- "$W" run relaxed.toml --resume rel --quiet
+cmp -s rel/relaxed-random.csv rel-ref/relaxed-random.csv && cmp -s rel/relaxed-random.h5 rel-ref/relaxed-random.h5 &&
+  pass "relaxation: resumed files byte-identical to the uninterrupted run" || fail "relaxation: resumed files differ"
+[[ ! -f rel/relaxed-random.restart.h5 ]] && pass "relaxation: restart file removed" || fail "relaxation: restart left"
+# hysteresis: its fused pairs change along the relaxation and are not in a snapshot: no checkpoint within.
+sed -e 's/variant = "reduce"/variant = "hysteresis"\nband_deg = 1/' relaxed.toml >hyst.toml
+"$W" run hyst.toml --out hyst --quiet --checkpoint-interval 0 >/dev/null 2>&1 &
+pid=$!
+within=0
+while kill -0 $pid 2>/dev/null; do
+  [[ -n "$(attr relax_steps hyst/relaxed-random.restart.h5)" ]] && within=1
+  sleep 0.01
+done
+wait $pid
+[[ -f hyst/relaxed-random.csv ]] || fail "hysteresis: the run did not complete"
+[[ $within -eq 0 ]] && pass "hysteresis: no checkpoint within a relaxation" || fail "hysteresis: checkpoint within"
 finish
