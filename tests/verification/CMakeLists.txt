@@ -34,8 +34,14 @@ foreach(case_file IN LISTS case_files)
     list(APPEND case_labels study)
   endif()
   set(verify $<TARGET_FILE:wetdem> verify --root ${PROJECT_SOURCE_DIR} --out ${case_out} --case ${case_name})
+  # A full- or study-tier case takes minutes to hours: a plain `ctest` (no preset, no label filter) skips it
+  # (exit 77) unless WETDEM_HEAVY_TESTS=1, which the `full` test preset sets (`ctest --preset full -L heavy`).
+  if(case_tier STREQUAL "full" OR case_tier STREQUAL "study")
+    set(verify sh ${CMAKE_CURRENT_SOURCE_DIR}/heavy_guard.sh ${case_tier} ${verify})
+  endif()
   add_test(NAME "case-run: ${case_name}" COMMAND ${verify} --step run)
   add_test(NAME "case-compare: ${case_name}" COMMAND ${verify} --step compare --bitwise skip)
+  set_tests_properties("case-run: ${case_name}" "case-compare: ${case_name}" PROPERTIES SKIP_RETURN_CODE 77)
   set_tests_properties("case-run: ${case_name}" PROPERTIES FIXTURES_SETUP "case-${case_name}" LABELS "${case_labels}")
   # The compare and bitwise steps take the case's output lock (verify.cpp lock_output, not waiting): ctest must
   # not run them at the same time under -j.
