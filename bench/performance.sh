@@ -49,7 +49,7 @@ if [[ $skip_1m -eq 0 ]]; then
   echo "== 4. spatial order, 1,000,000 spheres (load $(cut -d' ' -f1 /proc/loadavg))" | tee -a "$out/run.log"
   OMP_NUM_THREADS=1 WETDEM_BENCH_LAW=table WETDEM_BRIDGE_TABLE="$out/yade/bridge-table.h5" \
     "$root/build/release/bench/capillary/bench_spatial_order" \
-    --benchmark_filter='^(Dry|Bridge)Order/1000000/[01]/[01]$' \
+    --benchmark_filter='^(Dry|Bridge)Order/N:1000000/input:[01]/order:[01]/' \
     --benchmark_out="$out/spatial-order.json" --benchmark_out_format=json >"$out/spatial-order.log" 2>&1
   echo "load $(cut -d' ' -f1-3 /proc/loadavg)" >>"$out/spatial-order.log"
   echo "== 5. memory, 1,000,000 spheres (load $(cut -d' ' -f1 /proc/loadavg))" | tee -a "$out/run.log"

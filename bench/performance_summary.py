@@ -92,7 +92,7 @@ def spatial_rows(d):
     unit = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
     ms = {}
     for b in bench:
-        m = re.match(r"(Dry|Bridge)Order/1000000/([01])/([01])$", b["name"])
+        m = re.match(r"(Dry|Bridge)Order/N:1000000/input:([01])/order:([01])/", b["name"])
         if m:
             ms[(m.group(1), m.group(2), m.group(3))] = b["cpu_time"] * unit[b["time_unit"]] / b.get("batch", 1)
     out = []
