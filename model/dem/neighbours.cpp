@@ -167,23 +167,26 @@ std::vector<Pair> find_pairs(const Particles& p, const PeriodicCell& cell, doubl
 #ifdef _OPENMP
   if (go_parallel(p.size())) threads = omp_get_max_threads();
 #endif
-  // Contiguous blocks of i per thread, concatenated in block order: the result is sorted by i whatever the
-  // thread count.
+  // Contiguous blocks of i, one per thread asked for, concatenated in block order: the result is sorted by i
+  // whatever the thread count. A team smaller than asked (inside another parallel region) takes the blocks in
+  // turn.
   std::vector<std::vector<Pair>> blocks(static_cast<std::size_t>(threads));
   ParallelErrors errors;
 #pragma omp parallel num_threads(threads)
   {
-    int t = 0;
+    int first = 0, stride = 1;
 #ifdef _OPENMP
-    t = omp_get_thread_num();
+    first = omp_get_thread_num();
+    stride = omp_get_num_threads();
 #endif
-    errors.run(t, [&] {
-      const std::int64_t lo = n * t / threads;
-      const std::int64_t hi = n * (t + 1) / threads;
-      std::vector<Pair> local;
-      for (std::int64_t i = lo; i < hi; ++i)
-        pairs_of(p, cell, g, static_cast<std::uint32_t>(i), extra_range, local, blocks[t]);
-    });
+    for (int t = first; t < threads; t += stride)
+      errors.run(t, [&] {
+        const std::int64_t lo = n * t / threads;
+        const std::int64_t hi = n * (t + 1) / threads;
+        std::vector<Pair> local;
+        for (std::int64_t i = lo; i < hi; ++i)
+          pairs_of(p, cell, g, static_cast<std::uint32_t>(i), extra_range, local, blocks[t]);
+      });
   }
   errors.rethrow();
   std::vector<Pair> out;

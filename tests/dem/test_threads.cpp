@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 #include <omp.h>
+#include <vector>
 
 using namespace wetdem::dem;
 
@@ -77,5 +78,44 @@ TEST_CASE("1, 2 and 3 threads give bitwise identical runs across the threads' pa
     CHECK(one.stats().stress == other->stats().stress);
     CHECK(testing::same_particles(one.particles(), other->particles()));
     CHECK(one.pair_state().shear_force == other->pair_state().shear_force);
+  }
+}
+
+TEST_CASE("a step inside another parallel region (a team smaller than asked) gives the same bits",
+          "[dem][threads]") {
+  // Two simulations stepped at once from an outer 2-thread region: each step's own region gets fewer threads
+  // than omp_get_max_threads() asks for (nested parallelism inactive), so its threads take the layout's
+  // shares in turn (dem/thread_layout.hpp), and find_pairs its blocks of i (before, blocks beyond the team
+  // were skipped: pairs went missing); the results equal a plain 1-thread run's.
+  const auto make = [] {
+    RandomPackingSpec spec;
+    spec.count = 300;
+    spec.seed = 11;
+    Simulation sim(random_loose_packing(SizeDistribution::beta(1e-4, 3e-4, 1.5, 2.0), spec), ContactLaw{});
+    StressServo servo;
+    servo.mode = ServoMode::radius;
+    servo.target = 10e3;
+    sim.set_servo(servo);
+    return sim;
+  };
+  const std::size_t keep = parallel_min_items();
+  parallel_min_items() = 0;
+  omp_set_num_threads(1);
+  Simulation one = make();
+  one.run(800);
+  omp_set_num_threads(2);
+  std::vector<Simulation> nested;
+  nested.push_back(make());
+  nested.push_back(make());
+#pragma omp parallel for num_threads(2)
+  for (int k = 0; k < 2; ++k)
+    nested[static_cast<std::size_t>(k)].run(800);
+  parallel_min_items() = keep;
+  REQUIRE(one.stats().contacts > 0);
+  for (const Simulation& other : nested) {
+    CHECK(one.stats().stress == other.stats().stress);
+    CHECK(testing::same_particles(one.particles(), other.particles()));
+    CHECK(one.pair_state().pairs == other.pair_state().pairs); // find_pairs: every block of i, too
+    CHECK(one.pair_state().shear_force == other.pair_state().shear_force);
   }
 }
