@@ -3,6 +3,7 @@
 #include "core/errors.hpp"
 #include "core/parallel_errors.hpp"
 #include "dem/deterministic_sum.hpp"
+#include "dem/thread_layout.hpp"
 
 #include <algorithm>
 #include <array>
@@ -174,11 +175,8 @@ std::vector<Pair> find_pairs(const Particles& p, const PeriodicCell& cell, doubl
   ParallelErrors errors;
 #pragma omp parallel num_threads(threads)
   {
-    int first = 0, stride = 1;
-#ifdef _OPENMP
-    first = omp_get_thread_num();
-    stride = omp_get_num_threads();
-#endif
+    const TeamSeat seat = team_seat();
+    const int first = seat.first, stride = seat.stride;
     for (int t = first; t < threads; t += stride)
       errors.run(t, [&] {
         const std::int64_t lo = n * t / threads;

@@ -433,11 +433,8 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
     // Fixed-size arithmetic only: nothing in this region can throw.
 #pragma omp parallel num_threads(team) if (team > 1)
     {
-      int first = 0, stride = 1;
-#ifdef _OPENMP
-      first = omp_get_thread_num();
-      stride = omp_get_num_threads();
-#endif
+      const TeamSeat seat = team_seat();
+      const int first = seat.first, stride = seat.stride;
       const auto sync = [&] { // every thread of the team takes the same branch
         if (stride == team)
           barrier.wait();
@@ -514,11 +511,8 @@ void Simulation::integrate_lean() {
   // Fixed-size arithmetic only: nothing in this region can throw.
 #pragma omp parallel num_threads(team) if (team > 1)
   {
-    int first = 0, stride = 1;
-#ifdef _OPENMP
-    first = omp_get_thread_num();
-    stride = omp_get_num_threads();
-#endif
+    const TeamSeat seat = team_seat();
+    const int first = seat.first, stride = seat.stride;
     for (int v = first; v < team; v += stride)
       for (std::size_t i = layout_.shares[static_cast<std::size_t>(v)];
            i < layout_.shares[static_cast<std::size_t>(v) + 1]; ++i)

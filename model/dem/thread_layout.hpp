@@ -12,8 +12,24 @@
 #include <cstdint>
 #include <span>
 #include <vector>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
 
 namespace wetdem::dem {
+
+// The calling thread's place in its team: `first` of `stride` threads (0 of 1 outside OpenMP). Work laid out
+// for more threads than the team has (inside another parallel region) is taken as first, first + stride, ...
+struct TeamSeat {
+  int first = 0, stride = 1;
+};
+inline TeamSeat team_seat() {
+#ifdef _OPENMP
+  return {omp_get_thread_num(), omp_get_num_threads()};
+#else
+  return {};
+#endif
+}
 
 struct Incidence;
 
