@@ -123,128 +123,154 @@ WETDEM_VECTOR_CLONES void cos_sin(const double* __restrict angle, double* __rest
     }
 }
 
-// One particle's bridge ends for its pair loop, gathered into contiguous arrays (structure of arrays, one per
-// thread, grown as needed; 64-bit lanes throughout, so the pair loop vectorises): the branch direction seen
-// from the particle, the end's test angle (fusion_test_angle, the one definition), its cosine and sine, its
-// bridge (as a double: exact, and the pair loop's lanes stay doubles), and the pair loop's counts. The arrays
-// are padded to a multiple of `lanes` with ends whose counts are never read. Each bridge end belongs to one
-// particle, so each end's angle, cosine and sine are computed once per count, here (no per-end arrays).
-class ParticleCaps {
-public:
-  static constexpr std::size_t lanes = 4;
-  double *ux = nullptr, *uy = nullptr, *uz = nullptr, *angle = nullptr, *cs = nullptr, *sn = nullptr,
-         *bridge = nullptr;
-  std::int64_t *count = nullptr, *rare = nullptr;
+// Lanes of doubles (GCC / Clang vector extensions; the baseline clone splits them into SSE2 halves) and
+// their comparison masks (64-bit lanes, -1 where true).
+constexpr std::size_t lanes = 4;
+using Lanes = double __attribute__((vector_size(lanes * sizeof(double))));
+using LaneMask = decltype(Lanes{} < Lanes{});
 
-  // The ends inc.end[lo, lo + n) of one particle; returns their count rounded up to lanes.
-  [[gnu::always_inline]] std::size_t gather(const BridgeIncidence& inc, std::size_t lo, std::size_t n,
-                                            const BridgeEnds& b, FusionAngleRule rule) {
-    reserve(n + lanes);
-    for (std::size_t y = 0; y < n; ++y) {
-      const std::uint32_t e = inc.end[lo + y], k = e / 2;
-      const double sign = e % 2 == 1 ? -1.0 : 1.0; // the j end sees the branch vector reversed
-      ux[y] = sign * b.normal[k].x();
-      uy[y] = sign * b.normal[k].y();
-      uz[y] = sign * b.normal[k].z();
-      angle[y] = fusion_test_angle(b, k, e % 2 == 1, rule);
-      bridge[y] = static_cast<double>(k);
+// The bridge ends of a chunk of particles, gathered in incidence order into contiguous arrays (structure of
+// arrays, one per thread, grown as needed): the branch direction seen from the particle, the end's test
+// angle (fusion_test_angle, the one definition), its cosine and sine, and its overlap count; per particle
+// whether its ends take the pair loop's fast path (below). The arrays have `lanes` ends of slack at the end:
+// a lane block may read and add zeros past the chunk's last end. Each bridge end belongs to one particle, so
+// each end's angle, cosine and sine are computed once per count, here, in one vector loop per chunk.
+class ChunkCaps {
+public:
+  double *ux = nullptr, *uy = nullptr, *uz = nullptr, *angle = nullptr, *cs = nullptr, *sn = nullptr;
+  std::int32_t* count = nullptr;
+  std::vector<std::uint8_t> fast; // per particle of the chunk
+
+  // The ends of particles [p_lo, p_hi): incidence positions inc.offset[p_lo] + y at y.
+  void gather(const BridgeIncidence& inc, const BridgeEnds& b, FusionAngleRule rule, std::size_t p_lo,
+              std::size_t p_hi) {
+    const std::size_t base = inc.offset[p_lo], n = inc.offset[p_hi] - base, np = n + lanes;
+    reserve(np);
+    fast.resize(p_hi - p_lo);
+    for (std::size_t p = p_lo; p < p_hi; ++p) {
+      bool eligible = true;
+      std::uint32_t previous = ~std::uint32_t{0};
+      for (std::size_t pos = inc.offset[p]; pos < inc.offset[p + 1]; ++pos) {
+        const std::size_t y = pos - base;
+        const std::uint32_t e = inc.end[pos], k = e / 2;
+        const double sign = e % 2 == 1 ? -1.0 : 1.0; // the j end sees the branch vector reversed
+        ux[y] = sign * b.normal[k].x();
+        uy[y] = sign * b.normal[k].y();
+        uz[y] = sign * b.normal[k].z();
+        const double a = fusion_test_angle(b, k, e % 2 == 1, rule);
+        angle[y] = a;
+        // A bridge of the sphere to its own image has both ends here, adjacent (increasing bridge order).
+        eligible &= k != previous && a >= 0.0 && a < 0.5 * std::numbers::pi;
+        previous = k;
+      }
+      fast[p - p_lo] = eligible ? 1 : 0;
     }
-    for (std::size_t l = 0; l < lanes; ++l) { // the padding (a fixed count: no call to memset)
-      ux[n + l] = uy[n + l] = uz[n + l] = angle[n + l] = 0.0;
-      bridge[n + l] = -1.0;
-    }
-    const std::size_t np = (n + lanes - 1) / lanes * lanes;
+    for (std::size_t y = n; y < np; ++y) // the slack (a fixed count: no call to memset)
+      ux[y] = uy[y] = uz[y] = angle[y] = 0.0;
+    std::fill(count, count + np, 0);
     cos_sin(angle, cs, sn, n, np);
-    return np;
   }
 
 private:
   std::vector<double> values_;
-  std::vector<std::int64_t> ints_;
+  std::vector<std::int32_t> counts_;
   std::size_t capacity_ = 0;
   void reserve(std::size_t n) {
     if (n <= capacity_) return;
-    capacity_ = std::max<std::size_t>(2 * n, 64);
-    values_.resize(7 * capacity_);
-    ints_.resize(2 * capacity_);
+    capacity_ = std::max<std::size_t>(2 * n, 256);
+    values_.resize(6 * capacity_);
+    counts_.resize(capacity_);
     ux = values_.data();
     uy = ux + capacity_;
     uz = uy + capacity_;
     angle = uz + capacity_;
     cs = angle + capacity_;
     sn = cs + capacity_;
-    bridge = sn + capacity_;
-    count = ints_.data();
-    rare = count + capacity_;
+    count = counts_.data();
   }
 };
 
-// The number of other bridges' caps meeting the cap of end x, one by one (caps_meet, with its exact form
-// near the boundary).
-int overlaps_exactly(const ParticleCaps& c, std::size_t n, std::size_t x) {
-  int count = 0;
-  for (std::size_t y = 0; y < n; ++y)
-    if (c.bridge[y] != c.bridge[x])
-      count += caps_meet(c.ux[x] * c.ux[y] + c.uy[x] * c.uy[y] + c.uz[x] * c.uz[y], c.angle[x], c.angle[y],
-                         c.cs[x], c.sn[x], c.cs[y], c.sn[y]);
-  return count;
+// One particle's ends [s, s + n) of the chunk, every ordered pair of different bridges by caps_meet (its
+// exact form near the boundary): for a particle that may hold a bridge to its own image, a test angle outside
+// [0, pi/2), or a pair near the boundary. Overwrites their counts.
+void count_exactly(ChunkCaps& c, const std::uint32_t* end, std::size_t s, std::size_t n) {
+  for (std::size_t x = s; x < s + n; ++x) {
+    int count = 0;
+    for (std::size_t y = s; y < s + n; ++y)
+      if (end[y] / 2 != end[x] / 2)
+        count += caps_meet(c.ux[x] * c.ux[y] + c.uy[x] * c.uy[y] + c.uz[x] * c.uz[y], c.angle[x], c.angle[y],
+                           c.cs[x], c.sn[x], c.cs[y], c.sn[y]);
+    c.count[x] = count;
+  }
 }
 
-// Four lanes of doubles (GCC / Clang vector extensions; the baseline clone splits them into SSE2 halves) and
-// their comparison masks (64-bit lanes, -1 where true).
-using Lanes = double __attribute__((vector_size(4 * sizeof(double))));
-using LaneMask = decltype(Lanes{} < Lanes{});
-static_assert(sizeof(Lanes) == ParticleCaps::lanes * sizeof(double));
+// One pair test of the lanes x of a block against end y, caps_meet's common case in its operations and
+// order: dot = ux_x ux_y + uy_x uy_y + uz_x uz_y, margin = dot - (cos_x cos_y - sin_x sin_y). The caps meet
+// iff margin > 1e-12 (then cx and y's count rise), they do not iff margin < -1e-12; `far` is cleared in a
+// lane within the band (or NaN). `valid`: the lanes that take part (x < y).
+// The clamp of dot to [-1, 1] is left out, which decides no pair differently on the fast path (test angles
+// in [0, pi/2), so 0 <= da + dc < pi): |dot| exceeds 1 only by rounding, and cos_x cos_y - sin_x sin_y is
+// within 1e-14 of [-1, 1]. For dot > 1 the unclamped margin is the larger and caps_meet's answer is 1 however
+// it is reached (acos(1) = 0 <= da + dc); for dot < -1 it is the smaller and the answer is 0 (acos(-1) = pi >
+// da + dc): an unclamped margin past the band gives the same answer, one within it goes to caps_meet.
+[[gnu::always_inline]] inline void pair_test(const Lanes& ux, const Lanes& uy, const Lanes& uz,
+                                             const Lanes& cs, const Lanes& sn, const ChunkCaps& c,
+                                             std::size_t y, LaneMask valid, LaneMask& cx, LaneMask& far) {
+  const Lanes dot = ux * c.ux[y] + uy * c.uy[y] + uz * c.uz[y];
+  const Lanes margin = dot - (cs * c.cs[y] - sn * c.sn[y]);
+  const LaneMask meets = (margin > 1e-12) & valid;
+  far &= meets | (margin < -1e-12) | ~valid;
+  cx -= meets; // masks are -1
+  std::int64_t cy = 0;
+  for (std::size_t l = 0; l < lanes; ++l)
+    cy -= meets[l];
+  c.count[y] += static_cast<std::int32_t>(cy);
+}
 
-// The pair tests of the ends x in [xb, xb + lanes) against every end y < n, into c.count and c.rare: the
-// lanes' counts stay in registers across the y loop. Per lane the operations of caps_meet's common case, in
-// its order: dot = ux_x uy_y + ..., margin = clamp(dot, -1, 1) - (cos_x cos_y - sin_x sin_y). The test is
-// symmetric to the bit (the dot product's and the cosine form's products commute), so the full square gives
-// each end its count without a reduction across lanes. c.rare marks an end with a pair within caps_meet's
-// band or with angles summing to pi or more: its count is redone by overlaps_exactly().
-[[gnu::always_inline]] inline void lane_block(ParticleCaps& c, std::size_t xb, std::size_t n) {
-  Lanes ux, uy, uz, ax, cx, sx, bx; // (copied in: a function returning a vector would change the ABI)
-  std::memcpy(&ux, c.ux + xb, sizeof(Lanes));
-  std::memcpy(&uy, c.uy + xb, sizeof(Lanes));
-  std::memcpy(&uz, c.uz + xb, sizeof(Lanes));
-  std::memcpy(&ax, c.angle + xb, sizeof(Lanes));
-  std::memcpy(&cx, c.cs + xb, sizeof(Lanes));
-  std::memcpy(&sx, c.sn + xb, sizeof(Lanes));
-  std::memcpy(&bx, c.bridge + xb, sizeof(Lanes));
-  const Lanes lo = {-1.0, -1.0, -1.0, -1.0}, hi = {1.0, 1.0, 1.0, 1.0};
-  LaneMask count = {}, rare = {};
-  for (std::size_t y = 0; y < n; ++y) {
-    const double yx = c.ux[y], yy = c.uy[y], yz = c.uz[y], ay = c.angle[y], cy = c.cs[y], sy = c.sn[y],
-                 by = c.bridge[y];
-    const Lanes dot = ux * yx + uy * yy + uz * yz;
-    const Lanes clamped = dot < lo ? lo : (hi < dot ? hi : dot); // std::clamp(dot, -1, 1)
-    const Lanes margin = clamped - (cx * cy - sx * sy);
-    const Lanes magnitude = margin < 0.0 ? -margin : margin;
-    const LaneMask other = bx != by; // not a sphere's bridge to its own image
-    const LaneMask near = ~(magnitude > 1e-12), wide = ax + ay >= std::numbers::pi;
-    count -= (margin > 0.0) & other; // masks are -1
-    rare |= (near | wide) & other;
+// The fast path for one particle's ends [s, s + n): each unordered pair once (the test is symmetric to the
+// bit: the dot product's and the cosine form's products commute), lanes x in blocks against each later end
+// y, the first y of a block masked to the lanes x < y. Adds each pair to both ends' counts (lanes past n add
+// zeros); false if a pair is within caps_meet's band (the caller counts the particle exactly).
+[[gnu::always_inline]] inline bool count_fast(ChunkCaps& c, std::size_t s, std::size_t n) {
+  Lanes index; // lane l: l
+  for (std::size_t l = 0; l < lanes; ++l)
+    index[l] = static_cast<double>(l);
+  LaneMask far = ~LaneMask{};
+  for (std::size_t xb = s; xb + 1 < s + n; xb += lanes) {
+    Lanes ux, uy, uz, cs, sn; // (copied in: a function returning a vector would change the ABI)
+    std::memcpy(&ux, c.ux + xb, sizeof(Lanes));
+    std::memcpy(&uy, c.uy + xb, sizeof(Lanes));
+    std::memcpy(&uz, c.uz + xb, sizeof(Lanes));
+    std::memcpy(&cs, c.cs + xb, sizeof(Lanes));
+    std::memcpy(&sn, c.sn + xb, sizeof(Lanes));
+    LaneMask cx = {};
+    const std::size_t head = std::min(xb + lanes, s + n);
+    for (std::size_t y = xb + 1; y < head; ++y)
+      pair_test(ux, uy, uz, cs, sn, c, y, index < static_cast<double>(y - xb), cx, far);
+    for (std::size_t y = head; y < s + n; ++y)
+      pair_test(ux, uy, uz, cs, sn, c, y, ~LaneMask{}, cx, far);
+    for (std::size_t l = 0; l < lanes; ++l)
+      c.count[xb + l] += static_cast<std::int32_t>(cx[l]);
   }
-  for (std::size_t l = 0; l < ParticleCaps::lanes; ++l) {
-    c.count[xb + l] = count[l];
-    c.rare[xb + l] = rare[l];
-  }
+  std::int64_t all_far = -1;
+  for (std::size_t l = 0; l < lanes; ++l)
+    all_far &= far[l];
+  return all_far != 0;
 }
 
 // The overlap counts of the ends of particles [p_lo, p_hi), each end's count written at its end code.
 WETDEM_VECTOR_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds& b,
                                           FusionAngleRule rule, std::size_t p_lo, std::size_t p_hi,
-                                          ParticleCaps& caps, int* end_overlaps) {
+                                          ChunkCaps& caps, int* end_overlaps) {
+  caps.gather(inc, b, rule, p_lo, p_hi);
+  const std::size_t base = inc.offset[p_lo];
+  const std::uint32_t* end = inc.end.data() + base;
   for (std::size_t p = p_lo; p < p_hi; ++p) {
-    const std::size_t lo = inc.offset[p], n = inc.offset[p + 1] - lo;
-    if (n == 0) continue;
-    const std::size_t np = caps.gather(inc, lo, n, b, rule);
-    for (std::size_t xb = 0; xb < np; xb += ParticleCaps::lanes)
-      lane_block(caps, xb, n);
-    for (std::size_t x = 0; x < n; ++x)
-      end_overlaps[inc.end[lo + x]] =
-          caps.rare[x] != 0 ? overlaps_exactly(caps, n, x) : static_cast<int>(caps.count[x]);
+    const std::size_t s = inc.offset[p] - base, n = inc.offset[p + 1] - inc.offset[p];
+    if (caps.fast[p - p_lo] == 0 || !count_fast(caps, s, n)) count_exactly(caps, end, s, n);
   }
+  for (std::size_t y = 0; y < inc.offset[p_hi] - base; ++y)
+    end_overlaps[end[y]] = caps.count[y];
 }
 } // namespace
 
@@ -253,15 +279,15 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
   incidence_.update(particle_count, b, false); // the count reads no slots
   end_overlaps_.resize(2 * b.size());
   m.resize(b.size());
-  // Per particle, its ends gathered into contiguous arrays; each end's count written only while its particle
-  // is processed (race-free, and integers: the same for any thread count or order).
-  constexpr std::size_t chunk = 256; // particles
+  // Per chunk of particles, their ends gathered into contiguous arrays; each end's count written only while
+  // its particle is processed (race-free, and integers: the same for any thread count or order).
+  constexpr std::size_t chunk = 64; // particles (~600 ends: the gathered arrays stay in L1)
   const auto chunks = static_cast<std::int64_t>((particle_count + chunk - 1) / chunk),
              nb = static_cast<std::int64_t>(b.size());
 #pragma omp parallel if (dem::go_parallel(incidence_.end.size()))
   {
-    ParticleCaps caps;
-#pragma omp for schedule(dynamic, 1)
+    ChunkCaps caps;
+#pragma omp for schedule(dynamic, 4)
     for (std::int64_t c = 0; c < chunks; ++c) {
       const auto lo = static_cast<std::size_t>(c) * chunk;
       count_particles(incidence_, b, rule, lo, std::min(lo + chunk, particle_count), caps,
