@@ -10,6 +10,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 #include <limits>
 #include <numbers>
 #include <numeric>
@@ -91,19 +94,40 @@ std::string to_string(FusionAngleRule r) {
 }
 
 double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionAngleRule rule) {
-  if (rule == FusionAngleRule::own) return j_end ? b.angle_j[k] : b.angle_i[k];
+  // The ends are picked by indexing, not by a branch: i and j ends come in random order in the count's loops.
+  if (rule == FusionAngleRule::own) return (j_end ? b.angle_j.data() : b.angle_i.data())[k];
   // The i end is on the lower original id: candidates come with i <= j, and the DEM orients its pairs by
   // original id also when its memory order differs (dem/spatial_order.hpp).
-  const bool lower_end = !j_end;
-  return lower_end ? std::min(std::max(b.angle_i[k], b.angle_j[k]), 0.5 * std::numbers::pi)
-                   : std::min(b.angle_i[k], b.angle_j[k]);
+  const double on_lower = std::min(std::max(b.angle_i[k], b.angle_j[k]), 0.5 * std::numbers::pi),
+               on_higher = std::min(b.angle_i[k], b.angle_j[k]);
+  const double angle[2] = {on_lower, on_higher};
+  return angle[j_end ? 1 : 0];
 }
 
 namespace {
+// The clones of the count's vector loops where GCC targets x86-64, picked at load time: the cosines and
+// sines in AVX-512 (x86-64-v4), AVX2 or the baseline; the pair loop in AVX2 or the baseline (its AVX-512 form
+// is count_fast_avx512, written with intrinsics: GCC 12 splits AVX-512 vector-extension masks lane by lane).
+// x86-64-v4 has FMA: this file is built with -ffp-contract=off (capillary/CMakeLists.txt), so no clone
+// contracts a * b + c; the element operations and their order are those of the scalar code, the same bits on
+// any CPU.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define FUSION_CLONES_AVX512 __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+#define FUSION_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define FUSION_CLONES_AVX512
+#define FUSION_CLONES
+#endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define WETDEM_FUSION_AVX512 1
+#else
+#define WETDEM_FUSION_AVX512 0
+#endif
+
 // The cosines and sines of n angles (np >= n: the padding too), a vector loop. Error <= 1e-15: caps_meet's
 // 1e-12 band holds; the rare angle outside [0, pi/2] is redone by fast_cos_sin (its std::cos / std::sin
 // branch).
-WETDEM_VECTOR_CLONES void cos_sin(const double* __restrict angle, double* __restrict cs,
+FUSION_CLONES_AVX512 void cos_sin(const double* __restrict angle, double* __restrict cs,
                                   double* __restrict sn, std::size_t n, std::size_t np) {
   std::int64_t outside = 0;
 #pragma omp simd reduction(| : outside)
@@ -132,19 +156,20 @@ using LaneMask = decltype(Lanes{} < Lanes{});
 // The bridge ends of a chunk of particles, gathered in incidence order into contiguous arrays (structure of
 // arrays, one per thread, grown as needed): the branch direction seen from the particle, the end's test
 // angle (fusion_test_angle, the one definition), its cosine and sine, and its overlap count; per particle
-// whether its ends take the pair loop's fast path (below). The arrays have `lanes` ends of slack at the end:
+// whether its ends take the pair loop's fast path (below). The arrays have `slack` ends of slack at the end:
 // a lane block may read and add zeros past the chunk's last end. Each bridge end belongs to one particle, so
 // each end's angle, cosine and sine are computed once per count, here, in one vector loop per chunk.
 class ChunkCaps {
 public:
+  static constexpr std::size_t slack = 8; // the widest lane block (count_fast_avx512)
   double *ux = nullptr, *uy = nullptr, *uz = nullptr, *angle = nullptr, *cs = nullptr, *sn = nullptr;
   std::int32_t* count = nullptr;
   std::vector<std::uint8_t> fast; // per particle of the chunk
 
   // The ends of particles [p_lo, p_hi): incidence positions inc.offset[p_lo] + y at y.
-  void gather(const BridgeIncidence& inc, const BridgeEnds& b, FusionAngleRule rule, std::size_t p_lo,
-              std::size_t p_hi) {
-    const std::size_t base = inc.offset[p_lo], n = inc.offset[p_hi] - base, np = n + lanes;
+  [[gnu::always_inline]] void gather(const BridgeIncidence& inc, const BridgeEnds& b, FusionAngleRule rule,
+                                     std::size_t p_lo, std::size_t p_hi) {
+    const std::size_t base = inc.offset[p_lo], n = inc.offset[p_hi] - base, np = n + slack;
     reserve(np);
     fast.resize(p_hi - p_lo);
     for (std::size_t p = p_lo; p < p_hi; ++p) {
@@ -153,14 +178,15 @@ public:
       for (std::size_t pos = inc.offset[p]; pos < inc.offset[p + 1]; ++pos) {
         const std::size_t y = pos - base;
         const std::uint32_t e = inc.end[pos], k = e / 2;
-        const double sign = e % 2 == 1 ? -1.0 : 1.0; // the j end sees the branch vector reversed
-        ux[y] = sign * b.normal[k].x();
-        uy[y] = sign * b.normal[k].y();
-        uz[y] = sign * b.normal[k].z();
+        constexpr double sign[2] = {1.0, -1.0}; // the j end sees the branch vector reversed
+        ux[y] = sign[e % 2] * b.normal[k].x();
+        uy[y] = sign[e % 2] * b.normal[k].y();
+        uz[y] = sign[e % 2] * b.normal[k].z();
         const double a = fusion_test_angle(b, k, e % 2 == 1, rule);
         angle[y] = a;
         // A bridge of the sphere to its own image has both ends here, adjacent (increasing bridge order).
-        eligible &= k != previous && a >= 0.0 && a < 0.5 * std::numbers::pi;
+        // (Bitwise &: no branch per end.)
+        eligible &= (k != previous) & (a >= 0.0) & (a < 0.5 * std::numbers::pi);
         previous = k;
       }
       fast[p - p_lo] = eligible ? 1 : 0;
@@ -258,18 +284,61 @@ void count_exactly(ChunkCaps& c, const std::uint32_t* end, std::size_t s, std::s
   return all_far != 0;
 }
 
+#if WETDEM_FUSION_AVX512
+// count_fast in AVX-512 (8 lanes; the comparisons give bit masks, so no lane extraction and a popcount for
+// y's count): the same operations in the same order, so the same counts and the same `far` verdict.
+[[gnu::target("avx512f,avx512vl,popcnt")]] bool count_fast_avx512(ChunkCaps& c, std::size_t s,
+                                                                  std::size_t n) {
+  __mmask8 near = 0;
+  for (std::size_t xb = s; xb + 1 < s + n; xb += 8) {
+    const __m512d ux = _mm512_loadu_pd(c.ux + xb), uy = _mm512_loadu_pd(c.uy + xb),
+                  uz = _mm512_loadu_pd(c.uz + xb), cs = _mm512_loadu_pd(c.cs + xb),
+                  sn = _mm512_loadu_pd(c.sn + xb);
+    __m256i cx = _mm256_setzero_si256(); // 32-bit counts
+    for (std::size_t y = xb + 1; y < s + n; ++y) {
+      const auto valid = static_cast<__mmask8>(y - xb >= 8 ? 0xff : (1u << (y - xb)) - 1); // lanes x < y
+      const __m512d dot = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(ux, _mm512_set1_pd(c.ux[y])),
+                                                      _mm512_mul_pd(uy, _mm512_set1_pd(c.uy[y]))),
+                                        _mm512_mul_pd(uz, _mm512_set1_pd(c.uz[y])));
+      const __m512d margin = _mm512_sub_pd(dot, _mm512_sub_pd(_mm512_mul_pd(cs, _mm512_set1_pd(c.cs[y])),
+                                                              _mm512_mul_pd(sn, _mm512_set1_pd(c.sn[y]))));
+      const __mmask8 meets = _mm512_mask_cmp_pd_mask(valid, margin, _mm512_set1_pd(1e-12), _CMP_GT_OQ),
+                     below = _mm512_mask_cmp_pd_mask(valid, margin, _mm512_set1_pd(-1e-12), _CMP_LT_OQ);
+      near |= static_cast<__mmask8>(valid & ~(meets | below));
+      cx = _mm256_mask_sub_epi32(cx, meets, cx, _mm256_set1_epi32(-1));
+      c.count[y] += __builtin_popcount(meets);
+    }
+    // Added lane by lane: a vector load of counts just stored one by one would stall (store forwarding).
+    alignas(32) std::int32_t add[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(add), cx);
+    for (std::size_t l = 0; l < 8; ++l)
+      c.count[xb + l] += add[l];
+  }
+  return near == 0;
+}
+#endif
+
 // The overlap counts of the ends of particles [p_lo, p_hi), each end's count written at its end code.
-WETDEM_VECTOR_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds& b,
-                                          FusionAngleRule rule, std::size_t p_lo, std::size_t p_hi,
-                                          ChunkCaps& caps, int* end_overlaps) {
+FUSION_CLONES_AVX512 void count_particles(const BridgeIncidence& inc, const BridgeEnds& b, FusionAngleRule rule,
+                                   std::size_t p_lo, std::size_t p_hi, bool avx512, ChunkCaps& caps,
+                                   int* end_overlaps) {
   caps.gather(inc, b, rule, p_lo, p_hi);
   const std::size_t base = inc.offset[p_lo];
   const std::uint32_t* end = inc.end.data() + base;
   for (std::size_t p = p_lo; p < p_hi; ++p) {
     const std::size_t s = inc.offset[p] - base, n = inc.offset[p + 1] - inc.offset[p];
-    if (caps.fast[p - p_lo] == 0 || !count_fast(caps, s, n)) count_exactly(caps, end, s, n);
+    bool counted = false;
+    if (caps.fast[p - p_lo] != 0) {
+#if WETDEM_FUSION_AVX512
+      counted = avx512 ? count_fast_avx512(caps, s, n) : count_fast(caps, s, n);
+#else
+      counted = count_fast(caps, s, n);
+#endif
+    }
+    if (!counted) count_exactly(caps, end, s, n);
   }
-  for (std::size_t y = 0; y < inc.offset[p_hi] - base; ++y)
+  const std::size_t n = inc.offset[p_hi] - base;
+  for (std::size_t y = 0; y < n; ++y)
     end_overlaps[end[y]] = caps.count[y];
 }
 } // namespace
@@ -282,6 +351,12 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
   // Per chunk of particles, their ends gathered into contiguous arrays; each end's count written only while
   // its particle is processed (race-free, and integers: the same for any thread count or order).
   constexpr std::size_t chunk = 64; // particles (~600 ends: the gathered arrays stay in L1)
+#if WETDEM_FUSION_AVX512
+  static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                             __builtin_cpu_supports("popcnt");
+#else
+  constexpr bool avx512 = false;
+#endif
   const auto chunks = static_cast<std::int64_t>((particle_count + chunk - 1) / chunk),
              nb = static_cast<std::int64_t>(b.size());
 #pragma omp parallel if (dem::go_parallel(incidence_.end.size()))
@@ -290,7 +365,7 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
 #pragma omp for schedule(dynamic, 4)
     for (std::int64_t c = 0; c < chunks; ++c) {
       const auto lo = static_cast<std::size_t>(c) * chunk;
-      count_particles(incidence_, b, rule, lo, std::min(lo + chunk, particle_count), caps,
+      count_particles(incidence_, b, rule, lo, std::min(lo + chunk, particle_count), avx512, caps,
                       end_overlaps_.data());
     }
 #pragma omp for schedule(static) nowait // the region's end is the barrier
