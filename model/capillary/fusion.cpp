@@ -77,6 +77,11 @@ void BridgeIncidence::update(std::size_t particle_count, const BridgeEnds& b, bo
       if (with_slots) slot[e] = fill[p];
       end[fill[p]++] = e;
     }
+  self_image.clear();
+  for (std::size_t k = 0; k < b.size(); ++k)
+    if (b.i[k] == b.j[k]) self_image.push_back(static_cast<std::uint32_t>(b.i[k]));
+  std::sort(self_image.begin(), self_image.end());
+  self_image.erase(std::unique(self_image.begin(), self_image.end()), self_image.end());
   particles_ = particle_count;
   i_ = b.i;
   j_ = b.j;
@@ -94,8 +99,11 @@ std::string to_string(FusionAngleRule r) {
 }
 
 double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionAngleRule rule) {
-  // The ends are picked by indexing, not by a branch: i and j ends come in random order in the count's loops.
-  if (rule == FusionAngleRule::own) return (j_end ? b.angle_j.data() : b.angle_i.data())[k];
+  // Both angles read and one selected: no branch, and a loop over ends vectorises (the count's gather).
+  if (rule == FusionAngleRule::own) {
+    const double on_i = b.angle_i[k], on_j = b.angle_j[k];
+    return j_end ? on_j : on_i;
+  }
   // The i end is on the lower original id: candidates come with i <= j, and the DEM orients its pairs by
   // original id also when its memory order differs (dem/spatial_order.hpp).
   const double on_lower = std::min(std::max(b.angle_i[k], b.angle_j[k]), 0.5 * std::numbers::pi),
@@ -105,17 +113,14 @@ double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionA
 }
 
 namespace {
-// The clones of the count's vector loops where GCC targets x86-64, picked at load time: the cosines and
-// sines in AVX-512 (x86-64-v4), AVX2 or the baseline; the pair loop in AVX2 or the baseline (its AVX-512 form
-// is count_fast_avx512, written with intrinsics: GCC 12 splits AVX-512 vector-extension masks lane by lane).
-// x86-64-v4 has FMA: this file is built with -ffp-contract=off (capillary/CMakeLists.txt), so no clone
-// contracts a * b + c; the element operations and their order are those of the scalar code, the same bits on
-// any CPU.
+// The clones of the count's loops where GCC targets x86-64, picked at load time: AVX-512 (x86-64-v4), AVX2
+// and the baseline. The pair loop's AVX-512 form is written with intrinsics (count_fast_avx512: GCC 12 splits
+// AVX-512 vector-extension masks lane by lane). x86-64-v4 has FMA: this file is built with -ffp-contract=off
+// (capillary/CMakeLists.txt), so nothing contracts a * b + c; every clone performs the element operations of
+// the scalar code in its order: the same bits on any CPU.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define FUSION_CLONES_AVX512 __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
-#define FUSION_CLONES __attribute__((target_clones("avx2", "default")))
+#define FUSION_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
-#define FUSION_CLONES_AVX512
 #define FUSION_CLONES
 #endif
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
@@ -124,18 +129,20 @@ namespace {
 #define WETDEM_FUSION_AVX512 0
 #endif
 
+constexpr double half_pi = 0.5 * std::numbers::pi;
+
 // The cosines and sines of n angles (np >= n: the padding too), a vector loop. Error <= 1e-15: caps_meet's
 // 1e-12 band holds; the rare angle outside [0, pi/2] is redone by fast_cos_sin (its std::cos / std::sin
 // branch).
-FUSION_CLONES_AVX512 void cos_sin(const double* __restrict angle, double* __restrict cs,
-                                  double* __restrict sn, std::size_t n, std::size_t np) {
+FUSION_CLONES void cos_sin(const double* __restrict angle, double* __restrict cs, double* __restrict sn,
+                           std::size_t n, std::size_t np) {
   std::int64_t outside = 0;
 #pragma omp simd reduction(| : outside)
   for (std::size_t y = 0; y < np; ++y) {
     const bridge::CosSin v = bridge::fast_cos_sin_in_range(angle[y]);
     cs[y] = v.cos;
     sn[y] = v.sin;
-    outside |= (angle[y] >= 0.0 ? 0 : 1) | (angle[y] <= 0.5 * std::numbers::pi ? 0 : 1); // [0, pi/2]
+    outside |= (angle[y] >= 0.0 ? 0 : 1) | (angle[y] <= half_pi ? 0 : 1); // [0, pi/2]
   }
   if (outside == 0) [[likely]]
     return;
@@ -147,54 +154,35 @@ FUSION_CLONES_AVX512 void cos_sin(const double* __restrict angle, double* __rest
     }
 }
 
-// Lanes of doubles (GCC / Clang vector extensions; the baseline clone splits them into SSE2 halves) and
-// their comparison masks (64-bit lanes, -1 where true).
-constexpr std::size_t lanes = 4;
-using Lanes = double __attribute__((vector_size(lanes * sizeof(double))));
-using LaneMask = decltype(Lanes{} < Lanes{});
-
 // The bridge ends of a chunk of particles, gathered in incidence order into contiguous arrays (structure of
 // arrays, one per thread, grown as needed): the branch direction seen from the particle, the end's test
-// angle (fusion_test_angle, the one definition), its cosine and sine, and its overlap count; per particle
-// whether its ends take the pair loop's fast path (below). The arrays have `slack` ends of slack at the end:
-// a lane block may read and add zeros past the chunk's last end. Each bridge end belongs to one particle, so
-// each end's angle, cosine and sine are computed once per count, here, in one vector loop per chunk.
+// angle (fusion_test_angle, the one definition), its cosine and sine, and its overlap count. Each bridge end
+// belongs to one particle, so each end's angle, cosine and sine are computed once per count, here, in one
+// vector loop per chunk. `slack` ends past the last are zeros: a lane block reads (and adds zeros) past a
+// particle's ends.
 class ChunkCaps {
 public:
   static constexpr std::size_t slack = 8; // the widest lane block (count_fast_avx512)
   double *ux = nullptr, *uy = nullptr, *uz = nullptr, *angle = nullptr, *cs = nullptr, *sn = nullptr;
   std::int32_t* count = nullptr;
-  std::vector<std::uint8_t> fast; // per particle of the chunk
 
-  // The ends of particles [p_lo, p_hi): incidence positions inc.offset[p_lo] + y at y.
+  // The ends at incidence positions [lo, lo + n), at y = position - lo.
   [[gnu::always_inline]] void gather(const BridgeIncidence& inc, const BridgeEnds& b, FusionAngleRule rule,
-                                     std::size_t p_lo, std::size_t p_hi) {
-    const std::size_t base = inc.offset[p_lo], n = inc.offset[p_hi] - base, np = n + slack;
-    reserve(np);
-    fast.resize(p_hi - p_lo);
-    for (std::size_t p = p_lo; p < p_hi; ++p) {
-      bool eligible = true;
-      std::uint32_t previous = ~std::uint32_t{0};
-      for (std::size_t pos = inc.offset[p]; pos < inc.offset[p + 1]; ++pos) {
-        const std::size_t y = pos - base;
-        const std::uint32_t e = inc.end[pos], k = e / 2;
-        constexpr double sign[2] = {1.0, -1.0}; // the j end sees the branch vector reversed
-        ux[y] = sign[e % 2] * b.normal[k].x();
-        uy[y] = sign[e % 2] * b.normal[k].y();
-        uz[y] = sign[e % 2] * b.normal[k].z();
-        const double a = fusion_test_angle(b, k, e % 2 == 1, rule);
-        angle[y] = a;
-        // A bridge of the sphere to its own image has both ends here, adjacent (increasing bridge order).
-        // (Bitwise &: no branch per end.)
-        eligible &= (k != previous) & (a >= 0.0) & (a < 0.5 * std::numbers::pi);
-        previous = k;
-      }
-      fast[p - p_lo] = eligible ? 1 : 0;
+                                     std::size_t lo, std::size_t n) {
+    reserve(n + slack);
+    const std::uint32_t* end = inc.end.data() + lo;
+    for (std::size_t y = 0; y < n; ++y) { // one loop over the chunk's ends, branch-free
+      const std::uint32_t k = end[y] / 2, j_end = end[y] % 2;
+      const double sign = 1.0 - 2.0 * j_end; // the j end sees the branch vector reversed
+      ux[y] = sign * b.normal[k].x();
+      uy[y] = sign * b.normal[k].y();
+      uz[y] = sign * b.normal[k].z();
+      angle[y] = fusion_test_angle(b, k, j_end == 1, rule);
     }
-    for (std::size_t y = n; y < np; ++y) // the slack (a fixed count: no call to memset)
+    for (std::size_t y = n; y < n + slack; ++y) // a fixed count: no call to memset
       ux[y] = uy[y] = uz[y] = angle[y] = 0.0;
-    std::fill(count, count + np, 0);
-    cos_sin(angle, cs, sn, n, np);
+    std::fill(count, count + n + slack, 0);
+    cos_sin(angle, cs, sn, n, n + slack);
   }
 
 private:
@@ -217,8 +205,8 @@ private:
 };
 
 // One particle's ends [s, s + n) of the chunk, every ordered pair of different bridges by caps_meet (its
-// exact form near the boundary): for a particle that may hold a bridge to its own image, a test angle outside
-// [0, pi/2), or a pair near the boundary. Overwrites their counts.
+// exact form near the boundary); overwrites their counts. For a particle holding a bridge to its own image,
+// a test angle outside [0, pi/2), or a pair near the boundary.
 void count_exactly(ChunkCaps& c, const std::uint32_t* end, std::size_t s, std::size_t n) {
   for (std::size_t x = s; x < s + n; ++x) {
     int count = 0;
@@ -230,51 +218,54 @@ void count_exactly(ChunkCaps& c, const std::uint32_t* end, std::size_t s, std::s
   }
 }
 
-// One pair test of the lanes x of a block against end y, caps_meet's common case in its operations and
-// order: dot = ux_x ux_y + uy_x uy_y + uz_x uz_y, margin = dot - (cos_x cos_y - sin_x sin_y). The caps meet
-// iff margin > 1e-12 (then cx and y's count rise), they do not iff margin < -1e-12; `far` is cleared in a
-// lane within the band (or NaN). `valid`: the lanes that take part (x < y).
-// The clamp of dot to [-1, 1] is left out, which decides no pair differently on the fast path (test angles
-// in [0, pi/2), so 0 <= da + dc < pi): |dot| exceeds 1 only by rounding, and cos_x cos_y - sin_x sin_y is
-// within 1e-14 of [-1, 1]. For dot > 1 the unclamped margin is the larger and caps_meet's answer is 1 however
-// it is reached (acos(1) = 0 <= da + dc); for dot < -1 it is the smaller and the answer is 0 (acos(-1) = pi >
-// da + dc): an unclamped margin past the band gives the same answer, one within it goes to caps_meet.
-[[gnu::always_inline]] inline void pair_test(const Lanes& ux, const Lanes& uy, const Lanes& uz,
-                                             const Lanes& cs, const Lanes& sn, const ChunkCaps& c,
-                                             std::size_t y, LaneMask valid, LaneMask& cx, LaneMask& far) {
-  const Lanes dot = ux * c.ux[y] + uy * c.uy[y] + uz * c.uz[y];
-  const Lanes margin = dot - (cs * c.cs[y] - sn * c.sn[y]);
-  const LaneMask meets = (margin > 1e-12) & valid;
-  far &= meets | (margin < -1e-12) | ~valid;
-  cx -= meets; // masks are -1
-  std::int64_t cy = 0;
-  for (std::size_t l = 0; l < lanes; ++l)
-    cy -= meets[l];
-  c.count[y] += static_cast<std::int32_t>(cy);
-}
+// The fast path (count_fast, count_fast_avx512) for one particle's ends [s, s + n), every test angle in
+// [0, pi/2) (else it returns false: the caller counts the particle exactly). Each unordered pair once (the
+// test is symmetric to the bit: the dot product's and the cosine form's products commute): the ends x in
+// lane blocks against each later end y, lanes masked to x < y, each pair added to both ends' counts (lanes
+// past n add zeros). Per pair, caps_meet's common case in its operations and order:
+//   dot = ux_x ux_y + uy_x uy_y + uz_x uz_y,  margin = dot - (cos_x cos_y - sin_x sin_y);
+// the caps meet iff margin > 1e-12 and do not iff margin < -1e-12; a pair in between (or NaN) makes it return
+// false, for caps_meet's exact form.
+// caps_meet's clamp of dot to [-1, 1] is left out, which decides no pair differently when 0 <= da, dc < pi/2
+// (so 0 <= da + dc < pi): |dot| exceeds 1 only by rounding, and cos_x cos_y - sin_x sin_y is within 1e-14 of
+// [-1, 1]. For dot > 1 the unclamped margin is the larger and caps_meet's answer is 1 however it is reached
+// (acos(1) = 0 <= da + dc); for dot < -1 it is the smaller and the answer is 0 (acos(-1) = pi > da + dc): an
+// unclamped margin past the band gives that answer, one within it goes to caps_meet.
 
-// The fast path for one particle's ends [s, s + n): each unordered pair once (the test is symmetric to the
-// bit: the dot product's and the cosine form's products commute), lanes x in blocks against each later end
-// y, the first y of a block masked to the lanes x < y. Adds each pair to both ends' counts (lanes past n add
-// zeros); false if a pair is within caps_meet's band (the caller counts the particle exactly).
+// Lanes of doubles (GCC / Clang vector extensions; the baseline clone splits them into SSE2 halves) and
+// their comparison masks (64-bit lanes, -1 where true).
+constexpr std::size_t lanes = 4;
+using Lanes = double __attribute__((vector_size(lanes * sizeof(double))));
+using LaneMask = decltype(Lanes{} < Lanes{});
+
 [[gnu::always_inline]] inline bool count_fast(ChunkCaps& c, std::size_t s, std::size_t n) {
   Lanes index; // lane l: l
   for (std::size_t l = 0; l < lanes; ++l)
     index[l] = static_cast<double>(l);
   LaneMask far = ~LaneMask{};
-  for (std::size_t xb = s; xb + 1 < s + n; xb += lanes) {
-    Lanes ux, uy, uz, cs, sn; // (copied in: a function returning a vector would change the ABI)
+  for (std::size_t xb = s; xb < s + n; xb += lanes) {
+    Lanes ux, uy, uz, cs, sn, angle; // (copied in: a function returning a vector would change the ABI)
     std::memcpy(&ux, c.ux + xb, sizeof(Lanes));
     std::memcpy(&uy, c.uy + xb, sizeof(Lanes));
     std::memcpy(&uz, c.uz + xb, sizeof(Lanes));
     std::memcpy(&cs, c.cs + xb, sizeof(Lanes));
     std::memcpy(&sn, c.sn + xb, sizeof(Lanes));
+    std::memcpy(&angle, c.angle + xb, sizeof(Lanes));
+    const LaneMask own = index < static_cast<double>(s + n - xb); // lanes x < s + n
+    far &= ((angle >= 0.0) & (angle < half_pi)) | ~own;
     LaneMask cx = {};
-    const std::size_t head = std::min(xb + lanes, s + n);
-    for (std::size_t y = xb + 1; y < head; ++y)
-      pair_test(ux, uy, uz, cs, sn, c, y, index < static_cast<double>(y - xb), cx, far);
-    for (std::size_t y = head; y < s + n; ++y)
-      pair_test(ux, uy, uz, cs, sn, c, y, ~LaneMask{}, cx, far);
+    for (std::size_t y = xb + 1; y < s + n; ++y) {
+      const LaneMask valid = index < static_cast<double>(y - xb); // lanes x < y
+      const Lanes dot = ux * c.ux[y] + uy * c.uy[y] + uz * c.uz[y];
+      const Lanes margin = dot - (cs * c.cs[y] - sn * c.sn[y]);
+      const LaneMask meets = (margin > 1e-12) & valid;
+      far &= meets | (margin < -1e-12) | ~valid;
+      cx -= meets; // masks are -1
+      std::int64_t cy = 0;
+      for (std::size_t l = 0; l < lanes; ++l)
+        cy -= meets[l];
+      c.count[y] += static_cast<std::int32_t>(cy);
+    }
     for (std::size_t l = 0; l < lanes; ++l)
       c.count[xb + l] += static_cast<std::int32_t>(cx[l]);
   }
@@ -285,18 +276,22 @@ void count_exactly(ChunkCaps& c, const std::uint32_t* end, std::size_t s, std::s
 }
 
 #if WETDEM_FUSION_AVX512
-// count_fast in AVX-512 (8 lanes; the comparisons give bit masks, so no lane extraction and a popcount for
-// y's count): the same operations in the same order, so the same counts and the same `far` verdict.
+// count_fast in AVX-512, 8 lanes: the comparisons give bit masks (no lane extraction; a popcount for y's
+// count). The same operations in the same order: the same counts and the same verdict.
 [[gnu::target("avx512f,avx512vl,popcnt")]] bool count_fast_avx512(ChunkCaps& c, std::size_t s,
                                                                   std::size_t n) {
-  __mmask8 near = 0;
-  for (std::size_t xb = s; xb + 1 < s + n; xb += 8) {
+  const auto upto = [](std::size_t m) { return static_cast<__mmask8>(m >= 8 ? 0xff : (1u << m) - 1); };
+  __mmask8 bad = 0; // a lane with a test angle outside [0, pi/2) or a pair within the band
+  for (std::size_t xb = s; xb < s + n; xb += 8) {
     const __m512d ux = _mm512_loadu_pd(c.ux + xb), uy = _mm512_loadu_pd(c.uy + xb),
                   uz = _mm512_loadu_pd(c.uz + xb), cs = _mm512_loadu_pd(c.cs + xb),
-                  sn = _mm512_loadu_pd(c.sn + xb);
+                  sn = _mm512_loadu_pd(c.sn + xb), angle = _mm512_loadu_pd(c.angle + xb);
+    const __mmask8 own = upto(s + n - xb); // lanes x < s + n
+    bad |= static_cast<__mmask8>(_mm512_mask_cmp_pd_mask(own, angle, _mm512_setzero_pd(), _CMP_NGE_UQ) |
+                                 _mm512_mask_cmp_pd_mask(own, angle, _mm512_set1_pd(half_pi), _CMP_NLT_UQ));
     __m256i cx = _mm256_setzero_si256(); // 32-bit counts
     for (std::size_t y = xb + 1; y < s + n; ++y) {
-      const auto valid = static_cast<__mmask8>(y - xb >= 8 ? 0xff : (1u << (y - xb)) - 1); // lanes x < y
+      const __mmask8 valid = upto(y - xb); // lanes x < y
       const __m512d dot = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(ux, _mm512_set1_pd(c.ux[y])),
                                                       _mm512_mul_pd(uy, _mm512_set1_pd(c.uy[y]))),
                                         _mm512_mul_pd(uz, _mm512_set1_pd(c.uz[y])));
@@ -304,7 +299,7 @@ void count_exactly(ChunkCaps& c, const std::uint32_t* end, std::size_t s, std::s
                                                               _mm512_mul_pd(sn, _mm512_set1_pd(c.sn[y]))));
       const __mmask8 meets = _mm512_mask_cmp_pd_mask(valid, margin, _mm512_set1_pd(1e-12), _CMP_GT_OQ),
                      below = _mm512_mask_cmp_pd_mask(valid, margin, _mm512_set1_pd(-1e-12), _CMP_LT_OQ);
-      near |= static_cast<__mmask8>(valid & ~(meets | below));
+      bad |= static_cast<__mmask8>(valid & ~(meets | below));
       cx = _mm256_mask_sub_epi32(cx, meets, cx, _mm256_set1_epi32(-1));
       c.count[y] += __builtin_popcount(meets);
     }
@@ -314,30 +309,29 @@ void count_exactly(ChunkCaps& c, const std::uint32_t* end, std::size_t s, std::s
     for (std::size_t l = 0; l < 8; ++l)
       c.count[xb + l] += add[l];
   }
-  return near == 0;
+  return bad == 0;
 }
 #endif
 
 // The overlap counts of the ends of particles [p_lo, p_hi), each end's count written at its end code.
-FUSION_CLONES_AVX512 void count_particles(const BridgeIncidence& inc, const BridgeEnds& b, FusionAngleRule rule,
+FUSION_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds& b, FusionAngleRule rule,
                                    std::size_t p_lo, std::size_t p_hi, bool avx512, ChunkCaps& caps,
                                    int* end_overlaps) {
-  caps.gather(inc, b, rule, p_lo, p_hi);
-  const std::size_t base = inc.offset[p_lo];
-  const std::uint32_t* end = inc.end.data() + base;
+  const std::size_t lo = inc.offset[p_lo], n = inc.offset[p_hi] - lo;
+  caps.gather(inc, b, rule, lo, n);
+  const std::uint32_t* end = inc.end.data() + lo;
+  auto self = std::lower_bound(inc.self_image.begin(), inc.self_image.end(), p_lo);
   for (std::size_t p = p_lo; p < p_hi; ++p) {
-    const std::size_t s = inc.offset[p] - base, n = inc.offset[p + 1] - inc.offset[p];
-    bool counted = false;
-    if (caps.fast[p - p_lo] != 0) {
+    const std::size_t s = inc.offset[p] - lo, ends = inc.offset[p + 1] - inc.offset[p];
+    const bool self_image = self != inc.self_image.end() && *self == p; // its own bridge twice
+    self += self_image ? 1 : 0;
 #if WETDEM_FUSION_AVX512
-      counted = avx512 ? count_fast_avx512(caps, s, n) : count_fast(caps, s, n);
+    if (self_image || !(avx512 ? count_fast_avx512(caps, s, ends) : count_fast(caps, s, ends)))
 #else
-      counted = count_fast(caps, s, n);
+    if (self_image || !count_fast(caps, s, ends))
 #endif
-    }
-    if (!counted) count_exactly(caps, end, s, n);
+      count_exactly(caps, end, s, ends);
   }
-  const std::size_t n = inc.offset[p_hi] - base;
   for (std::size_t y = 0; y < n; ++y)
     end_overlaps[end[y]] = caps.count[y];
 }

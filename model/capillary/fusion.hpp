@@ -32,7 +32,8 @@ struct BridgeEnds {
 class BridgeIncidence {
 public:
   std::vector<std::uint32_t> offset, end;
-  std::vector<std::uint32_t> slot; // slot[e]: the position of end e in `end` (empty unless asked for)
+  std::vector<std::uint32_t> slot;       // slot[e]: the position of end e in `end` (empty unless asked for)
+  std::vector<std::uint32_t> self_image; // the particles with a bridge to their own image, increasing
   // Builds the rows for these bridges (and `slot` if `with_slots`); kept as they are when the bridges join
   // the same particle pairs, in the same order, as at the last update (a DEM step between pair-list
   // rebuilds), which costs a comparison. Throws InputError if an end is not an existing particle.
