@@ -337,6 +337,11 @@ FUSION_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds&
 }
 } // namespace
 
+detail::PairKernel& detail::fusion_pair_kernel() {
+  static PairKernel kernel = PairKernel::fastest;
+  return kernel;
+}
+
 void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::vector<int>& m,
                           FusionAngleRule rule) {
   incidence_.update(particle_count, b, false); // the count reads no slots
@@ -346,8 +351,9 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
   // its particle is processed (race-free, and integers: the same for any thread count or order).
   constexpr std::size_t chunk = 64; // particles (~600 ends: the gathered arrays stay in L1)
 #if WETDEM_FUSION_AVX512
-  static const bool avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
-                             __builtin_cpu_supports("popcnt");
+  static const bool cpu_avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                                 __builtin_cpu_supports("popcnt");
+  const bool avx512 = cpu_avx512 && detail::fusion_pair_kernel() == detail::PairKernel::fastest;
 #else
   constexpr bool avx512 = false;
 #endif

@@ -27,4 +27,10 @@ inline int caps_meet(double dot, double da, double dc, double cos_da, double sin
   return margin > 0.0 ? 1 : 0;
 }
 
+// The pair kernel of the fusion count (fusion.cpp): the fastest the CPU runs (AVX-512 where present) or the
+// portable one (GCC / Clang vector extensions), which tests select to check it where AVX-512 is present. Both
+// give the same counts; not thread-safe to change during a count.
+enum class PairKernel { fastest, portable };
+PairKernel& fusion_pair_kernel();
+
 } // namespace wetdem::capillary::detail

@@ -1,2 +1,2 @@
-wetdem_add_catch_test(test_capillary LABELS unit SOURCES test_fusion.cpp test_fusion_regularised.cpp test_air_redistribution.cpp test_lattice_verification.cpp test_network_properties.cpp test_network_builder.cpp test_platform_options.cpp test_spatial_order_bridges.cpp
+wetdem_add_catch_test(test_capillary LABELS unit SOURCES test_fusion.cpp test_fusion_count.cpp test_fusion_regularised.cpp test_air_redistribution.cpp test_lattice_verification.cpp test_network_properties.cpp test_network_builder.cpp test_platform_options.cpp test_spatial_order_bridges.cpp
   LIBS OpenMP::OpenMP_CXX)
