@@ -297,9 +297,10 @@ using LaneMask = decltype(Lanes{} < Lanes{});
                                         _mm512_mul_pd(uz, _mm512_set1_pd(c.uz[y])));
       const __m512d margin = _mm512_sub_pd(dot, _mm512_sub_pd(_mm512_mul_pd(cs, _mm512_set1_pd(c.cs[y])),
                                                               _mm512_mul_pd(sn, _mm512_set1_pd(c.sn[y]))));
-      const __mmask8 meets = _mm512_mask_cmp_pd_mask(valid, margin, _mm512_set1_pd(1e-12), _CMP_GT_OQ),
-                     below = _mm512_mask_cmp_pd_mask(valid, margin, _mm512_set1_pd(-1e-12), _CMP_LT_OQ);
-      bad |= static_cast<__mmask8>(valid & ~(meets | below));
+      // |margin| <= 1e-12 or NaN: not (margin > 1e-12 or margin < -1e-12).
+      const __m512d magnitude = _mm512_abs_pd(margin);
+      const __mmask8 meets = _mm512_mask_cmp_pd_mask(valid, margin, _mm512_set1_pd(1e-12), _CMP_GT_OQ);
+      bad |= _mm512_mask_cmp_pd_mask(valid, magnitude, _mm512_set1_pd(1e-12), _CMP_NGT_UQ);
       cx = _mm256_mask_sub_epi32(cx, meets, cx, _mm256_set1_epi32(-1));
       c.count[y] += __builtin_popcount(meets);
     }
