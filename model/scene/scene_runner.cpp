@@ -13,6 +13,7 @@
 #include "io/suction_curve.hpp"
 #include "io/vtkhdf.hpp"
 #include "scene/packing_file.hpp"
+#include "scene/restart_file.hpp"
 #include "scene/size_distribution.hpp"
 
 #include <chrono>
@@ -25,9 +26,28 @@
 namespace wetdem::scene {
 
 namespace {
+// At most one checkpoint per options.checkpoint_interval seconds of wall time (0: every one offered).
+class CheckpointClock {
+public:
+  explicit CheckpointClock(double interval) : interval_(interval) {}
+  bool due() {
+    const auto now = std::chrono::steady_clock::now();
+    if (std::chrono::duration<double>(now - last_).count() < interval_) return false;
+    last_ = now;
+    return true;
+  }
+
+private:
+  double interval_;
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+};
+
 // kind = "random": loose packing, radius expansion, consolidations, working friction
 // (dem/sample_preparation).
-std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions& options) {
+// Checkpoints go to <scene>.restart.h5 at most every options.checkpoint_interval seconds; `resume`
+// continues from one.
+std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions& options,
+                                                const RestartState* resume) {
   const PackingSpec& p = s.packing;
   const PreparationSpec& x = *s.preparation;
   dem::SamplePreparation plan;
@@ -60,7 +80,21 @@ std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions
   if (options.progress)
     options.progress("generation: " + std::to_string(p.count) +
                      " spheres by random sequential addition, then the radius expansion");
-  dem::PreparedSample prep = dem::prepare_sample(psd, plan, options.progress);
+  const std::filesystem::path restart = restart_file(options.out_dir, s);
+  CheckpointClock clock(options.checkpoint_interval);
+  plan.checkpoint = [&](const dem::Simulation& sim, const dem::PreparationCheckpoint& at) {
+    if (!clock.due()) return;
+    write_preparation_restart(restart, s, sim, at);
+    if (options.checkpoint_written)
+      options.checkpoint_written(
+          "the preparation's checkpoint (" +
+          std::string(at.stage == 0 ? "radius expansion" : "consolidation " + std::to_string(at.stage)) +
+          ", step " + std::to_string(at.stage_so_far.steps) + ") is");
+  };
+  dem::PreparedSample prep =
+      resume ? dem::resume_preparation(std::make_unique<dem::Simulation>(io::restart(resume->snapshot)),
+                                       *resume->preparation, psd, plan, options.progress)
+             : dem::prepare_sample(psd, plan, options.progress);
   if (options.progress) {
     char buf[200];
     std::snprintf(buf, sizeof buf,
@@ -72,12 +106,12 @@ std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions
   return std::move(prep.sim);
 }
 
-dem::Packing build_packing(const Scene& s, const RunOptions& options,
+dem::Packing build_packing(const Scene& s, const RunOptions& options, const RestartState* resume,
                            std::unique_ptr<dem::Simulation>& prepared) {
   const PackingSpec& p = s.packing;
   dem::Packing packing;
   if (p.kind == PackingSpec::Kind::random) {
-    prepared = prepare_random(s, options);
+    prepared = prepare_random(s, options, resume);
     packing = prepared->packing_by_id();
   } else if (p.kind == PackingSpec::Kind::snapshot) {
     packing = io::read_snapshot(p.snapshot_file).packing; // the state a prepared scene ended in, bitwise
@@ -176,23 +210,6 @@ std::filesystem::path curve_file(const std::filesystem::path& dir, const Scene& 
   return dir / (s.name + ext);
 }
 
-void write_restart(const std::filesystem::path& file, const Scene& s, const dem::Packing* packing,
-                   const dem::Simulation* sim, std::size_t steps_done, double max_me) {
-  const io::SnapshotExtra extra = [&](io::Hdf5Writer& w) {
-    w.group("/restart");
-    const std::int64_t done = static_cast<std::int64_t>(steps_done);
-    w.attribute("/restart", "steps_done", std::span<const std::int64_t>(&done, 1));
-    w.attribute("/restart", "max_me", max_me);
-  };
-  const io::SnapshotInfo info{s.name, s.text};
-  if (sim) {
-    io::write_snapshot(file, *sim, info, extra);
-  } else {
-    const ContactSpec c = s.contact.value_or(ContactSpec{50e6, 0.4, 30.0 * std::numbers::pi / 180.0});
-    io::write_packing_snapshot(file, *packing, {c.modulus, c.stiffness_ratio, c.friction_angle}, info, extra);
-  }
-}
-
 // --vtk: the step's particles and bridges (io/vtkhdf.hpp) and the two series over the steps so far, each
 // step's suction its time value (step k is the file NNNN = k; a resumed run's records hold the earlier ones).
 void write_vtk_step(const std::filesystem::path& dir, const std::string& scene, std::size_t step,
@@ -207,29 +224,6 @@ void write_vtk_step(const std::filesystem::path& dir, const std::string& scene, 
       files.emplace_back(io::vtkhdf_step_name(scene, what, k), records[k].suction);
     io::write_vtkhdf_series(dir / io::vtkhdf_series_name(scene, what), files);
   }
-}
-
-struct RestartState {
-  io::Snapshot snapshot;
-  std::size_t steps_done = 0;
-  double max_me = 0.0;
-};
-
-RestartState read_restart(const std::filesystem::path& file, const Scene& s) {
-  if (!std::filesystem::exists(file))
-    throw InputError("--resume: no restart file " + file.string() +
-                     " (nothing to resume there: the run completed or never started a suction step)");
-  RestartState r;
-  r.snapshot = io::read_snapshot(file);
-  if (r.snapshot.info.scene_text != s.text)
-    throw InputError("--resume: " + file.string() + " was written by a run of another scene text than " +
-                     s.file + " (resume with the scene file the run started from)");
-  const io::Hdf5Reader h5(file);
-  const auto done = h5.attribute_integers("/restart", "steps_done");
-  if (done.size() != 1 || done[0] < 0) throw InputError(file.string() + ": /restart@steps_done is damaged");
-  r.steps_done = static_cast<std::size_t>(done[0]);
-  r.max_me = h5.attribute_double("/restart", "max_me");
-  return r;
 }
 
 io::RunMetadata run_metadata(const Scene& s, const capillary::SuctionTestSettings& settings) {
@@ -272,10 +266,11 @@ void resume_suction_test(const RestartState& resumed, const Scene& s, const std:
   require_input(first == 0 || s.fusion.variant != capillary::FusionVariant::hysteresis, "--resume",
                 static_cast<double>(first),
                 "a run with [fusion] variant = \"hysteresis\" cannot resume mid-path; run it again");
-  if (relaxed && first > 0) {
+  if (relaxed && (first > 0 || resumed.within.steps > 0)) {
     simulation.emplace(io::restart(resumed.snapshot));
     settings.resume_simulation = &*simulation;
     settings.resume_max_me = resumed.max_me;
+    settings.resume_within = resumed.within;
   }
 }
 
@@ -337,13 +332,20 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
   const std::filesystem::path restart = restart_file(options.out_dir, s);
   std::optional<RestartState> resumed;
   if (options.resume) {
-    if (!s.suction_test) throw InputError("--resume: " + s.file + " has no [suction_test] to continue");
     resumed = read_restart(restart, s);
+    if (!resumed->preparation && !s.suction_test)
+      throw InputError("--resume: " + s.file + " has no [suction_test] to continue");
+    if (resumed->preparation && s.packing.kind != PackingSpec::Kind::random)
+      throw InputError("--resume: " + restart.string() + " holds a preparation, but [packing] of " + s.file +
+                       " is not kind = \"random\"");
   }
   RunSummary summary;
   std::unique_ptr<dem::Simulation> prepared;
   const auto t_packing = std::chrono::steady_clock::now();
-  dem::Packing packing = resumed ? resumed->snapshot.packing : build_packing(s, options, prepared);
+  dem::Packing packing = resumed && !resumed->preparation
+                             ? resumed->snapshot.packing
+                             : build_packing(s, options, resumed ? &*resumed : nullptr, prepared);
+  if (resumed && resumed->preparation) resumed.reset(); // the preparation is done: the test starts afresh
   summary.packing_seconds = seconds_since(t_packing);
   summary.particles = packing.particles.size();
   summary.porosity = dem::porosity(packing.particles, packing.cell.volume());
@@ -353,6 +355,8 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
       io::write_snapshot(file, *prepared, {s.name, s.text});
       summary.written.push_back(file);
     }
+    std::error_code ec;
+    std::filesystem::remove(restart, ec); // a preparation's checkpoint: the sample is final
     summary.packing = packing;
     return summary;
   }
@@ -379,6 +383,17 @@ RunSummary run_scene(const Scene& s, const RunOptions& options) {
   if (options.steps_done) options.steps_done(records.size(), original.suctions.size());
   const dem::Simulation* checkpoint_sim = nullptr;
   if (relaxed) observe_relaxations(settings, options, checkpoint_sim);
+  CheckpointClock clock(options.checkpoint_interval);
+  if (relaxed)
+    settings.checkpoint_within = [&](std::size_t step, const dem::Simulation& sim,
+                                     const dem::RelaxResult& at) {
+      if (!clock.due()) return;
+      write_restart(restart, s, nullptr, &sim, step, initial_max_me, &at);
+      if (options.checkpoint_written)
+        options.checkpoint_written("the first " + std::to_string(step) +
+                                   " suction step(s) and a checkpoint of relaxation " +
+                                   std::to_string(step + 1) + " (step " + std::to_string(at.steps) + ") are");
+    };
   const StepWriter write_step{s,       options,        original,       restart, meta,
                               records, checkpoint_sim, initial_max_me, start};
   capillary::run_suction_test(packing, *law, settings, write_step);
