@@ -350,7 +350,7 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
   m.resize(b.size());
   // Per chunk of particles, their ends gathered into contiguous arrays; each end's count written only while
   // its particle is processed (race-free, and integers: the same for any thread count or order).
-  constexpr std::size_t chunk = 64; // particles (~600 ends: the gathered arrays stay in L1)
+  constexpr std::size_t chunk = 128; // particles (~1100 ends, ~60 KB gathered: measured best of 32-1024)
 #if WETDEM_FUSION_AVX512
   static const bool cpu_avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
                                  __builtin_cpu_supports("popcnt");
