@@ -68,8 +68,8 @@ std::vector<int> fusion_numbers(std::size_t particle_count, const BridgeEnds& br
                                 FusionAngleRule rule = FusionAngleRule::own);
 
 // The same with storage kept between calls (the per-bridge arrays not reallocated once sized, only a small
-// per-thread scratch of one particle's ends per call; the incidence is rebuilt only when the bridges'
-// particle pairs change): for the DEM, which asks every step.
+// per-thread scratch of a chunk of 128 particles' ends per call; the incidence is rebuilt only when the
+// bridges' particle pairs change): for the DEM, which asks every step.
 class FusionCounter {
 public:
   // m is resized to bridges.size(); the same numbers as fusion_numbers().
@@ -81,7 +81,7 @@ public:
 private:
   BridgeIncidence incidence_;
   // Per bridge end (code 2 k + 0 / 1): the number of other ends overlapping it on its particle (the test
-  // angles, their cosines and sines are computed per particle, in its gathered ends).
+  // angles, their cosines and sines are computed per chunk of particles, in its gathered ends).
   std::vector<int> end_overlaps_;
 };
 
