@@ -178,37 +178,67 @@ void TableLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<Br
                 static_cast<double>(memos.size()), "must equal the number of queries");
   ScaledQueries scaled;
   SliceRun run{thread_slice_cache()};
-  for (std::size_t i = 0; i < queries.size(); ++i) {
+  const auto same_key = [this, &scaled](const PairMemo& m) {
+    return m.owner == memo_owner_ && m.values[memo::key] == scaled.pair.rs &&
+           m.values[memo::key + 1] == scaled.pair.rl && m.values[memo::key + 2] == scaled.pair.s;
+  };
+  // A query its memo does not answer: its checks, then the memo refilled (all of it for a new key).
+  const auto refill = [&](std::size_t i) {
     const BridgeQuery& q = queries[i];
     scaled.scale(table_, q);
     PairMemo& m = *memos[i];
-    const bool same_key = m.owner == memo_owner_ && m.values[memo::key] == scaled.pair.rs &&
-                          m.values[memo::key + 1] == scaled.pair.rl &&
-                          m.values[memo::key + 2] == scaled.pair.s;
-    // The memo's key passed the pair's checks when it was filled: only the run's and the gap's remain (the
-    // memo path does not read the ratio k).
-    if (same_key && scaled.run_ok && std::isfinite(q.gap) && q.gap >= 0.0 &&
-        memo_lookup(table_, m,
-                    {std::numeric_limits<double>::quiet_NaN(), scaled.pair.rs, q.gap, q.surface_tension,
-                     scaled.pair.first_small},
-                    out[i]))
-      continue;
+    const bool kept_key = same_key(m);
     if (!scaled.accept_scaled(table_, q)) [[unlikely]] {
       out[i] = evaluate(q); // throws evaluate's InputError (the same checks failed)
       run.slice = nullptr;
-      continue;
+      return;
     }
     const auto [first_small, rs, rl, k, s] = scaled.pair;
     const Query query{k, rs, q.gap, q.surface_tension, first_small};
-    if (!same_key) {
+    if (!kept_key) {
       m.owner = memo_owner_;
       m.values[memo::key] = rs;
       m.values[memo::key + 1] = rl;
       m.values[memo::key + 2] = s;
     }
     if (!run.holds(s)) run.find(table_, id_, s);
-    out[i] = run.slice ? fill_memo_from_slice(*run.slice, m, query, !same_key)
-                       : fill_memo_direct(table_, s, m, query, !same_key);
+    out[i] = run.slice ? fill_memo_from_slice(*run.slice, m, query, !kept_key)
+                       : fill_memo_direct(table_, s, m, query, !kept_key);
+  };
+  // Batches of memo lookups (table_kernels.hpp MemoBatch): a lane is valid when its memo's key matches and
+  // only the run's and the gap's checks remain (the key passed the pair's checks when it was filled; the memo
+  // path does not read the ratio k); the lanes the memos do not answer are refilled in query order.
+  MemoBatch b; // NOLINT: filled below, lane by lane
+  bool done[memo_batch];
+  for (std::size_t base = 0; base < queries.size(); base += memo_batch) {
+    b.n = static_cast<int>(std::min<std::size_t>(memo_batch, queries.size() - base));
+    for (int i = 0; i < b.n; ++i) {
+      const BridgeQuery& q = queries[base + static_cast<std::size_t>(i)];
+      if (base + memo_batch + static_cast<std::size_t>(i) < queries.size()) { // the next batch's memos
+        const char* next =
+            reinterpret_cast<const char*>(memos[base + memo_batch + static_cast<std::size_t>(i)]);
+        for (std::size_t line = 0; line < sizeof(PairMemo); line += 64)
+          __builtin_prefetch(next + line);
+      }
+      scaled.scale(table_, q);
+      const PairMemo& m = *memos[base + static_cast<std::size_t>(i)];
+      const bool valid = same_key(m) && scaled.run_ok && std::isfinite(q.gap) && q.gap >= 0.0;
+      b.valid[i] = valid;
+      b.gap[i] = valid ? q.gap : 0.0;
+      b.rupture[i] = valid ? m.values[memo::rupture] : 1.0;
+      b.rs[i] = scaled.pair.rs;
+      b.gamma[i] = q.surface_tension;
+      b.first_small[i] = scaled.pair.first_small;
+      b.row[i] = m.values + memo::row;
+      b.tag[i] = m.tag;
+    }
+    for (int i = b.n; i < memo_batch; ++i) {
+      b.gap[i] = 0.0;
+      b.rupture[i] = 1.0;
+    }
+    memo_lookup_batch(table_, b, out.data() + base, done);
+    for (int i = 0; i < b.n; ++i)
+      if (!done[i]) refill(base + static_cast<std::size_t>(i));
   }
 }
 

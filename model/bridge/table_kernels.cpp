@@ -19,18 +19,28 @@ struct Stencil {
   double weight[4];
 };
 
-inline Stencil stencil(const Axis& a, double x) {
-  const double u = (x - a.lo) * a.inverse_step();
+// The stencil's two steps, shared by stencil() and the batched memo lookup (the same operations): the first
+// node at x, and the weights at x given that node.
+inline int stencil_first(double lo, double inv, int n, double x) {
+  const double u = (x - lo) * inv;
   // u >= 0 inside the axis, where truncation is floor; the clamp keeps the stencil inside at both ends.
-  const int i = std::clamp(static_cast<int>(u) - 1, 0, a.n - 4);
-  const double t = u - i; // position within the stencil, in [0, 3] inside the axis
+  return std::clamp(static_cast<int>(u) - 1, 0, n - 4);
+}
+inline void stencil_weights(double lo, double inv, double x, int first, double& w0, double& w1, double& w2,
+                            double& w3) {
+  const double u = (x - lo) * inv;
+  const double t = u - first; // position within the stencil, in [0, 3] inside the axis
   constexpr double sixth = 1.0 / 6.0;
+  w0 = -(t - 1.0) * (t - 2.0) * (t - 3.0) * sixth;
+  w1 = t * (t - 2.0) * (t - 3.0) * 0.5;
+  w2 = -t * (t - 1.0) * (t - 3.0) * 0.5;
+  w3 = t * (t - 1.0) * (t - 2.0) * sixth;
+}
+
+inline Stencil stencil(const Axis& a, double x) {
   Stencil s;
-  s.first = i;
-  s.weight[0] = -(t - 1.0) * (t - 2.0) * (t - 3.0) * sixth;
-  s.weight[1] = t * (t - 2.0) * (t - 3.0) * 0.5;
-  s.weight[2] = -t * (t - 1.0) * (t - 3.0) * 0.5;
-  s.weight[3] = t * (t - 1.0) * (t - 2.0) * sixth;
+  s.first = stencil_first(a.lo, a.inverse_step(), a.n, x);
+  stencil_weights(a.lo, a.inverse_step(), x, s.first, s.weight[0], s.weight[1], s.weight[2], s.weight[3]);
   return s;
 }
 
@@ -127,6 +137,14 @@ template <class Rows>
   return buffer[4];
 }
 
+// V = (V*^(1/4))^4 r_s^3 and F = (F*^(1/2))^2 gamma r_s: the scaling of every path.
+inline double scaled_volume(double root, double rs) {
+  return (root * root) * (root * root) * (rs * rs * rs);
+}
+inline double scaled_force(double root, double rs, double gamma) {
+  return (root * root) * (gamma * rs);
+}
+
 // Fields 0-3 (volume, force, the two filling angles) of an existing bridge: the last contraction (along w)
 // of 4 nodes `stride` apart, scaled to SI; the neck radius left 0.
 template <int stride>
@@ -139,8 +157,8 @@ template <int stride>
   BridgeState out;
   out.rupture_gap = rupture;
   out.exists = true;
-  out.volume = (f[0] * f[0]) * (f[0] * f[0]) * (q.rs * q.rs * q.rs);
-  out.force = (f[1] * f[1]) * (q.gamma * q.rs);
+  out.volume = scaled_volume(f[0], q.rs);
+  out.force = scaled_force(f[1], q.rs, q.gamma);
   out.filling_angle_1 = q.first_small ? f[2] : f[3];
   out.filling_angle_2 = q.first_small ? f[3] : f[2];
   return out;
@@ -220,20 +238,41 @@ WETDEM_VECTOR_CLONES BridgeState slice_lookup(const SuctionSlice& slice, const Q
   return finish(rows, plan(*slice.table, rows, q), q);
 }
 
-// Through the pair's memo (key already matched): true with `out` set when the rupture gap decides or the w
-// stencil's first node is the memo's, false when the memo must be refilled.
-WETDEM_VECTOR_CLONES bool memo_lookup(const BridgeTable& t, const PairMemo& m, const Query& q,
-                                      BridgeState& out) {
-  const double rupture = m.values[memo::rupture];
-  if (q.gap > rupture) {
-    out = BridgeState{};
-    out.rupture_gap = rupture;
-    return true;
+// The batch: the w stencils of all lanes first (an independent loop over arrays: the divisions, square roots
+// and stencils run in vector lanes, each lane with the scalar operations, so the same bits), then per lane
+// the contraction of the memo's row, written without a branch on the outcome.
+WETDEM_VECTOR_CLONES void memo_lookup_batch(const BridgeTable& t, const MemoBatch& b, BridgeState* out,
+                                            bool* done) {
+  const double lo = t.w.lo, inv = t.w.inverse_step();
+  const int n = t.w.n;
+  int first[memo_batch];
+  double w0[memo_batch], w1[memo_batch], w2[memo_batch], w3[memo_batch];
+  for (int i = 0; i < memo_batch; ++i) {
+    // An existing bridge has gap <= rupture, so y >= 0 (past rupture y < 0 is clamped: its stencil unused).
+    const double y = 1.0 - b.gap[i] / b.rupture[i];
+    const double x = std::sqrt(y < 0.0 ? 0.0 : y);
+    first[i] = stencil_first(lo, inv, n, x);
+    stencil_weights(lo, inv, x, first[i], w0[i], w1[i], w2[i], w3[i]);
   }
-  const Stencil sw = stencil(t.w, std::sqrt(1.0 - q.gap / rupture));
-  if (sw.first != m.tag) return false;
-  out = from_memo_row(m.values + memo::row, sw, rupture, q);
-  return true;
+  for (int i = 0; i < b.n; ++i) {
+    const bool exists = !(b.gap[i] > b.rupture[i]);
+    done[i] = b.valid[i] && (!exists || first[i] == b.tag[i]);
+    const double* r = b.row[i];
+    const double w[4] = {w0[i], w1[i], w2[i], w3[i]};
+    double f[4];
+    for (int c = 0; c < 4; ++c) // four_fields<memo::row_fields>, one vector
+      f[c] =
+          combine(w, r[c], r[memo::row_fields + c], r[2 * memo::row_fields + c], r[3 * memo::row_fields + c]);
+    BridgeState& o = out[i];
+    o.exists = exists;
+    o.volume = exists ? scaled_volume(f[0], b.rs[i]) : 0.0;
+    o.force = exists ? scaled_force(f[1], b.rs[i], b.gamma[i]) : 0.0;
+    const double a1 = b.first_small[i] ? f[2] : f[3], a2 = b.first_small[i] ? f[3] : f[2];
+    o.filling_angle_1 = exists ? a1 : 0.0;
+    o.filling_angle_2 = exists ? a2 : 0.0;
+    o.neck_radius = 0.0;
+    o.rupture_gap = b.rupture[i];
+  }
 }
 
 WETDEM_VECTOR_CLONES BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q,

@@ -34,9 +34,20 @@ static_assert(row_fields < nf); // the neck radius is the table's last field
 // A lookup at s = Su r_s / gamma straight from the table, and one from a slice at its suction.
 BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q);
 BridgeState slice_lookup(const SuctionSlice& slice, const Query& q);
-// Through the pair's memo (key already matched): true with `out` set (neck radius 0) when the rupture gap
-// decides or the w stencil's first node is the memo's, false when the memo must be refilled.
-bool memo_lookup(const BridgeTable& t, const PairMemo& m, const Query& q, BridgeState& out);
+// Memo lookups of a batch of queries, as arrays: lane i (i < n) is valid if its memo's key matched and the
+// query passed the run's checks and has a finite gap >= 0; the lanes n..memo_batch-1 are padding (gap 0,
+// rupture 1). A valid lane past its memo's rupture gap,
+// or whose w stencil starts at the memo's node (`tag`), is done (done[i], out[i] set, neck radius 0); any
+// other lane is to be refilled (out[i] to be overwritten).
+constexpr int memo_batch = 16;
+struct MemoBatch {
+  int n;
+  double gap[memo_batch], rupture[memo_batch], rs[memo_batch], gamma[memo_batch];
+  const double* row[memo_batch]; // the memo's values from memo::row
+  int tag[memo_batch];
+  bool first_small[memo_batch], valid[memo_batch];
+};
+void memo_lookup_batch(const BridgeTable& t, const MemoBatch& b, BridgeState* out, bool* done);
 // Refill the memo (all of it for a new key, else the stencil's values) and look up: bitwise the result of
 // slice_lookup / direct_lookup but for the neck radius (0).
 BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q, bool new_key);

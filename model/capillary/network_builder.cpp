@@ -4,6 +4,7 @@
 #include "dem/deterministic_sum.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -98,14 +99,48 @@ struct detail::FirstFailure {
   }
 };
 
+namespace {
+// fill_block() where every candidate goes to the law (the drying path, every pair within rupture, no kept
+// rupture gaps): the same gaps, without a branch on them. `source` reads the candidates
+// (CandidateView::visit).
+template <class Source>
+std::size_t fill_every(const Source& source, std::span<const double> radius, double suction,
+                       const CapillarySettings& s, std::size_t k, std::size_t hi, detail::QueryBlock& block,
+                       std::vector<bridge::PairMemo>& memo) {
+  const std::size_t end = std::min(hi, k + detail::QueryBlock::capacity);
+  const double tol = s.contact_tolerance;
+  std::size_t q = 0;
+  for (; k < end; ++k, ++q) {
+    const int pi = source.i(k), pj = source.j(k);
+    const double ri = radius[static_cast<std::size_t>(pi)], rj = radius[static_cast<std::size_t>(pj)];
+    const Eigen::Vector3d branch = source.branch(k);
+    const double distance = branch.norm();
+    const double apart = distance - ri - rj;
+    // Touching or overlapping: a contact, gap 0 (by a mask: a branch on it would be mispredicted at random).
+    const auto keep = static_cast<std::uint64_t>(!(apart <= tol * std::min(ri, rj)));
+    const double gap = std::bit_cast<double>(std::bit_cast<std::uint64_t>(apart) & (0 - keep));
+    block.query[q] = bridge::BridgeQuery{ri, rj, gap, suction, s.contact_angle, s.surface_tension};
+    if (!memo.empty()) block.memo[q] = &memo[k];
+    block.candidate[q] = k;
+    block.distance[q] = distance;
+    block.branch[q] = branch;
+  }
+  block.n = q;
+  return k;
+}
+} // namespace
+
 // The candidates from k on (below hi) that may hold a bridge, into the block until it is full: the queries
 // (gap 0 for touching or overlapping spheres: a contact), their memos with the rupture filter; returns the
 // candidate to go on from.
 std::size_t NetworkBuilder::fill_block(const bridge::BridgeLaw& law, std::span<const double> radius,
                                        const CandidateView& pairs, double suction, const CapillarySettings& s,
                                        std::size_t k, std::size_t hi, detail::QueryBlock& block) {
-  LastRupture last;
   block.n = 0;
+  if (!filter_gaps_ && s.path == WettingPath::drying && s.network == BridgeNetworkRule::within_rupture)
+    return pairs.visit(
+        [&](const auto& source) { return fill_every(source, radius, suction, s, k, hi, block, memo_); });
+  LastRupture last;
   for (; k < hi && block.n < detail::QueryBlock::capacity; ++k) {
     const int pi = pairs.i(k), pj = pairs.j(k);
     const double ri = radius[static_cast<std::size_t>(pi)], rj = radius[static_cast<std::size_t>(pj)];

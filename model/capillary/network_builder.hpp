@@ -37,7 +37,30 @@ public:
     return cell_->branch(position_[p.i], position_[p.j], p.shift);
   }
 
+  // f(source) with the source of the candidates (one of the two below, each with i(k), j(k), branch(k) as
+  // above): loops over candidates without asking which one at every candidate.
+  template <class F> auto visit(F&& f) const {
+    if (pairs_) return f(Listed{pairs_});
+    return f(FromDem{dem_.data(), cell_, position_.data()});
+  }
+
 private:
+  struct Listed {
+    const CandidatePairs* pairs;
+    int i(std::size_t k) const { return pairs->i[k]; }
+    int j(std::size_t k) const { return pairs->j[k]; }
+    const Eigen::Vector3d& branch(std::size_t k) const { return pairs->branch[k]; }
+  };
+  struct FromDem {
+    const dem::Pair* pairs;
+    const dem::PeriodicCell* cell;
+    const Eigen::Vector3d* position;
+    int i(std::size_t k) const { return static_cast<int>(pairs[k].i); }
+    int j(std::size_t k) const { return static_cast<int>(pairs[k].j); }
+    Eigen::Vector3d branch(std::size_t k) const {
+      return cell->branch(position[pairs[k].i], position[pairs[k].j], pairs[k].shift);
+    }
+  };
   const CandidatePairs* pairs_ = nullptr;
   std::span<const dem::Pair> dem_;
   const dem::PeriodicCell* cell_ = nullptr;
