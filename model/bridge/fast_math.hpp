@@ -74,6 +74,15 @@ inline CosSin fast_cos_sin(double x) {
   return fast_cos_sin_in_range(x);
 }
 
+// c ? a : b by a bit mask, never a branch (GCC turns a conditional expression on doubles into one): for
+// choices that are random along a loop (a pair in contact or not, which sphere is the smaller), where a
+// branch is mispredicted half the time. Bitwise a or b.
+inline double select_bits(bool c, double a, double b) {
+  const std::uint64_t m = 0 - static_cast<std::uint64_t>(c);
+  return std::bit_cast<double>((std::bit_cast<std::uint64_t>(a) & m) |
+                               (std::bit_cast<std::uint64_t>(b) & ~m));
+}
+
 // The target clones of the vectorised kernels (table_kernels.cpp, capillary/fusion.cpp) where GCC targets
 // x86-64: AVX2 (4 doubles a vector) and the baseline, picked at load time. Neither uses FMA (avx2 does not
 // imply fma), and the element operations and their order are those of the scalar code: the same bits on any

@@ -95,8 +95,9 @@ struct ScaledQueries {
       su_over_gamma = q.suction / q.surface_tension;
     }
     pair.first_small = q.r1 <= q.r2;
-    pair.rs = pair.first_small ? q.r1 : q.r2;
-    pair.rl = pair.first_small ? q.r2 : q.r1;
+    // Without a branch: in a polydisperse packing the order of a pair's radii is random.
+    pair.rs = select_bits(pair.first_small, q.r1, q.r2);
+    pair.rl = select_bits(pair.first_small, q.r2, q.r1);
     pair.s = su_over_gamma * pair.rs;
   }
   // After scale(): the ratio and the pair's checks.

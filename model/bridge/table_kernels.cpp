@@ -256,7 +256,7 @@ WETDEM_VECTOR_CLONES void memo_lookup_batch(const BridgeTable& t, const MemoBatc
   }
   for (int i = 0; i < b.n; ++i) {
     const bool exists = !(b.gap[i] > b.rupture[i]);
-    done[i] = b.valid[i] && (!exists || first[i] == b.tag[i]);
+    done[i] = b.valid[i] & (!exists | (first[i] == b.tag[i]));
     const double* r = b.row[i];
     const double w[4] = {w0[i], w1[i], w2[i], w3[i]};
     double f[4];
@@ -265,11 +265,12 @@ WETDEM_VECTOR_CLONES void memo_lookup_batch(const BridgeTable& t, const MemoBatc
           combine(w, r[c], r[memo::row_fields + c], r[2 * memo::row_fields + c], r[3 * memo::row_fields + c]);
     BridgeState& o = out[i];
     o.exists = exists;
-    o.volume = exists ? scaled_volume(f[0], b.rs[i]) : 0.0;
-    o.force = exists ? scaled_force(f[1], b.rs[i], b.gamma[i]) : 0.0;
-    const double a1 = b.first_small[i] ? f[2] : f[3], a2 = b.first_small[i] ? f[3] : f[2];
-    o.filling_angle_1 = exists ? a1 : 0.0;
-    o.filling_angle_2 = exists ? a2 : 0.0;
+    o.volume = select_bits(exists, scaled_volume(f[0], b.rs[i]), 0.0);
+    o.force = select_bits(exists, scaled_force(f[1], b.rs[i], b.gamma[i]), 0.0);
+    const double a1 = select_bits(b.first_small[i], f[2], f[3]),
+                 a2 = select_bits(b.first_small[i], f[3], f[2]);
+    o.filling_angle_1 = select_bits(exists, a1, 0.0);
+    o.filling_angle_2 = select_bits(exists, a2, 0.0);
     o.neck_radius = 0.0;
     o.rupture_gap = b.rupture[i];
   }

@@ -1,10 +1,10 @@
 #include "capillary/network_builder.hpp"
 
+#include "bridge/fast_math.hpp"
 #include "core/errors.hpp"
 #include "dem/deterministic_sum.hpp"
 
 #include <algorithm>
-#include <bit>
 #include <cmath>
 #include <exception>
 #include <limits>
@@ -116,9 +116,8 @@ std::size_t fill_every(const Source& source, std::span<const double> radius, dou
     const Eigen::Vector3d branch = source.branch(k);
     const double distance = branch.norm();
     const double apart = distance - ri - rj;
-    // Touching or overlapping: a contact, gap 0 (by a mask: a branch on it would be mispredicted at random).
-    const auto keep = static_cast<std::uint64_t>(!(apart <= tol * std::min(ri, rj)));
-    const double gap = std::bit_cast<double>(std::bit_cast<std::uint64_t>(apart) & (0 - keep));
+    // Touching or overlapping: a contact, gap 0 (a mask: contacts and gaps alternate at random).
+    const double gap = bridge::select_bits(apart <= tol * std::min(ri, rj), 0.0, apart);
     block.query[q] = bridge::BridgeQuery{ri, rj, gap, suction, s.contact_angle, s.surface_tension};
     if (!memo.empty()) block.memo[q] = &memo[k];
     block.candidate[q] = k;
