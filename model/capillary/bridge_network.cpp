@@ -94,6 +94,26 @@ void add_capillary_forces(const BridgeNetwork& net, const BridgeIncidence& incid
   }
 }
 
+void add_capillary_forces(std::span<const Eigen::Vector3d> bridge_force, const BridgeIncidence& incidence,
+                          std::span<Eigen::Vector3d> force) {
+  const auto n = static_cast<std::int64_t>(incidence.offset.empty() ? 0 : incidence.offset.size() - 1);
+  require_input(incidence.end.size() == 2 * bridge_force.size() &&
+                    static_cast<std::size_t>(n) <= force.size(),
+                "bridge incidence", static_cast<double>(incidence.end.size()),
+                "must be the incidence of these bridges on these particles");
+#pragma omp parallel for schedule(static) if (dem::go_parallel(bridge_force.size()))
+  for (std::int64_t p = 0; p < n; ++p) { // each particle in bridge order: the serial loop's sums
+    Eigen::Vector3d fp = force[static_cast<std::size_t>(p)];
+    for (std::uint32_t x = incidence.offset[static_cast<std::size_t>(p)];
+         x < incidence.offset[static_cast<std::size_t>(p) + 1]; ++x) {
+      const std::uint32_t e = incidence.end[x];
+      // fp - f is fp + (-f) exactly: the sign by a factor +-1 (exact), no branch on the end.
+      fp += (1.0 - 2.0 * static_cast<double>(e & 1U)) * bridge_force[e / 2];
+    }
+    force[static_cast<std::size_t>(p)] = fp;
+  }
+}
+
 void add_capillary_forces(const BridgeNetwork& net, std::span<Eigen::Vector3d> force) {
   for (std::size_t k = 0; k < net.size(); ++k) { // serial: deterministic accumulation order
     const Eigen::Vector3d f = net.force[k] * net.ends.normal[k];

@@ -198,10 +198,11 @@ bool evaluate_block(const bridge::BridgeLaw& law, bool with_memos, detail::Query
 // the branch over its length (Eigen's normalized(), bit for bit, without its second square root).
 std::size_t write_bridges(const detail::QueryBlock& block, const CandidateView& pairs, std::size_t o,
                           BridgeNetwork& net) {
+  // Every query is written at o, which moves on only past a bridge (without a branch on exists: bridges and
+  // ruptured pairs alternate at random): o <= the query's candidate index, inside this share's room.
   const std::size_t first = o;
   for (std::size_t q = 0; q < block.n; ++q) {
     const bridge::BridgeState& b = block.state[q];
-    if (!b.exists) continue;
     const std::size_t k = block.candidate[q];
     const double d = block.distance[q];
     const Eigen::Vector3d& branch = block.branch[q];
@@ -213,7 +214,7 @@ std::size_t write_bridges(const detail::QueryBlock& block, const CandidateView& 
     net.branch[o] = branch;
     net.pendular_volume[o] = b.volume;
     net.pendular_force[o] = b.force;
-    ++o;
+    o += b.exists ? 1 : 0;
   }
   return o - first;
 }
