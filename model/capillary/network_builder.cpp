@@ -121,6 +121,8 @@ std::size_t fill_every(const Source& source, std::span<const double> radius, dou
     block.query[q] = bridge::BridgeQuery{ri, rj, gap, suction, s.contact_angle, s.surface_tension};
     if (!memo.empty()) block.memo[q] = &memo[k];
     block.candidate[q] = k;
+    block.i[q] = pi;
+    block.j[q] = pj;
     block.distance[q] = distance;
     block.branch[q] = branch;
   }
@@ -159,6 +161,8 @@ std::size_t NetworkBuilder::fill_block(const bridge::BridgeLaw& law, std::span<c
     block.query[q] = bridge::BridgeQuery{ri, rj, gap, suction, s.contact_angle, s.surface_tension};
     if (!memo_.empty()) block.memo[q] = &memo_[k];
     block.candidate[q] = k;
+    block.i[q] = pi;
+    block.j[q] = pj;
     block.distance[q] = distance;
     block.branch[q] = branch;
   }
@@ -196,24 +200,26 @@ bool evaluate_block(const bridge::BridgeLaw& law, bool with_memos, detail::Query
 
 // The block's bridges into `net` from position o on, in candidate order; returns their count. The normal is
 // the branch over its length (Eigen's normalized(), bit for bit, without its second square root).
-std::size_t write_bridges(const detail::QueryBlock& block, const CandidateView& pairs, std::size_t o,
-                          BridgeNetwork& net) {
+std::size_t write_bridges(const detail::QueryBlock& block, std::size_t o, BridgeNetwork& net) {
   // Every query is written at o, which moves on only past a bridge (without a branch on exists: bridges and
   // ruptured pairs alternate at random): o <= the query's candidate index, inside this share's room.
   const std::size_t first = o;
+  int *end_i = net.ends.i.data(), *end_j = net.ends.j.data();
+  Eigen::Vector3d *normal = net.ends.normal.data(), *branch = net.branch.data();
+  double *angle_i = net.ends.angle_i.data(), *angle_j = net.ends.angle_j.data();
+  double *volume = net.pendular_volume.data(), *force = net.pendular_force.data();
   for (std::size_t q = 0; q < block.n; ++q) {
     const bridge::BridgeState& b = block.state[q];
-    const std::size_t k = block.candidate[q];
     const double d = block.distance[q];
-    const Eigen::Vector3d& branch = block.branch[q];
-    net.ends.i[o] = pairs.i(k);
-    net.ends.j[o] = pairs.j(k);
-    net.ends.normal[o] = d > 0.0 ? Eigen::Vector3d(branch / d) : branch;
-    net.ends.angle_i[o] = b.filling_angle_1;
-    net.ends.angle_j[o] = b.filling_angle_2;
-    net.branch[o] = branch;
-    net.pendular_volume[o] = b.volume;
-    net.pendular_force[o] = b.force;
+    const Eigen::Vector3d& l = block.branch[q];
+    end_i[o] = block.i[q];
+    end_j[o] = block.j[q];
+    normal[o] = d > 0.0 ? Eigen::Vector3d(l / d) : l;
+    angle_i[o] = b.filling_angle_1;
+    angle_j[o] = b.filling_angle_2;
+    branch[o] = l;
+    volume[o] = b.volume;
+    force[o] = b.force;
     o += b.exists ? 1 : 0;
   }
   return o - first;
@@ -249,7 +255,7 @@ std::size_t NetworkBuilder::evaluate_share(const bridge::BridgeLaw& law, std::sp
   for (std::size_t k = lo; k < hi;) {
     k = fill_block(law, radius, pairs, suction, s, k, hi, block);
     if (!evaluate_block(law, !memo_.empty(), block, failure)) break;
-    written += write_bridges(block, pairs, lo + written, net);
+    written += write_bridges(block, lo + written, net);
   }
   return written;
 }

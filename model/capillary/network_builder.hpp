@@ -70,8 +70,8 @@ private:
 
 namespace detail {
 // One thread's block of filtered candidates: their queries, the law's answers, the memos (with the rupture
-// filter), the candidate indices and branch lengths. Blocks instead of arrays over every candidate: a block
-// stays in cache and costs no memory per candidate.
+// filter), the candidate indices, particles and branch lengths. Blocks instead of arrays over every
+// candidate: a block stays in cache and costs no memory per candidate.
 struct QueryBlock {
   static constexpr std::size_t capacity = 256;
   std::size_t n = 0;
@@ -79,6 +79,7 @@ struct QueryBlock {
   bridge::BridgeState state[capacity];
   bridge::PairMemo* memo[capacity];
   std::size_t candidate[capacity];
+  int i[capacity], j[capacity]; // the candidate's particles
   double distance[capacity];
   Eigen::Vector3d branch[capacity];
 };
