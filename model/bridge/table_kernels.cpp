@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace wetdem::bridge {
 
@@ -238,6 +239,20 @@ WETDEM_VECTOR_CLONES BridgeState slice_lookup(const SuctionSlice& slice, const Q
   return finish(rows, plan(*slice.table, rows, q), q);
 }
 
+// f[c] = combine(w, r[c], r[4 + c], r[8 + c], r[12 + c]) for the 4 fields of a memo row, as two 2-wide
+// vectors (GCC's vector extension, native on every x86-64: element by element combine()'s operations).
+[[gnu::always_inline]] inline void four_combines(const double* r, double w0, double w1, double w2, double w3,
+                                                 double* f) {
+  static_assert(memo::row_fields == 4);
+  using Two = double __attribute__((vector_size(2 * sizeof(double))));
+  Two n[8];
+  std::memcpy(n, r, sizeof n);
+  const Two lo = n[0] * w0 + n[2] * w1 + n[4] * w2 + n[6] * w3,
+            hi = n[1] * w0 + n[3] * w1 + n[5] * w2 + n[7] * w3;
+  std::memcpy(f, &lo, sizeof lo);
+  std::memcpy(f + 2, &hi, sizeof hi);
+}
+
 // The batch: the w stencils of all lanes first (an independent loop over arrays: the divisions, square roots
 // and stencils run in vector lanes, each lane with the scalar operations, so the same bits), then per lane
 // the contraction of the memo's row, written without a branch on the outcome.
@@ -258,11 +273,8 @@ WETDEM_VECTOR_CLONES void memo_lookup_batch(const BridgeTable& t, const MemoBatc
     const bool exists = !(b.gap[i] > b.rupture[i]);
     done[i] = b.valid[i] & (!exists | (first[i] == b.tag[i]));
     const double* r = b.row[i];
-    const double w[4] = {w0[i], w1[i], w2[i], w3[i]};
     double f[4];
-    for (int c = 0; c < 4; ++c) // four_fields<memo::row_fields>, one vector
-      f[c] =
-          combine(w, r[c], r[memo::row_fields + c], r[2 * memo::row_fields + c], r[3 * memo::row_fields + c]);
+    four_combines(r, w0[i], w1[i], w2[i], w3[i], f);
     BridgeState& o = out[i];
     o.exists = exists;
     o.volume = select_bits(exists, scaled_volume(f[0], b.rs[i]), 0.0);
