@@ -12,6 +12,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -99,6 +100,56 @@ TEST_CASE("table evaluate_pairs equals evaluate bitwise through every memo state
       CHECK(existing > 300 * 40 / 2); // most queries are bridges, some are past rupture
       CHECK(existing < 300 * 40);
     }
+}
+
+TEST_CASE("table evaluate_pairs: batched memo lookups equal evaluate bitwise for any split into calls",
+          "[bridge][table]") {
+  // The memo lookups run in batches (table_kernels.hpp MemoBatch: vector lanes, padding lanes past the
+  // queries, lanes refilled in order). The same pairs and steps handed over in calls of 1, 15, 16, 17 and 33
+  // queries (batch boundaries anywhere, a call shorter than a batch), with ruptured, touching (gap 0) and
+  // refilled pairs mixed in each batch, give evaluate()'s results bit for bit (but the neck radius, 0).
+  std::mt19937_64 rng(777);
+  const std::vector<Pair> start = make_pairs(200, true, {}, rng);
+  TableLaw law(small_table()), reference(small_table());
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (const std::size_t call :
+       {std::size_t{1}, std::size_t{15}, std::size_t{16}, std::size_t{17}, std::size_t{33}}) {
+    std::vector<Pair> pairs = start;
+    std::vector<PairMemo> memo(pairs.size());
+    std::size_t differ = 0, hits = 0;
+    for (int step = 0; step < 12; ++step) {
+      std::vector<BridgeQuery> qs;
+      std::vector<PairMemo*> memo_of;
+      for (std::size_t p = 0; p < pairs.size(); ++p) {
+        Pair& pr = pairs[p];
+        pr.fraction = std::max(0.0, pr.fraction + (step % 4 == 3 ? 0.05 : 1e-4) * u(rng));
+        qs.push_back(
+            {pr.r1, pr.r2, pr.fraction * law.rupture_gap(pr.r1, pr.r2, 20.0, 0.3, 1.0), 20.0, 0.3, 1.0});
+        memo_of.push_back(&memo[p]);
+      }
+      std::vector<BridgeState> out(qs.size());
+      for (std::size_t lo = 0; lo < qs.size(); lo += call) {
+        const std::size_t n = std::min(call, qs.size() - lo);
+        const std::vector<int> tags_before = [&] {
+          std::vector<int> t;
+          for (std::size_t i = lo; i < lo + n; ++i)
+            t.push_back(memo[i].tag);
+          return t;
+        }();
+        law.evaluate_pairs(std::span(qs).subspan(lo, n), std::span(out).subspan(lo, n),
+                           std::span<PairMemo* const>(memo_of).subspan(lo, n));
+        for (std::size_t i = lo; i < lo + n; ++i)
+          hits += memo[i].tag == tags_before[i - lo] && memo[i].tag >= 0 ? 1 : 0;
+      }
+      for (std::size_t p = 0; p < qs.size(); ++p) {
+        const BridgeState ref = reference.evaluate(qs[p]);
+        differ += same_but_neck(out[p], ref) && out[p].neck_radius == 0.0 ? 0 : 1;
+      }
+    }
+    INFO("queries per call " << call);
+    CHECK(differ == 0);
+    CHECK(hits > 200 * 12 / 2); // most lookups answered by the memo (the batch path), not refilled
+  }
 }
 
 TEST_CASE("table evaluate_pairs reads the memo: the equality above is not the refill path alone",
