@@ -118,13 +118,8 @@ std::size_t fill_every(const Source& source, std::span<const double> radius, dou
     const double apart = distance - ri - rj;
     // Touching or overlapping: a contact, gap 0 (a mask: contacts and gaps alternate at random).
     const double gap = bridge::select_bits(apart <= tol * std::min(ri, rj), 0.0, apart);
-    block.query[q] = bridge::BridgeQuery{ri, rj, gap, suction, s.contact_angle, s.surface_tension};
-    if (!memo.empty()) block.memo[q] = &memo[k];
-    block.candidate[q] = k;
-    block.i[q] = pi;
-    block.j[q] = pj;
-    block.distance[q] = distance;
-    block.branch[q] = branch;
+    block.put(q, k, pi, pj, {ri, rj, gap, suction, s.contact_angle, s.surface_tension},
+              memo.empty() ? nullptr : &memo[k], distance, branch);
   }
   block.n = q;
   return k;
@@ -158,13 +153,8 @@ std::size_t NetworkBuilder::fill_block(const bridge::BridgeLaw& law, std::span<c
       if (gap > last.gap * (1.0 + 1e-9)) continue; // past rupture: no bridge
     }
     const std::size_t q = block.n++;
-    block.query[q] = bridge::BridgeQuery{ri, rj, gap, suction, s.contact_angle, s.surface_tension};
-    if (!memo_.empty()) block.memo[q] = &memo_[k];
-    block.candidate[q] = k;
-    block.i[q] = pi;
-    block.j[q] = pj;
-    block.distance[q] = distance;
-    block.branch[q] = branch;
+    block.put(q, k, pi, pj, {ri, rj, gap, suction, s.contact_angle, s.surface_tension},
+              memo_.empty() ? nullptr : &memo_[k], distance, branch);
   }
   return k;
 }

@@ -82,6 +82,17 @@ struct QueryBlock {
   int i[capacity], j[capacity]; // the candidate's particles
   double distance[capacity];
   Eigen::Vector3d branch[capacity];
+  // Query q: candidate k (particles pi, pj), its query and memo (nullptr: none), branch and its length.
+  void put(std::size_t q, std::size_t k, int pi, int pj, const bridge::BridgeQuery& bridge_query,
+           bridge::PairMemo* pair_memo, double length, const Eigen::Vector3d& l) {
+    query[q] = bridge_query;
+    memo[q] = pair_memo;
+    candidate[q] = k;
+    i[q] = pi;
+    j[q] = pj;
+    distance[q] = length;
+    branch[q] = l;
+  }
 };
 struct FirstFailure; // the failure of the lowest candidate index, over the threads (network_builder.cpp)
 } // namespace detail
