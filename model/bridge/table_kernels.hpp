@@ -36,9 +36,9 @@ BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q);
 BridgeState slice_lookup(const SuctionSlice& slice, const Query& q);
 // Memo lookups of a batch of queries, as arrays: lane i (i < n) is valid if its memo's key matched and the
 // query passed the run's checks and has a finite gap >= 0; the lanes n..memo_batch-1 are padding (gap 0,
-// rupture 1). A valid lane past its memo's rupture gap,
-// or whose w stencil starts at the memo's node (`tag`), is done (done[i], out[i] set, neck radius 0); any
-// other lane is to be refilled (out[i] to be overwritten).
+// rupture 1). A valid lane past its memo's rupture gap, or whose w stencil starts at the memo's node (`tag`),
+// is done (done[i], out[i] set, neck radius 0): the last contraction of the row fill_memo kept, so bitwise
+// slice_lookup / direct_lookup's result. Any other lane is to be refilled (out[i] to be overwritten).
 constexpr int memo_batch = 16;
 struct MemoBatch {
   int n;
