@@ -10,6 +10,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#if defined(__x86_64__)
+#include <immintrin.h>
+#endif
 #include <limits>
 #include <numbers>
 #include <numeric>
@@ -74,6 +77,11 @@ void BridgeIncidence::update(std::size_t particle_count, const BridgeEnds& b, bo
       if (with_slots) slot[e] = fill[p];
       end[fill[p]++] = e;
     }
+  self_image.clear();
+  for (std::size_t k = 0; k < b.size(); ++k)
+    if (b.i[k] == b.j[k]) self_image.push_back(static_cast<std::uint32_t>(b.i[k]));
+  std::sort(self_image.begin(), self_image.end());
+  self_image.erase(std::unique(self_image.begin(), self_image.end()), self_image.end());
   particles_ = particle_count;
   i_ = b.i;
   j_ = b.j;
@@ -91,27 +99,50 @@ std::string to_string(FusionAngleRule r) {
 }
 
 double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionAngleRule rule) {
-  if (rule == FusionAngleRule::own) return j_end ? b.angle_j[k] : b.angle_i[k];
+  // Both angles read and one selected: no branch, and a loop over ends vectorises (the count's gather).
+  if (rule == FusionAngleRule::own) {
+    const double on_i = b.angle_i[k], on_j = b.angle_j[k];
+    return j_end ? on_j : on_i;
+  }
   // The i end is on the lower original id: candidates come with i <= j, and the DEM orients its pairs by
   // original id also when its memory order differs (dem/spatial_order.hpp).
-  const bool lower_end = !j_end;
-  return lower_end ? std::min(std::max(b.angle_i[k], b.angle_j[k]), 0.5 * std::numbers::pi)
-                   : std::min(b.angle_i[k], b.angle_j[k]);
+  const double on_lower = std::min(std::max(b.angle_i[k], b.angle_j[k]), 0.5 * std::numbers::pi),
+               on_higher = std::min(b.angle_i[k], b.angle_j[k]);
+  const double angle[2] = {on_lower, on_higher};
+  return angle[j_end ? 1 : 0];
 }
 
 namespace {
+// The clones of the count's loops where GCC targets x86-64, picked at load time: AVX-512 (x86-64-v4), AVX2
+// and the baseline. The pair loop's AVX-512 form is written with intrinsics (count_fast_avx512: GCC 12 splits
+// AVX-512 vector-extension masks lane by lane). x86-64-v4 has FMA: this file is built with -ffp-contract=off
+// (capillary/CMakeLists.txt), so nothing contracts a * b + c; every clone performs the element operations of
+// the scalar code in its order: the same bits on any CPU.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define FUSION_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+#else
+#define FUSION_CLONES
+#endif
+#if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
+#define WETDEM_FUSION_AVX512 1
+#else
+#define WETDEM_FUSION_AVX512 0
+#endif
+
+constexpr double half_pi = 0.5 * std::numbers::pi;
+
 // The cosines and sines of n angles (np >= n: the padding too), a vector loop. Error <= 1e-15: caps_meet's
 // 1e-12 band holds; the rare angle outside [0, pi/2] is redone by fast_cos_sin (its std::cos / std::sin
 // branch).
-WETDEM_VECTOR_CLONES void cos_sin(const double* __restrict angle, double* __restrict cs,
-                                  double* __restrict sn, std::size_t n, std::size_t np) {
+FUSION_CLONES void cos_sin(const double* __restrict angle, double* __restrict cs, double* __restrict sn,
+                           std::size_t n, std::size_t np) {
   std::int64_t outside = 0;
 #pragma omp simd reduction(| : outside)
   for (std::size_t y = 0; y < np; ++y) {
     const bridge::CosSin v = bridge::fast_cos_sin_in_range(angle[y]);
     cs[y] = v.cos;
     sn[y] = v.sin;
-    outside |= (angle[y] >= 0.0 ? 0 : 1) | (angle[y] <= 0.5 * std::numbers::pi ? 0 : 1); // [0, pi/2]
+    outside |= (angle[y] >= 0.0 ? 0 : 1) | (angle[y] <= half_pi ? 0 : 1); // [0, pi/2]
   }
   if (outside == 0) [[likely]]
     return;
@@ -123,148 +154,219 @@ WETDEM_VECTOR_CLONES void cos_sin(const double* __restrict angle, double* __rest
     }
 }
 
-// One particle's bridge ends for its pair loop, gathered into contiguous arrays (structure of arrays, one per
-// thread, grown as needed; 64-bit lanes throughout, so the pair loop vectorises): the branch direction seen
-// from the particle, the end's test angle (fusion_test_angle, the one definition), its cosine and sine, its
-// bridge (as a double: exact, and the pair loop's lanes stay doubles), and the pair loop's counts. The arrays
-// are padded to a multiple of `lanes` with ends whose counts are never read. Each bridge end belongs to one
-// particle, so each end's angle, cosine and sine are computed once per count, here (no per-end arrays).
-class ParticleCaps {
+// The bridge ends of a chunk of particles, gathered in incidence order into contiguous arrays (structure of
+// arrays, one per thread, grown as needed): the branch direction seen from the particle, the end's test
+// angle (fusion_test_angle, the one definition), its cosine and sine, and its overlap count. Each bridge end
+// belongs to one particle, so each end's angle, cosine and sine are computed once per count, here, in one
+// vector loop per chunk. `slack` ends past the last are zeros: a lane block reads (and adds zeros) past a
+// particle's ends.
+class ChunkCaps {
 public:
-  static constexpr std::size_t lanes = 4;
-  double *ux = nullptr, *uy = nullptr, *uz = nullptr, *angle = nullptr, *cs = nullptr, *sn = nullptr,
-         *bridge = nullptr;
-  std::int64_t *count = nullptr, *rare = nullptr;
+  static constexpr std::size_t slack = 8; // the widest lane block (count_fast_avx512)
+  double *ux = nullptr, *uy = nullptr, *uz = nullptr, *angle = nullptr, *cs = nullptr, *sn = nullptr;
+  std::int32_t* count = nullptr;
 
-  // The ends inc.end[lo, lo + n) of one particle; returns their count rounded up to lanes.
-  [[gnu::always_inline]] std::size_t gather(const BridgeIncidence& inc, std::size_t lo, std::size_t n,
-                                            const BridgeEnds& b, FusionAngleRule rule) {
-    reserve(n + lanes);
-    for (std::size_t y = 0; y < n; ++y) {
-      const std::uint32_t e = inc.end[lo + y], k = e / 2;
-      const double sign = e % 2 == 1 ? -1.0 : 1.0; // the j end sees the branch vector reversed
+  // The ends at incidence positions [lo, lo + n), at y = position - lo.
+  [[gnu::always_inline]] void gather(const BridgeIncidence& inc, const BridgeEnds& b, FusionAngleRule rule,
+                                     std::size_t lo, std::size_t n) {
+    reserve(n + slack);
+    const std::uint32_t* end = inc.end.data() + lo;
+    for (std::size_t y = 0; y < n; ++y) { // one loop over the chunk's ends, branch-free
+      const std::uint32_t k = end[y] / 2, j_end = end[y] % 2;
+      const double sign = 1.0 - 2.0 * j_end; // the j end sees the branch vector reversed
       ux[y] = sign * b.normal[k].x();
       uy[y] = sign * b.normal[k].y();
       uz[y] = sign * b.normal[k].z();
-      angle[y] = fusion_test_angle(b, k, e % 2 == 1, rule);
-      bridge[y] = static_cast<double>(k);
+      angle[y] = fusion_test_angle(b, k, j_end == 1, rule);
     }
-    for (std::size_t l = 0; l < lanes; ++l) { // the padding (a fixed count: no call to memset)
-      ux[n + l] = uy[n + l] = uz[n + l] = angle[n + l] = 0.0;
-      bridge[n + l] = -1.0;
-    }
-    const std::size_t np = (n + lanes - 1) / lanes * lanes;
-    cos_sin(angle, cs, sn, n, np);
-    return np;
+    for (std::size_t y = n; y < n + slack; ++y) // a fixed count: no call to memset
+      ux[y] = uy[y] = uz[y] = angle[y] = 0.0;
+    std::fill(count, count + n + slack, 0);
+    cos_sin(angle, cs, sn, n, n + slack);
   }
 
 private:
   std::vector<double> values_;
-  std::vector<std::int64_t> ints_;
+  std::vector<std::int32_t> counts_;
   std::size_t capacity_ = 0;
   void reserve(std::size_t n) {
     if (n <= capacity_) return;
-    capacity_ = std::max<std::size_t>(2 * n, 64);
-    values_.resize(7 * capacity_);
-    ints_.resize(2 * capacity_);
+    capacity_ = std::max<std::size_t>(2 * n, 256);
+    values_.resize(6 * capacity_);
+    counts_.resize(capacity_);
     ux = values_.data();
     uy = ux + capacity_;
     uz = uy + capacity_;
     angle = uz + capacity_;
     cs = angle + capacity_;
     sn = cs + capacity_;
-    bridge = sn + capacity_;
-    count = ints_.data();
-    rare = count + capacity_;
+    count = counts_.data();
   }
 };
 
-// The number of other bridges' caps meeting the cap of end x, one by one (caps_meet, with its exact form
-// near the boundary).
-int overlaps_exactly(const ParticleCaps& c, std::size_t n, std::size_t x) {
-  int count = 0;
-  for (std::size_t y = 0; y < n; ++y)
-    if (c.bridge[y] != c.bridge[x])
-      count += caps_meet(c.ux[x] * c.ux[y] + c.uy[x] * c.uy[y] + c.uz[x] * c.uz[y], c.angle[x], c.angle[y],
-                         c.cs[x], c.sn[x], c.cs[y], c.sn[y]);
-  return count;
+// One particle's ends [s, s + n) of the chunk, every ordered pair of different bridges by caps_meet (its
+// exact form near the boundary); overwrites their counts. For a particle holding a bridge to its own image,
+// a test angle outside [0, pi/2), or a pair near the boundary.
+void count_exactly(ChunkCaps& c, const std::uint32_t* end, std::size_t s, std::size_t n) {
+  for (std::size_t x = s; x < s + n; ++x) {
+    int count = 0;
+    for (std::size_t y = s; y < s + n; ++y)
+      if (end[y] / 2 != end[x] / 2)
+        count += caps_meet(c.ux[x] * c.ux[y] + c.uy[x] * c.uy[y] + c.uz[x] * c.uz[y], c.angle[x], c.angle[y],
+                           c.cs[x], c.sn[x], c.cs[y], c.sn[y]);
+    c.count[x] = count;
+  }
 }
 
-// Four lanes of doubles (GCC / Clang vector extensions; the baseline clone splits them into SSE2 halves) and
+// The fast path (count_fast, count_fast_avx512) for one particle's ends [s, s + n), every test angle in
+// [0, pi/2) (else it returns false: the caller counts the particle exactly). Each unordered pair once (the
+// test is symmetric to the bit: the dot product's and the cosine form's products commute): the ends x in
+// lane blocks against each later end y, lanes masked to x < y, each pair added to both ends' counts (lanes
+// past n add zeros). Per pair, caps_meet's common case in its operations and order:
+//   dot = ux_x ux_y + uy_x uy_y + uz_x uz_y,  margin = dot - (cos_x cos_y - sin_x sin_y);
+// the caps meet iff margin > 1e-12 and do not iff margin < -1e-12; a pair in between (or NaN) makes it return
+// false, for caps_meet's exact form.
+// caps_meet's clamp of dot to [-1, 1] is left out, which decides no pair differently when 0 <= da, dc < pi/2
+// (so 0 <= da + dc < pi): |dot| exceeds 1 only by rounding, and cos_x cos_y - sin_x sin_y is within 1e-14 of
+// [-1, 1]. For dot > 1 the unclamped margin is the larger and caps_meet's answer is 1 however it is reached
+// (acos(1) = 0 <= da + dc); for dot < -1 it is the smaller and the answer is 0 (acos(-1) = pi > da + dc): an
+// unclamped margin past the band gives that answer, one within it goes to caps_meet.
+
+// Lanes of doubles (GCC / Clang vector extensions; the baseline clone splits them into SSE2 halves) and
 // their comparison masks (64-bit lanes, -1 where true).
-using Lanes = double __attribute__((vector_size(4 * sizeof(double))));
+constexpr std::size_t lanes = 4;
+using Lanes = double __attribute__((vector_size(lanes * sizeof(double))));
 using LaneMask = decltype(Lanes{} < Lanes{});
-static_assert(sizeof(Lanes) == ParticleCaps::lanes * sizeof(double));
 
-// The pair tests of the ends x in [xb, xb + lanes) against every end y < n, into c.count and c.rare: the
-// lanes' counts stay in registers across the y loop. Per lane the operations of caps_meet's common case, in
-// its order: dot = ux_x uy_y + ..., margin = clamp(dot, -1, 1) - (cos_x cos_y - sin_x sin_y). The test is
-// symmetric to the bit (the dot product's and the cosine form's products commute), so the full square gives
-// each end its count without a reduction across lanes. c.rare marks an end with a pair within caps_meet's
-// band or with angles summing to pi or more: its count is redone by overlaps_exactly().
-[[gnu::always_inline]] inline void lane_block(ParticleCaps& c, std::size_t xb, std::size_t n) {
-  Lanes ux, uy, uz, ax, cx, sx, bx; // (copied in: a function returning a vector would change the ABI)
-  std::memcpy(&ux, c.ux + xb, sizeof(Lanes));
-  std::memcpy(&uy, c.uy + xb, sizeof(Lanes));
-  std::memcpy(&uz, c.uz + xb, sizeof(Lanes));
-  std::memcpy(&ax, c.angle + xb, sizeof(Lanes));
-  std::memcpy(&cx, c.cs + xb, sizeof(Lanes));
-  std::memcpy(&sx, c.sn + xb, sizeof(Lanes));
-  std::memcpy(&bx, c.bridge + xb, sizeof(Lanes));
-  const Lanes lo = {-1.0, -1.0, -1.0, -1.0}, hi = {1.0, 1.0, 1.0, 1.0};
-  LaneMask count = {}, rare = {};
-  for (std::size_t y = 0; y < n; ++y) {
-    const double yx = c.ux[y], yy = c.uy[y], yz = c.uz[y], ay = c.angle[y], cy = c.cs[y], sy = c.sn[y],
-                 by = c.bridge[y];
-    const Lanes dot = ux * yx + uy * yy + uz * yz;
-    const Lanes clamped = dot < lo ? lo : (hi < dot ? hi : dot); // std::clamp(dot, -1, 1)
-    const Lanes margin = clamped - (cx * cy - sx * sy);
-    const Lanes magnitude = margin < 0.0 ? -margin : margin;
-    const LaneMask other = bx != by; // not a sphere's bridge to its own image
-    const LaneMask near = ~(magnitude > 1e-12), wide = ax + ay >= std::numbers::pi;
-    count -= (margin > 0.0) & other; // masks are -1
-    rare |= (near | wide) & other;
+[[gnu::always_inline]] inline bool count_fast(ChunkCaps& c, std::size_t s, std::size_t n) {
+  Lanes index; // lane l: l
+  for (std::size_t l = 0; l < lanes; ++l)
+    index[l] = static_cast<double>(l);
+  LaneMask far = ~LaneMask{};
+  for (std::size_t xb = s; xb < s + n; xb += lanes) {
+    Lanes ux, uy, uz, cs, sn, angle; // (copied in: a function returning a vector would change the ABI)
+    std::memcpy(&ux, c.ux + xb, sizeof(Lanes));
+    std::memcpy(&uy, c.uy + xb, sizeof(Lanes));
+    std::memcpy(&uz, c.uz + xb, sizeof(Lanes));
+    std::memcpy(&cs, c.cs + xb, sizeof(Lanes));
+    std::memcpy(&sn, c.sn + xb, sizeof(Lanes));
+    std::memcpy(&angle, c.angle + xb, sizeof(Lanes));
+    const LaneMask own = index < static_cast<double>(s + n - xb); // lanes x < s + n
+    far &= ((angle >= 0.0) & (angle < half_pi)) | ~own;
+    LaneMask cx = {};
+    for (std::size_t y = xb + 1; y < s + n; ++y) {
+      const LaneMask valid = index < static_cast<double>(y - xb); // lanes x < y
+      const Lanes dot = ux * c.ux[y] + uy * c.uy[y] + uz * c.uz[y];
+      const Lanes margin = dot - (cs * c.cs[y] - sn * c.sn[y]);
+      const LaneMask meets = (margin > 1e-12) & valid;
+      far &= meets | (margin < -1e-12) | ~valid;
+      cx -= meets; // masks are -1
+      std::int64_t cy = 0;
+      for (std::size_t l = 0; l < lanes; ++l)
+        cy -= meets[l];
+      c.count[y] += static_cast<std::int32_t>(cy);
+    }
+    for (std::size_t l = 0; l < lanes; ++l)
+      c.count[xb + l] += static_cast<std::int32_t>(cx[l]);
   }
-  for (std::size_t l = 0; l < ParticleCaps::lanes; ++l) {
-    c.count[xb + l] = count[l];
-    c.rare[xb + l] = rare[l];
-  }
+  std::int64_t all_far = -1;
+  for (std::size_t l = 0; l < lanes; ++l)
+    all_far &= far[l];
+  return all_far != 0;
 }
+
+#if WETDEM_FUSION_AVX512
+// count_fast in AVX-512, 8 lanes: the comparisons give bit masks (no lane extraction; a popcount for y's
+// count). The same operations in the same order: the same counts and the same verdict.
+[[gnu::target("avx512f,avx512vl,popcnt")]] bool count_fast_avx512(ChunkCaps& c, std::size_t s,
+                                                                  std::size_t n) {
+  const auto upto = [](std::size_t m) { return static_cast<__mmask8>(m >= 8 ? 0xff : (1u << m) - 1); };
+  __mmask8 bad = 0; // a lane with a test angle outside [0, pi/2) or a pair within the band
+  for (std::size_t xb = s; xb < s + n; xb += 8) {
+    const __m512d ux = _mm512_loadu_pd(c.ux + xb), uy = _mm512_loadu_pd(c.uy + xb),
+                  uz = _mm512_loadu_pd(c.uz + xb), cs = _mm512_loadu_pd(c.cs + xb),
+                  sn = _mm512_loadu_pd(c.sn + xb), angle = _mm512_loadu_pd(c.angle + xb);
+    const __mmask8 own = upto(s + n - xb); // lanes x < s + n
+    bad |= static_cast<__mmask8>(_mm512_mask_cmp_pd_mask(own, angle, _mm512_setzero_pd(), _CMP_NGE_UQ) |
+                                 _mm512_mask_cmp_pd_mask(own, angle, _mm512_set1_pd(half_pi), _CMP_NLT_UQ));
+    __m256i cx = _mm256_setzero_si256(); // 32-bit counts
+    for (std::size_t y = xb + 1; y < s + n; ++y) {
+      const __mmask8 valid = upto(y - xb); // lanes x < y
+      const __m512d dot = _mm512_add_pd(_mm512_add_pd(_mm512_mul_pd(ux, _mm512_set1_pd(c.ux[y])),
+                                                      _mm512_mul_pd(uy, _mm512_set1_pd(c.uy[y]))),
+                                        _mm512_mul_pd(uz, _mm512_set1_pd(c.uz[y])));
+      const __m512d margin = _mm512_sub_pd(dot, _mm512_sub_pd(_mm512_mul_pd(cs, _mm512_set1_pd(c.cs[y])),
+                                                              _mm512_mul_pd(sn, _mm512_set1_pd(c.sn[y]))));
+      // |margin| <= 1e-12 or NaN: not (margin > 1e-12 or margin < -1e-12).
+      const __m512d magnitude = _mm512_abs_pd(margin);
+      const __mmask8 meets = _mm512_mask_cmp_pd_mask(valid, margin, _mm512_set1_pd(1e-12), _CMP_GT_OQ);
+      bad |= _mm512_mask_cmp_pd_mask(valid, magnitude, _mm512_set1_pd(1e-12), _CMP_NGT_UQ);
+      cx = _mm256_mask_sub_epi32(cx, meets, cx, _mm256_set1_epi32(-1));
+      c.count[y] += __builtin_popcount(meets);
+    }
+    // Added lane by lane: a vector load of counts just stored one by one would stall (store forwarding).
+    alignas(32) std::int32_t add[8];
+    _mm256_store_si256(reinterpret_cast<__m256i*>(add), cx);
+    for (std::size_t l = 0; l < 8; ++l)
+      c.count[xb + l] += add[l];
+  }
+  return bad == 0;
+}
+#endif
 
 // The overlap counts of the ends of particles [p_lo, p_hi), each end's count written at its end code.
-WETDEM_VECTOR_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds& b,
-                                          FusionAngleRule rule, std::size_t p_lo, std::size_t p_hi,
-                                          ParticleCaps& caps, int* end_overlaps) {
+FUSION_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds& b, FusionAngleRule rule,
+                                   std::size_t p_lo, std::size_t p_hi, bool avx512, ChunkCaps& caps,
+                                   int* end_overlaps) {
+  const std::size_t lo = inc.offset[p_lo], n = inc.offset[p_hi] - lo;
+  caps.gather(inc, b, rule, lo, n);
+  const std::uint32_t* end = inc.end.data() + lo;
+  auto self = std::lower_bound(inc.self_image.begin(), inc.self_image.end(), p_lo);
   for (std::size_t p = p_lo; p < p_hi; ++p) {
-    const std::size_t lo = inc.offset[p], n = inc.offset[p + 1] - lo;
-    if (n == 0) continue;
-    const std::size_t np = caps.gather(inc, lo, n, b, rule);
-    for (std::size_t xb = 0; xb < np; xb += ParticleCaps::lanes)
-      lane_block(caps, xb, n);
-    for (std::size_t x = 0; x < n; ++x)
-      end_overlaps[inc.end[lo + x]] =
-          caps.rare[x] != 0 ? overlaps_exactly(caps, n, x) : static_cast<int>(caps.count[x]);
+    const std::size_t s = inc.offset[p] - lo, ends = inc.offset[p + 1] - inc.offset[p];
+    const bool self_image = self != inc.self_image.end() && *self == p; // its own bridge twice
+    self += self_image ? 1 : 0;
+#if WETDEM_FUSION_AVX512
+    if (self_image || !(avx512 ? count_fast_avx512(caps, s, ends) : count_fast(caps, s, ends)))
+#else
+    if (self_image || !count_fast(caps, s, ends))
+#endif
+      count_exactly(caps, end, s, ends);
   }
+  for (std::size_t y = 0; y < n; ++y)
+    end_overlaps[end[y]] = caps.count[y];
 }
 } // namespace
+
+detail::PairKernel& detail::fusion_pair_kernel() {
+  static PairKernel kernel = PairKernel::fastest;
+  return kernel;
+}
 
 void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::vector<int>& m,
                           FusionAngleRule rule) {
   incidence_.update(particle_count, b, false); // the count reads no slots
   end_overlaps_.resize(2 * b.size());
   m.resize(b.size());
-  // Per particle, its ends gathered into contiguous arrays; each end's count written only while its particle
-  // is processed (race-free, and integers: the same for any thread count or order).
-  constexpr std::size_t chunk = 256; // particles
+  // Per chunk of particles, their ends gathered into contiguous arrays; each end's count written only while
+  // its particle is processed (race-free, and integers: the same for any thread count or order).
+  constexpr std::size_t chunk = 128; // particles (~1100 ends, ~60 KB gathered: measured best of 32-1024)
+#if WETDEM_FUSION_AVX512
+  static const bool cpu_avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+                                 __builtin_cpu_supports("popcnt");
+  const bool avx512 = cpu_avx512 && detail::fusion_pair_kernel() == detail::PairKernel::fastest;
+#else
+  constexpr bool avx512 = false;
+#endif
   const auto chunks = static_cast<std::int64_t>((particle_count + chunk - 1) / chunk),
              nb = static_cast<std::int64_t>(b.size());
 #pragma omp parallel if (dem::go_parallel(incidence_.end.size()))
   {
-    ParticleCaps caps;
-#pragma omp for schedule(dynamic, 1)
+    ChunkCaps caps;
+#pragma omp for schedule(dynamic, 4)
     for (std::int64_t c = 0; c < chunks; ++c) {
       const auto lo = static_cast<std::size_t>(c) * chunk;
-      count_particles(incidence_, b, rule, lo, std::min(lo + chunk, particle_count), caps,
+      count_particles(incidence_, b, rule, lo, std::min(lo + chunk, particle_count), avx512, caps,
                       end_overlaps_.data());
     }
 #pragma omp for schedule(static) nowait // the region's end is the barrier

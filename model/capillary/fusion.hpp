@@ -32,7 +32,8 @@ struct BridgeEnds {
 class BridgeIncidence {
 public:
   std::vector<std::uint32_t> offset, end;
-  std::vector<std::uint32_t> slot; // slot[e]: the position of end e in `end` (empty unless asked for)
+  std::vector<std::uint32_t> slot;       // slot[e]: the position of end e in `end` (empty unless asked for)
+  std::vector<std::uint32_t> self_image; // the particles with a bridge to their own image, increasing
   // Builds the rows for these bridges (and `slot` if `with_slots`); kept as they are when the bridges join
   // the same particle pairs, in the same order, as at the last update (a DEM step between pair-list
   // rebuilds), which costs a comparison. Throws InputError if an end is not an existing particle.
@@ -67,8 +68,8 @@ std::vector<int> fusion_numbers(std::size_t particle_count, const BridgeEnds& br
                                 FusionAngleRule rule = FusionAngleRule::own);
 
 // The same with storage kept between calls (the per-bridge arrays not reallocated once sized, only a small
-// per-thread scratch of one particle's ends per call; the incidence is rebuilt only when the bridges'
-// particle pairs change): for the DEM, which asks every step.
+// per-thread scratch of a chunk of 128 particles' ends per call; the incidence is rebuilt only when the
+// bridges' particle pairs change): for the DEM, which asks every step.
 class FusionCounter {
 public:
   // m is resized to bridges.size(); the same numbers as fusion_numbers().
@@ -80,7 +81,7 @@ public:
 private:
   BridgeIncidence incidence_;
   // Per bridge end (code 2 k + 0 / 1): the number of other ends overlapping it on its particle (the test
-  // angles, their cosines and sines are computed per particle, in its gathered ends).
+  // angles, their cosines and sines are computed per chunk of particles, in its gathered ends).
   std::vector<int> end_overlaps_;
 };
 

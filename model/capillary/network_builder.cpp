@@ -1,5 +1,6 @@
 #include "capillary/network_builder.hpp"
 
+#include "bridge/fast_math.hpp"
 #include "core/errors.hpp"
 #include "dem/deterministic_sum.hpp"
 
@@ -98,14 +99,44 @@ struct detail::FirstFailure {
   }
 };
 
+namespace {
+// fill_block() where every candidate goes to the law (the drying path, every pair within rupture, no kept
+// rupture gaps): the same gaps, without a branch on them. `source` reads the candidates
+// (CandidateView::visit).
+template <class Source>
+std::size_t fill_every(const Source& source, std::span<const double> radius, double suction,
+                       const CapillarySettings& s, std::size_t k, std::size_t hi, detail::QueryBlock& block,
+                       std::vector<bridge::PairMemo>& memo) {
+  const std::size_t end = std::min(hi, k + detail::QueryBlock::capacity);
+  const double tol = s.contact_tolerance;
+  std::size_t q = 0;
+  for (; k < end; ++k, ++q) {
+    const int pi = source.i(k), pj = source.j(k);
+    const double ri = radius[static_cast<std::size_t>(pi)], rj = radius[static_cast<std::size_t>(pj)];
+    const Eigen::Vector3d branch = source.branch(k);
+    const double distance = branch.norm();
+    const double apart = distance - ri - rj;
+    // Touching or overlapping: a contact, gap 0 (a mask: contacts and gaps alternate at random).
+    const double gap = bridge::select_bits(apart <= tol * std::min(ri, rj), 0.0, apart);
+    block.put(q, k, pi, pj, {ri, rj, gap, suction, s.contact_angle, s.surface_tension},
+              memo.empty() ? nullptr : &memo[k], distance, branch);
+  }
+  block.n = q;
+  return k;
+}
+} // namespace
+
 // The candidates from k on (below hi) that may hold a bridge, into the block until it is full: the queries
 // (gap 0 for touching or overlapping spheres: a contact), their memos with the rupture filter; returns the
 // candidate to go on from.
 std::size_t NetworkBuilder::fill_block(const bridge::BridgeLaw& law, std::span<const double> radius,
                                        const CandidateView& pairs, double suction, const CapillarySettings& s,
                                        std::size_t k, std::size_t hi, detail::QueryBlock& block) {
-  LastRupture last;
   block.n = 0;
+  if (!filter_gaps_ && s.path == WettingPath::drying && s.network == BridgeNetworkRule::within_rupture)
+    return pairs.visit(
+        [&](const auto& source) { return fill_every(source, radius, suction, s, k, hi, block, memo_); });
+  LastRupture last;
   for (; k < hi && block.n < detail::QueryBlock::capacity; ++k) {
     const int pi = pairs.i(k), pj = pairs.j(k);
     const double ri = radius[static_cast<std::size_t>(pi)], rj = radius[static_cast<std::size_t>(pj)];
@@ -122,11 +153,8 @@ std::size_t NetworkBuilder::fill_block(const bridge::BridgeLaw& law, std::span<c
       if (gap > last.gap * (1.0 + 1e-9)) continue; // past rupture: no bridge
     }
     const std::size_t q = block.n++;
-    block.query[q] = bridge::BridgeQuery{ri, rj, gap, suction, s.contact_angle, s.surface_tension};
-    if (!memo_.empty()) block.memo[q] = &memo_[k];
-    block.candidate[q] = k;
-    block.distance[q] = distance;
-    block.branch[q] = branch;
+    block.put(q, k, pi, pj, {ri, rj, gap, suction, s.contact_angle, s.surface_tension},
+              memo_.empty() ? nullptr : &memo_[k], distance, branch);
   }
   return k;
 }
@@ -162,24 +190,27 @@ bool evaluate_block(const bridge::BridgeLaw& law, bool with_memos, detail::Query
 
 // The block's bridges into `net` from position o on, in candidate order; returns their count. The normal is
 // the branch over its length (Eigen's normalized(), bit for bit, without its second square root).
-std::size_t write_bridges(const detail::QueryBlock& block, const CandidateView& pairs, std::size_t o,
-                          BridgeNetwork& net) {
+std::size_t write_bridges(const detail::QueryBlock& block, std::size_t o, BridgeNetwork& net) {
+  // Every query is written at o, which moves on only past a bridge (without a branch on exists: bridges and
+  // ruptured pairs alternate at random): o <= the query's candidate index, inside this share's room.
   const std::size_t first = o;
+  int *end_i = net.ends.i.data(), *end_j = net.ends.j.data();
+  Eigen::Vector3d *normal = net.ends.normal.data(), *branch = net.branch.data();
+  double *angle_i = net.ends.angle_i.data(), *angle_j = net.ends.angle_j.data();
+  double *volume = net.pendular_volume.data(), *force = net.pendular_force.data();
   for (std::size_t q = 0; q < block.n; ++q) {
     const bridge::BridgeState& b = block.state[q];
-    if (!b.exists) continue;
-    const std::size_t k = block.candidate[q];
     const double d = block.distance[q];
-    const Eigen::Vector3d& branch = block.branch[q];
-    net.ends.i[o] = pairs.i(k);
-    net.ends.j[o] = pairs.j(k);
-    net.ends.normal[o] = d > 0.0 ? Eigen::Vector3d(branch / d) : branch;
-    net.ends.angle_i[o] = b.filling_angle_1;
-    net.ends.angle_j[o] = b.filling_angle_2;
-    net.branch[o] = branch;
-    net.pendular_volume[o] = b.volume;
-    net.pendular_force[o] = b.force;
-    ++o;
+    const Eigen::Vector3d& l = block.branch[q];
+    end_i[o] = block.i[q];
+    end_j[o] = block.j[q];
+    normal[o] = d > 0.0 ? Eigen::Vector3d(l / d) : l;
+    angle_i[o] = b.filling_angle_1;
+    angle_j[o] = b.filling_angle_2;
+    branch[o] = l;
+    volume[o] = b.volume;
+    force[o] = b.force;
+    o += b.exists ? 1 : 0;
   }
   return o - first;
 }
@@ -214,7 +245,7 @@ std::size_t NetworkBuilder::evaluate_share(const bridge::BridgeLaw& law, std::sp
   for (std::size_t k = lo; k < hi;) {
     k = fill_block(law, radius, pairs, suction, s, k, hi, block);
     if (!evaluate_block(law, !memo_.empty(), block, failure)) break;
-    written += write_bridges(block, pairs, lo + written, net);
+    written += write_bridges(block, lo + written, net);
   }
   return written;
 }

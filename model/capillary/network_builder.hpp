@@ -37,7 +37,30 @@ public:
     return cell_->branch(position_[p.i], position_[p.j], p.shift);
   }
 
+  // f(source) with the source of the candidates (one of the two below, each with i(k), j(k), branch(k) as
+  // above): loops over candidates without asking which one at every candidate.
+  template <class F> auto visit(F&& f) const {
+    if (pairs_) return f(Listed{pairs_});
+    return f(FromDem{dem_.data(), cell_, position_.data()});
+  }
+
 private:
+  struct Listed {
+    const CandidatePairs* pairs;
+    int i(std::size_t k) const { return pairs->i[k]; }
+    int j(std::size_t k) const { return pairs->j[k]; }
+    const Eigen::Vector3d& branch(std::size_t k) const { return pairs->branch[k]; }
+  };
+  struct FromDem {
+    const dem::Pair* pairs;
+    const dem::PeriodicCell* cell;
+    const Eigen::Vector3d* position;
+    int i(std::size_t k) const { return static_cast<int>(pairs[k].i); }
+    int j(std::size_t k) const { return static_cast<int>(pairs[k].j); }
+    Eigen::Vector3d branch(std::size_t k) const {
+      return cell->branch(position[pairs[k].i], position[pairs[k].j], pairs[k].shift);
+    }
+  };
   const CandidatePairs* pairs_ = nullptr;
   std::span<const dem::Pair> dem_;
   const dem::PeriodicCell* cell_ = nullptr;
@@ -47,8 +70,8 @@ private:
 
 namespace detail {
 // One thread's block of filtered candidates: their queries, the law's answers, the memos (with the rupture
-// filter), the candidate indices and branch lengths. Blocks instead of arrays over every candidate: a block
-// stays in cache and costs no memory per candidate.
+// filter), the candidate indices, particles and branch lengths. Blocks instead of arrays over every
+// candidate: a block stays in cache and costs no memory per candidate.
 struct QueryBlock {
   static constexpr std::size_t capacity = 256;
   std::size_t n = 0;
@@ -56,8 +79,20 @@ struct QueryBlock {
   bridge::BridgeState state[capacity];
   bridge::PairMemo* memo[capacity];
   std::size_t candidate[capacity];
+  int i[capacity], j[capacity]; // the candidate's particles
   double distance[capacity];
   Eigen::Vector3d branch[capacity];
+  // Query q: candidate k (particles pi, pj), its query and memo (nullptr: none), branch and its length.
+  void put(std::size_t q, std::size_t k, int pi, int pj, const bridge::BridgeQuery& bridge_query,
+           bridge::PairMemo* pair_memo, double length, const Eigen::Vector3d& l) {
+    query[q] = bridge_query;
+    memo[q] = pair_memo;
+    candidate[q] = k;
+    i[q] = pi;
+    j[q] = pj;
+    distance[q] = length;
+    branch[q] = l;
+  }
 };
 struct FirstFailure; // the failure of the lowest candidate index, over the threads (network_builder.cpp)
 } // namespace detail
