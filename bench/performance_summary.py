@@ -74,11 +74,15 @@ def lammps_rows(d):
             "load": span(ld, "{:.1f}"), "reps": str(len(reps))})
         sw = [get(x, "wetdem", "1", "ms_per_step") / get(x, "wetdem", "2", "ms_per_step") for x in reps]
         sl = [get(x, "lammps", "1", "ms_per_step") / get(x, "lammps", "2", "ms_per_step") for x in reps]
+        # The machine's ceiling for 2 workers (bench/lammps/run.sh): two 1-thread runs at once.
+        ceiling = [2 * get(x, "wetdem", "1", "ms_per_step") / get(x, "wetdem-2x1", "2", "ms_per_step")
+                   if get(x, "wetdem-2x1", "2", "ms_per_step") else None for x in reps]
         out.append({
             "figure": "wetdem 2 threads / 1 thread, dry step, wall",
             "workload": f"{n:,} spheres",
             "values": "wetdem " + span([get(x, "wetdem", "2", "ms_per_step") for x in reps], "{:.3f}")
-                      + " ms on 2 threads; LAMMPS 2 ranks / 1: " + span(sl) + "x",
+                      + " ms on 2 threads; the machine's ceiling (two 1-thread runs at once) " + span(ceiling)
+                      + "x; LAMMPS 2 ranks / 1: " + span(sl) + "x",
             "ratio": span(sw) + "x", "target": ">= 1.8x", "met": "yes" if min(sw) >= 1.8 else "no",
             "load": span(ld, "{:.1f}"), "reps": str(len(reps))})
     return out
