@@ -81,34 +81,12 @@ void add_capillary_forces(const BridgeNetwork& net, const BridgeIncidence& incid
                 "must be the incidence of this network's bridges on these particles");
 #pragma omp parallel for schedule(static) if (dem::go_parallel(net.size()))
   for (std::int64_t p = 0; p < n; ++p) { // each particle in bridge order: the serial loop's sums
-    Eigen::Vector3d& fp = force[static_cast<std::size_t>(p)];
+    Eigen::Vector3d fp = force[static_cast<std::size_t>(p)]; // a local sum: kept in registers
     for (std::uint32_t x = incidence.offset[static_cast<std::size_t>(p)];
          x < incidence.offset[static_cast<std::size_t>(p) + 1]; ++x) {
-      const std::size_t e = incidence.end[x], k = e / 2;
-      const Eigen::Vector3d f = net.force[k] * net.ends.normal[k];
-      if (e % 2 == 0)
-        fp += f;
-      else
-        fp -= f;
-    }
-  }
-}
-
-void add_capillary_forces(std::span<const Eigen::Vector3d> bridge_force, const BridgeIncidence& incidence,
-                          std::span<Eigen::Vector3d> force) {
-  const auto n = static_cast<std::int64_t>(incidence.offset.empty() ? 0 : incidence.offset.size() - 1);
-  require_input(incidence.end.size() == 2 * bridge_force.size() &&
-                    static_cast<std::size_t>(n) <= force.size(),
-                "bridge incidence", static_cast<double>(incidence.end.size()),
-                "must be the incidence of these bridges on these particles");
-#pragma omp parallel for schedule(static) if (dem::go_parallel(bridge_force.size()))
-  for (std::int64_t p = 0; p < n; ++p) { // each particle in bridge order: the serial loop's sums
-    Eigen::Vector3d fp = force[static_cast<std::size_t>(p)];
-    for (std::uint32_t x = incidence.offset[static_cast<std::size_t>(p)];
-         x < incidence.offset[static_cast<std::size_t>(p) + 1]; ++x) {
-      const std::uint32_t e = incidence.end[x];
+      const std::uint32_t e = incidence.end[x], k = e / 2;
       // fp - f is fp + (-f) exactly: the sign by a factor +-1 (exact), no branch on the end.
-      fp += (1.0 - 2.0 * static_cast<double>(e & 1U)) * bridge_force[e / 2];
+      fp += (1.0 - 2.0 * static_cast<double>(e & 1U)) * (net.force[k] * net.ends.normal[k]);
     }
     force[static_cast<std::size_t>(p)] = fp;
   }

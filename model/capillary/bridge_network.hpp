@@ -101,9 +101,5 @@ void add_capillary_forces(const BridgeNetwork& net, std::span<Eigen::Vector3d> f
 // loop's for any thread count. InputError if the incidence does not fit the network.
 void add_capillary_forces(const BridgeNetwork& net, const BridgeIncidence& incidence,
                           std::span<Eigen::Vector3d> force);
-// The same from each bridge's force vector, bridge_force[k] = F_k n_k (the product add_capillary_forces
-// forms), for a caller that needs these vectors anyway (the stress): bitwise the same forces.
-void add_capillary_forces(std::span<const Eigen::Vector3d> bridge_force, const BridgeIncidence& incidence,
-                          std::span<Eigen::Vector3d> force);
 
 } // namespace wetdem::capillary

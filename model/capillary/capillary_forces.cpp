@@ -16,21 +16,18 @@ void CapillaryPairForces::add(const dem::ForceContext& ctx, dem::Particles& p,
   // state.
   builder_.build_forces(law_, p.radius, CandidateView(ctx.pairs, ctx.cell, p.position), suction_, settings_,
                         network_);
-  // Each bridge's F n once, for the particles' sums and the stress; the force sum and the stress serial in
-  // bridge order (deterministic sums).
+  // The force sum and the stress serial in bridge order (deterministic sums); F n formed again for the
+  // particles' sums (no per-bridge array of it: 24 B per bridge, README "Memory").
   const std::size_t nb = network_.size();
-  bridge_force_.resize(nb);
   double force_sum = 0.0;
   dem::StressAccumulator sum = stress; // a local copy: its sums stay in registers
   for (std::size_t k = 0; k < nb; ++k) {
-    const Eigen::Vector3d f = network_.force[k] * network_.ends.normal[k];
-    bridge_force_[k] = f;
     force_sum += network_.force[k];
-    sum.add(network_.branch[k], -f); // the force of i on j
+    sum.add(network_.branch[k], -(network_.force[k] * network_.ends.normal[k])); // the force of i on j
   }
   stress = sum;
   force_sum_ = force_sum;
-  add_capillary_forces(bridge_force_, builder_.incidence(), p.force);
+  add_capillary_forces(network_, builder_.incidence(), p.force);
 }
 
 void CapillaryPairForces::permute(std::span<const std::uint32_t> new_from_old) {

@@ -35,7 +35,6 @@ private:
   double suction_, range_;
   NetworkBuilder builder_{true};
   BridgeNetwork network_;
-  std::vector<Eigen::Vector3d> bridge_force_; // F n per bridge of network_
   double force_sum_ = 0.0;
 };
 

@@ -207,20 +207,11 @@ TEST_CASE("forces summed through the incidence equal the serial loop's, on 1 and
     std::vector<Eigen::Vector3d> parallel = start;
     add_capillary_forces(net, builder.incidence(), parallel);
     CHECK(parallel == serial);
-    // From the bridges' force vectors F n (the DEM hook's path, which forms them once for the stress too).
-    std::vector<Eigen::Vector3d> bridge_force(net.size());
-    for (std::size_t k = 0; k < net.size(); ++k)
-      bridge_force[k] = net.force[k] * net.ends.normal[k];
-    std::vector<Eigen::Vector3d> from_vectors = start;
-    add_capillary_forces(bridge_force, builder.incidence(), from_vectors);
-    CHECK(from_vectors == serial);
   }
   BridgeNetwork other;
   NetworkBuilder(false).build_forces(*law, p.particles.radius, pairs, 30000.0, s, other);
   REQUIRE(other.size() != net.size());
   CHECK_THROWS_AS(add_capillary_forces(other, builder.incidence(), serial), InputError);
-  const std::vector<Eigen::Vector3d> other_force(other.size());
-  CHECK_THROWS_AS(add_capillary_forces(other_force, builder.incidence(), serial), InputError);
 }
 
 TEST_CASE("the DEM hook applies the network's forces and stress as the plain computation does",
