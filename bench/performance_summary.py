@@ -101,16 +101,18 @@ def spatial_rows(d):
             ms[(m.group(1), m.group(2), m.group(3))] = b["cpu_time"] * unit[b["time_unit"]] / b.get("batch", 1)
     out = []
     for family, what in (("Dry", "dry"), ("Bridge", "with bridges (table law, 2 kPa)")):
-        keys = [(family, "0", "0"), (family, "1", "0"), (family, "1", "1")]
+        keys = [(family, "0", "0"), (family, "0", "1"), (family, "1", "0"), (family, "1", "1")]
         if not all(k in ms for k in keys):
             continue
-        coherent, shuffled, sorted_ = (ms[k] for k in keys)
-        r = sorted_ / coherent
+        coherent, coherent_sorted, shuffled, shuffled_sorted = (ms[k] for k in keys)
+        r = shuffled_sorted / coherent_sorted  # the issue's "random order within 10 % of sorted"
         out.append({
-            "figure": "spatial order: shuffled input with the Morton sort / coherent input without, CPU per step",
+            "figure": "spatial order: random (shuffled) input / sorted input, both with the Morton sort, CPU per step",
             "workload": "1,000,000 spheres, " + what,
-            "values": f"coherent {coherent:.0f} ms, shuffled {shuffled:.0f} ms ({shuffled / coherent:.2f}x "
-                      f"without the sort), shuffled + sort {sorted_:.0f} ms",
+            "values": f"sorted {coherent_sorted:.0f} ms, random {shuffled_sorted:.0f} ms; without the sort: "
+                      f"the tiles' coherent order {coherent:.0f} ms, random {shuffled:.0f} ms "
+                      f"({shuffled / coherent:.2f}x); random with the sort / coherent without "
+                      f"{shuffled_sorted / coherent:.2f}x",
             "ratio": f"{r:.2f}x", "target": "<= 1.10x", "met": "yes" if r <= 1.10 else "no",
             "load": span(loads(os.path.join(d, "spatial-order.log")) + loads(os.path.join(d, "run.log"))[-2:],
                          "{:.1f}"),
