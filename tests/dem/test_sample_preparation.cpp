@@ -10,13 +10,21 @@
 
 using namespace wetdem::dem;
 
-TEST_CASE("prepare_sample: 10 kPa expansion at 0.5 deg, sizes restored, 20 kPa, working 30 deg",
-          "[dem][sample]") {
+namespace {
+// 200 spheres, expansion to 10 kPa at the generation angle, one consolidation to 20 kPa, working 30 deg.
+SamplePreparation two_stage_plan() {
   SamplePreparation plan;
   plan.packing.count = 200;
   plan.packing.seed = 7;
   plan.law.friction_angle = 30.0 * std::numbers::pi / 180.0;
   plan.consolidation = {20e3};
+  return plan;
+}
+} // namespace
+
+TEST_CASE("prepare_sample: 10 kPa expansion at 0.5 deg, sizes restored, 20 kPa, working 30 deg",
+          "[dem][sample]") {
+  SamplePreparation plan = two_stage_plan();
   const auto psd = SizeDistribution::beta(1.6e-4, 2.4e-4, 1.0, 1.0);
   std::vector<std::string> lines;
   const PreparedSample s = prepare_sample(psd, plan, [&](const std::string& l) { lines.push_back(l); });
@@ -38,11 +46,7 @@ TEST_CASE("prepare_sample: 10 kPa expansion at 0.5 deg, sizes restored, 20 kPa, 
 
 TEST_CASE("resume_preparation from a checkpoint in either stage gives the uninterrupted sample bit for bit",
           "[dem][sample][restart]") {
-  SamplePreparation plan;
-  plan.packing.count = 200;
-  plan.packing.seed = 7;
-  plan.law.friction_angle = 30.0 * std::numbers::pi / 180.0;
-  plan.consolidation = {20e3};
+  SamplePreparation plan = two_stage_plan();
   const auto psd = SizeDistribution::beta(1.6e-4, 2.4e-4, 1.0, 1.0);
   const auto file = std::filesystem::temp_directory_path() / "wetdem-test-preparation-checkpoint.h5";
   for (const int stage : {0, 1}) {
