@@ -11,17 +11,24 @@
 using namespace wetdem::dem;
 
 namespace {
-Simulation run_with(int threads) {
-  omp_set_num_threads(threads);
+// A loose random packing of `count` spheres with the radius-expansion servo to 10 kPa switched on.
+Simulation expanding(std::size_t count, std::uint64_t seed) {
   RandomPackingSpec spec;
-  spec.count = 200;
-  spec.seed = 3;
+  spec.count = count;
+  spec.seed = seed;
   Simulation sim(random_loose_packing(SizeDistribution::beta(1e-4, 3e-4, 1.5, 2.0), spec), ContactLaw{});
   StressServo servo;
   servo.mode = ServoMode::radius;
   servo.target = 10e3;
   sim.set_servo(servo);
+  return sim;
+}
+
+Simulation run_with(int threads) {
+  omp_set_num_threads(threads);
+  Simulation sim = expanding(200, 3);
   sim.run(4000);
+  StressServo servo = sim.servo();
   servo.mode = ServoMode::cell;
   sim.set_servo(servo);
   sim.run(1000);
@@ -87,17 +94,7 @@ TEST_CASE("a step inside another parallel region (a team smaller than asked) giv
   // than omp_get_max_threads() asks for (nested parallelism inactive), so its threads take the layout's
   // shares in turn (dem/thread_layout.hpp), and find_pairs its blocks of i (before, blocks beyond the team
   // were skipped: pairs went missing); the results equal a plain 1-thread run's.
-  const auto make = [] {
-    RandomPackingSpec spec;
-    spec.count = 300;
-    spec.seed = 11;
-    Simulation sim(random_loose_packing(SizeDistribution::beta(1e-4, 3e-4, 1.5, 2.0), spec), ContactLaw{});
-    StressServo servo;
-    servo.mode = ServoMode::radius;
-    servo.target = 10e3;
-    sim.set_servo(servo);
-    return sim;
-  };
+  const auto make = [] { return expanding(300, 11); };
   const std::size_t keep = parallel_min_items();
   parallel_min_items() = 0;
   omp_set_num_threads(1);
