@@ -29,14 +29,15 @@ Gradation packing_gradation(const Particles& p) {
   return gradation_of(d);
 }
 
-namespace {
-std::string stage_name(const SamplePreparation& plan, int stage) {
+std::string preparation_stage_name(const SamplePreparation& plan, int stage) {
   if (stage == 0) return "radius expansion";
   std::ostringstream name;
   name << "consolidation " << stage << "/" << plan.consolidation.size() << " ("
        << plan.consolidation[static_cast<std::size_t>(stage - 1)] * 1e-3 << " kPa)";
   return name.str();
 }
+
+namespace {
 
 // The stages from at.stage on (that stage continued from at.stage_so_far), then the working law. `sim` is at
 // the state the checkpoint `at` describes (or fresh at stage 0, no steps).
@@ -53,7 +54,7 @@ PreparedSample run_stages(std::unique_ptr<Simulation> sim_owned, PreparationChec
                 "preparation checkpoint stage", static_cast<double>(at.stage),
                 "a stage of this preparation (0 the expansion, then one per consolidation)");
   for (int stage = at.stage; stage < stages; ++stage) {
-    const std::string name = stage_name(plan, stage);
+    const std::string name = preparation_stage_name(plan, stage);
     if (plan.observe_stage) sim.set_relax_observer(plan.observe_stage(name));
     if (plan.checkpoint)
       sim.set_relax_checkpoint([&plan, &sim, &at, stage](const RelaxResult& so_far) {

@@ -65,6 +65,9 @@ PreparedSample resume_preparation(std::unique_ptr<Simulation> sim, const Prepara
                                   const SizeDistribution& psd, const SamplePreparation& plan,
                                   const std::function<void(const std::string&)>& progress = {});
 
+// A stage's name in progress lines and messages: "radius expansion" (stage 0), "consolidation 1/2 (100 kPa)".
+std::string preparation_stage_name(const SamplePreparation& plan, int stage);
+
 // Gradation (d10, d50, d60, Cu) of the spheres of a packing.
 Gradation packing_gradation(const Particles& p);
 

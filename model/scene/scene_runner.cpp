@@ -86,10 +86,9 @@ std::unique_ptr<dem::Simulation> prepare_random(const Scene& s, const RunOptions
     if (!clock.due()) return;
     write_preparation_restart(restart, s, sim, at);
     if (options.checkpoint_written)
-      options.checkpoint_written(
-          "the preparation's checkpoint (" +
-          std::string(at.stage == 0 ? "radius expansion" : "consolidation " + std::to_string(at.stage)) +
-          ", step " + std::to_string(at.stage_so_far.steps) + ") is");
+      options.checkpoint_written("the preparation's checkpoint (" +
+                                 dem::preparation_stage_name(plan, at.stage) + ", step " +
+                                 std::to_string(at.stage_so_far.steps) + ") is");
   };
   dem::PreparedSample prep =
       resume ? dem::resume_preparation(std::make_unique<dem::Simulation>(io::restart(resume->snapshot)),
