@@ -7,11 +7,12 @@
 namespace wetdem::dem {
 
 namespace {
-// The kernel's clones where GCC targets x86-64: AVX2 (4 doubles a vector) and the baseline, picked at load
-// time (as bridge/fast_math.hpp's WETDEM_VECTOR_CLONES). Neither uses FMA (avx2 does not imply fma): the
-// same bits on any CPU.
+// The kernel's clones where GCC targets x86-64: AVX-512 (x86-64-v4, 8 doubles a vector, masks for the
+// selects), AVX2 (4 doubles) and the baseline, picked at load time. x86-64-v4 has FMA, but this library is
+// built with -ffp-contract=off (CMakeLists.txt): no clone contracts a * b + c, and add, multiply, divide and
+// sqrt round the same in any lane width: the same bits on any CPU.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define WETDEM_PAIR_CLONES __attribute__((target_clones("avx2", "default")))
+#define WETDEM_PAIR_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
 #else
 #define WETDEM_PAIR_CLONES
 #endif
