@@ -31,11 +31,12 @@ struct Gathered {
 
 void gather(const PairKernelInput& in, std::size_t lo, std::size_t n, Gathered& g) {
   for (std::size_t k = 0; k < n; ++k) {
-    const Pair& pr = in.pairs[lo + k];
+    const std::uint32_t c = in.index[lo + k];
+    const Pair& pr = in.pairs[c];
     const Vec3 &xi = in.position[pr.i], &xj = in.position[pr.j];
     const Vec3 &vi = in.velocity[pr.i], &vj = in.velocity[pr.j];
     const Vec3 &wi = in.angular_velocity[pr.i], &wj = in.angular_velocity[pr.j];
-    const Vec3& fs = in.shear_force[lo + k];
+    const Vec3& fs = in.shear_force[c];
     g.xix[k] = xi.x(), g.xiy[k] = xi.y(), g.xiz[k] = xi.z();
     g.xjx[k] = xj.x(), g.xjy[k] = xj.y(), g.xjz[k] = xj.z();
     g.ox[k] = pr.shift.x(), g.oy[k] = pr.shift.y(), g.oz[k] = pr.shift.z();
@@ -125,7 +126,7 @@ WETDEM_PAIR_CLONES void compute(const Gathered& g, const PairKernelInput& in, Pa
 // way into the cache while this block computes. Only a hint: no result depends on it.
 void prefetch_next(const PairKernelInput& in, std::size_t next, std::size_t end) {
   for (std::size_t c = next; c < end; ++c) {
-    const std::uint32_t j = in.pairs[c].j;
+    const std::uint32_t j = in.pairs[in.index[c]].j;
     __builtin_prefetch(&in.position[j]);
     __builtin_prefetch(&in.velocity[j]);
     __builtin_prefetch(&in.angular_velocity[j]);
@@ -141,7 +142,7 @@ void contact_block(const PairKernelInput& in, std::size_t lo, std::size_t n, Pai
   for (std::size_t k = 0; k < lanes; ++k)
     out.touch[k] = !(out.overlap[k] <= 0.0);
   for (std::size_t k = 0; k < n; ++k)
-    in.shear_force[lo + k] = out.shear(k);
+    in.shear_force[in.index[lo + k]] = out.shear(k);
 }
 
 } // namespace wetdem::dem

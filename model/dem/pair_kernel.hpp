@@ -13,18 +13,21 @@
 #include "dem/vec.hpp"
 
 #include <cstddef>
+#include <cstdint>
 
 namespace wetdem::dem {
 
 // What the kernel reads (and, the shear forces, updates) for the pairs of one step.
 struct PairKernelInput {
   const Pair* pairs = nullptr;
-  std::size_t count = 0; // pairs
+  const std::uint32_t* index = nullptr; // the pairs computed (dem/contact_candidates.hpp): pair indices
+  std::size_t count = 0;                // of index
   const Vec3* position = nullptr;
   const Vec3* velocity = nullptr;
   const Vec3* angular_velocity = nullptr;
   const double* radius = nullptr;
-  Vec3* shear_force = nullptr; // per pair: shear force on j, updated (zero when the contact is lost)
+  Vec3* shear_force =
+      nullptr; // per pair (by pair index): shear force on j, updated (zero when the contact is lost)
   Vec3 lengths = Vec3::Ones(); // cell lengths: the image offset shift .* L
   Vec3 strain_rate = Vec3::Zero();
   ContactLaw law;
@@ -32,7 +35,7 @@ struct PairKernelInput {
   double dt = 0.0;
 };
 
-// One block's results, lane k = pair lo + k; lanes without contact (overlap <= 0) hold +0 forces and
+// One block's results, lane k = pair index[lo + k]; lanes without contact (overlap <= 0) hold +0 forces and
 // torques (the zero terms the scalar loop adds).
 struct PairBlock {
   static constexpr std::size_t lanes = 16;
@@ -52,7 +55,8 @@ struct PairBlock {
   Vec3 shear(std::size_t k) const { return {sx[k], sy[k], sz[k]}; }
 };
 
-// The pairs lo .. lo + n - 1 (n <= PairBlock::lanes) into `out`; their shear forces updated in `in`.
+// The pairs index[lo] .. index[lo + n - 1] (n <= PairBlock::lanes) into `out`; their shear forces updated
+// in `in`.
 void contact_block(const PairKernelInput& in, std::size_t lo, std::size_t n, PairBlock& out);
 
 } // namespace wetdem::dem

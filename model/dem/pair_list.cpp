@@ -33,11 +33,11 @@ bool pair_list_stale(const ListDrift& drift, const PeriodicCell& cell, const Pai
                      double range) {
   // Worst case: two particles approach by 2 * max displacement, an affine strain shortens a pair of length
   // up to (2 rmax + range) by |scale - 1| of it, and both radii grow.
-  const double strain = (reference_scale(cell, state) - Vec3::Ones()).cwiseAbs().maxCoeff();
+  const double strain = largest_strain(reference_scale(cell, state));
   const double reach = 2.0 * drift.max_radius + state.range;
-  const double disp = std::sqrt(drift.displacement2), growth = drift.growth;
-  if (2.0 * disp + strain * reach + 2.0 * growth > skin - (range - state.range)) return true;
+  if (worst_gap_closing(drift, strain, reach) > skin - (range - state.range)) return true;
   if (cell.periodic()) return false;
+  const double disp = std::sqrt(drift.displacement2), growth = drift.growth;
   // A sphere-wall gap closes by the sphere's displacement, its growth and the wall's travel.
   const Vec3 low = (cell.origin() - state.reference_origin).cwiseAbs();
   const Vec3 high =

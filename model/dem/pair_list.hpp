@@ -9,6 +9,7 @@
 #include "dem/walls.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -48,12 +49,25 @@ struct ListDrift {
 };
 // The scale of the reference positions: new / reference cell lengths (periodic), else ones.
 Vec3 reference_scale(const PeriodicCell& cell, const PairState& state);
+inline void add_drift(const Particles& p, const Vec3& reference_position, double reference_radius,
+                      const Vec3& scale, std::size_t i, ListDrift& d) {
+  d.displacement2 =
+      std::max(d.displacement2, (p.position[i] - reference_position.cwiseProduct(scale)).squaredNorm());
+  d.growth = std::max(d.growth, p.radius[i] - reference_radius);
+  d.max_radius = std::max(d.max_radius, p.radius[i]);
+}
 inline void add_drift(const Particles& p, const PairState& state, const Vec3& scale, std::size_t i,
                       ListDrift& d) {
-  d.displacement2 = std::max(d.displacement2,
-                             (p.position[i] - state.reference_position[i].cwiseProduct(scale)).squaredNorm());
-  d.growth = std::max(d.growth, p.radius[i] - state.reference_radius[i]);
-  d.max_radius = std::max(d.max_radius, p.radius[i]);
+  add_drift(p, state.reference_position[i], state.reference_radius[i], scale, i, d);
+}
+// The worst-case closing of the gap of a pair up to `reach` long since the reference: the two particles
+// approach by 2 * max displacement, an affine strain (the largest |scale - 1|) shortens it by strain * reach,
+// and both radii grow.
+inline double worst_gap_closing(const ListDrift& d, double strain, double reach) {
+  return 2.0 * std::sqrt(d.displacement2) + strain * reach + 2.0 * d.growth;
+}
+inline double largest_strain(const Vec3& scale) {
+  return (scale - Vec3::Ones()).cwiseAbs().maxCoeff();
 }
 // pair_list_stale from the drift of every particle.
 bool pair_list_stale(const ListDrift& drift, const PeriodicCell& cell, const PairState& state, double skin,

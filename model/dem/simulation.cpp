@@ -21,6 +21,8 @@ void IntegrationParams::validate() const {
   require_input(std::isfinite(timestep_safety) && timestep_safety > 0.0 && timestep_safety <= 1.0,
                 "timestep safety", timestep_safety, "must be in (0, 1]");
   require_non_negative("skin", skin);
+  require_input(contact_skin > 0.0, "contact candidates' skin (fraction of the skin)", contact_skin,
+                "must be > 0 (infinity: every pair of the list)");
 }
 
 KineticMeasure parse_kinetic_measure(const std::string& name) {
@@ -139,7 +141,29 @@ void Simulation::rebuild() {
   rebuild_pair_list(packing_.particles, packing_.cell, list_range(), skin_, state_,
                     reordered() ? std::span<const std::uint32_t>(ids_) : std::span<const std::uint32_t>());
   build_incidence();
+  select_candidates();
   ++rebuilds_;
+}
+
+// After build_incidence() (every stored pair term +0).
+void Simulation::select_candidates() {
+  select_contact_candidates(packing_.particles, packing_.cell, state_, contact_skin(), candidates_);
+}
+
+void Simulation::renew_candidates() {
+  const std::vector<std::uint32_t> old = std::move(candidates_.pairs);
+  select_candidates();
+  // The pairs no longer computed hold +0 stored terms again, the ones gather_forces(), add_deferred() and
+  // decoupled_axes() read for every pair of the list.
+  const std::vector<std::uint32_t>& now = candidates_.pairs;
+  std::size_t k = 0;
+  for (const std::uint32_t c : old) {
+    while (k < now.size() && now[k] < c)
+      ++k;
+    if (k < now.size() && now[k] == c) continue;
+    pair_force_[c] = pair_torque_i_[c] = pair_torque_j_[c] = Vec3::Zero();
+  }
+  ++candidate_renewals_;
 }
 
 namespace {
@@ -278,20 +302,28 @@ inline void move_particle(Particles& p, std::size_t i, const Motion& m) {
 
 PairKernelInput Simulation::kernel_input() {
   Particles& p = packing_.particles;
-  return PairKernelInput{state_.pairs.data(),         state_.pairs.size(),
-                         p.position.data(),           p.velocity.data(),
-                         p.angular_velocity.data(),   p.radius.data(),
-                         state_.shear_force.data(),   packing_.cell.lengths(),
-                         packing_.cell.strain_rate(), law_,
-                         law_.friction_coefficient(), dt_};
+  return PairKernelInput{state_.pairs.data(),
+                         candidates_.pairs.data(),
+                         candidates_.pairs.size(),
+                         p.position.data(),
+                         p.velocity.data(),
+                         p.angular_velocity.data(),
+                         p.radius.data(),
+                         state_.shear_force.data(),
+                         packing_.cell.lengths(),
+                         packing_.cell.strain_rate(),
+                         law_,
+                         law_.friction_coefficient(),
+                         dt_};
 }
 
-// Wang & Li (2015) eqs. (1)-(3) for the pairs lo .. hi - 1, a block of pairs at a time (dem/pair_kernel.hpp:
-// vectorised, the scalar law's operations per pair), their sums (D: which the step needs) into t in pair
-// order. Store: every pair's force and torques into pair_force_ / pair_torque_*_ (full steps); else each is
-// added to the ends whose first pair is at or after `own` (the first pair of the caller's range: the
-// particles it owns, dem/thread_layout.hpp) and stored for the others (add_deferred). Every level and sink
-// compute the same forces with the same operations.
+// Wang & Li (2015) eqs. (1)-(3) for the contact candidates lo .. hi - 1 (positions in candidates_.pairs; the
+// other pairs add +0 terms: dem/contact_candidates.hpp), a block at a time (dem/pair_kernel.hpp: vectorised,
+// the scalar law's operations per pair), their sums (D: which the step needs) into t in pair order. Store:
+// every pair's force and torques into pair_force_ / pair_torque_*_ (full steps); else each is added to the
+// ends whose first pair is at or after `own` (the first pair of the caller's range: the particles it owns,
+// dem/thread_layout.hpp) and stored for the others (add_deferred). Every level and sink compute the same
+// forces with the same operations.
 template <Simulation::Diagnostics D, Simulation::PairSink S>
 void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own,
                             Totals& t) {
@@ -301,11 +333,12 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
     const std::size_t n = std::min(PairBlock::lanes, hi - s);
     contact_block(in, s, n, b);
     for (std::size_t k = 0; k < n; ++k) {
-      const Pair& pr = state_.pairs[s + k];
+      const std::uint32_t c = in.index[s + k];
+      const Pair& pr = state_.pairs[c];
       if constexpr (S == PairSink::store) {
-        pair_force_[s + k] = b.force(k);
-        pair_torque_i_[s + k] = b.torque_i(k);
-        pair_torque_j_[s + k] = b.torque_j(k);
+        pair_force_[c] = b.force(k);
+        pair_torque_i_[c] = b.torque_i(k);
+        pair_torque_j_[c] = b.torque_j(k);
       } else { // gather_forces() order: i's reaction and torque, then j's (+0 terms if no contact)
         const bool direct_i = S == PairSink::all || first_pair_[pr.i] >= own;
         const bool direct_j = S == PairSink::all || first_pair_[pr.j] >= own;
@@ -318,9 +351,9 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
           p.torque[pr.j] += b.torque_j(k);
         }
         if (!(direct_i && direct_j)) { // added by the owner after every range: add_deferred()
-          pair_force_[s + k] = b.force(k);
-          pair_torque_i_[s + k] = b.torque_i(k);
-          pair_torque_j_[s + k] = b.torque_j(k);
+          pair_force_[c] = b.force(k);
+          pair_torque_i_[c] = b.torque_i(k);
+          pair_torque_j_[c] = b.torque_j(k);
         }
       }
       if constexpr (D != Diagnostics::dynamics) {
@@ -352,7 +385,8 @@ Simulation::Totals Simulation::stored_contact_forces() {
 #pragma omp parallel for schedule(static) if (go_parallel(np))
   for (std::int64_t c = 0; c < chunks; ++c) {
     const auto lo = static_cast<std::size_t>(c) * sum_chunk;
-    pair_range<Diagnostics::full, PairSink::store>(in, lo, std::min(np, lo + sum_chunk), 0,
+    pair_range<Diagnostics::full, PairSink::store>(in, candidates_.lower(lo),
+                                                   candidates_.lower(std::min(np, lo + sum_chunk)), 0,
                                                    partial[static_cast<std::size_t>(c)]);
   }
   Totals total;
@@ -375,9 +409,9 @@ void add_pair_term(std::int64_t e, const std::vector<Vec3>& force, const std::ve
   }
 }
 
-// A maximum per thread, on cache lines of its own.
+// Maxima per thread, on cache lines of their own: from the pair list's reference and the candidates'.
 struct alignas(64) PaddedDrift {
-  ListDrift drift;
+  ListDrift drift, candidates;
 };
 } // namespace
 
@@ -416,7 +450,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
   std::vector<PaddedDrift> drift(static_cast<std::size_t>(team));
   std::vector<Totals> partial;
   Particles& p = packing_.particles;
-  bool stale = false, spun_out = false;
+  bool stale = false, renew = false, spun_out = false;
   // The team's barriers spin up to barrier_spin, or not at all for a while after one outlasted it.
   const std::chrono::nanoseconds spin = barrier_rest_ > 0 ? std::chrono::nanoseconds(0) : barrier_spin;
   if (barrier_rest_ > 0) --barrier_rest_;
@@ -428,6 +462,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
     const PairKernelInput in = kernel_input();
     const std::vector<std::size_t>& bounds = layout_.bounds;
     const Vec3 scale = reference_scale(packing_.cell, state_);
+    const Vec3 candidate_scale_now = candidate_scale(packing_.cell, candidates_);
     const auto share = [&](int v) { return layout_.shares[static_cast<std::size_t>(v)]; };
     TeamBarrier barrier(team, spin);
     // Fixed-size arithmetic only: nothing in this region can throw.
@@ -445,17 +480,24 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
       bool go = true;
       if (check) {
         for (int v = first; v < team; v += stride) {
-          ListDrift d;
-          for (std::size_t i = share(v); i < share(v + 1); ++i)
+          ListDrift d, dc;
+          for (std::size_t i = share(v); i < share(v + 1); ++i) {
             add_drift(p, state_, scale, i, d);
-          drift[static_cast<std::size_t>(v)].drift = d;
+            add_candidate_drift(p, candidates_, candidate_scale_now, i, dc);
+          }
+          drift[static_cast<std::size_t>(v)] = {d, dc};
         }
         sync();
-        ListDrift all;
-        for (const PaddedDrift& d : drift)
+        ListDrift all, all_candidates;
+        for (const PaddedDrift& d : drift) {
           all.merge(d.drift);
-        go = !pair_list_stale(all, packing_.cell, state_, skin_, list_range());
-        if (first == 0) stale = !go;
+          all_candidates.merge(d.candidates);
+        }
+        const bool list_stale = pair_list_stale(all, packing_.cell, state_, skin_, list_range());
+        const bool candidates_stale =
+            !list_stale && contact_candidates_stale(all_candidates, packing_.cell, candidates_);
+        go = !list_stale && !candidates_stale;
+        if (first == 0) stale = list_stale, renew = candidates_stale;
       }
       if (go) {
         for (int v = first; v < team; v += stride) {
@@ -463,11 +505,12 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
           for (const ThreadLayout::Run& r : layout_.owned(v))
             for (std::size_t i = r.begin; i < r.end; ++i)
               p.force[i] = p.torque[i] = Vec3::Zero();
-          const auto range = [&](std::size_t lo, std::size_t hi, Totals& t) {
+          const auto range = [&](std::size_t lo, std::size_t hi, Totals& t) { // pair indices
+            const std::size_t clo = candidates_.lower(lo), chi = candidates_.lower(hi);
             if (team == 1)
-              pair_range<D, PairSink::all>(in, lo, hi, 0, t);
+              pair_range<D, PairSink::all>(in, clo, chi, 0, t);
             else
-              pair_range<D, PairSink::owned>(in, lo, hi, bounds[u], t);
+              pair_range<D, PairSink::owned>(in, clo, chi, bounds[u], t);
           };
           if constexpr (D == Diagnostics::dynamics) {
             Totals none;
@@ -491,8 +534,11 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
     spun_out = spun_out || barrier.spun_out();
   };
   region(true);
-  if (stale) {
-    rebuild();
+  if (stale || renew) {
+    if (stale)
+      rebuild();
+    else
+      renew_candidates();
     region(false);
   }
   if (spun_out) barrier_rest_ = barrier_rest_steps;
@@ -636,7 +682,10 @@ void Simulation::step(Diagnostics level) {
     t = lean_forces<Diagnostics::servo>(moved);
     break;
   case Diagnostics::full: // the pair forces kept (decoupled_axes() reads them)
-    if (pair_list_stale(packing_.particles, packing_.cell, state_, skin_, list_range())) rebuild();
+    if (pair_list_stale(packing_.particles, packing_.cell, state_, skin_, list_range()))
+      rebuild();
+    else if (contact_candidates_stale(packing_.particles, packing_.cell, candidates_))
+      renew_candidates();
     t = stored_contact_forces();
     gather_forces();
     break;
@@ -844,6 +893,7 @@ void Simulation::restore(Packing packing, const PairState& state, double time, d
   ids_.resize(n);
   order_restored_state();
   build_incidence();
+  select_candidates();
   refresh_inertia(); // density scaling: the inertial masses of the restored radii (dt as saved)
   time_ = time;
   dt_ = dt;

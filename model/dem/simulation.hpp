@@ -11,6 +11,7 @@
 //   / wall motion / radius growth.
 // Every reduction has a fixed order, so results are identical for any OpenMP thread count. A periodic cell
 // does no wall work: its wall contact list stays empty and every wall step is skipped.
+#include "dem/contact_candidates.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/extra_forces.hpp"
 #include "dem/neighbours.hpp"
@@ -48,7 +49,12 @@ struct IntegrationParams {
   // before); morton re-sorts along a Morton curve at every neighbour-list rebuild (faster on large
   // packings, sums in another order: results move by round-off).
   SpatialOrder spatial_order = SpatialOrder::none;
-  void validate() const; // throws InputError
+  // Contact candidates (dem/contact_candidates.hpp): the contact kernel computes the pairs of the list within
+  // contact_skin * skin of touching (or with a shear history), selected again when the particles may have
+  // closed that gap. Any value gives the same results bit for bit, only the speed changes; infinity computes
+  // every pair of the list (the list also holds the pairs that only extra forces need, e.g. bridges).
+  double contact_skin = 0.25; // a fraction of the skin, > 0 (infinity allowed)
+  void validate() const;      // throws InputError
 };
 
 // Leapfrog stability bound of the stiffest contact any particle can have: min_i sqrt(m_i / (2 E r_i))
@@ -214,6 +220,10 @@ public:
   // Pair list and shear history (sorted pairs; shear force on j per pair).
   const PairState& pair_state() const { return state_; }
   double skin() const { return skin_; }
+  // The pairs the contact kernel computes (IntegrationParams::contact_skin): indices into pair_state().pairs;
+  // how often they were selected again between pair list rebuilds.
+  std::span<const std::uint32_t> contact_candidates() const { return candidates_.pairs; }
+  std::int64_t candidate_renewals() const { return candidate_renewals_; }
 
   // Restart: replaces the packing (positions as stored, not refolded) and the dynamic state exactly, so the
   // run continues bitwise as the one that was saved. Construct with the saved law and params (skin set to
@@ -251,6 +261,9 @@ private:
   void integrate_lean();
   double list_range() const;
   void rebuild();
+  double contact_skin() const { return params_.contact_skin * skin_; }
+  void select_candidates();
+  void renew_candidates(); // between rebuilds: selected again, the stored terms of the dropped ones zeroed
   void reorder(); // spatial order: the particles and all that is kept per particle or pair to Morton order
   void order_restored_state();
   void build_incidence();
@@ -274,6 +287,8 @@ private:
   RelaxObserver relax_observer_;     // progress reports (optional)
   RelaxCheckpoint relax_checkpoint_; // checkpoints of a relaxation (optional)
   PairState state_;
+  ContactCandidates candidates_;
+  std::int64_t candidate_renewals_ = 0;
   // Per pair, this step: force on j, torque on i, torque on j.
   std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;
   Incidence incidence_;                   // pairs of each particle, in pair order
