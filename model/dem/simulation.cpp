@@ -327,33 +327,40 @@ PairKernelInput Simulation::kernel_input() {
 template <Simulation::Diagnostics D, Simulation::PairSink S>
 void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own,
                             Totals& t) {
-  Particles& p = packing_.particles;
+  // The arrays' addresses held here: the stores to the doubles below could otherwise alias the vectors'
+  // own pointers, reloaded at every term.
+  Vec3* const force = packing_.particles.force.data();
+  Vec3* const torque = packing_.particles.torque.data();
+  Vec3* const stored_force = pair_force_.data();
+  Vec3* const stored_torque_i = pair_torque_i_.data();
+  Vec3* const stored_torque_j = pair_torque_j_.data();
+  const std::uint32_t* const first_pair = first_pair_.data();
   PairBlock b;
   for (std::size_t s = lo; s < hi; s += PairBlock::lanes) {
     const std::size_t n = std::min(PairBlock::lanes, hi - s);
     contact_block(in, s, n, b);
     for (std::size_t k = 0; k < n; ++k) {
       const std::uint32_t c = in.index[s + k];
-      const Pair& pr = state_.pairs[c];
+      const Pair pr = in.pairs[c];
       if constexpr (S == PairSink::store) {
-        pair_force_[c] = b.force(k);
-        pair_torque_i_[c] = b.torque_i(k);
-        pair_torque_j_[c] = b.torque_j(k);
+        stored_force[c] = b.force(k);
+        stored_torque_i[c] = b.torque_i(k);
+        stored_torque_j[c] = b.torque_j(k);
       } else { // gather_forces() order: i's reaction and torque, then j's (+0 terms if no contact)
-        const bool direct_i = S == PairSink::all || first_pair_[pr.i] >= own;
-        const bool direct_j = S == PairSink::all || first_pair_[pr.j] >= own;
+        const bool direct_i = S == PairSink::all || first_pair[pr.i] >= own;
+        const bool direct_j = S == PairSink::all || first_pair[pr.j] >= own;
         if (direct_i) {
-          p.force[pr.i] -= b.force(k);
-          p.torque[pr.i] += b.torque_i(k);
+          force[pr.i] -= b.force(k);
+          torque[pr.i] += b.torque_i(k);
         }
         if (direct_j) {
-          p.force[pr.j] += b.force(k);
-          p.torque[pr.j] += b.torque_j(k);
+          force[pr.j] += b.force(k);
+          torque[pr.j] += b.torque_j(k);
         }
         if (!(direct_i && direct_j)) { // added by the owner after every range: add_deferred()
-          pair_force_[c] = b.force(k);
-          pair_torque_i_[c] = b.torque_i(k);
-          pair_torque_j_[c] = b.torque_j(k);
+          stored_force[c] = b.force(k);
+          stored_torque_i[c] = b.torque_i(k);
+          stored_torque_j[c] = b.torque_j(k);
         }
       }
       if constexpr (D != Diagnostics::dynamics) {
