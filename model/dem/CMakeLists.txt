@@ -9,7 +9,7 @@ target_sources(wetdem_model PRIVATE
 # another -march could apply) and -fno-math-errno (sqrt without the errno check, so the lanes vectorise; the
 # root is the same correctly rounded value) and -fno-trapping-math (the selects of a lane may compute both arms;
 # no flag changes a result: no reassociation, no contraction).
-add_library(wetdem_dem_kernels OBJECT pair_kernel.cpp)
+add_library(wetdem_dem_kernels OBJECT pair_kernel.cpp leapfrog.cpp)
 set_target_properties(wetdem_dem_kernels PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(wetdem_dem_kernels PRIVATE -ffp-contract=off -fno-math-errno -fno-trapping-math)
 target_include_directories(wetdem_dem_kernels PRIVATE $<TARGET_PROPERTY:wetdem_model,INCLUDE_DIRECTORIES>)

@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "dem/deterministic_sum.hpp"
+#include "dem/leapfrog.hpp"
 #include "dem/pair_kernel.hpp"
 #include "dem/team_barrier.hpp"
 
@@ -272,31 +273,8 @@ void Simulation::build_incidence() {
 }
 
 namespace {
-// What the leapfrog update of a particle reads besides the particle.
-struct Motion {
-  double dt = 0.0, damping = 0.0;
-  const double* mass = nullptr;    // inertial (Simulation::inertial_mass)
-  const double* inertia = nullptr; // inertial
-};
 Motion motion_of(const Simulation& sim) {
   return {sim.timestep(), sim.params().damping, sim.inertial_mass().data(), sim.inertial_inertia().data()};
-}
-
-// Leapfrog with local non-viscous damping (Cundall & Strack 1979) of particle i; a fixed particle moves with
-// its prescribed velocity.
-inline void move_particle(Particles& p, std::size_t i, const Motion& m) {
-  const double alpha = m.damping;
-  const auto damp = [alpha](const Vec3& f, const Vec3& v) {
-    Vec3 out = f;
-    for (int k = 0; k < 3; ++k) // sign(v) as 1, -1 or 0 without branches
-      out[k] -= alpha * std::abs(f[k]) * static_cast<double>((v[k] > 0.0) - (v[k] < 0.0));
-    return out;
-  };
-  if (!p.fixed[i]) {
-    p.velocity[i] += m.dt / m.mass[i] * damp(p.force[i], p.velocity[i]);
-    p.angular_velocity[i] += m.dt / m.inertia[i] * damp(p.torque[i], p.angular_velocity[i]);
-  }
-  p.position[i] += m.dt * p.velocity[i];
 }
 } // namespace
 
@@ -531,9 +509,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
         for (int v = first; v < team; v += stride) {
           for (const ThreadLayout::Deferred& d : layout_.deferred_of(v))
             add_deferred(d.particle, d.end);
-          if (move)
-            for (std::size_t i = share(v); i < share(v + 1); ++i)
-              move_particle(p, i, motion);
+          if (move) move_particles(p, share(v), share(v + 1), motion);
         }
         sync(); // the region's own end barrier then finds every thread there
       }
@@ -567,9 +543,8 @@ void Simulation::integrate_lean() {
     const TeamSeat seat = team_seat();
     const int first = seat.first, stride = seat.stride;
     for (int v = first; v < team; v += stride)
-      for (std::size_t i = layout_.shares[static_cast<std::size_t>(v)];
-           i < layout_.shares[static_cast<std::size_t>(v) + 1]; ++i)
-        move_particle(p, i, motion);
+      move_particles(p, layout_.shares[static_cast<std::size_t>(v)],
+                     layout_.shares[static_cast<std::size_t>(v) + 1], motion);
   }
 }
 

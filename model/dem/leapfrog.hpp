@@ -1,0 +1,38 @@
+#pragma once
+// Leapfrog with local non-viscous damping (Cundall & Strack 1979), one particle (the reference) or a range
+// (vectorised across particles where the CPU has AVX-512, each lane the reference's operations in its order:
+// the same bits; dem/leapfrog.cpp is compiled without FMA contraction, as the pair kernel).
+#include "dem/particles.hpp"
+
+#include <cmath>
+#include <cstddef>
+
+namespace wetdem::dem {
+
+// What the leapfrog update of a particle reads besides the particle.
+struct Motion {
+  double dt = 0.0, damping = 0.0;
+  const double* mass = nullptr;    // inertial (Simulation::inertial_mass)
+  const double* inertia = nullptr; // inertial
+};
+
+// Particle i; a fixed particle moves with its prescribed velocity.
+inline void move_particle(Particles& p, std::size_t i, const Motion& m) {
+  const double alpha = m.damping;
+  const auto damp = [alpha](const Vec3& f, const Vec3& v) {
+    Vec3 out = f;
+    for (int k = 0; k < 3; ++k) // sign(v) as 1, -1 or 0 without branches
+      out[k] -= alpha * std::abs(f[k]) * static_cast<double>((v[k] > 0.0) - (v[k] < 0.0));
+    return out;
+  };
+  if (!p.fixed[i]) {
+    p.velocity[i] += m.dt / m.mass[i] * damp(p.force[i], p.velocity[i]);
+    p.angular_velocity[i] += m.dt / m.inertia[i] * damp(p.torque[i], p.angular_velocity[i]);
+  }
+  p.position[i] += m.dt * p.velocity[i];
+}
+
+// Particles lo .. hi - 1, each as move_particle moves it.
+void move_particles(Particles& p, std::size_t lo, std::size_t hi, const Motion& m);
+
+} // namespace wetdem::dem
