@@ -39,9 +39,10 @@ run_cases_in_parallel(const RunContext& ctx, const std::vector<CaseSpec>& cases,
       fs::remove(fs::path(case_out_dir(ctx, name)) / "run.json"); // never read a stale record
       int rc = 0;
       try { // the child has its own per-case timeout; after SIGINT/SIGTERM no new case starts
-        rc = run_process(
-            {ctx.wetdem, "verify", "--root", ctx.root, "--out", ctx.out, "--case", name, "--step", "run"},
-            ctx.root, log.string());
+        std::vector<std::string> argv{ctx.wetdem, "verify", "--root", ctx.root, "--out",
+                                      ctx.out,    "--case", name,     "--step", "run"};
+        if (ctx.resume) argv.push_back("--resume"); // the child goes on after the case's finished commands
+        rc = run_process(argv, ctx.root, log.string());
       } catch (const Interrupted&) {
         return;
       }
@@ -49,9 +50,9 @@ run_cases_in_parallel(const RunContext& ctx, const std::vector<CaseSpec>& cases,
       try {
         o = read_run_outcome(ctx, name);
       } catch (const InputError&) {
-        o = {false,
-             "wetdem verify --step run exited with " + std::to_string(rc) + " (see logs/" + name + ".log)",
-             0.0};
+        o.ok = false;
+        o.error =
+            "wetdem verify --step run exited with " + std::to_string(rc) + " (see logs/" + name + ".log)";
       }
       outcomes[i] = o;
       const std::lock_guard<std::mutex> lock(report);

@@ -11,6 +11,7 @@
 #include <cstring>
 #include <fcntl.h>
 #include <fstream>
+#include <sstream>
 #include <sys/wait.h>
 #include <thread>
 #include <unistd.h>
@@ -129,13 +130,15 @@ std::string command_line(const std::vector<std::string>& argv) {
   return s;
 }
 
+void append_log_line(const std::string& log_path, const std::string& line) {
+  std::ofstream log(log_path, std::ios::app);
+  log << line << '\n';
+}
+
 int run_process(const std::vector<std::string>& argv, const std::string& cwd, const std::string& log_path,
                 double timeout_s) {
   throw_if_interrupted();
-  {
-    std::ofstream log(log_path, std::ios::app);
-    log << "$ " << command_line(argv) << "   (in " << cwd << ")\n";
-  }
+  append_log_line(log_path, "$ " + command_line(argv) + "   (in " + cwd + ")");
   // Case commands run side by side (--jobs, ctest -j, several cases on shared cores): libgomp's default
   // spin-waiting threads then steal each other's cores. Measured on 2 loaded cores, the 64-sphere lattice run
   // takes 1.84 s with spinning and 0.05 s passive. Results do not depend on it; a value the user set is kept.
@@ -172,9 +175,10 @@ int run_process(const std::vector<std::string>& argv, const std::string& cwd, co
   const int rc = wait_child(pid, timeout_s, timed_out);
   if (slot >= 0) live_children[slot].store(0);
   if (timed_out) {
-    std::ofstream log(log_path, std::ios::app);
-    log << "wetdem verify: timed out after " << timeout_s
-        << " s (the case's timeout_s); the command was stopped\n";
+    std::ostringstream line;
+    line << "wetdem verify: timed out after " << timeout_s
+         << " s (the case's timeout_s); the command was stopped";
+    append_log_line(log_path, line.str());
     return timed_out_code;
   }
   throw_if_interrupted();

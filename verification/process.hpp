@@ -17,6 +17,8 @@ std::string substitute(const std::string& text, const std::map<std::string, std:
 // call returns `timed_out_code`. While it waits, a signal noted by note_interrupt() is already forwarded
 // to the child (forward_signal_to_children); the call waits for the child to end, then throws Interrupted.
 inline constexpr int timed_out_code = 124;
+// One line appended to a log (run.log: the commands' output, the runner's notes between them).
+void append_log_line(const std::string& log_path, const std::string& line);
 int run_process(const std::vector<std::string>& argv, const std::string& cwd, const std::string& log_path,
                 double timeout_s = 0.0);
 

@@ -48,32 +48,128 @@ double case_timeout_s(const CaseSpec& spec) {
   return default_timeout_study_s;
 }
 
-RunOutcome run_case(const RunContext& ctx, const CaseSpec& spec) {
-  throw_if_interrupted();
-  const fs::path dir = case_out_dir(ctx, spec.name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  const std::map<std::string, std::string> values{
-      {"wetdem", ctx.wetdem}, {"out", fs::absolute(dir).string()}, {"case", spec.dir}, {"root", ctx.root}};
-  RunOutcome o;
-  const auto start = std::chrono::steady_clock::now();
-  const double limit = case_timeout_s(spec);
-  for (const SceneFromTemplate& scene : spec.scenes) { // case.toml [[scene]]: written before any command
+namespace {
+// A case's scene files (case.toml [[scene]]), expanded from their templates; an error names the template.
+struct SceneFiles {
+  std::vector<std::pair<std::string, std::string>> files; // file name, text
+  std::string error;
+};
+SceneFiles expand_scenes(const CaseSpec& spec) {
+  SceneFiles out;
+  for (const SceneFromTemplate& scene : spec.scenes) {
     const fs::path from = fs::path(spec.dir) / scene.template_file;
     std::ifstream in(from);
     std::ostringstream text;
     text << in.rdbuf();
     if (!in) {
-      o.ok = false;
-      o.error = "scene template " + from.string() + ": cannot read it";
-      return o;
+      out.error = "scene template " + from.string() + ": cannot read it";
+      return out;
     }
-    io::write_text_atomically(dir / scene.file, expand_variables(text.str(), scene.values));
+    out.files.emplace_back(scene.file, expand_variables(text.str(), scene.values));
   }
+  return out;
+}
+
+// A case's commands with {wetdem} {out} {case} {root} substituted.
+std::vector<std::vector<std::string>> expand_commands(const RunContext& ctx, const CaseSpec& spec,
+                                                      const fs::path& dir) {
+  const std::map<std::string, std::string> values{
+      {"wetdem", ctx.wetdem}, {"out", fs::absolute(dir).string()}, {"case", spec.dir}, {"root", ctx.root}};
+  std::vector<std::vector<std::string>> commands;
   for (const auto& command : spec.run) {
     std::vector<std::string> argv;
     for (const auto& arg : command)
       argv.push_back(substitute(arg, values));
+    commands.push_back(std::move(argv));
+  }
+  return commands;
+}
+
+json run_record(const RunContext& ctx, const SceneFiles& scenes,
+                const std::vector<std::vector<std::string>>& commands, std::size_t done) {
+  json files = json::object();
+  for (const auto& [file, text] : scenes.files)
+    files[file] = text;
+  json lines = json::array();
+  for (std::size_t k = 0; k < done; ++k)
+    lines.push_back(command_line(commands[k]));
+  return {{"build", ctx.build}, {"scenes", files}, {"finished", lines}};
+}
+
+// How many of the commands an earlier run step finished, by its record: 0 (start over) when there is none,
+// it is unreadable, or its build, scene files or a finished command line differ from this run's.
+std::size_t finished_commands(const RunContext& ctx, const fs::path& dir, const SceneFiles& scenes,
+                              const std::vector<std::vector<std::string>>& commands, std::string& why) {
+  const fs::path file = dir / run_record_file;
+  std::ifstream in(file);
+  if (!in) {
+    why = "no " + std::string(run_record_file);
+    return 0;
+  }
+  json record;
+  try {
+    record = json::parse(in);
+    const json want = run_record(ctx, scenes, commands, commands.size());
+    if (record.at("build") != want.at("build")) {
+      why = "its commands ran with another build (" + record.at("build").get<std::string>() + ")";
+      return 0;
+    }
+    if (record.at("scenes") != want.at("scenes")) {
+      why = "its scene files changed";
+      return 0;
+    }
+    const json& done = record.at("finished");
+    if (!done.is_array() || done.size() > commands.size()) {
+      why = "its record lists more commands than the case has";
+      return 0;
+    }
+    for (std::size_t k = 0; k < done.size(); ++k)
+      if (done[k] != want.at("finished")[k]) {
+        why = "its command " + std::to_string(k + 1) + " changed";
+        return 0;
+      }
+    return done.size();
+  } catch (const json::exception& e) {
+    why = file.string() + " is unreadable (" + e.what() + ")";
+    return 0;
+  }
+}
+
+bool is_wetdem_run(const RunContext& ctx, const std::vector<std::string>& argv) {
+  return argv.size() >= 2 && argv[0] == ctx.wetdem && argv[1] == "run";
+}
+} // namespace
+
+RunOutcome run_case(const RunContext& ctx, const CaseSpec& spec) {
+  throw_if_interrupted();
+  const fs::path dir = case_out_dir(ctx, spec.name);
+  const SceneFiles scenes = expand_scenes(spec);
+  RunOutcome o;
+  if (!scenes.error.empty()) {
+    o.ok = false;
+    o.error = scenes.error;
+    return o;
+  }
+  const std::vector<std::vector<std::string>> commands = expand_commands(ctx, spec, dir);
+  std::string why;
+  const std::size_t first = ctx.resume ? finished_commands(ctx, dir, scenes, commands, why) : 0;
+  if (first == 0) {
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    for (const auto& [file, text] : scenes.files) // written before any command
+      io::write_text_atomically(dir / file, text);
+  }
+  o.kept_commands = first;
+  if (ctx.resume)
+    append_log_line((dir / "run.log").string(),
+                    first > 0 ? "wetdem verify --resume: " + std::to_string(first) + " of " +
+                                    std::to_string(commands.size()) + " command(s) finished earlier, kept"
+                              : "wetdem verify --resume: starting over (" + why + ")");
+  const auto start = std::chrono::steady_clock::now();
+  const double limit = case_timeout_s(spec);
+  for (std::size_t k = first; k < commands.size(); ++k) {
+    std::vector<std::string> argv = commands[k];
+    if (ctx.resume && is_wetdem_run(ctx, argv)) argv.push_back("--resume-or-start"); // its checkpoint
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const int rc = run_process(argv, spec.dir, (dir / "run.log").string(), std::max(limit - elapsed, 1e-3));
     if (rc == timed_out_code) {
@@ -88,6 +184,7 @@ RunOutcome run_case(const RunContext& ctx, const CaseSpec& spec) {
           "exit code " + std::to_string(rc) + ": " + command_line(argv) + " (see " + spec.name + "/run.log)";
       break;
     }
+    io::write_text_atomically(dir / run_record_file, run_record(ctx, scenes, commands, k + 1).dump(2) + "\n");
   }
   o.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return o;
@@ -178,7 +275,8 @@ void from_json(const json& j, ComparisonRow& r) {
   for (const auto& [key, field] : row_flags)
     j.at(key).get_to(r.*field);
   j.at("status").get_to(r.status);
-  r.reference_kind = parse_reference_kind(j.at("reference_kind").get<std::string>(), "outcome.json: reference_kind");
+  r.reference_kind =
+      parse_reference_kind(j.at("reference_kind").get<std::string>(), "outcome.json: reference_kind");
   if (const json& b = j.at("reference_in_band"); !b.is_null()) r.reference_in_band = b.get<bool>();
 }
 json to_json(const ComparisonRow& r) {

@@ -16,13 +16,22 @@ struct RunContext {
   std::string root;   // repository root (cases/, reference/)
   std::string out;    // the output folder; each case writes into out/<case>/
   std::string wetdem; // the wetdem executable, substituted for {wetdem}
+  // verify --resume: a case goes on after the commands an earlier, stopped run step finished (its record,
+  // run_record_file), when they, the case's scene files and the build are the same; else it starts over.
+  bool resume = false;
+  std::string build = {}; // this build's identity (commit, compiler), kept in the record
 };
 
 struct RunOutcome {
   bool ok = true;
-  std::string error;    // the failed command and its exit code
-  double seconds = 0.0; // wall time of the run step (informational only, never checked)
+  std::string error;             // the failed command and its exit code
+  double seconds = 0.0;          // wall time of the run step (informational only, never checked)
+  std::size_t kept_commands = 0; // --resume: commands an earlier run step finished (not in run.json)
 };
+
+// <out>/<case>/run-progress.json: the build, the scene files and the command lines of the commands that
+// finished (exit 0), rewritten (atomically) after each; read by a run step with RunContext::resume.
+inline constexpr const char* run_record_file = "run-progress.json";
 
 struct CaseOutcome {
   std::string name;
@@ -59,6 +68,9 @@ private:
 
 // The run step: clears <out>/<case>/, runs the commands (stops at the first that fails or passes the case's
 // timeout), logs to run.log. Throws Interrupted (process.hpp) after SIGINT/SIGTERM, once the child ended.
+// With ctx.resume it keeps the folder and goes on after the finished commands of its record, each `wetdem
+// run` command with --resume-or-start (a killed run continues from its checkpoint); when every command had
+// finished nothing runs again.
 RunOutcome run_case(const RunContext& ctx, const CaseSpec& spec);
 // The compare step: all comparisons and figures. Bad references (NaN, provenance) throw InputError;
 // missing result files or columns are recorded in CaseOutcome::error.

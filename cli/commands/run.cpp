@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -23,6 +24,7 @@ struct RunCliOptions {
   bool quiet = false;
   std::string timing;                // JSON file for the wall time per phase (empty: none)
   std::string resume;                // the output folder of a killed run to continue (empty: a new run)
+  bool resume_or_start = false;      // --out: continue a killed run there if its restart file is, else start
   std::string progress = "lines";    // lines | bar | none
   double progress_interval = -1.0;   // s between reports; < 0: 2 s for lines, 0.2 s for a bar
   double checkpoint_interval = 60.0; // s between a preparation's checkpoints
@@ -84,7 +86,11 @@ int run_run(const RunCliOptions& o) {
   if (!o.timing.empty()) io::require_writable_file(o.timing, "--timing");
   scene::RunOptions opts;
   opts.out_dir = o.resume.empty() ? o.out : o.resume;
-  opts.resume = !o.resume.empty();
+  opts.resume = !o.resume.empty() ||
+                (o.resume_or_start && std::filesystem::exists(scene::restart_file(opts.out_dir, s)));
+  if (o.resume_or_start)
+    std::cerr << (opts.resume ? "continuing the killed run in " : "no restart file: a new run in ")
+              << opts.out_dir.string() << std::endl;
   opts.vtk = o.vtk || s.output.vtk;
   // SIGINT/SIGTERM (cli/signals.hpp): what is on disk and how to continue. Before the first checkpoint of
   // a preparation or the suction test's start, nothing; then the preparation's last checkpoint; then the
@@ -131,6 +137,10 @@ void add_run_command(CLI::App& app, Action& action) {
          "Continue the run that was killed in this output folder (its <scene>.restart.h5); the final "
          "files equal an uninterrupted run's")
       ->excludes(out);
+  sub->add_flag("--resume-or-start", o->resume_or_start,
+                "Continue a killed run in --out if its <scene>.restart.h5 is there (as --resume), else start "
+                "a new run (wetdem verify --resume gives it to a case's wetdem run commands)")
+      ->excludes("--resume");
   sub->add_flag("--vtk", o->vtk, "Also write per-step particles and bridges (VTKHDF) for ParaView");
   sub->add_flag("--quiet", o->quiet, "No progress lines (as --progress none)");
   sub->add_option("--progress", o->progress,

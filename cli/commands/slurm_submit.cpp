@@ -110,6 +110,8 @@ bool submit_verify_array(const RunContext& ctx, const std::vector<CaseSpec>& cas
   const TaskCommand verify = {ctx.wetdem, "verify", "--root", ctx.root, "--out", ctx.out, "--case", "{task}"};
   TaskCommand run = verify, compare = verify;
   run.insert(run.end(), {"--step", "run"});
+  if (o.resume)
+    run.push_back("--resume"); // a task that hit its time limit goes on from its finished commands
   compare.insert(compare.end(), {"--step", "compare", "--bitwise", bitwise});
   job.commands = {run, compare};
   job.collect_hint = collect_hint;

@@ -153,10 +153,12 @@ int run_verify(const VerifyOptions& o) {
   const std::string root = resolve_root(o.root, WETDEM_SOURCE_DIR);
   const std::vector<CaseSpec> cases = discover_cases(root, o.cases, parse_tier(o.tier));
   if (o.list) return list_cases(cases);
-  const RunContext ctx{root, std::filesystem::absolute(o.out).string(), current_executable()};
+  const RunContext ctx{root, std::filesystem::absolute(o.out).string(), current_executable(),
+                       o.scheduler.resume, std::string(build_commit) + ", " + compiler_text()};
   io::require_writable_folder(ctx.out, "--out"); // before any case runs
   // Nothing but the array's own tasks (--step run, compare) writes into --out while its Slurm job is queued.
-  if (o.step == "report" || o.step == "all") require_no_live_job(verify_slurm_folder(ctx), "--step " + o.step);
+  if (o.step == "report" || o.step == "all")
+    require_no_live_job(verify_slurm_folder(ctx), "--step " + o.step);
   const auto locks = lock_output(ctx, o, cases);
   const std::string tier_label = o.cases.empty() ? o.tier : "selected cases";
   std::cout << "wetdem verify: " << cases.size() << " case(s), tier " << tier_label << ", root " << root
@@ -175,6 +177,12 @@ int run_verify(const VerifyOptions& o) {
     std::cout << "[" << i + 1 << "/" << n << "] " << name << ": run " << (run.ok ? "ok" : "FAILED") << " ("
               << secs << ")" << std::endl;
     if (!run.ok) std::cerr << "  " << run.error << '\n';
+  };
+  auto kept_line = [&](const CaseSpec& spec, const RunOutcome& run) {
+    if (run.kept_commands > 0)
+      std::cout << "  --resume: " << run.kept_commands << " of " << spec.run.size()
+                << " command(s) finished earlier, kept (" << spec.name << "/" << run_record_file << ")"
+                << std::endl;
   };
   // One case's compare step (or, for --step report, the outcome it recorded) and its progress line.
   std::vector<CaseReport> reports;
@@ -210,6 +218,7 @@ int run_verify(const VerifyOptions& o) {
         std::cout << "[" << i + 1 << "/" << n << "] " << cases[i].name << " ..." << std::endl;
       const RunOutcome run = run_case(ctx, cases[i]);
       write_run_outcome(ctx, cases[i].name, run);
+      kept_line(cases[i], run);
       failed = failed || !run.ok;
       if (o.step == "run")
         run_line(i, cases[i].name, run);
@@ -273,14 +282,17 @@ void add_verify_command(CLI::App& app, Action& action) {
       ->check(CLI::PositiveNumber);
   sub->add_flag("--list", o->list, "List the selected cases and exit");
   add_scheduler_options(*sub, o->scheduler, "case");
-  o->scheduler.slurm_only.push_back(sub->add_flag(
+  sub->add_flag(
       "--resume", o->scheduler.resume,
-      "Submit only the cases whose outcome is missing or whose run did not finish (a task that hit its time "
-      "limit, a node that failed); keep the others' outcomes and collect them all"));
-  sub->add_option("--bitwise", o->bitwise,
-                  "auto: bitwise goldens (random packings, ctest label bitwise) compared where this build's "
-                  "toolchain recorded them, skipped with the reason elsewhere; skip: never; only: nothing else "
-                  "(exit 77 when every one is of another toolchain; no report, no outcome written)")
+      "Go on where a stopped verify (killed, timed out, a failed node) left off: a case whose "
+      "commands all finished with this build keeps its run (compared again); another goes on after "
+      "the commands it finished, a killed `wetdem run` from its checkpoint (--resume-or-start); with "
+      "--scheduler slurm only the cases without a finished outcome are submitted");
+  sub->add_option(
+         "--bitwise", o->bitwise,
+         "auto: bitwise goldens (random packings, ctest label bitwise) compared where this build's "
+         "toolchain recorded them, skipped with the reason elsewhere; skip: never; only: nothing else "
+         "(exit 77 when every one is of another toolchain; no report, no outcome written)")
       ->capture_default_str()
       ->check(CLI::IsMember({"auto", "skip", "only"}));
 }

@@ -5,7 +5,7 @@
 add_executable(wetdem_fault_tool fault_tool.cpp)
 target_link_libraries(wetdem_fault_tool PRIVATE hdf5::hdf5 wetdem_warnings)
 
-foreach(script full_disk kill_resume checkpoint_resume corrupt_inputs arguments verify_faults signals)
+foreach(script full_disk kill_resume checkpoint_resume corrupt_inputs arguments verify_faults verify_resume signals)
   add_test(NAME "faults: ${script}"
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/${script}.sh $<TARGET_FILE:wetdem>
                    $<TARGET_FILE:wetdem_fault_tool> ${CMAKE_CURRENT_BINARY_DIR}/work-${script}
