@@ -137,10 +137,6 @@ bool cpu_avx512() {
   static const bool yes = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl");
   return yes;
 }
-#else
-bool cpu_avx512() {
-  return false;
-}
 #endif
 
 void gather(const PairKernelInput& in, const Ends& e, Gathered& g) {
