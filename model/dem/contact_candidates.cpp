@@ -1,6 +1,6 @@
 #include "dem/contact_candidates.hpp"
 
-#include "dem/deterministic_sum.hpp"
+#include "dem/drift_of_all.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -39,16 +39,9 @@ bool contact_candidates_stale(const ListDrift& drift, const PeriodicCell& cell, 
 
 bool contact_candidates_stale(const Particles& p, const PeriodicCell& cell, const ContactCandidates& c) {
   const Vec3 scale = candidate_scale(cell, c);
-  double disp2 = 0.0, growth = 0.0, radius = 0.0;
-  const auto n = static_cast<std::int64_t>(p.size());
-  // Maxima: exact in any order, so any thread count. Fixed-size arithmetic only: nothing here can throw.
-#pragma omp parallel for schedule(static) reduction(max : disp2, growth, radius) if (go_parallel(p.size()))
-  for (std::int64_t i = 0; i < n; ++i) {
-    ListDrift d{disp2, growth, radius};
-    add_candidate_drift(p, c, scale, static_cast<std::size_t>(i), d);
-    disp2 = d.displacement2, growth = d.growth, radius = d.max_radius;
-  }
-  return contact_candidates_stale(ListDrift{disp2, growth, radius}, cell, c);
+  const ListDrift drift =
+      drift_of_all(p.size(), [&](std::size_t i, ListDrift& d) { add_candidate_drift(p, c, scale, i, d); });
+  return contact_candidates_stale(drift, cell, c);
 }
 
 } // namespace wetdem::dem

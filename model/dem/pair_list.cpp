@@ -1,6 +1,6 @@
 #include "dem/pair_list.hpp"
 
-#include "dem/deterministic_sum.hpp"
+#include "dem/drift_of_all.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -17,16 +17,9 @@ Vec3 reference_scale(const PeriodicCell& cell, const PairState& state) {
 bool pair_list_stale(const Particles& p, const PeriodicCell& cell, const PairState& state, double skin,
                      double range) {
   const Vec3 scale = reference_scale(cell, state);
-  double disp2 = 0.0, growth = 0.0, radius = 0.0;
-  const auto n = static_cast<std::int64_t>(p.size());
-  // Maxima: exact in any order, so any thread count. Fixed-size arithmetic only: nothing here can throw.
-#pragma omp parallel for schedule(static) reduction(max : disp2, growth, radius) if (go_parallel(p.size()))
-  for (std::int64_t i = 0; i < n; ++i) {
-    ListDrift d{disp2, growth, radius};
-    add_drift(p, state, scale, static_cast<std::size_t>(i), d);
-    disp2 = d.displacement2, growth = d.growth, radius = d.max_radius;
-  }
-  return pair_list_stale(ListDrift{disp2, growth, radius}, cell, state, skin, range);
+  const ListDrift drift =
+      drift_of_all(p.size(), [&](std::size_t i, ListDrift& d) { add_drift(p, state, scale, i, d); });
+  return pair_list_stale(drift, cell, state, skin, range);
 }
 
 bool pair_list_stale(const ListDrift& drift, const PeriodicCell& cell, const PairState& state, double skin,
