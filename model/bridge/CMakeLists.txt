@@ -12,8 +12,9 @@ add_library(wetdem_bridge_kernels OBJECT table_kernels.cpp table_generate.cpp)
 set_target_properties(wetdem_bridge_kernels PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_options(wetdem_bridge_kernels PRIVATE -ffp-contract=off)
 # The batched memo lookup's square roots in vector lanes: without errno (a square root of a negative number
-# never reaches them), the same correctly rounded result.
-set_source_files_properties(table_kernels.cpp TARGET_DIRECTORY wetdem_bridge_kernels PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# never reaches them), the same correctly rounded result; its selects may compute both arms
+# (-fno-trapping-math: no flag changes a result).
+set_source_files_properties(table_kernels.cpp TARGET_DIRECTORY wetdem_bridge_kernels PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
 target_include_directories(wetdem_bridge_kernels PRIVATE $<TARGET_PROPERTY:wetdem_model,INCLUDE_DIRECTORIES>)
 target_link_libraries(wetdem_bridge_kernels PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX wetdem_warnings)
 target_compile_features(wetdem_bridge_kernels PRIVATE cxx_std_20)

@@ -51,6 +51,39 @@ struct PairMemo {
   double values[capacity] = {};
 };
 
+// A run of pairs sharing suction, contact angle and surface tension, as arrays of n (the bridge network's
+// layout: no query structure per pair, the run's checks once), and the answers, arrays of n: whether a bridge
+// exists and its volume, force, filling angles (0 past rupture) and rupture gap; no neck radius.
+struct PairRun {
+  std::size_t n = 0;
+  const double* r1 = nullptr;
+  const double* r2 = nullptr;
+  const double* gap = nullptr;
+  double suction = 0.0, contact_angle = 0.0, surface_tension = 0.0728;
+  PairMemo* const* memo = nullptr; // one per pair, as evaluate_pairs(); nullptr: none, as evaluate_many()
+  // The pair's query (e.g. to find a failing one with evaluate()).
+  BridgeQuery query(std::size_t k) const {
+    return {r1[k], r2[k], gap[k], suction, contact_angle, surface_tension};
+  }
+};
+struct PairAnswers {
+  bool* exists = nullptr;
+  double* volume = nullptr;
+  double* force = nullptr;
+  double* filling_angle_1 = nullptr;
+  double* filling_angle_2 = nullptr;
+  double* rupture_gap = nullptr;
+  // Answer k from a BridgeState (its neck radius dropped).
+  void set(std::size_t k, const BridgeState& b) const {
+    exists[k] = b.exists;
+    volume[k] = b.volume;
+    force[k] = b.force;
+    filling_angle_1[k] = b.filling_angle_1;
+    filling_angle_2[k] = b.filling_angle_2;
+    rupture_gap[k] = b.rupture_gap;
+  }
+};
+
 class BridgeLaw {
 public:
   virtual ~BridgeLaw() = default;
@@ -68,6 +101,10 @@ public:
   // fields a network keeps); the default ignores the memos.
   virtual void evaluate_pairs(std::span<const BridgeQuery> queries, std::span<BridgeState> out,
                               std::span<PairMemo* const> memos) const;
+  // The run's pairs: bitwise the answers of evaluate_pairs() (run.memo given) or evaluate_many() (no memos)
+  // on its queries, whatever the run's length; throws their InputError. The default calls them in chunks; a
+  // law may override it to work on the arrays directly (the table law's memo lookups).
+  virtual void evaluate_run(const PairRun& run, const PairAnswers& out) const;
   // How many of PairMemo::values evaluate_pairs() uses (0: it keeps nothing per pair).
   virtual int pair_memo_values() const { return 0; }
   // The largest gap (m) at which a stable bridge exists at this suction.

@@ -6,6 +6,7 @@
 #include "bridge/young_laplace.hpp"
 #include "core/errors.hpp"
 
+#include <algorithm>
 #include <array>
 
 namespace wetdem::bridge {
@@ -71,6 +72,23 @@ void BridgeLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<B
   require_input(memos.size() == queries.size(), "evaluate_pairs memo count",
                 static_cast<double>(memos.size()), "must equal the number of queries");
   evaluate_many(queries, out);
+}
+
+void BridgeLaw::evaluate_run(const PairRun& run, const PairAnswers& out) const {
+  constexpr std::size_t chunk = 64;
+  BridgeQuery q[chunk];
+  BridgeState b[chunk];
+  for (std::size_t base = 0; base < run.n; base += chunk) {
+    const std::size_t n = std::min(chunk, run.n - base);
+    for (std::size_t k = 0; k < n; ++k)
+      q[k] = run.query(base + k);
+    if (run.memo)
+      evaluate_pairs(std::span(q, n), std::span(b, n), std::span(run.memo + base, n));
+    else
+      evaluate_many(std::span(q, n), std::span(b, n));
+    for (std::size_t k = 0; k < n; ++k)
+      out.set(base + k, b[k]);
+  }
 }
 
 std::unique_ptr<BridgeLaw> make_bridge_law(std::string_view name, const BridgeLawOptions& options) {

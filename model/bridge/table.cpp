@@ -171,75 +171,110 @@ void TableLaw::evaluate_many(std::span<const BridgeQuery> queries, std::span<Bri
   flush();
 }
 
-void TableLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<BridgeState> out,
-                              std::span<PairMemo* const> memos) const {
-  require_input(out.size() == queries.size(), "evaluate_pairs output size", static_cast<double>(out.size()),
-                "must equal the number of queries");
-  require_input(memos.size() == queries.size(), "evaluate_pairs memo count",
-                static_cast<double>(memos.size()), "must equal the number of queries");
-  ScaledQueries scaled;
-  SliceRun run{thread_slice_cache()};
-  const auto same_key = [this, &scaled](const PairMemo& m) {
-    return m.owner == memo_owner_ && m.values[memo::key] == scaled.pair.rs &&
-           m.values[memo::key + 1] == scaled.pair.rl && m.values[memo::key + 2] == scaled.pair.s;
-  };
-  // A query its memo does not answer: its checks, then the memo refilled (all of it for a new key).
-  const auto refill = [&](std::size_t i) {
-    const BridgeQuery& q = queries[i];
+void TableLaw::evaluate_run(const PairRun& run, const PairAnswers& out) const {
+  const BridgeQuery common{1.0, 1.0, 0.0, run.suction, run.contact_angle, run.surface_tension};
+  if (!run.memo) {
+    BridgeLaw::evaluate_run(run, out); // evaluate_many's blocks
+    return;
+  }
+  if (!common_inputs_ok(common, table_.grid.contact_angle)) [[unlikely]] {
+    for (std::size_t k = 0; k < run.n; ++k)
+      out.set(k, evaluate(run.query(k))); // throws evaluate's InputError
+    return;
+  }
+  SliceRun slices{thread_slice_cache()};
+  // A pair its memo does not answer: its checks, then the memo refilled (all of it for a new key).
+  const auto refill = [&](std::size_t k) {
+    const BridgeQuery q = run.query(k);
+    ScaledQueries scaled;
     scaled.scale(table_, q);
-    PairMemo& m = *memos[i];
-    const bool kept_key = same_key(m);
+    PairMemo& m = *run.memo[k];
+    const bool kept_key = m.owner == memo_owner_ && m.values[memo::key] == scaled.pair.rs &&
+                          m.values[memo::key + 1] == scaled.pair.rl &&
+                          m.values[memo::key + 2] == scaled.pair.s;
     if (!scaled.accept_scaled(table_, q)) [[unlikely]] {
-      out[i] = evaluate(q); // throws evaluate's InputError (the same checks failed)
-      run.slice = nullptr;
+      out.set(k, evaluate(q)); // throws evaluate's InputError (the same checks failed)
+      slices.slice = nullptr;
       return;
     }
-    const auto [first_small, rs, rl, k, s] = scaled.pair;
-    const Query query{k, rs, q.gap, q.surface_tension, first_small};
+    const auto [first_small, rs, rl, ratio, s] = scaled.pair;
+    const Query query{ratio, rs, q.gap, q.surface_tension, first_small};
     if (!kept_key) {
       m.owner = memo_owner_;
       m.values[memo::key] = rs;
       m.values[memo::key + 1] = rl;
       m.values[memo::key + 2] = s;
     }
-    if (!run.holds(s)) run.find(table_, id_, s);
-    out[i] = run.slice ? fill_memo_from_slice(*run.slice, m, query, !kept_key)
-                       : fill_memo_direct(table_, s, m, query, !kept_key);
+    if (!slices.holds(s)) slices.find(table_, id_, s);
+    out.set(k, slices.slice ? fill_memo_from_slice(*slices.slice, m, query, !kept_key)
+                            : fill_memo_direct(table_, s, m, query, !kept_key));
   };
-  // Batches of memo lookups (table_kernels.hpp MemoBatch): a lane is valid when its memo's key matches and
-  // only the run's and the gap's checks remain (the key passed the pair's checks when it was filled; the memo
-  // path does not read the ratio k); the lanes the memos do not answer are refilled in query order.
-  MemoBatch b; // NOLINT: filled below, lane by lane
+  // Batches of memo lookups (table_kernels.hpp memo_lookup_lanes: the memo path does not read the ratio k;
+  // the key passed the pair's checks when it was filled); the pairs the memos do not answer are refilled in
+  // order.
+  MemoLanes lanes{0,
+                  0,
+                  nullptr,
+                  nullptr,
+                  nullptr,
+                  nullptr,
+                  run.suction / run.surface_tension,
+                  run.surface_tension,
+                  memo_owner_};
   bool done[memo_batch];
-  for (std::size_t base = 0; base < queries.size(); base += memo_batch) {
-    b.n = static_cast<int>(std::min<std::size_t>(memo_batch, queries.size() - base));
-    for (int i = 0; i < b.n; ++i) {
-      const BridgeQuery& q = queries[base + static_cast<std::size_t>(i)];
-      if (base + memo_batch + static_cast<std::size_t>(i) < queries.size()) { // the next batch's memos
-        const char* next =
-            reinterpret_cast<const char*>(memos[base + memo_batch + static_cast<std::size_t>(i)]);
-        for (std::size_t line = 0; line < sizeof(PairMemo); line += 64)
-          __builtin_prefetch(next + line);
-      }
-      scaled.scale(table_, q);
-      const PairMemo& m = *memos[base + static_cast<std::size_t>(i)];
-      const bool valid = same_key(m) && scaled.run_ok && std::isfinite(q.gap) && q.gap >= 0.0;
-      b.valid[i] = valid;
-      b.gap[i] = valid ? q.gap : 0.0;
-      b.rupture[i] = valid ? m.values[memo::rupture] : 1.0;
-      b.rs[i] = scaled.pair.rs;
-      b.gamma[i] = q.surface_tension;
-      b.first_small[i] = scaled.pair.first_small;
-      b.row[i] = m.values + memo::row;
-      b.tag[i] = m.tag;
-    }
-    for (int i = b.n; i < memo_batch; ++i) {
-      b.gap[i] = 0.0;
-      b.rupture[i] = 1.0;
-    }
-    memo_lookup_batch(table_, b, out.data() + base, done);
-    for (int i = 0; i < b.n; ++i)
+  for (std::size_t base = 0; base < run.n; base += memo_batch) {
+    lanes.n = static_cast<int>(std::min<std::size_t>(memo_batch, run.n - base));
+    lanes.prefetch =
+        static_cast<int>(std::min<std::size_t>(memo_batch, run.n - std::min(run.n, base + memo_batch)));
+    lanes.r1 = run.r1 + base;
+    lanes.r2 = run.r2 + base;
+    lanes.gap = run.gap + base;
+    lanes.memo = run.memo + base;
+    const PairAnswers at{out.exists + base,          out.volume + base,          out.force + base,
+                         out.filling_angle_1 + base, out.filling_angle_2 + base, out.rupture_gap + base};
+    memo_lookup_lanes(table_, lanes, at, done);
+    for (int i = 0; i < lanes.n; ++i)
       if (!done[i]) refill(base + static_cast<std::size_t>(i));
+  }
+}
+
+void TableLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<BridgeState> out,
+                              std::span<PairMemo* const> memos) const {
+  require_input(out.size() == queries.size(), "evaluate_pairs output size", static_cast<double>(out.size()),
+                "must equal the number of queries");
+  require_input(memos.size() == queries.size(), "evaluate_pairs memo count",
+                static_cast<double>(memos.size()), "must equal the number of queries");
+  // Runs of queries sharing suction, contact angle and surface tension, in chunks of arrays for
+  // evaluate_run().
+  constexpr std::size_t chunk = 64;
+  double r1[chunk], r2[chunk], gap[chunk], volume[chunk], force[chunk], a1[chunk], a2[chunk], rupture[chunk];
+  bool exists[chunk];
+  const PairAnswers answers{exists, volume, force, a1, a2, rupture};
+  for (std::size_t base = 0; base < queries.size();) {
+    const BridgeQuery& q0 = queries[base];
+    std::size_t n = 0;
+    for (; n < chunk && base + n < queries.size(); ++n) {
+      const BridgeQuery& q = queries[base + n];
+      if (!(q.suction == q0.suction && q.contact_angle == q0.contact_angle &&
+            q.surface_tension == q0.surface_tension))
+        break;
+      r1[n] = q.r1;
+      r2[n] = q.r2;
+      gap[n] = q.gap;
+    }
+    const PairRun run{n, r1, r2, gap, q0.suction, q0.contact_angle, q0.surface_tension, memos.data() + base};
+    evaluate_run(run, answers);
+    for (std::size_t k = 0; k < n; ++k) {
+      BridgeState& b = out[base + k];
+      b.exists = exists[k];
+      b.volume = volume[k];
+      b.force = force[k];
+      b.filling_angle_1 = a1[k];
+      b.filling_angle_2 = a2[k];
+      b.neck_radius = 0.0;
+      b.rupture_gap = rupture[k];
+    }
+    base += n;
   }
 }
 

@@ -111,6 +111,9 @@ public:
   // (0: the memo holds the four fields a network keeps).
   void evaluate_pairs(std::span<const BridgeQuery> queries, std::span<BridgeState> out,
                       std::span<PairMemo* const> memos) const override;
+  // evaluate_pairs() on arrays (the network builder's path; evaluate_pairs() calls it): batches of memo
+  // lookups in vector lanes, the pairs their memos do not answer refilled in order.
+  void evaluate_run(const PairRun& run, const PairAnswers& out) const override;
   int pair_memo_values() const override; // bridge/table_kernels.hpp memo::size
   double rupture_gap(double r1, double r2, double suction, double contact_angle,
                      double surface_tension) const override;

@@ -7,6 +7,7 @@
 #include "bridge/fast_math.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -239,52 +240,151 @@ WETDEM_VECTOR_CLONES BridgeState slice_lookup(const SuctionSlice& slice, const Q
   return finish(rows, plan(*slice.table, rows, q), q);
 }
 
-// f[c] = combine(w, r[c], r[4 + c], r[8 + c], r[12 + c]) for the 4 fields of a memo row, as two 2-wide
-// vectors (GCC's vector extension, native on every x86-64: element by element combine()'s operations).
-[[gnu::always_inline]] inline void four_combines(const double* r, double w0, double w1, double w2, double w3,
-                                                 double* f) {
+// The helpers below take and return 4-wide vectors; always inlined, so no call passes them (GCC warns that
+// such a call's ABI would differ between the clones).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+// Four lanes of 4 doubles (GCC's and Clang's vector extension: one AVX register, two SSE2 halves on the
+// baseline); element by element the scalar operations.
+using Four = double __attribute__((vector_size(4 * sizeof(double))));
+// The same read in place from a memo row (unaligned, may alias the doubles).
+using FourInPlace =
+    double __attribute__((vector_size(4 * sizeof(double)), aligned(sizeof(double)), may_alias));
+
+// For lanes l = 0..3 of a group: c_l = combine(w_l, node 0, node 1, node 2, node 3) of memo row `row[l]` (4
+// fields a node), each field in its own element; then transposed so that field c of the four lanes is f[c].
+[[gnu::always_inline]] inline void contract_four_rows(const double* const* row, const double* w0,
+                                                      const double* w1, const double* w2, const double* w3,
+                                                      Four* f) {
   static_assert(memo::row_fields == 4);
-  using Two = double __attribute__((vector_size(2 * sizeof(double))));
-  Two n[8];
-  std::memcpy(n, r, sizeof n);
-  const Two lo = n[0] * w0 + n[2] * w1 + n[4] * w2 + n[6] * w3,
-            hi = n[1] * w0 + n[3] * w1 + n[5] * w2 + n[7] * w3;
-  std::memcpy(f, &lo, sizeof lo);
-  std::memcpy(f + 2, &hi, sizeof hi);
+  Four c[4];
+  for (int l = 0; l < 4; ++l) {
+    const FourInPlace* n = reinterpret_cast<const FourInPlace*>(row[l]);
+    c[l] = n[0] * w0[l] + n[1] * w1[l] + n[2] * w2[l] + n[3] * w3[l];
+  }
+  const Four lo01 = __builtin_shufflevector(c[0], c[1], 0, 4, 2, 6),
+             hi01 = __builtin_shufflevector(c[0], c[1], 1, 5, 3, 7),
+             lo23 = __builtin_shufflevector(c[2], c[3], 0, 4, 2, 6),
+             hi23 = __builtin_shufflevector(c[2], c[3], 1, 5, 3, 7);
+  f[0] = __builtin_shufflevector(lo01, lo23, 0, 1, 4, 5);
+  f[1] = __builtin_shufflevector(hi01, hi23, 0, 1, 4, 5);
+  f[2] = __builtin_shufflevector(lo01, lo23, 2, 3, 6, 7);
+  f[3] = __builtin_shufflevector(hi01, hi23, 2, 3, 6, 7);
 }
 
-// The batch: the w stencils of all lanes first (an independent loop over arrays: the divisions, square roots
-// and stencils run in vector lanes, each lane with the scalar operations, so the same bits), then per lane
-// the contraction of the memo's row, written without a branch on the outcome.
-WETDEM_VECTOR_CLONES void memo_lookup_batch(const BridgeTable& t, const MemoBatch& b, BridgeState* out,
+// The comparisons of two Four (-1: true, 0: false per element), and what they select.
+using Mask = long long __attribute__((vector_size(4 * sizeof(double))));
+[[gnu::always_inline]] inline Four select(Mask m, Four a, Four b) {
+  return std::bit_cast<Four>((std::bit_cast<Mask>(a) & m) | (std::bit_cast<Mask>(b) & ~m));
+}
+[[gnu::always_inline]] inline Four load_four(const double* p) {
+  Four v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+// The first min(count, 4) elements of v to p.
+[[gnu::always_inline]] inline void store_lanes(Four v, double* p, int count) {
+  if (count >= 4) {
+    std::memcpy(p, &v, sizeof v);
+    return;
+  }
+  for (int l = 0; l < count; ++l)
+    p[l] = v[l];
+}
+
+// A row of zeros for the padding lanes.
+alignas(32) constexpr double zero_row[memo::row_fields * 4] = {};
+
+// The lanes as arrays: their radius order and suction (vector loop), the memo fields (one read per lane),
+// the keys, w stencils and outcomes (vector loops: the divisions, square roots and stencils run in vector
+// lanes, each lane with the scalar operations, so the same bits), the contraction of each lane's memo row
+// (four lanes at a time), the answers chosen without a branch (vector loop).
+WETDEM_VECTOR_CLONES void memo_lookup_lanes(const BridgeTable& t, const MemoLanes& in, const PairAnswers& out,
                                             bool* done) {
+  constexpr int nb = memo_batch;
+  const int n = in.n;
   const double lo = t.w.lo, inv = t.w.inverse_step();
-  const int n = t.w.n;
-  int first[memo_batch];
-  double w0[memo_batch], w1[memo_batch], w2[memo_batch], w3[memo_batch];
-  for (int i = 0; i < memo_batch; ++i) {
+  const int nw = t.w.n;
+  alignas(32) double r1[nb], r2[nb], gap[nb], rs[nb], rl[nb], s[nb];
+  alignas(32) double key0[nb], key1[nb], key2[nb], rupture[nb];
+  alignas(32) std::uint32_t owner[nb];
+  alignas(32) int tag[nb], first[nb];
+  const double* row[nb];
+  for (int i = 0; i < n; ++i) {
+    r1[i] = in.r1[i];
+    r2[i] = in.r2[i];
+    gap[i] = in.gap[i];
+  }
+  for (int i = n; i < nb; ++i) { // padding lanes: no memo of this law (owner 0: empty)
+    r1[i] = r2[i] = 1.0;
+    gap[i] = 0.0;
+  }
+  for (int i = 0; i < nb; ++i) {
+    // Without a branch: in a polydisperse packing the order of a pair's radii is random.
+    const bool first_small = r1[i] <= r2[i];
+    rs[i] = first_small ? r1[i] : r2[i];
+    rl[i] = first_small ? r2[i] : r1[i];
+    s[i] = in.su_over_gamma * rs[i];
+  }
+  for (int i = 0; i < n; ++i) {
+    if (i < in.prefetch) { // the next batch's memos into the cache
+      const char* next = reinterpret_cast<const char*>(in.memo[nb + i]);
+      for (std::size_t line = 0; line < sizeof(PairMemo); line += 64)
+        __builtin_prefetch(next + line);
+    }
+    const PairMemo& m = *in.memo[i];
+    owner[i] = m.owner;
+    tag[i] = m.tag;
+    key0[i] = m.values[memo::key];
+    key1[i] = m.values[memo::key + 1];
+    key2[i] = m.values[memo::key + 2];
+    rupture[i] = m.values[memo::rupture];
+    row[i] = m.values + memo::row;
+  }
+  for (int i = n; i < nb; ++i) {
+    owner[i] = 0;
+    tag[i] = -1;
+    key0[i] = key1[i] = key2[i] = 0.0;
+    rupture[i] = 1.0;
+    row[i] = zero_row;
+  }
+  alignas(32) double w0[nb], w1[nb], w2[nb], w3[nb];
+  alignas(32) double valid[nb]; // 1 or 0
+  for (int i = 0; i < nb; ++i) {
+    const bool ok =
+        (key0[i] == rs[i]) & (key1[i] == rl[i]) & (key2[i] == s[i]) & std::isfinite(gap[i]) & (gap[i] >= 0.0);
+    valid[i] = ok ? 1.0 : 0.0;
+    gap[i] = ok ? gap[i] : 0.0;
+    rupture[i] = ok ? rupture[i] : 1.0;
     // An existing bridge has gap <= rupture, so y >= 0 (past rupture y < 0 is clamped: its stencil unused).
-    const double y = 1.0 - b.gap[i] / b.rupture[i];
+    const double y = 1.0 - gap[i] / rupture[i];
     const double x = std::sqrt(y < 0.0 ? 0.0 : y);
-    first[i] = stencil_first(lo, inv, n, x);
+    first[i] = stencil_first(lo, inv, nw, x);
     stencil_weights(lo, inv, x, first[i], w0[i], w1[i], w2[i], w3[i]);
   }
-  for (int i = 0; i < b.n; ++i) {
-    const bool exists = !(b.gap[i] > b.rupture[i]);
-    done[i] = b.valid[i] & (!exists | (first[i] == b.tag[i]));
-    const double* r = b.row[i];
-    double f[4];
-    four_combines(r, w0[i], w1[i], w2[i], w3[i], f);
-    BridgeState& o = out[i];
-    o.exists = exists;
-    o.volume = select_bits(exists, scaled_volume(f[0], b.rs[i]), 0.0);
-    o.force = select_bits(exists, scaled_force(f[1], b.rs[i], b.gamma[i]), 0.0);
-    const double a1 = select_bits(b.first_small[i], f[2], f[3]),
-                 a2 = select_bits(b.first_small[i], f[3], f[2]);
-    o.filling_angle_1 = select_bits(exists, a1, 0.0);
-    o.filling_angle_2 = select_bits(exists, a2, 0.0);
-    o.neck_radius = 0.0;
-    o.rupture_gap = b.rupture[i];
+  alignas(32) Four f[nb / 4][4];
+  for (int i = 0; i < nb; i += 4)
+    contract_four_rows(row + i, w0 + i, w1 + i, w2 + i, w3 + i, f[i / 4]);
+  for (int i = 0; i < n; ++i) {
+    const bool exists = !(gap[i] > rupture[i]);
+    out.exists[i] = exists;
+    done[i] = (valid[i] != 0.0) & (owner[i] == in.owner) & (!exists | (first[i] == tag[i]));
+  }
+  // The answers, four lanes at a time: scaled_volume() and scaled_force() (the same products), the filling
+  // angles in the pair's order, all 0 past rupture (bit masks: the outcomes alternate at random).
+  for (int i = 0; i < n; i += 4) {
+    const Four g = load_four(gap + i), r = load_four(rupture + i), a = load_four(rs + i);
+    const Mask exists = ~(g > r), first_small = load_four(r1 + i) <= load_four(r2 + i);
+    const Four* c = f[i / 4];
+    const Four volume = (c[0] * c[0]) * (c[0] * c[0]) * (a * a * a), force = (c[1] * c[1]) * (in.gamma * a);
+    const Four a1 = select(first_small, c[2], c[3]), a2 = select(first_small, c[3], c[2]);
+    const Four zero = {0.0, 0.0, 0.0, 0.0};
+    store_lanes(select(exists, volume, zero), out.volume + i, n - i);
+    store_lanes(select(exists, force, zero), out.force + i, n - i);
+    store_lanes(select(exists, a1, zero), out.filling_angle_1 + i, n - i);
+    store_lanes(select(exists, a2, zero), out.filling_angle_2 + i, n - i);
+    store_lanes(r, out.rupture_gap + i, n - i);
   }
 }
 

@@ -7,6 +7,7 @@
 #include "bridge/table.hpp"
 
 #include <cstddef>
+#include <cstdint>
 
 namespace wetdem::bridge::table_kernels {
 
@@ -34,20 +35,23 @@ static_assert(row_fields < nf); // the neck radius is the table's last field
 // A lookup at s = Su r_s / gamma straight from the table, and one from a slice at its suction.
 BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q);
 BridgeState slice_lookup(const SuctionSlice& slice, const Query& q);
-// Memo lookups of a batch of queries, as arrays: lane i (i < n) is valid if its memo's key matched and the
-// query passed the run's checks and has a finite gap >= 0; the lanes n..memo_batch-1 are padding (gap 0,
-// rupture 1). A valid lane past its memo's rupture gap, or whose w stencil starts at the memo's node (`tag`),
-// is done (done[i], out[i] set, neck radius 0): the last contraction of the row fill_memo kept, so bitwise
-// slice_lookup / direct_lookup's result. Any other lane is to be refilled (out[i] to be overwritten).
+// Memo lookups of a batch of pairs of one run (law.hpp PairRun: arrays r1, r2, gap and memos, n <=
+// memo_batch), suction over surface tension `su_over_gamma` and surface tension `gamma` (the run's checks
+// passed). Lane i is valid if its memo belongs to `owner` with the key {r_s, r_l, s} of the pair and its gap
+// is finite and >= 0. A valid lane past its memo's rupture gap, or whose w stencil starts at the memo's node
+// (`tag`), is done (done[i], its answers set): the last contraction of the row fill_memo kept, so bitwise
+// slice_lookup / direct_lookup's result. Any other lane is to be refilled (its answers to be overwritten).
 constexpr int memo_batch = 16;
-struct MemoBatch {
+struct MemoLanes {
   int n;
-  double gap[memo_batch], rupture[memo_batch], rs[memo_batch], gamma[memo_batch];
-  const double* row[memo_batch]; // the memo's values from memo::row
-  int tag[memo_batch];
-  bool first_small[memo_batch], valid[memo_batch];
+  int prefetch; // memo[memo_batch + i] for i < prefetch: the next batch's memos, fetched into the cache
+
+  const double *r1, *r2, *gap;
+  PairMemo* const* memo;
+  double su_over_gamma, gamma;
+  std::uint32_t owner;
 };
-void memo_lookup_batch(const BridgeTable& t, const MemoBatch& b, BridgeState* out, bool* done);
+void memo_lookup_lanes(const BridgeTable& t, const MemoLanes& in, const PairAnswers& out, bool* done);
 // Refill the memo (all of it for a new key, else the stencil's values) and look up: bitwise the result of
 // slice_lookup / direct_lookup but for the neck radius (0).
 BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q, bool new_key);

@@ -101,27 +101,21 @@ struct detail::FirstFailure {
 
 namespace {
 // fill_block() where every candidate goes to the law (the drying path, every pair within rupture, no kept
-// rupture gaps): the same gaps, without a branch on them. `source` reads the candidates
-// (CandidateView::visit).
+// rupture gaps): the candidates read in one loop, their gaps and normals in vector loops (measure_block).
+// `source` reads the candidates (CandidateView::visit).
 template <class Source>
-std::size_t fill_every(const Source& source, std::span<const double> radius, double suction,
-                       const CapillarySettings& s, std::size_t k, std::size_t hi, detail::QueryBlock& block,
+std::size_t fill_every(const Source& source, std::span<const double> radius, const CapillarySettings& s,
+                       std::size_t k, std::size_t hi, detail::QueryBlock& block,
                        std::vector<bridge::PairMemo>& memo) {
   const std::size_t end = std::min(hi, k + detail::QueryBlock::capacity);
-  const double tol = s.contact_tolerance;
   std::size_t q = 0;
   for (; k < end; ++k, ++q) {
     const int pi = source.i(k), pj = source.j(k);
-    const double ri = radius[static_cast<std::size_t>(pi)], rj = radius[static_cast<std::size_t>(pj)];
-    const Eigen::Vector3d branch = source.branch(k);
-    const double distance = branch.norm();
-    const double apart = distance - ri - rj;
-    // Touching or overlapping: a contact, gap 0 (a mask: contacts and gaps alternate at random).
-    const double gap = bridge::select_bits(apart <= tol * std::min(ri, rj), 0.0, apart);
-    block.put(q, k, pi, pj, {ri, rj, gap, suction, s.contact_angle, s.surface_tension},
-              memo.empty() ? nullptr : &memo[k], distance, branch);
+    block.put(q, k, pi, pj, radius[static_cast<std::size_t>(pi)], radius[static_cast<std::size_t>(pj)],
+              memo.empty() ? nullptr : &memo[k], source.branch(k));
   }
   block.n = q;
+  detail::measure_block(block, true, s.contact_tolerance);
   return k;
 }
 } // namespace
@@ -135,14 +129,13 @@ std::size_t NetworkBuilder::fill_block(const bridge::BridgeLaw& law, std::span<c
   block.n = 0;
   if (!filter_gaps_ && s.path == WettingPath::drying && s.network == BridgeNetworkRule::within_rupture)
     return pairs.visit(
-        [&](const auto& source) { return fill_every(source, radius, suction, s, k, hi, block, memo_); });
+        [&](const auto& source) { return fill_every(source, radius, s, k, hi, block, memo_); });
   LastRupture last;
   for (; k < hi && block.n < detail::QueryBlock::capacity; ++k) {
     const int pi = pairs.i(k), pj = pairs.j(k);
     const double ri = radius[static_cast<std::size_t>(pi)], rj = radius[static_cast<std::size_t>(pj)];
     const Eigen::Vector3d branch = pairs.branch(k);
-    const double distance = branch.norm();
-    double gap = distance - ri - rj;
+    double gap = detail::branch_length(branch.x(), branch.y(), branch.z()) - ri - rj;
     if (gap <= s.contact_tolerance * std::min(ri, rj)) gap = 0.0; // touching or overlapping: a contact
     if (s.path == WettingPath::wetting && gap > 0.0) continue;
     if (s.network == BridgeNetworkRule::contacts && gap > 0.0 &&
@@ -153,31 +146,29 @@ std::size_t NetworkBuilder::fill_block(const bridge::BridgeLaw& law, std::span<c
       if (gap > last.gap * (1.0 + 1e-9)) continue; // past rupture: no bridge
     }
     const std::size_t q = block.n++;
-    block.put(q, k, pi, pj, {ri, rj, gap, suction, s.contact_angle, s.surface_tension},
-              memo_.empty() ? nullptr : &memo_[k], distance, branch);
+    block.put(q, k, pi, pj, ri, rj, memo_.empty() ? nullptr : &memo_[k], branch);
+    block.gap[q] = gap;
   }
+  detail::measure_block(block, false, s.contact_tolerance);
   return k;
 }
 
 namespace {
 // The law's answers for the block; false (the failure kept) if a query fails: the error path only finds the
 // block's first failing query one by one.
-bool evaluate_block(const bridge::BridgeLaw& law, bool with_memos, detail::QueryBlock& block,
-                    detail::FirstFailure& failure) {
-  const std::span<const bridge::BridgeQuery> queries(block.query, block.n);
-  const std::span<bridge::BridgeState> states(block.state, block.n);
+bool evaluate_block(const bridge::BridgeLaw& law, bool with_memos, double suction, const CapillarySettings& s,
+                    detail::QueryBlock& block, detail::FirstFailure& failure) {
+  const bridge::PairRun run{block.n, block.r1,        block.r2,          block.gap,
+                            suction, s.contact_angle, s.surface_tension, with_memos ? block.memo : nullptr};
   try {
-    if (with_memos)
-      law.evaluate_pairs(queries, states, std::span<bridge::PairMemo* const>(block.memo, block.n));
-    else
-      law.evaluate_many(queries, states);
+    law.evaluate_run(run, block.answers());
     return true;
   } catch (...) {
     std::size_t k_fail = block.candidate[0];
     std::exception_ptr e = std::current_exception();
     for (std::size_t q = 0; q < block.n; ++q)
       try {
-        (void)law.evaluate(queries[q]);
+        (void)law.evaluate(run.query(q));
       } catch (...) {
         k_fail = block.candidate[q];
         e = std::current_exception();
@@ -188,8 +179,7 @@ bool evaluate_block(const bridge::BridgeLaw& law, bool with_memos, detail::Query
   }
 }
 
-// The block's bridges into `net` from position o on, in candidate order; returns their count. The normal is
-// the branch over its length (Eigen's normalized(), bit for bit, without its second square root).
+// The block's bridges into `net` from position o on, in candidate order; returns their count.
 std::size_t write_bridges(const detail::QueryBlock& block, std::size_t o, BridgeNetwork& net) {
   // Every query is written at o, which moves on only past a bridge (without a branch on exists: bridges and
   // ruptured pairs alternate at random): o <= the query's candidate index, inside this share's room.
@@ -199,18 +189,15 @@ std::size_t write_bridges(const detail::QueryBlock& block, std::size_t o, Bridge
   double *angle_i = net.ends.angle_i.data(), *angle_j = net.ends.angle_j.data();
   double *volume = net.pendular_volume.data(), *force = net.pendular_force.data();
   for (std::size_t q = 0; q < block.n; ++q) {
-    const bridge::BridgeState& b = block.state[q];
-    const double d = block.distance[q];
-    const Eigen::Vector3d& l = block.branch[q];
     end_i[o] = block.i[q];
     end_j[o] = block.j[q];
-    normal[o] = d > 0.0 ? Eigen::Vector3d(l / d) : l;
-    angle_i[o] = b.filling_angle_1;
-    angle_j[o] = b.filling_angle_2;
-    branch[o] = l;
-    volume[o] = b.volume;
-    force[o] = b.force;
-    o += b.exists ? 1 : 0;
+    normal[o] = Eigen::Vector3d(block.normal[0][q], block.normal[1][q], block.normal[2][q]);
+    angle_i[o] = block.angle_1[q];
+    angle_j[o] = block.angle_2[q];
+    branch[o] = Eigen::Vector3d(block.branch[0][q], block.branch[1][q], block.branch[2][q]);
+    volume[o] = block.volume[q];
+    force[o] = block.force[q];
+    o += block.exists[q] ? 1 : 0;
   }
   return o - first;
 }
@@ -244,7 +231,7 @@ std::size_t NetworkBuilder::evaluate_share(const bridge::BridgeLaw& law, std::sp
   std::size_t written = 0;
   for (std::size_t k = lo; k < hi;) {
     k = fill_block(law, radius, pairs, suction, s, k, hi, block);
-    if (!evaluate_block(law, !memo_.empty(), block, failure)) break;
+    if (!evaluate_block(law, !memo_.empty(), suction, s, block, failure)) break;
     written += write_bridges(block, lo + written, net);
   }
   return written;
@@ -321,8 +308,8 @@ void NetworkBuilder::build_forces(const bridge::BridgeLaw& law, std::span<const 
     fusion_.count(radius.size(), net.ends, net.fusion, s.angle_rule);
     incidence_ = &fusion_.incidence();
     net.fusion_weight.clear();
-    for (std::size_t k = 0; k < nb; ++k) // serial: too cheap for a parallel region (a barrier under load)
-      net.force[k] = fused_force(rule.force, net.pendular_force[k], static_cast<double>(net.fusion[k]));
+    // serial (vector lanes): too cheap for a parallel region (a barrier under load)
+    detail::fused_forces(rule.force, nb, net.pendular_force.data(), net.fusion.data(), net.force.data());
   }
   // No eq. (5) here: the air totals and added volumes are left empty (their storage kept).
   std::vector<double> keep = std::move(net.air.added_volume);

@@ -13,6 +13,7 @@
 #include "dem/cell.hpp"
 #include "dem/neighbours.hpp"
 
+#include <cmath>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -69,31 +70,45 @@ private:
 };
 
 namespace detail {
-// One thread's block of filtered candidates: their queries, the law's answers, the memos (with the rupture
-// filter), the candidate indices, particles and branch lengths. Blocks instead of arrays over every
-// candidate: a block stays in cache and costs no memory per candidate.
+// One thread's block of filtered candidates as arrays (vector loops over them: network_builder_kernels.cpp):
+// their candidate indices, particles, radii, gaps, branches and unit normals, memos, and the law's answers.
+// Blocks instead of arrays over every candidate: a block stays in cache and costs no memory per candidate.
 struct QueryBlock {
-  static constexpr std::size_t capacity = 256;
+  static constexpr std::size_t capacity = 128;
   std::size_t n = 0;
-  bridge::BridgeQuery query[capacity];
-  bridge::BridgeState state[capacity];
-  bridge::PairMemo* memo[capacity];
   std::size_t candidate[capacity];
   int i[capacity], j[capacity]; // the candidate's particles
-  double distance[capacity];
-  Eigen::Vector3d branch[capacity];
-  // Query q: candidate k (particles pi, pj), its query and memo (nullptr: none), branch and its length.
-  void put(std::size_t q, std::size_t k, int pi, int pj, const bridge::BridgeQuery& bridge_query,
-           bridge::PairMemo* pair_memo, double length, const Eigen::Vector3d& l) {
-    query[q] = bridge_query;
-    memo[q] = pair_memo;
+  bridge::PairMemo* memo[capacity];
+  double r1[capacity], r2[capacity], gap[capacity];
+  double branch[3][capacity]; // x_j - x_i, by component
+  double normal[3][capacity]; // the branch over its length
+  bool exists[capacity];
+  double volume[capacity], force[capacity], angle_1[capacity], angle_2[capacity], rupture[capacity];
+  bridge::PairAnswers answers() { return {exists, volume, force, angle_1, angle_2, rupture}; }
+  // Candidate q: candidate k (particles pi, pj of radii ri, rj), its memo (nullptr: none) and branch.
+  void put(std::size_t q, std::size_t k, int pi, int pj, double ri, double rj, bridge::PairMemo* pair_memo,
+           const Eigen::Vector3d& l) {
     candidate[q] = k;
     i[q] = pi;
     j[q] = pj;
-    distance[q] = length;
-    branch[q] = l;
+    r1[q] = ri;
+    r2[q] = rj;
+    memo[q] = pair_memo;
+    branch[0][q] = l.x();
+    branch[1][q] = l.y();
+    branch[2][q] = l.z();
   }
 };
+// The length of a branch: Eigen's norm() of it, bit for bit ((x^2 + y^2) + z^2, then the square root).
+inline double branch_length(double x, double y, double z) {
+  return std::sqrt((x * x + y * y) + z * z);
+}
+// The block's unit normals (the branch over its length: Eigen's normalized(), bit for bit, without its second
+// square root; a zero branch kept) and, with `gaps`, its surface gaps (0 for touching or overlapping spheres,
+// within `tolerance` of the smaller radius: a contact). Vector loops (network_builder_kernels.cpp).
+void measure_block(QueryBlock& block, bool gaps, double tolerance);
+// force[k] = fused_force(f, pendular[k], m[k]) for k < n (fusion.hpp), in vector lanes.
+void fused_forces(FusedForce f, std::size_t n, const double* pendular, const int* m, double* force);
 struct FirstFailure; // the failure of the lowest candidate index, over the threads (network_builder.cpp)
 } // namespace detail
 

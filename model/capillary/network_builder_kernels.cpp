@@ -1,0 +1,65 @@
+// The network builder's vector loops over a block of candidates (network_builder.hpp detail): the branch
+// lengths, unit normals and gaps, and the fused forces. Built with -ffp-contract=off, -fno-math-errno and
+// -fno-trapping-math (capillary/CMakeLists.txt): each lane performs the scalar code's operations in its
+// order (no contraction into FMA on the clones that have it; square roots and divisions of every lane, the
+// selects keeping the scalar code's choice), so the results are the same bits on any CPU.
+#include "capillary/network_builder.hpp"
+
+#include <algorithm>
+
+namespace wetdem::capillary::detail {
+
+// Where GCC targets x86-64: clones for AVX-512 (8 lanes), AVX2 (4 lanes) and the baseline, picked at load
+// time. A square root or division costs the divider the same time on 1, 4 or 8 lanes.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define WETDEM_BLOCK_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+#else
+#define WETDEM_BLOCK_CLONES
+#endif
+
+WETDEM_BLOCK_CLONES void measure_block(QueryBlock& block, bool gaps, double tolerance) {
+  const std::size_t n = block.n;
+  const double* __restrict x = block.branch[0], * __restrict y = block.branch[1], * __restrict z = block.branch[2];
+  double* __restrict nx = block.normal[0], * __restrict ny = block.normal[1], * __restrict nz = block.normal[2];
+  const double* __restrict r1 = block.r1, * __restrict r2 = block.r2;
+  double* __restrict gap = block.gap;
+  if (gaps)
+    for (std::size_t q = 0; q < n; ++q) {
+      const double d = branch_length(x[q], y[q], z[q]);
+      nx[q] = d > 0.0 ? x[q] / d : x[q];
+      ny[q] = d > 0.0 ? y[q] / d : y[q];
+      nz[q] = d > 0.0 ? z[q] / d : z[q];
+      const double apart = d - r1[q] - r2[q];
+      gap[q] = apart <= tolerance * std::min(r1[q], r2[q]) ? 0.0 : apart;
+    }
+  else
+    for (std::size_t q = 0; q < n; ++q) {
+      const double d = branch_length(x[q], y[q], z[q]);
+      nx[q] = d > 0.0 ? x[q] / d : x[q];
+      ny[q] = d > 0.0 ? y[q] / d : y[q];
+      nz[q] = d > 0.0 ? z[q] / d : z[q];
+    }
+}
+
+namespace {
+template <FusedForce f>
+[[gnu::always_inline]] inline void fused_loop(std::size_t n, const double* __restrict pendular,
+                                              const int* __restrict m, double* __restrict force) {
+  for (std::size_t k = 0; k < n; ++k)
+    force[k] = fused_force(f, pendular[k], static_cast<double>(m[k]));
+}
+} // namespace
+
+WETDEM_BLOCK_CLONES void fused_forces(FusedForce f, std::size_t n, const double* pendular, const int* m,
+                                      double* force) {
+  switch (f) {
+  case FusedForce::pendular:
+    return fused_loop<FusedForce::pendular>(n, pendular, m, force);
+  case FusedForce::zero_fused:
+    return fused_loop<FusedForce::zero_fused>(n, pendular, m, force);
+  case FusedForce::reduced:
+    return fused_loop<FusedForce::reduced>(n, pendular, m, force);
+  }
+}
+
+} // namespace wetdem::capillary::detail
