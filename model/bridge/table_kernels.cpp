@@ -306,20 +306,23 @@ WETDEM_VECTOR_CLONES void memo_lookup_lanes(const BridgeTable& t, const MemoLane
   const int n = in.n;
   const double lo = t.w.lo, inv = t.w.inverse_step();
   const int nw = t.w.n;
-  alignas(32) double r1[nb], r2[nb], gap[nb], rs[nb], rl[nb], s[nb];
-  alignas(32) double key0[nb], key1[nb], key2[nb], rupture[nb];
-  alignas(32) std::uint32_t owner[nb];
-  alignas(32) int tag[nb], first[nb];
-  const double* row[nb];
-  for (int i = 0; i < n; ++i) {
-    r1[i] = in.r1[i];
-    r2[i] = in.r2[i];
-    gap[i] = in.gap[i];
+  // The lanes' radii and gaps; a short batch padded with lanes that have no memo of this law (owner 0:
+  // empty).
+  alignas(32) double r1[nb], r2[nb], gap_in[nb];
+  if (n == nb) {
+    for (int i = 0; i < nb; i += 4) { // four at a time (a loop the compiler would make into calls)
+      store_lanes(load_four(in.r1 + i), r1 + i, 4);
+      store_lanes(load_four(in.r2 + i), r2 + i, 4);
+      store_lanes(load_four(in.gap + i), gap_in + i, 4);
+    }
+  } else {
+    for (int i = 0; i < nb; ++i) {
+      r1[i] = i < n ? in.r1[i] : 1.0;
+      r2[i] = i < n ? in.r2[i] : 1.0;
+      gap_in[i] = i < n ? in.gap[i] : 0.0;
+    }
   }
-  for (int i = n; i < nb; ++i) { // padding lanes: no memo of this law (owner 0: empty)
-    r1[i] = r2[i] = 1.0;
-    gap[i] = 0.0;
-  }
+  alignas(32) double rs[nb], rl[nb], s[nb];
   for (int i = 0; i < nb; ++i) {
     // Without a branch: in a polydisperse packing the order of a pair's radii is random.
     const bool first_small = r1[i] <= r2[i];
@@ -327,14 +330,25 @@ WETDEM_VECTOR_CLONES void memo_lookup_lanes(const BridgeTable& t, const MemoLane
     rl[i] = first_small ? r2[i] : r1[i];
     s[i] = in.su_over_gamma * rs[i];
   }
-  for (int i = 0; i < n; ++i) {
+  alignas(32) double key0[nb], key1[nb], key2[nb], rupture[nb], owner[nb];
+  alignas(32) int tag[nb], first[nb];
+  const double* row[nb];
+  for (int i = 0; i < nb; ++i) {
+    if (i >= n) {
+      owner[i] = 0.0;
+      tag[i] = -1;
+      key0[i] = key1[i] = key2[i] = 0.0;
+      rupture[i] = 1.0;
+      row[i] = zero_row;
+      continue;
+    }
     if (i < in.prefetch) { // the next batch's memos into the cache
       const char* next = reinterpret_cast<const char*>(in.memo[nb + i]);
       for (std::size_t line = 0; line < sizeof(PairMemo); line += 64)
         __builtin_prefetch(next + line);
     }
     const PairMemo& m = *in.memo[i];
-    owner[i] = m.owner;
+    owner[i] = m.owner; // exact as a double: compared in the vector loop below
     tag[i] = m.tag;
     key0[i] = m.values[memo::key];
     key1[i] = m.values[memo::key + 1];
@@ -342,20 +356,13 @@ WETDEM_VECTOR_CLONES void memo_lookup_lanes(const BridgeTable& t, const MemoLane
     rupture[i] = m.values[memo::rupture];
     row[i] = m.values + memo::row;
   }
-  for (int i = n; i < nb; ++i) {
-    owner[i] = 0;
-    tag[i] = -1;
-    key0[i] = key1[i] = key2[i] = 0.0;
-    rupture[i] = 1.0;
-    row[i] = zero_row;
-  }
-  alignas(32) double w0[nb], w1[nb], w2[nb], w3[nb];
-  alignas(32) double valid[nb]; // 1 or 0
+  const double own = in.owner;
+  alignas(32) double gap[nb], w0[nb], w1[nb], w2[nb], w3[nb], valid[nb];
   for (int i = 0; i < nb; ++i) {
-    const bool ok =
-        (key0[i] == rs[i]) & (key1[i] == rl[i]) & (key2[i] == s[i]) & std::isfinite(gap[i]) & (gap[i] >= 0.0);
+    const bool ok = (owner[i] == own) & (key0[i] == rs[i]) & (key1[i] == rl[i]) & (key2[i] == s[i]) &
+                    std::isfinite(gap_in[i]) & (gap_in[i] >= 0.0);
     valid[i] = ok ? 1.0 : 0.0;
-    gap[i] = ok ? gap[i] : 0.0;
+    gap[i] = ok ? gap_in[i] : 0.0;
     rupture[i] = ok ? rupture[i] : 1.0;
     // An existing bridge has gap <= rupture, so y >= 0 (past rupture y < 0 is clamped: its stencil unused).
     const double y = 1.0 - gap[i] / rupture[i];
@@ -369,7 +376,7 @@ WETDEM_VECTOR_CLONES void memo_lookup_lanes(const BridgeTable& t, const MemoLane
   for (int i = 0; i < n; ++i) {
     const bool exists = !(gap[i] > rupture[i]);
     out.exists[i] = exists;
-    done[i] = (valid[i] != 0.0) & (owner[i] == in.owner) & (!exists | (first[i] == tag[i]));
+    done[i] = (valid[i] != 0.0) & (!exists | (first[i] == tag[i]));
   }
   // The answers, four lanes at a time: scaled_volume() and scaled_force() (the same products), the filling
   // angles in the pair's order, all 0 past rupture (bit masks: the outcomes alternate at random).
