@@ -7,6 +7,7 @@
 #include "dem/deterministic_sum.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cstdint>
 
 namespace wetdem::capillary {
@@ -85,8 +86,12 @@ void add_capillary_forces(const BridgeNetwork& net, const BridgeIncidence& incid
     for (std::uint32_t x = incidence.offset[static_cast<std::size_t>(p)];
          x < incidence.offset[static_cast<std::size_t>(p) + 1]; ++x) {
       const std::uint32_t e = incidence.end[x], k = e / 2;
-      // fp - f is fp + (-f) exactly: the sign by a factor +-1 (exact), no branch on the end.
-      fp += (1.0 - 2.0 * static_cast<double>(e & 1U)) * (net.force[k] * net.ends.normal[k]);
+      // fp - f is fp + (-f) exactly: the sign bit flipped on a j end (-f exactly), no branch on the end.
+      const Eigen::Vector3d f = net.force[k] * net.ends.normal[k];
+      const std::uint64_t sign = static_cast<std::uint64_t>(e & 1U) << 63;
+      fp += Eigen::Vector3d(std::bit_cast<double>(std::bit_cast<std::uint64_t>(f.x()) ^ sign),
+                            std::bit_cast<double>(std::bit_cast<std::uint64_t>(f.y()) ^ sign),
+                            std::bit_cast<double>(std::bit_cast<std::uint64_t>(f.z()) ^ sign));
     }
     force[static_cast<std::size_t>(p)] = fp;
   }

@@ -18,14 +18,9 @@ void CapillaryPairForces::add(const dem::ForceContext& ctx, dem::Particles& p,
                         network_);
   // The force sum and the stress serial in bridge order (deterministic sums); F n formed again for the
   // particles' sums (no per-bridge array of it: 24 B per bridge, README "Memory").
-  const std::size_t nb = network_.size();
   double force_sum = 0.0;
-  dem::StressAccumulator sum = stress; // a local copy: its sums stay in registers
-  for (std::size_t k = 0; k < nb; ++k) {
-    force_sum += network_.force[k];
-    sum.add(network_.branch[k], -(network_.force[k] * network_.ends.normal[k])); // the force of i on j
-  }
-  stress = sum;
+  detail::add_bridge_stress(network_.size(), network_.force.data(), network_.ends.normal.data(),
+                            network_.branch.data(), stress.sum, force_sum);
   force_sum_ = force_sum;
   add_capillary_forces(network_, builder_.incidence(), p.force);
 }

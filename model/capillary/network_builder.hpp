@@ -109,6 +109,10 @@ inline double branch_length(double x, double y, double z) {
 void measure_block(QueryBlock& block, bool gaps, double tolerance);
 // force[k] = fused_force(f, pendular[k], m[k]) for k < n (fusion.hpp), in vector lanes.
 void fused_forces(FusedForce f, std::size_t n, const double* pendular, const int* m, double* force);
+// sum += (-(force[k] n_k)) (x) branch[k] (dem::StressAccumulator::add, the force of i on j) and the sum of
+// the forces, over the bridges in order: each element's sum in bridge order, so bitwise the serial loop's.
+void add_bridge_stress(std::size_t n, const double* force, const Eigen::Vector3d* normal,
+                       const Eigen::Vector3d* branch, Eigen::Matrix3d& sum, double& force_sum);
 struct FirstFailure; // the failure of the lowest candidate index, over the threads (network_builder.cpp)
 } // namespace detail
 

@@ -7,6 +7,11 @@
 
 #include <algorithm>
 
+// The 4-wide vectors of add_bridge_stress stay inside it (GCC warns that passing them would change the ABI).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
 namespace wetdem::capillary::detail {
 
 // Where GCC targets x86-64: clones for AVX-512 (8 lanes), AVX2 (4 lanes) and the baseline, picked at load
@@ -60,6 +65,31 @@ WETDEM_BLOCK_CLONES void fused_forces(FusedForce f, std::size_t n, const double*
   case FusedForce::reduced:
     return fused_loop<FusedForce::reduced>(n, pendular, m, force);
   }
+}
+
+// The three columns as 4-wide vectors (the fourth element unused): column c += f * l_c, element by element
+// the operations of Eigen's sum.noalias() += f * l.transpose().
+WETDEM_BLOCK_CLONES void add_bridge_stress(std::size_t n, const double* force, const Eigen::Vector3d* normal,
+                                           const Eigen::Vector3d* branch, Eigen::Matrix3d& sum,
+                                           double& force_sum) {
+  using Four = double __attribute__((vector_size(4 * sizeof(double))));
+  Four col[3];
+  for (int c = 0; c < 3; ++c)
+    col[c] = Four{sum(0, c), sum(1, c), sum(2, c), 0.0};
+  double total = force_sum;
+  for (std::size_t k = 0; k < n; ++k) {
+    total += force[k];
+    const Eigen::Vector3d& u = normal[k];
+    const Four f = -(Four{u.x(), u.y(), u.z(), 0.0} * force[k]); // -(F n): the force of i on j
+    const Eigen::Vector3d& l = branch[k];
+    col[0] += f * l.x();
+    col[1] += f * l.y();
+    col[2] += f * l.z();
+  }
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r)
+      sum(r, c) = col[c][r];
+  force_sum = total;
 }
 
 } // namespace wetdem::capillary::detail
