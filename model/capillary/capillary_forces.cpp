@@ -1,6 +1,9 @@
 #include "capillary/capillary_forces.hpp"
 
+#include "dem/deterministic_sum.hpp"
+
 #include <algorithm>
+#include <omp.h>
 
 namespace wetdem::capillary {
 
@@ -19,10 +22,17 @@ void CapillaryPairForces::add(const dem::ForceContext& ctx, dem::Particles& p,
   // The force sum and the stress serial in bridge order (deterministic sums); F n formed again for the
   // particles' sums (no per-bridge array of it: 24 B per bridge, README "Memory").
   double force_sum = 0.0;
-  detail::add_bridge_stress(network_.size(), network_.force.data(), network_.ends.normal.data(),
-                            network_.branch.data(), stress.sum, force_sum);
+  // One thread, bridges in the DEM's pair order: the stress and the particles' forces in one pass; else the
+  // stress serial, the forces per particle in parallel (the same bits either way).
+  const bool one_thread = omp_get_max_threads() == 1 || !dem::go_parallel(network_.size());
+  if (one_thread && detail::sorted_by_first_end(network_.ends)) {
+    detail::add_sorted_bridge_forces(network_, p.force.data(), stress.sum, force_sum);
+  } else {
+    detail::add_bridge_stress(network_.size(), network_.force.data(), network_.ends.normal.data(),
+                              network_.branch.data(), stress.sum, force_sum);
+    add_capillary_forces(network_, builder_.incidence(), p.force);
+  }
   force_sum_ = force_sum;
-  add_capillary_forces(network_, builder_.incidence(), p.force);
 }
 
 void CapillaryPairForces::permute(std::span<const std::uint32_t> new_from_old) {

@@ -113,6 +113,14 @@ void fused_forces(FusedForce f, std::size_t n, const double* pendular, const int
 // the forces, over the bridges in order: each element's sum in bridge order, so bitwise the serial loop's.
 void add_bridge_stress(std::size_t n, const double* force, const Eigen::Vector3d* normal,
                        const Eigen::Vector3d* branch, Eigen::Matrix3d& sum, double& force_sum);
+// Whether the bridges run in increasing i with j >= i (the DEM's sorted pair list): then a particle's bridge
+// ends come in bridge order as those on its j side, then the run of bridges on its i side.
+bool sorted_by_first_end(const BridgeEnds& ends);
+// add_bridge_stress() and the forces on the particles in one pass over bridges sorted by their first end:
+// f_i += F n (summed in registers over the run of bridges of particle i), f_j -= F n. Each particle's
+// sum in bridge order, so bitwise add_capillary_forces()'s (serial, one thread).
+void add_sorted_bridge_forces(const BridgeNetwork& net, Eigen::Vector3d* particle_force, Eigen::Matrix3d& sum,
+                              double& force_sum);
 struct FirstFailure; // the failure of the lowest candidate index, over the threads (network_builder.cpp)
 } // namespace detail
 

@@ -92,4 +92,50 @@ WETDEM_BLOCK_CLONES void add_bridge_stress(std::size_t n, const double* force, c
   force_sum = total;
 }
 
+bool sorted_by_first_end(const BridgeEnds& ends) {
+  const int *i = ends.i.data(), *j = ends.j.data();
+  bool sorted = true;
+  for (std::size_t k = 0; k < ends.size(); ++k) // no early exit: the loop vectorises
+    sorted &= (k == 0 || i[k - 1] <= i[k]) & (i[k] <= j[k]);
+  return sorted;
+}
+
+WETDEM_BLOCK_CLONES void add_sorted_bridge_forces(const BridgeNetwork& net, Eigen::Vector3d* particle_force,
+                                                  Eigen::Matrix3d& sum, double& force_sum) {
+  using Four = double __attribute__((vector_size(4 * sizeof(double))));
+  Four col[3];
+  for (int c = 0; c < 3; ++c)
+    col[c] = Four{sum(0, c), sum(1, c), sum(2, c), 0.0};
+  double total = force_sum;
+  const std::size_t nb = net.size();
+  const int *end_i = net.ends.i.data(), *end_j = net.ends.j.data();
+  const double* force = net.force.data();
+  const Eigen::Vector3d *normal = net.ends.normal.data(), *branch = net.branch.data();
+  for (std::size_t k = 0; k < nb;) {
+    const int p = end_i[k];
+    Eigen::Vector3d fp = particle_force[p]; // its j-side sums done: those bridges came before
+    do {
+      total += force[k];
+      const Eigen::Vector3d f = force[k] * normal[k];
+      const Four on_j = -Four{f.x(), f.y(), f.z(), 0.0}; // -(F n): the force of i on j
+      const Eigen::Vector3d& l = branch[k];
+      col[0] += on_j * l.x();
+      col[1] += on_j * l.y();
+      col[2] += on_j * l.z();
+      fp += f;
+      const int q = end_j[k];
+      if (q == p) // a bridge to its own image (rare)
+        fp -= f;
+      else
+        particle_force[q] -= f;
+      ++k;
+    } while (k < nb && end_i[k] == p);
+    particle_force[p] = fp;
+  }
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r)
+      sum(r, c) = col[c][r];
+  force_sum = total;
+}
+
 } // namespace wetdem::capillary::detail
