@@ -15,6 +15,7 @@
 #include "dem/psd.hpp"
 #include "small_random_packing.hpp"
 
+#include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
 #include <omp.h>
@@ -212,6 +213,43 @@ TEST_CASE("forces summed through the incidence equal the serial loop's, on 1 and
   NetworkBuilder(false).build_forces(*law, p.particles.radius, pairs, 30000.0, s, other);
   REQUIRE(other.size() != net.size());
   CHECK_THROWS_AS(add_capillary_forces(other, builder.incidence(), serial), InputError);
+}
+
+TEST_CASE("the DEM hook's one-pass forces need the pair order, out of order it sums per particle",
+          "[capillary][forces]") {
+  // Reference: build_bridge_forces() on the same pairs, forces added by the serial loop, stress in bridge
+  // order. On one thread the hook sums stress and forces in one pass when the bridges run in increasing i
+  // with j >= i (the DEM's sorted pair list); the same list reversed takes the incidence loop. Both exact.
+  dem::Packing p = loose_packing();
+  const auto law = bridge::make_bridge_law("toroidal");
+  CapillarySettings s;
+  s.variant = FusionVariant::reduce;
+  const double su = 2000.0;
+  const double range = bridge_search_range(*law, p.particles.max_radius(), su, s) + 5e-6;
+  std::vector<dem::Pair> list = dem::find_pairs(p.particles, p.cell, range);
+  for (const bool reversed : {false, true}) {
+    CAPTURE(reversed);
+    if (reversed) std::reverse(list.begin(), list.end());
+    CandidatePairs pairs;
+    for (const dem::Pair& pr : list)
+      pairs.push_back(static_cast<int>(pr.i), static_cast<int>(pr.j),
+                      p.cell.branch(p.particles.position[pr.i], p.particles.position[pr.j], pr.shift));
+    const BridgeNetwork net = build_bridge_forces(*law, p.particles.radius, pairs, su, s);
+    REQUIRE(net.size() > 100);
+    CHECK(detail::sorted_by_first_end(net.ends) == !reversed);
+    std::vector<Eigen::Vector3d> expected(p.particles.size(), Eigen::Vector3d(1e-9, -2e-9, 3e-9));
+    add_capillary_forces(net, expected);
+    dem::StressAccumulator expected_stress;
+    for (std::size_t k = 0; k < net.size(); ++k)
+      expected_stress.add(net.branch[k], -(net.force[k] * net.ends.normal[k]));
+    Threads one(1);
+    CapillaryPairForces hook(*law, s, su, p.particles.max_radius());
+    std::fill(p.particles.force.begin(), p.particles.force.end(), Eigen::Vector3d(1e-9, -2e-9, 3e-9));
+    dem::StressAccumulator stress;
+    hook.add(dem::ForceContext{p.cell, list, 0.0, 0.0}, p.particles, stress);
+    CHECK(p.particles.force == expected);
+    CHECK(stress.sum == expected_stress.sum);
+  }
 }
 
 TEST_CASE("the DEM hook applies the network's forces and stress as the plain computation does",
