@@ -240,17 +240,20 @@ WETDEM_VECTOR_CLONES BridgeState slice_lookup(const SuctionSlice& slice, const Q
   return finish(rows, plan(*slice.table, rows, q), q);
 }
 
-// The helpers below take and return 4-wide vectors; always inlined, so no call passes them (GCC warns that
-// such a call's ABI would differ between the clones).
-#if defined(__GNUC__) && !defined(__clang__)
+// The helpers below take and return 4-wide vectors; always inlined, so no call passes them (GCC and Clang
+// warn that such a call's ABI would differ without AVX).
+#if defined(__GNUC__) // GCC and Clang
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 // Four lanes of 4 doubles (GCC's and Clang's vector extension: one AVX register, two SSE2 halves on the
 // baseline); element by element the scalar operations.
 using Four = double __attribute__((vector_size(4 * sizeof(double))));
-// The same read in place from a memo row (unaligned, may alias the doubles).
-using FourInPlace =
-    double __attribute__((vector_size(4 * sizeof(double)), aligned(sizeof(double)), may_alias));
+// Four doubles from p (unaligned).
+[[gnu::always_inline]] inline Four load_four(const double* p) {
+  Four v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
 
 // For lanes l = 0..3 of a group: c_l = combine(w_l, node 0, node 1, node 2, node 3) of memo row `row[l]` (4
 // fields a node), each field in its own element; then transposed so that field c of the four lanes is f[c].
@@ -260,8 +263,9 @@ using FourInPlace =
   static_assert(memo::row_fields == 4);
   Four c[4];
   for (int l = 0; l < 4; ++l) {
-    const FourInPlace* n = reinterpret_cast<const FourInPlace*>(row[l]);
-    c[l] = n[0] * w0[l] + n[1] * w1[l] + n[2] * w2[l] + n[3] * w3[l];
+    const double* r = row[l];
+    c[l] = load_four(r) * w0[l] + load_four(r + 4) * w1[l] + load_four(r + 8) * w2[l] +
+           load_four(r + 12) * w3[l];
   }
   const Four lo01 = __builtin_shufflevector(c[0], c[1], 0, 4, 2, 6),
              hi01 = __builtin_shufflevector(c[0], c[1], 1, 5, 3, 7),
@@ -277,11 +281,6 @@ using FourInPlace =
 using Mask = long long __attribute__((vector_size(4 * sizeof(double))));
 [[gnu::always_inline]] inline Four select(Mask m, Four a, Four b) {
   return std::bit_cast<Four>((std::bit_cast<Mask>(a) & m) | (std::bit_cast<Mask>(b) & ~m));
-}
-[[gnu::always_inline]] inline Four load_four(const double* p) {
-  Four v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
 }
 // The first min(count, 4) elements of v to p.
 [[gnu::always_inline]] inline void store_lanes(Four v, double* p, int count) {

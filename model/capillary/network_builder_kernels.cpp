@@ -7,8 +7,9 @@
 
 #include <algorithm>
 
-// The 4-wide vectors of add_bridge_stress stay inside it (GCC warns that passing them would change the ABI).
-#if defined(__GNUC__) && !defined(__clang__)
+// The 4-wide vectors of add_bridge_stress stay inside it (GCC and Clang warn that passing them would
+// change the ABI without AVX).
+#if defined(__GNUC__) // GCC and Clang
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 
