@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
+#include <memory>
 #include <omp.h>
 #include <random>
 
@@ -215,40 +216,60 @@ TEST_CASE("forces summed through the incidence equal the serial loop's, on 1 and
   CHECK_THROWS_AS(add_capillary_forces(other, builder.incidence(), serial), InputError);
 }
 
+// The plain computation the DEM hook must equal: build_bridge_forces() on the list's pairs, the network's
+// forces added by the serial loop to `start` and its stress summed in bridge order.
+struct PlainForces {
+  BridgeNetwork net;
+  std::vector<Eigen::Vector3d> force;
+  dem::StressAccumulator stress;
+  PlainForces(const bridge::BridgeLaw& law, const dem::Packing& p, const std::vector<dem::Pair>& list,
+              double su, const CapillarySettings& s, const Eigen::Vector3d& start) {
+    CandidatePairs pairs;
+    for (const dem::Pair& pr : list)
+      pairs.push_back(static_cast<int>(pr.i), static_cast<int>(pr.j),
+                      p.cell.branch(p.particles.position[pr.i], p.particles.position[pr.j], pr.shift));
+    net = build_bridge_forces(law, p.particles.radius, pairs, su, s);
+    force.assign(p.particles.size(), start);
+    add_capillary_forces(net, force);
+    for (std::size_t k = 0; k < net.size(); ++k)
+      stress.add(net.branch[k], -(net.force[k] * net.ends.normal[k]));
+  }
+};
+
+// The scene of the DEM hook's tests: the loose packing, toroidal bridges at 2 kPa, fusion variant reduce.
+struct HookScene {
+  dem::Packing p = loose_packing();
+  std::unique_ptr<bridge::BridgeLaw> law = bridge::make_bridge_law("toroidal");
+  CapillarySettings s = [] {
+    CapillarySettings c;
+    c.variant = FusionVariant::reduce;
+    return c;
+  }();
+  double su = 2000.0;
+};
+
 TEST_CASE("the DEM hook's one-pass forces need the pair order, out of order it sums per particle",
           "[capillary][forces]") {
   // Reference: build_bridge_forces() on the same pairs, forces added by the serial loop, stress in bridge
   // order. On one thread the hook sums stress and forces in one pass when the bridges run in increasing i
   // with j >= i (the DEM's sorted pair list); the same list reversed takes the incidence loop. Both exact.
-  dem::Packing p = loose_packing();
-  const auto law = bridge::make_bridge_law("toroidal");
-  CapillarySettings s;
-  s.variant = FusionVariant::reduce;
-  const double su = 2000.0;
+  HookScene scene;
+  auto& [p, law, s, su] = scene;
   const double range = bridge_search_range(*law, p.particles.max_radius(), su, s) + 5e-6;
   std::vector<dem::Pair> list = dem::find_pairs(p.particles, p.cell, range);
   for (const bool reversed : {false, true}) {
     CAPTURE(reversed);
     if (reversed) std::reverse(list.begin(), list.end());
-    CandidatePairs pairs;
-    for (const dem::Pair& pr : list)
-      pairs.push_back(static_cast<int>(pr.i), static_cast<int>(pr.j),
-                      p.cell.branch(p.particles.position[pr.i], p.particles.position[pr.j], pr.shift));
-    const BridgeNetwork net = build_bridge_forces(*law, p.particles.radius, pairs, su, s);
-    REQUIRE(net.size() > 100);
-    CHECK(detail::sorted_by_first_end(net.ends) == !reversed);
-    std::vector<Eigen::Vector3d> expected(p.particles.size(), Eigen::Vector3d(1e-9, -2e-9, 3e-9));
-    add_capillary_forces(net, expected);
-    dem::StressAccumulator expected_stress;
-    for (std::size_t k = 0; k < net.size(); ++k)
-      expected_stress.add(net.branch[k], -(net.force[k] * net.ends.normal[k]));
+    const PlainForces expected(*law, p, list, su, s, Eigen::Vector3d(1e-9, -2e-9, 3e-9));
+    REQUIRE(expected.net.size() > 100);
+    CHECK(detail::sorted_by_first_end(expected.net.ends) == !reversed);
     Threads one(1);
     CapillaryPairForces hook(*law, s, su, p.particles.max_radius());
     std::fill(p.particles.force.begin(), p.particles.force.end(), Eigen::Vector3d(1e-9, -2e-9, 3e-9));
     dem::StressAccumulator stress;
     hook.add(dem::ForceContext{p.cell, list, 0.0, 0.0}, p.particles, stress);
-    CHECK(p.particles.force == expected);
-    CHECK(stress.sum == expected_stress.sum);
+    CHECK(p.particles.force == expected.force);
+    CHECK(stress.sum == expected.stress.sum);
   }
 }
 
@@ -257,11 +278,8 @@ TEST_CASE("the DEM hook applies the network's forces and stress as the plain com
   // Reference: build_bridge_forces() on the same pair list, its forces added by the serial loop and its
   // stress summed in bridge order; the hook is called three times (rupture gaps and incidence kept), the
   // last after the particles moved (gaps changed, some bridges ruptured).
-  dem::Packing p = loose_packing();
-  const auto law = bridge::make_bridge_law("toroidal");
-  CapillarySettings s;
-  s.variant = FusionVariant::reduce;
-  const double su = 2000.0;
+  HookScene scene;
+  auto& [p, law, s, su] = scene;
   CapillaryPairForces hook(*law, s, su, p.particles.max_radius());
   const double skin = 5e-6;
   for (int call = 0; call < 3; ++call) {
@@ -271,23 +289,14 @@ TEST_CASE("the DEM hook applies the network's forces and stress as the plain com
         p.particles.position[k] =
             p.cell.wrap(p.particles.position[k] + Eigen::Vector3d(2e-6 * static_cast<double>(k % 3), 0, 0));
     const std::vector<dem::Pair> list = dem::find_pairs(p.particles, p.cell, hook.required_range() + skin);
-    CandidatePairs pairs;
-    for (const dem::Pair& pr : list)
-      pairs.push_back(static_cast<int>(pr.i), static_cast<int>(pr.j),
-                      p.cell.branch(p.particles.position[pr.i], p.particles.position[pr.j], pr.shift));
-    const BridgeNetwork net = build_bridge_forces(*law, p.particles.radius, pairs, su, s);
-    std::vector<Eigen::Vector3d> expected(p.particles.size(), Eigen::Vector3d::Zero());
-    add_capillary_forces(net, expected);
-    dem::StressAccumulator expected_stress;
-    for (std::size_t k = 0; k < net.size(); ++k)
-      expected_stress.add(net.branch[k], -(net.force[k] * net.ends.normal[k]));
+    const PlainForces expected(*law, p, list, su, s, Eigen::Vector3d::Zero());
 
     std::fill(p.particles.force.begin(), p.particles.force.end(), Eigen::Vector3d::Zero());
     dem::StressAccumulator stress;
     hook.add(dem::ForceContext{p.cell, list, 0.0, 0.0}, p.particles, stress);
-    require_same(hook.last_network(), net);
-    CHECK(p.particles.force == expected);
-    CHECK(stress.sum == expected_stress.sum);
-    CHECK(hook.force_count() == net.size());
+    require_same(hook.last_network(), expected.net);
+    CHECK(p.particles.force == expected.force);
+    CHECK(stress.sum == expected.stress.sum);
+    CHECK(hook.force_count() == expected.net.size());
   }
 }
