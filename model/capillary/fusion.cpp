@@ -7,6 +7,7 @@
 #include "dem/deterministic_sum.hpp"
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -57,9 +58,9 @@ void check_ends(std::size_t particle_count, const BridgeEnds& b) {
 }
 } // namespace
 
-void BridgeIncidence::update(std::size_t particle_count, const BridgeEnds& b, bool with_slots) {
+bool BridgeIncidence::update(std::size_t particle_count, const BridgeEnds& b, bool with_slots) {
   if (particle_count == particles_ && (slot.size() == 2 * b.size()) == with_slots && b.i == i_ && b.j == j_)
-    return; // the same pairs: rows unchanged
+    return false; // the same pairs: rows unchanged
   check_ends(particle_count, b);
   offset.assign(particle_count + 1, 0);
   for (std::size_t k = 0; k < b.size(); ++k) {
@@ -85,6 +86,7 @@ void BridgeIncidence::update(std::size_t particle_count, const BridgeEnds& b, bo
   particles_ = particle_count;
   i_ = b.i;
   j_ = b.j;
+  return true;
 }
 
 // One row a name (core/enum_names.hpp).
@@ -336,6 +338,334 @@ FUSION_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds&
   for (std::size_t y = 0; y < n; ++y)
     end_overlaps[end[y]] = caps.count[y];
 }
+
+// ---- The lane groups: 16 particles side by side, the pair test in single precision with a rigorous band
+// ----
+//
+// The particles with 1 to max_group_ends ends are sorted by their end count within windows of group_window
+// particles and taken 16 at a time: a lane group, each particle one lane, its ends slot by slot (position
+// 16 slot + lane, in incidence order), a lane with fewer ends than the group's slots padded. The pair of
+// slots (a, b), a < b, is tested for the 16 particles at once: no lane block, no broadcast, no per-particle
+// loop, every lane a particle's pair (bar the pads).
+//
+// The test runs in float, as a filter with a rigorous band: it decides a pair only where its float margin
+// f = dot_f - (cos_f a cos_f c - sin_f a sin_f c) lies outside [-lane_band, lane_band], and then decides it
+// as the literal criterion acos(clamp(dot)) <= fl(da + dc) does (dot: the double dot product of the double
+// normals, fusion_caps.hpp). A lane with any pair within the band, a normal longer than sqrt(1.02), a test
+// angle outside [0, pi/2) or a bridge to its own image is counted again by count_particles (double, caps_meet
+// near its 1e-12 band, acos there): the counts are the literal criterion's, integer for integer.
+// Why (u = 2^-24, float rounding; normals |n| <= 1.01 by the check, angles in [0, pi/2)):
+//  - S = fl(da + dc) <= 2 (pi_d / 2 - ulp) < pi: the literal's da + dc >= pi never holds.
+//  - dot_f (floats of the normals, products and sums in float) differs from the double dot by at most
+//    (3 + 2) u |n_a| |n_c| (1 + 1e-6) + 4e-16 <= 3.1e-7.
+//  - cos_f, sin_f (lane_cos_sin) are within eps = 5e-7 of cos, sin (test_fusion_count checks the bound):
+//    the float product term within 4 eps (1 + eps) + 3 u (1 + 2 eps)^2 <= 2.2e-6 of cos da cos dc - sin da
+//    sin dc, which is within |S - (da + dc)| <= 3.5e-16 of cos S; the last subtraction rounds by
+//    <= u |f| <= 1.3e-7.
+//  So |f - (dot - cos S)| <= E = 2.7e-6. If f > lane_band (1.5e-5 > E + 1e-15), dot > cos S + 1e-15: for
+//  dot >= 1 the literal's acos(1) = 0 <= S holds, else acos(dot) < S - 1e-15 and the computed acos (within
+//  an ulp, 4.5e-16) is <= S: the caps meet. If f < -lane_band, dot < cos S - 1e-15: dot <= -1 gives
+//  acos(-1) = pi > S, else acos(dot) > S + 1e-15: they do not. A NaN fails both comparisons (and the
+//  angle and normal checks catch non-finite input first).
+constexpr std::size_t group_lanes = 16;
+constexpr std::size_t group_window = 512;  // particles sorted by their end count together
+constexpr std::size_t max_group_ends = 48; // a particle with more: count_particles alone
+constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+constexpr float lane_band = 0x1p-16f;     // 1.5e-5
+constexpr float lane_norm2_limit = 1.02f; // |n|^2 of a normal (float) the band's proof allows
+constexpr float pad_t = 2.0f;             // a pad's t (outside lane_cos_sin's [-pi/4, pi/4])
+// A pad's cosine and sine: cos_p^2 - sin_p^2 = 12 and cos_p c + (-sin_p) s >= 2 (c + s) >= 1.9 for a real
+// end's c, s >= -eps (c + s >= 1 - 2 eps): with its zero normal a pad's margin is <= -1.9, never met, far
+// from the band.
+constexpr float pad_cos = 4.0f, pad_sin = -2.0f;
+
+// One group's ends in single precision (per-thread scratch, grown as needed): the normal seen from the
+// particle, t = test angle - pi/4 (NaN outside [0, pi/2), pad_t for a pad), then cos and sin of the angle,
+// and each position's overlap count.
+class GroupCaps {
+public:
+  float *ux = nullptr, *uy = nullptr, *uz = nullptr, *t = nullptr, *cs = nullptr, *sn = nullptr;
+  std::int32_t* count = nullptr;
+
+  // Room for n positions (the counts zeroed).
+  void reserve(std::size_t n) {
+    if (n > capacity_) {
+      capacity_ = std::max<std::size_t>(2 * n, 512);
+      values_.resize(6 * capacity_);
+      counts_.resize(capacity_);
+      ux = values_.data();
+      uy = ux + capacity_;
+      uz = uy + capacity_;
+      t = uz + capacity_;
+      cs = t + capacity_;
+      sn = cs + capacity_;
+      count = counts_.data();
+    }
+    std::fill(count, count + n, 0);
+  }
+
+private:
+  std::vector<float> values_;
+  std::vector<std::int32_t> counts_;
+  std::size_t capacity_ = 0;
+};
+
+// The ends of group positions end[0 .. n) into c (reserved): a pad reads bridge 0's i end and discards it
+// (branch-free: the loop vectorises, its loads gathers).
+FUSION_CLONES void gather_group(const BridgeEnds& b, FusionAngleRule rule,
+                                const std::uint32_t* __restrict end, std::size_t n, std::uint32_t pad_code,
+                                float* __restrict ux, float* __restrict uy, float* __restrict uz,
+                                float* __restrict t) {
+  constexpr double quarter_pi_hi = 0.78539816339744828, quarter_pi_lo = 3.0616169978683830e-17;
+  const Eigen::Vector3d* normal = b.normal.data();
+  const auto one = [&](std::size_t q, double angle, std::uint32_t k, bool pad, double sign) {
+    const bool in_range = angle >= 0.0 && angle < half_pi;
+    ux[q] = pad ? 0.0f : static_cast<float>(sign * normal[k].x());
+    uy[q] = pad ? 0.0f : static_cast<float>(sign * normal[k].y());
+    uz[q] = pad ? 0.0f : static_cast<float>(sign * normal[k].z());
+    t[q] = pad ? pad_t
+               : (in_range ? static_cast<float>((angle - quarter_pi_hi) - quarter_pi_lo)
+                           : std::numeric_limits<float>::quiet_NaN());
+  };
+  if (rule == FusionAngleRule::own) {
+    const double *on_i = b.angle_i.data(), *on_j = b.angle_j.data();
+    for (std::size_t q = 0; q < n; ++q) {
+      const bool pad = end[q] == pad_code;
+      const std::uint32_t e = pad ? 0 : end[q], k = e / 2, j_end = e % 2;
+      const double ai = on_i[k], aj = on_j[k]; // fusion_test_angle's own rule, both read
+      one(q, j_end != 0 ? aj : ai, k, pad, 1.0 - 2.0 * j_end);
+    }
+  } else {
+    for (std::size_t q = 0; q < n; ++q) {
+      const bool pad = end[q] == pad_code;
+      const std::uint32_t e = pad ? 0 : end[q], k = e / 2, j_end = e % 2;
+      one(q, fusion_test_angle(b, k, j_end != 0, rule), k, pad, 1.0 - 2.0 * j_end);
+    }
+  }
+}
+
+#if WETDEM_FUSION_AVX512
+[[gnu::target("avx512f"), gnu::always_inline]] inline __m512d pair(__m256d lo, __m256d hi) {
+  return _mm512_maskz_insertf64x4(0xff, _mm512_maskz_insertf64x4(0xff, _mm512_setzero_pd(), lo, 0), hi, 1);
+}
+
+// gather_group in AVX-512, 8 ends a step: each normal one masked 256-bit load (x, y, z; a pad's masked off),
+// the 8 transposed into x, y, z vectors by permutes (3 gathers cost more); the test angles one gather, each
+// lane from angle_i or angle_j by its address (the own rule), or both gathered and selected as
+// fusion_test_angle selects (std::max(a, b) is _mm512_maskz_max_pd(0xff, b, a), std::min(a, b)
+// _mm512_maskz_min_pd(0xff, b, a), NaN and signed zeros included). The same values as gather_group.
+[[gnu::target("avx512f,avx512vl")]] void gather_group_avx512(const BridgeEnds& b, FusionAngleRule rule,
+                                                             const std::uint32_t* __restrict end,
+                                                             std::size_t n, std::uint32_t pad_code,
+                                                             float* __restrict ux, float* __restrict uy,
+                                                             float* __restrict uz, float* __restrict t) {
+  const double* normal = b.normal.data()->data(); // Eigen::Vector3d: 3 contiguous doubles, no padding
+  static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double));
+  const double *on_i = b.angle_i.data(), *on_j = b.angle_j.data();
+  const __m256i pad = _mm256_set1_epi32(static_cast<int>(pad_code)), one = _mm256_set1_epi32(1);
+  const __m512i i_base = _mm512_set1_epi64(static_cast<long long>(reinterpret_cast<std::uintptr_t>(on_i))),
+                j_base = _mm512_set1_epi64(static_cast<long long>(reinterpret_cast<std::uintptr_t>(on_j)));
+  // Element l of a is l, of b 8 + l: [x y z - x y z -] pairs to [x0 x1 x2 x3 y0 y1 y2 y3] and [z0 .. z3 ..].
+  const __m512i take_xy = _mm512_set_epi64(13, 9, 5, 1, 12, 8, 4, 0),
+                take_z = _mm512_set_epi64(14, 10, 6, 2, 14, 10, 6, 2);
+  const __m512d zero = _mm512_setzero_pd(), hp = _mm512_set1_pd(half_pi),
+                qhi = _mm512_set1_pd(0.78539816339744828), qlo = _mm512_set1_pd(3.0616169978683830e-17);
+  const __m256 nan = _mm256_set1_ps(std::numeric_limits<float>::quiet_NaN()),
+               pad_value = _mm256_set1_ps(pad_t);
+  const bool own = rule == FusionAngleRule::own;
+  for (std::size_t q = 0; q < n; q += 8) {
+    const __m256i e = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(end + q));
+    const __mmask8 real = _mm256_cmpneq_epi32_mask(e, pad);
+    const __mmask8 j_end = _mm256_mask_test_epi32_mask(real, e, one);
+    __m256d v[8];
+    for (unsigned l = 0; l < 8; ++l) // a pad's code is 2 x bridges: normal + 3 x bridges, one past the end
+      v[l] =
+          _mm256_maskz_loadu_pd(static_cast<__mmask8>((real >> l & 1u) * 7u), normal + 3 * (end[q + l] / 2));
+    const __m512d e01 = pair(v[0], v[1]), e23 = pair(v[2], v[3]), e45 = pair(v[4], v[5]),
+                  e67 = pair(v[6], v[7]);
+    const __m512d xy03 = _mm512_permutex2var_pd(e01, take_xy, e23),
+                  xy47 = _mm512_permutex2var_pd(e45, take_xy, e67),
+                  z03 = _mm512_permutex2var_pd(e01, take_z, e23),
+                  z47 = _mm512_permutex2var_pd(e45, take_z, e67);
+    const __m512d x = _mm512_maskz_shuffle_f64x2(0xff, xy03, xy47, 0x44),
+                  y = _mm512_maskz_shuffle_f64x2(0xff, xy03, xy47, 0xee),
+                  z = _mm512_maskz_shuffle_f64x2(0xff, z03, z47, 0x44);
+    const __m512i k8 = _mm512_maskz_slli_epi64(
+        0xff, _mm512_maskz_cvtepu32_epi64(0xff, _mm256_srli_epi32(e, 1)), 3); // byte offsets
+    __m512d angle;
+    if (own) { // one gather: lane l at the address of its end's own angle
+      const __m512i address = _mm512_add_epi64(_mm512_mask_blend_epi64(j_end, i_base, j_base), k8);
+      angle = _mm512_mask_i64gather_pd(zero, real, address, nullptr, 1);
+    } else {
+      const __m512d ai = _mm512_mask_i64gather_pd(zero, real, k8, on_i, 1),
+                    aj = _mm512_mask_i64gather_pd(zero, real, k8, on_j, 1);
+      angle = _mm512_mask_blend_pd(j_end, _mm512_maskz_min_pd(0xff, hp, _mm512_maskz_max_pd(0xff, aj, ai)),
+                                   _mm512_maskz_min_pd(0xff, aj, ai));
+    }
+    const __m512d sign = _mm512_mask_blend_pd(j_end, _mm512_set1_pd(1.0), _mm512_set1_pd(-1.0));
+    const __mmask8 in_range =
+        _mm512_cmp_pd_mask(angle, zero, _CMP_GE_OQ) & _mm512_cmp_pd_mask(angle, hp, _CMP_LT_OQ);
+    const __m256 tf = _mm512_maskz_cvtpd_ps(0xff, _mm512_sub_pd(_mm512_sub_pd(angle, qhi), qlo));
+    _mm256_storeu_ps(ux + q, _mm512_maskz_cvtpd_ps(0xff, _mm512_mul_pd(sign, x)));
+    _mm256_storeu_ps(uy + q, _mm512_maskz_cvtpd_ps(0xff, _mm512_mul_pd(sign, y)));
+    _mm256_storeu_ps(uz + q, _mm512_maskz_cvtpd_ps(0xff, _mm512_mul_pd(sign, z)));
+    _mm256_storeu_ps(t + q, _mm256_mask_blend_ps(real, pad_value, _mm256_mask_blend_ps(in_range, nan, tf)));
+  }
+}
+#endif
+
+// cos and sin of pi/4 + t for the n values t (|t| <= pi/4; a pad's stays a pad, a NaN NaN), in float: sin t
+// to t^11 and cos t to t^10 by Horner (remainders t^13/13! <= 7e-12, t^12/12! <= 1.2e-10), then cos x =
+// (cos t - sin t) / sqrt 2, sin x = (cos t + sin t) / sqrt 2. Error <= eps = 5e-7 (the rounding of t, of the
+// Horner steps and of the rotation; test_fusion_count checks it over [0, pi/2)).
+FUSION_CLONES void lane_cos_sin(const float* __restrict t, float* __restrict cs, float* __restrict sn,
+                                std::size_t n) {
+  for (std::size_t q = 0; q < n; ++q) {
+    const float x = t[q], x2 = x * x;
+    const float s =
+        x * (1.0f +
+             x2 * (-1.0f / 6 +
+                   x2 * (1.0f / 120 + x2 * (-1.0f / 5040 + x2 * (1.0f / 362880 + x2 * (-1.0f / 39916800))))));
+    const float c =
+        1.0f + x2 * (-1.0f / 2 +
+                     x2 * (1.0f / 24 + x2 * (-1.0f / 720 + x2 * (1.0f / 40320 + x2 * (-1.0f / 3628800)))));
+    constexpr float inv_sqrt2 = 0.70710678118654752440f;
+    const bool pad = x == pad_t;
+    cs[q] = pad ? pad_cos : (c - s) * inv_sqrt2;
+    sn[q] = pad ? pad_sin : (c + s) * inv_sqrt2;
+  }
+}
+
+// Single-precision lanes (GCC / Clang vector extensions) and their comparison masks (-1 where true).
+using FLanes = float __attribute__((vector_size(group_lanes * sizeof(float))));
+using ILanes = decltype(FLanes{} < FLanes{});
+
+// The pair test of a group of `slots` slots, every pair of slots a < b in its 16 lanes: each met pair added
+// to both positions' counts. Returns the lanes to count again (a pair within the band, a test angle outside
+// [0, pi/2): a NaN cosine, or a normal beyond the check), as bits.
+FUSION_CLONES unsigned count_group(GroupCaps& c, std::size_t slots) {
+  const float* __restrict ux = c.ux, * __restrict uy = c.uy, * __restrict uz = c.uz, * __restrict cs = c.cs, * __restrict sn = c.sn;
+  std::int32_t* __restrict count = c.count;
+  ILanes bad = {};
+  FLanes least = {};
+  least += std::numeric_limits<float>::infinity();
+  for (std::size_t a = 0; a < slots; ++a) {
+    const std::size_t pa = group_lanes * a;
+    FLanes ax, ay, az, ac, as; // (copied in: a function returning a vector would change the ABI)
+    ILanes ca;
+    std::memcpy(&ax, ux + pa, sizeof ax);
+    std::memcpy(&ay, uy + pa, sizeof ay);
+    std::memcpy(&az, uz + pa, sizeof az);
+    std::memcpy(&ac, cs + pa, sizeof ac);
+    std::memcpy(&as, sn + pa, sizeof as);
+    std::memcpy(&ca, count + pa, sizeof ca);
+    bad |= ~((ac == ac) & ((ax * ax + ay * ay) + az * az <= lane_norm2_limit));
+    for (std::size_t b = a + 1; b < slots; ++b) {
+      const std::size_t pb = group_lanes * b;
+      FLanes bx, by, bz, bc, bs;
+      ILanes cb;
+      std::memcpy(&bx, ux + pb, sizeof bx);
+      std::memcpy(&by, uy + pb, sizeof by);
+      std::memcpy(&bz, uz + pb, sizeof bz);
+      std::memcpy(&bc, cs + pb, sizeof bc);
+      std::memcpy(&bs, sn + pb, sizeof bs);
+      std::memcpy(&cb, count + pb, sizeof cb);
+      const FLanes margin = (ax * bx + ay * by + az * bz) - (ac * bc - as * bs);
+      const FLanes magnitude = margin < 0.0f ? -margin : margin;
+      least = magnitude < least ? magnitude : least;
+      const ILanes meets = margin > lane_band;
+      ca -= meets; // masks are -1
+      cb -= meets;
+      std::memcpy(count + pb, &cb, sizeof cb);
+    }
+    std::memcpy(count + pa, &ca, sizeof ca);
+  }
+  bad |= ~(least > lane_band);
+  unsigned bits = 0;
+  for (std::size_t l = 0; l < group_lanes; ++l)
+    bits |= bad[l] != 0 ? 1u << l : 0u;
+  return bits;
+}
+
+#if WETDEM_FUSION_AVX512
+// count_group in AVX-512 (GCC 12 compiles the vector extension's masks lane by lane in the x86-64-v4 clone).
+// The same operations in the same order: the same counts and lanes.
+[[gnu::target("avx512f")]] unsigned count_group_avx512(GroupCaps& c, std::size_t slots) {
+  const __m512 band = _mm512_set1_ps(lane_band), limit = _mm512_set1_ps(lane_norm2_limit);
+  const __m512i one = _mm512_set1_epi32(1);
+  __mmask16 bad = 0;
+  __m512 least = _mm512_set1_ps(std::numeric_limits<float>::infinity());
+  const float* __restrict ux = c.ux, * __restrict uy = c.uy, * __restrict uz = c.uz, * __restrict cs = c.cs, * __restrict sn = c.sn;
+  std::int32_t* __restrict count = c.count;
+  for (std::size_t a = 0; a < slots; ++a) {
+    const std::size_t pa = group_lanes * a;
+    const __m512 ax = _mm512_loadu_ps(ux + pa), ay = _mm512_loadu_ps(uy + pa), az = _mm512_loadu_ps(uz + pa),
+                 ac = _mm512_loadu_ps(cs + pa), as = _mm512_loadu_ps(sn + pa);
+    const __m512 norm2 =
+        _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(ax, ax), _mm512_mul_ps(ay, ay)), _mm512_mul_ps(az, az));
+    bad |= static_cast<__mmask16>(_mm512_cmp_ps_mask(ac, ac, _CMP_UNORD_Q) |
+                                  _mm512_cmp_ps_mask(norm2, limit, _CMP_NLE_UQ));
+    __m512i ca = _mm512_loadu_si512(count + pa);
+    for (std::size_t b = a + 1; b < slots; ++b) {
+      const std::size_t pb = group_lanes * b;
+      const __m512 dot = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(ax, _mm512_loadu_ps(ux + pb)),
+                                                     _mm512_mul_ps(ay, _mm512_loadu_ps(uy + pb))),
+                                       _mm512_mul_ps(az, _mm512_loadu_ps(uz + pb)));
+      const __m512 margin = _mm512_sub_ps(dot, _mm512_sub_ps(_mm512_mul_ps(ac, _mm512_loadu_ps(cs + pb)),
+                                                             _mm512_mul_ps(as, _mm512_loadu_ps(sn + pb))));
+      least = _mm512_maskz_min_ps(0xffff, _mm512_abs_ps(margin), least);
+      const __mmask16 meets = _mm512_cmp_ps_mask(margin, band, _CMP_GT_OQ);
+      ca = _mm512_mask_add_epi32(ca, meets, ca, one);
+      const __m512i cb = _mm512_loadu_si512(count + pb);
+      _mm512_storeu_si512(count + pb, _mm512_mask_add_epi32(cb, meets, cb, one));
+    }
+    _mm512_storeu_si512(count + pa, ca);
+  }
+  bad |= _mm512_cmp_ps_mask(least, band, _CMP_NGT_UQ);
+  return bad;
+}
+#endif
+
+// The lane groups of these rows (FusionCounter::LaneGroups).
+void build_groups(const BridgeIncidence& inc, std::size_t particle_count, FusionCounter::LaneGroups& g) {
+  g.pad = static_cast<std::uint32_t>(inc.end.size()); // 2 x bridges: the element after the last end's
+  g.begin.assign(1, 0);
+  g.end.clear();
+  g.particle.clear();
+  g.exact.clear();
+  g.alone.clear();
+  const auto ends = [&](std::uint32_t p) { return inc.offset[p + 1] - inc.offset[p]; };
+  std::vector<std::uint32_t> order;
+  for (std::size_t w = 0; w < particle_count; w += group_window) {
+    order.clear();
+    for (auto p = static_cast<std::uint32_t>(w); p < std::min(w + group_window, particle_count); ++p)
+      if (ends(p) > max_group_ends)
+        g.alone.push_back(p);
+      else if (ends(p) > 0)
+        order.push_back(p);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](std::uint32_t p, std::uint32_t q) { return ends(p) < ends(q); });
+    for (std::size_t first = 0; first < order.size(); first += group_lanes) {
+      const std::size_t used = std::min(group_lanes, order.size() - first);
+      const std::uint32_t slots = ends(order[first + used - 1]); // the most in the group (sorted)
+      std::uint16_t exact = 0;
+      for (std::size_t l = 0; l < group_lanes; ++l) {
+        const std::uint32_t p = l < used ? order[first + l] : none;
+        g.particle.push_back(p);
+        if (p != none && std::binary_search(inc.self_image.begin(), inc.self_image.end(), p))
+          exact = static_cast<std::uint16_t>(exact | 1u << l);
+      }
+      g.exact.push_back(exact);
+      for (std::uint32_t s = 0; s < slots; ++s)
+        for (std::size_t l = 0; l < group_lanes; ++l) {
+          const std::uint32_t p = l < used ? order[first + l] : none;
+          g.end.push_back(p != none && s < ends(p) ? inc.end[inc.offset[p] + s] : g.pad);
+        }
+      g.begin.push_back(static_cast<std::uint32_t>(g.end.size()));
+    }
+  }
+  g.built = true;
+}
 } // namespace
 
 detail::PairKernel& detail::fusion_pair_kernel() {
@@ -345,12 +675,13 @@ detail::PairKernel& detail::fusion_pair_kernel() {
 
 void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::vector<int>& m,
                           FusionAngleRule rule) {
-  incidence_.update(particle_count, b, false); // the count reads no slots
-  end_overlaps_.resize(2 * b.size());
+  // The incidence (the count reads no slots) and its lane groups, both kept while the pairs stay.
+  if (incidence_.update(particle_count, b, false) || !groups_.built)
+    build_groups(incidence_, particle_count, groups_);
+  end_overlaps_.resize(2 * b.size() + 1); // the last: the pads' counts
   m.resize(b.size());
-  // Per chunk of particles, their ends gathered into contiguous arrays; each end's count written only while
-  // its particle is processed (race-free, and integers: the same for any thread count or order).
-  constexpr std::size_t chunk = 128; // particles (~1100 ends, ~60 KB gathered: measured best of 32-1024)
+  // Per group its ends gathered; each end's count written only while its group (or its particle, counted
+  // alone) is processed: race-free, and integers: the same for any thread count or order.
 #if WETDEM_FUSION_AVX512
   static const bool cpu_avx512 = __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
                                  __builtin_cpu_supports("popcnt");
@@ -358,21 +689,50 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
 #else
   constexpr bool avx512 = false;
 #endif
-  const auto chunks = static_cast<std::int64_t>((particle_count + chunk - 1) / chunk),
-             nb = static_cast<std::int64_t>(b.size());
+  const LaneGroups& g = groups_;
+  int* overlaps = end_overlaps_.data();
+  const auto groups = static_cast<std::int64_t>(g.exact.size()),
+             alone = static_cast<std::int64_t>(g.alone.size()), nb = static_cast<std::int64_t>(b.size());
 #pragma omp parallel if (dem::go_parallel(incidence_.end.size()))
   {
+    GroupCaps lanes;
     ChunkCaps caps;
-#pragma omp for schedule(dynamic, 4)
-    for (std::int64_t c = 0; c < chunks; ++c) {
-      const auto lo = static_cast<std::size_t>(c) * chunk;
-      count_particles(incidence_, b, rule, lo, std::min(lo + chunk, particle_count), avx512, caps,
-                      end_overlaps_.data());
+#pragma omp for schedule(dynamic, 8)
+    for (std::int64_t sg = 0; sg < groups; ++sg) {
+      const auto k = static_cast<std::size_t>(sg);
+      const std::uint32_t* end = g.end.data() + g.begin[k];
+      const std::size_t n = g.begin[k + 1] - g.begin[k];
+      lanes.reserve(n);
+#if WETDEM_FUSION_AVX512
+      if (avx512)
+        gather_group_avx512(b, rule, end, n, g.pad, lanes.ux, lanes.uy, lanes.uz, lanes.t);
+      else
+#endif
+        gather_group(b, rule, end, n, g.pad, lanes.ux, lanes.uy, lanes.uz, lanes.t);
+      lane_cos_sin(lanes.t, lanes.cs, lanes.sn, n);
+#if WETDEM_FUSION_AVX512
+      unsigned again =
+          avx512 ? count_group_avx512(lanes, n / group_lanes) : count_group(lanes, n / group_lanes);
+#else
+      unsigned again = count_group(lanes, n / group_lanes);
+#endif
+      for (std::size_t q = 0; q < n; ++q)
+        overlaps[end[q]] = lanes.count[q]; // a pad's to the last element
+      for (again |= g.exact[k]; again != 0; again &= again - 1) {
+        const std::uint32_t p =
+            g.particle[group_lanes * k + static_cast<std::size_t>(std::countr_zero(again))];
+        count_particles(incidence_, b, rule, p, p + 1, avx512, caps, overlaps);
+      }
+    }
+#pragma omp for schedule(dynamic, 1)
+    for (std::int64_t a = 0; a < alone; ++a) {
+      const std::uint32_t p = g.alone[static_cast<std::size_t>(a)];
+      count_particles(incidence_, b, rule, p, p + 1, avx512, caps, overlaps);
     }
 #pragma omp for schedule(static) nowait // the region's end is the barrier
     for (std::int64_t sk = 0; sk < nb; ++sk) {
       const auto k = static_cast<std::size_t>(sk);
-      m[k] = end_overlaps_[2 * k] + end_overlaps_[2 * k + 1];
+      m[k] = overlaps[2 * k] + overlaps[2 * k + 1];
     }
   }
 }

@@ -36,8 +36,9 @@ public:
   std::vector<std::uint32_t> self_image; // the particles with a bridge to their own image, increasing
   // Builds the rows for these bridges (and `slot` if `with_slots`); kept as they are when the bridges join
   // the same particle pairs, in the same order, as at the last update (a DEM step between pair-list
-  // rebuilds), which costs a comparison. Throws InputError if an end is not an existing particle.
-  void update(std::size_t particle_count, const BridgeEnds& bridges, bool with_slots = true);
+  // rebuilds), which costs a comparison. Throws InputError if an end is not an existing particle. Returns
+  // whether the rows were rebuilt.
+  bool update(std::size_t particle_count, const BridgeEnds& bridges, bool with_slots = true);
 
 private:
   std::size_t particles_ = 0;
@@ -78,10 +79,23 @@ public:
   // The incidence of the last count() (its rows order the per-particle force sums).
   const BridgeIncidence& incidence() const { return incidence_; }
 
+  // The particles in lane groups (fusion.cpp, count_group): 16 particles of similar end counts side by side,
+  // one lane each, their ends slot by slot; rebuilt with the incidence.
+  struct LaneGroups {
+    bool built = false;
+    std::uint32_t pad = 0;               // the code of a pad: 2 x bridges
+    std::vector<std::uint32_t> begin;    // group g's positions [begin[g], begin[g + 1]): 16 a slot
+    std::vector<std::uint32_t> end;      // per position: the end code in that slot and lane, or pad
+    std::vector<std::uint32_t> particle; // 16 per group: each lane's particle, or none
+    std::vector<std::uint16_t> exact;    // per group: the lanes whose particle has a bridge to its own image
+    std::vector<std::uint32_t> alone;    // particles with too many ends for a group, counted one by one
+  };
+
 private:
   BridgeIncidence incidence_;
-  // Per bridge end (code 2 k + 0 / 1): the number of other ends overlapping it on its particle (the test
-  // angles, their cosines and sines are computed per chunk of particles, in its gathered ends).
+  LaneGroups groups_;
+  // Per bridge end (code 2 k + 0 / 1): the number of other ends overlapping it on its particle; one more
+  // element, where the pads' counts go. The ends' geometry is gathered per group, into per-thread scratch.
   std::vector<int> end_overlaps_;
 };
 
