@@ -368,7 +368,7 @@ FUSION_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds&
 //  acos(-1) = pi > S, else acos(dot) > S + 1e-15: they do not. A NaN fails both comparisons (and the
 //  angle and normal checks catch non-finite input first).
 constexpr std::size_t group_lanes = 16;
-constexpr std::size_t group_window = 512;  // particles sorted by their end count together
+constexpr std::size_t group_window = 2048; // particles sorted by their end count together
 constexpr std::size_t max_group_ends = 48; // a particle with more: count_particles alone
 constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 constexpr float lane_band = 0x1p-16f;     // 1.5e-5
@@ -387,26 +387,32 @@ public:
   float *ux = nullptr, *uy = nullptr, *uz = nullptr, *t = nullptr, *cs = nullptr, *sn = nullptr;
   std::int32_t* count = nullptr;
 
-  // Room for n positions (the counts zeroed).
+  // Room for n positions (the counts zeroed). The seven columns in one block, each 64-byte aligned and
+  // staggered by 256 bytes past a multiple of 4 KB (a count's store never aliases a column's load in the
+  // 4 KB address bits: no false store-to-load dependency, whatever the allocator returns).
   void reserve(std::size_t n) {
     if (n > capacity_) {
       capacity_ = std::max<std::size_t>(2 * n, 512);
-      values_.resize(6 * capacity_);
-      counts_.resize(capacity_);
-      ux = values_.data();
-      uy = ux + capacity_;
-      uz = uy + capacity_;
-      t = uz + capacity_;
-      cs = t + capacity_;
-      sn = cs + capacity_;
-      count = counts_.data();
+      const std::size_t stride = (capacity_ * sizeof(float) + 4095) / 4096 * 4096 + 256; // bytes
+      block_.resize(7 * stride + 64); // (operator new: objects are created implicitly, C++20)
+      unsigned char* base = block_.data();
+      base += (64 - reinterpret_cast<std::uintptr_t>(base) % 64) % 64;
+      float* column[6];
+      for (std::size_t i = 0; i < 6; ++i)
+        column[i] = reinterpret_cast<float*>(base + i * stride);
+      ux = column[0];
+      uy = column[1];
+      uz = column[2];
+      t = column[3];
+      cs = column[4];
+      sn = column[5];
+      count = reinterpret_cast<std::int32_t*>(base + 6 * stride);
     }
     std::fill(count, count + n, 0);
   }
 
 private:
-  std::vector<float> values_;
-  std::vector<std::int32_t> counts_;
+  std::vector<unsigned char> block_;
   std::size_t capacity_ = 0;
 };
 
@@ -445,64 +451,64 @@ FUSION_CLONES void gather_group(const BridgeEnds& b, FusionAngleRule rule,
 }
 
 #if WETDEM_FUSION_AVX512
-[[gnu::target("avx512f"), gnu::always_inline]] inline __m512d pair(__m256d lo, __m256d hi) {
-  return _mm512_maskz_insertf64x4(0xff, _mm512_maskz_insertf64x4(0xff, _mm512_setzero_pd(), lo, 0), hi, 1);
+// One end as [x y z angle] (a pad's code read as bridge 0's i end): its normal by a masked 256-bit load, the
+// test angle as the fourth element (the own rule's from angle_i or angle_j by its address, else
+// fusion_test_angle's).
+template <bool own>
+[[gnu::target("avx512f,avx512vl"), gnu::always_inline]] inline __m256d
+end_vector(const BridgeEnds& b, FusionAngleRule rule, std::uint32_t code, std::uint32_t pad_code) {
+  code &= 0u - static_cast<std::uint32_t>(code != pad_code); // branch-free
+  const std::uint32_t k = code / 2, j = code % 2;
+  const double* const own_angle[2] = {b.angle_i.data(), b.angle_j.data()};
+  const __m256d angle =
+      own ? _mm256_broadcast_sd(own_angle[j] + k) : _mm256_set1_pd(fusion_test_angle(b, k, j != 0, rule));
+  return _mm256_blend_pd(_mm256_maskz_loadu_pd(0x7, b.normal[k].data()), angle, 0x8);
+}
+// Ends c, d as [x y z a x y z a].
+template <bool own>
+[[gnu::target("avx512f,avx512vl"), gnu::always_inline]] inline __m512d
+end_pair(const BridgeEnds& b, FusionAngleRule rule, const std::uint32_t* code, std::uint32_t pad_code) {
+  const __m512d lo =
+      _mm512_maskz_insertf64x4(0xff, _mm512_setzero_pd(), end_vector<own>(b, rule, code[0], pad_code), 0);
+  return _mm512_maskz_insertf64x4(0xff, lo, end_vector<own>(b, rule, code[1], pad_code), 1);
 }
 
-// gather_group in AVX-512, 8 ends a step: each normal one masked 256-bit load (x, y, z; a pad's masked off),
-// the 8 transposed into x, y, z vectors by permutes (3 gathers cost more); the test angles one gather, each
-// lane from angle_i or angle_j by its address (the own rule), or both gathered and selected as
-// fusion_test_angle selects (std::max(a, b) is _mm512_maskz_max_pd(0xff, b, a), std::min(a, b)
-// _mm512_maskz_min_pd(0xff, b, a), NaN and signed zeros included). The same values as gather_group.
-[[gnu::target("avx512f,avx512vl")]] void gather_group_avx512(const BridgeEnds& b, FusionAngleRule rule,
-                                                             const std::uint32_t* __restrict end,
-                                                             std::size_t n, std::uint32_t pad_code,
-                                                             float* __restrict ux, float* __restrict uy,
-                                                             float* __restrict uz, float* __restrict t) {
-  const double* normal = b.normal.data()->data(); // Eigen::Vector3d: 3 contiguous doubles, no padding
-  static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double));
-  const double *on_i = b.angle_i.data(), *on_j = b.angle_j.data();
+// gather_group in AVX-512, 8 ends a step: the ends as [x y z angle] (end_vector), transposed into x, y, z and
+// angle vectors by permutes (gathers cost more). The same values as gather_group.
+template <bool own>
+[[gnu::target("avx512f,avx512vl")]] void
+gather_group_avx512(const BridgeEnds& b, FusionAngleRule rule, const std::uint32_t* __restrict end,
+                    std::size_t n, std::uint32_t pad_code, float* __restrict ux, float* __restrict uy,
+                    float* __restrict uz, float* __restrict t) {
+  static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double)); // 3 contiguous doubles, no padding
   const __m256i pad = _mm256_set1_epi32(static_cast<int>(pad_code)), one = _mm256_set1_epi32(1);
-  const __m512i i_base = _mm512_set1_epi64(static_cast<long long>(reinterpret_cast<std::uintptr_t>(on_i))),
-                j_base = _mm512_set1_epi64(static_cast<long long>(reinterpret_cast<std::uintptr_t>(on_j)));
-  // Element l of a is l, of b 8 + l: [x y z - x y z -] pairs to [x0 x1 x2 x3 y0 y1 y2 y3] and [z0 .. z3 ..].
+  // Element l of a is l, of b 8 + l: two pairs [x y z a x y z a] to [x0 x1 x2 x3 y0 y1 y2 y3] and
+  // [z0 z1 z2 z3 a0 a1 a2 a3].
   const __m512i take_xy = _mm512_set_epi64(13, 9, 5, 1, 12, 8, 4, 0),
-                take_z = _mm512_set_epi64(14, 10, 6, 2, 14, 10, 6, 2);
+                take_za = _mm512_set_epi64(15, 11, 7, 3, 14, 10, 6, 2);
   const __m512d zero = _mm512_setzero_pd(), hp = _mm512_set1_pd(half_pi),
                 qhi = _mm512_set1_pd(0.78539816339744828), qlo = _mm512_set1_pd(3.0616169978683830e-17);
   const __m256 nan = _mm256_set1_ps(std::numeric_limits<float>::quiet_NaN()),
                pad_value = _mm256_set1_ps(pad_t);
-  const bool own = rule == FusionAngleRule::own;
   for (std::size_t q = 0; q < n; q += 8) {
     const __m256i e = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(end + q));
     const __mmask8 real = _mm256_cmpneq_epi32_mask(e, pad);
     const __mmask8 j_end = _mm256_mask_test_epi32_mask(real, e, one);
-    __m256d v[8];
-    for (unsigned l = 0; l < 8; ++l) // a pad's code is 2 x bridges: normal + 3 x bridges, one past the end
-      v[l] =
-          _mm256_maskz_loadu_pd(static_cast<__mmask8>((real >> l & 1u) * 7u), normal + 3 * (end[q + l] / 2));
-    const __m512d e01 = pair(v[0], v[1]), e23 = pair(v[2], v[3]), e45 = pair(v[4], v[5]),
-                  e67 = pair(v[6], v[7]);
+    const __m512d e01 = end_pair<own>(b, rule, end + q, pad_code),
+                  e23 = end_pair<own>(b, rule, end + q + 2, pad_code),
+                  e45 = end_pair<own>(b, rule, end + q + 4, pad_code),
+                  e67 = end_pair<own>(b, rule, end + q + 6, pad_code);
     const __m512d xy03 = _mm512_permutex2var_pd(e01, take_xy, e23),
                   xy47 = _mm512_permutex2var_pd(e45, take_xy, e67),
-                  z03 = _mm512_permutex2var_pd(e01, take_z, e23),
-                  z47 = _mm512_permutex2var_pd(e45, take_z, e67);
+                  za03 = _mm512_permutex2var_pd(e01, take_za, e23),
+                  za47 = _mm512_permutex2var_pd(e45, take_za, e67);
     const __m512d x = _mm512_maskz_shuffle_f64x2(0xff, xy03, xy47, 0x44),
                   y = _mm512_maskz_shuffle_f64x2(0xff, xy03, xy47, 0xee),
-                  z = _mm512_maskz_shuffle_f64x2(0xff, z03, z47, 0x44);
-    const __m512i k8 = _mm512_maskz_slli_epi64(
-        0xff, _mm512_maskz_cvtepu32_epi64(0xff, _mm256_srli_epi32(e, 1)), 3); // byte offsets
-    __m512d angle;
-    if (own) { // one gather: lane l at the address of its end's own angle
-      const __m512i address = _mm512_add_epi64(_mm512_mask_blend_epi64(j_end, i_base, j_base), k8);
-      angle = _mm512_mask_i64gather_pd(zero, real, address, nullptr, 1);
-    } else {
-      const __m512d ai = _mm512_mask_i64gather_pd(zero, real, k8, on_i, 1),
-                    aj = _mm512_mask_i64gather_pd(zero, real, k8, on_j, 1);
-      angle = _mm512_mask_blend_pd(j_end, _mm512_maskz_min_pd(0xff, hp, _mm512_maskz_max_pd(0xff, aj, ai)),
-                                   _mm512_maskz_min_pd(0xff, aj, ai));
-    }
-    const __m512d sign = _mm512_mask_blend_pd(j_end, _mm512_set1_pd(1.0), _mm512_set1_pd(-1.0));
+                  z = _mm512_maskz_shuffle_f64x2(0xff, za03, za47, 0x44),
+                  angle = _mm512_maskz_shuffle_f64x2(0xff, za03, za47, 0xee);
+    // The j end sees the branch vector reversed; a pad's normal is zero, its t pad_t.
+    const __m512d sign =
+        _mm512_maskz_mov_pd(real, _mm512_mask_blend_pd(j_end, _mm512_set1_pd(1.0), _mm512_set1_pd(-1.0)));
     const __mmask8 in_range =
         _mm512_cmp_pd_mask(angle, zero, _CMP_GE_OQ) & _mm512_cmp_pd_mask(angle, hp, _CMP_LT_OQ);
     const __m256 tf = _mm512_maskz_cvtpd_ps(0xff, _mm512_sub_pd(_mm512_sub_pd(angle, qhi), qlo));
@@ -588,40 +594,76 @@ FUSION_CLONES unsigned count_group(GroupCaps& c, std::size_t slots) {
 }
 
 #if WETDEM_FUSION_AVX512
-// count_group in AVX-512 (GCC 12 compiles the vector extension's masks lane by lane in the x86-64-v4 clone).
-// The same operations in the same order: the same counts and lanes.
-[[gnu::target("avx512f")]] unsigned count_group_avx512(GroupCaps& c, std::size_t slots) {
-  const __m512 band = _mm512_set1_ps(lane_band), limit = _mm512_set1_ps(lane_norm2_limit);
+// One slot's ends in AVX-512 registers.
+struct SlotCaps {
+  __m512 x, y, z, c, s;
+};
+// The positions' columns (ux, uy, uz, cs, sn of GroupCaps), copied: a store of a count aliases no column.
+struct Columns {
+  const float* __restrict x, * __restrict y, * __restrict z, * __restrict c, * __restrict s;
+};
+[[gnu::target("avx512f"), gnu::always_inline]] inline SlotCaps slot_caps(const Columns& g, std::size_t slot) {
+  const std::size_t p = group_lanes * slot;
+  return {_mm512_loadu_ps(g.x + p), _mm512_loadu_ps(g.y + p), _mm512_loadu_ps(g.z + p),
+          _mm512_loadu_ps(g.c + p), _mm512_loadu_ps(g.s + p)};
+}
+// The lanes whose slot fails the band's premises: a NaN cosine (a test angle outside [0, pi/2)) or a normal
+// with |n|^2 > 1.02 (or NaN).
+[[gnu::target("avx512f"), gnu::always_inline]] inline __mmask16 unfit(const SlotCaps& a) {
+  const __m512 norm2 =
+      _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(a.x, a.x), _mm512_mul_ps(a.y, a.y)), _mm512_mul_ps(a.z, a.z));
+  return static_cast<__mmask16>(_mm512_cmp_ps_mask(a.c, a.c, _CMP_UNORD_Q) |
+                                _mm512_cmp_ps_mask(norm2, _mm512_set1_ps(lane_norm2_limit), _CMP_NLE_UQ));
+}
+// count_group's margin: (ax bx + ay by + az bz) - (ac bc - as bs).
+[[gnu::target("avx512f"), gnu::always_inline]] inline __m512 lane_margin(const SlotCaps& a,
+                                                                         const SlotCaps& b) {
+  const __m512 dot =
+      _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(a.x, b.x), _mm512_mul_ps(a.y, b.y)), _mm512_mul_ps(a.z, b.z));
+  return _mm512_sub_ps(dot, _mm512_sub_ps(_mm512_mul_ps(a.c, b.c), _mm512_mul_ps(a.s, b.s)));
+}
+
+// count_group in AVX-512 (GCC 12 compiles the vector extension's masks lane by lane in the x86-64-v4 clone),
+// two slots a, a + 1 against each later one (twice the independent work per step of the short loops). Each
+// pair's margin by count_group's operations: the same counts and lanes (the least |margin| is a minimum, in
+// any order).
+[[gnu::target("avx512f")]] unsigned count_group_avx512(GroupCaps& caps, std::size_t slots) {
+  const Columns g{caps.ux, caps.uy, caps.uz, caps.cs, caps.sn};
+  const __m512 band = _mm512_set1_ps(lane_band);
   const __m512i one = _mm512_set1_epi32(1);
   __mmask16 bad = 0;
-  __m512 least = _mm512_set1_ps(std::numeric_limits<float>::infinity());
-  const float* __restrict ux = c.ux, * __restrict uy = c.uy, * __restrict uz = c.uz, * __restrict cs = c.cs, * __restrict sn = c.sn;
-  std::int32_t* __restrict count = c.count;
-  for (std::size_t a = 0; a < slots; ++a) {
-    const std::size_t pa = group_lanes * a;
-    const __m512 ax = _mm512_loadu_ps(ux + pa), ay = _mm512_loadu_ps(uy + pa), az = _mm512_loadu_ps(uz + pa),
-                 ac = _mm512_loadu_ps(cs + pa), as = _mm512_loadu_ps(sn + pa);
-    const __m512 norm2 =
-        _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(ax, ax), _mm512_mul_ps(ay, ay)), _mm512_mul_ps(az, az));
-    bad |= static_cast<__mmask16>(_mm512_cmp_ps_mask(ac, ac, _CMP_UNORD_Q) |
-                                  _mm512_cmp_ps_mask(norm2, limit, _CMP_NLE_UQ));
-    __m512i ca = _mm512_loadu_si512(count + pa);
-    for (std::size_t b = a + 1; b < slots; ++b) {
-      const std::size_t pb = group_lanes * b;
-      const __m512 dot = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(ax, _mm512_loadu_ps(ux + pb)),
-                                                     _mm512_mul_ps(ay, _mm512_loadu_ps(uy + pb))),
-                                       _mm512_mul_ps(az, _mm512_loadu_ps(uz + pb)));
-      const __m512 margin = _mm512_sub_ps(dot, _mm512_sub_ps(_mm512_mul_ps(ac, _mm512_loadu_ps(cs + pb)),
-                                                             _mm512_mul_ps(as, _mm512_loadu_ps(sn + pb))));
-      least = _mm512_maskz_min_ps(0xffff, _mm512_abs_ps(margin), least);
-      const __mmask16 meets = _mm512_cmp_ps_mask(margin, band, _CMP_GT_OQ);
-      ca = _mm512_mask_add_epi32(ca, meets, ca, one);
-      const __m512i cb = _mm512_loadu_si512(count + pb);
-      _mm512_storeu_si512(count + pb, _mm512_mask_add_epi32(cb, meets, cb, one));
+  __m512 least0 = _mm512_set1_ps(std::numeric_limits<float>::infinity()), least1 = least0;
+  std::int32_t* __restrict count = caps.count;
+  std::size_t a = 0;
+  for (; a + 1 < slots; a += 2) {
+    const SlotCaps a0 = slot_caps(g, a), a1 = slot_caps(g, a + 1);
+    bad |= static_cast<__mmask16>(unfit(a0) | unfit(a1));
+    const __m512 m01 = lane_margin(a0, a1);
+    least0 = _mm512_maskz_min_ps(0xffff, _mm512_abs_ps(m01), least0);
+    const __mmask16 meets01 = _mm512_cmp_ps_mask(m01, band, _CMP_GT_OQ);
+    __m512i c0 = _mm512_loadu_si512(count + group_lanes * a),
+            c1 = _mm512_loadu_si512(count + group_lanes * (a + 1));
+    c0 = _mm512_mask_add_epi32(c0, meets01, c0, one);
+    c1 = _mm512_mask_add_epi32(c1, meets01, c1, one);
+    for (std::size_t b = a + 2; b < slots; ++b) {
+      const SlotCaps sb = slot_caps(g, b);
+      const __m512 m0 = lane_margin(a0, sb), m1 = lane_margin(a1, sb);
+      least0 = _mm512_maskz_min_ps(0xffff, _mm512_abs_ps(m0), least0);
+      least1 = _mm512_maskz_min_ps(0xffff, _mm512_abs_ps(m1), least1);
+      const __mmask16 meets0 = _mm512_cmp_ps_mask(m0, band, _CMP_GT_OQ),
+                      meets1 = _mm512_cmp_ps_mask(m1, band, _CMP_GT_OQ);
+      c0 = _mm512_mask_add_epi32(c0, meets0, c0, one);
+      c1 = _mm512_mask_add_epi32(c1, meets1, c1, one);
+      __m512i cb = _mm512_loadu_si512(count + group_lanes * b);
+      cb = _mm512_mask_add_epi32(cb, meets0, cb, one);
+      _mm512_storeu_si512(count + group_lanes * b, _mm512_mask_add_epi32(cb, meets1, cb, one));
     }
-    _mm512_storeu_si512(count + pa, ca);
+    _mm512_storeu_si512(count + group_lanes * a, c0);
+    _mm512_storeu_si512(count + group_lanes * (a + 1), c1);
   }
-  bad |= _mm512_cmp_ps_mask(least, band, _CMP_NGT_UQ);
+  if (a < slots) bad |= unfit(slot_caps(g, a)); // the last slot of an odd count: its pairs are done
+  bad |= static_cast<__mmask16>(_mm512_cmp_ps_mask(least0, band, _CMP_NGT_UQ) |
+                                _mm512_cmp_ps_mask(least1, band, _CMP_NGT_UQ));
   return bad;
 }
 #endif
@@ -705,7 +747,9 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
       lanes.reserve(n);
 #if WETDEM_FUSION_AVX512
       if (avx512)
-        gather_group_avx512(b, rule, end, n, g.pad, lanes.ux, lanes.uy, lanes.uz, lanes.t);
+        (rule == FusionAngleRule::own
+             ? gather_group_avx512<true>
+             : gather_group_avx512<false>)(b, rule, end, n, g.pad, lanes.ux, lanes.uy, lanes.uz, lanes.t);
       else
 #endif
         gather_group(b, rule, end, n, g.pad, lanes.ux, lanes.uy, lanes.uz, lanes.t);
