@@ -416,15 +416,19 @@ private:
   std::size_t capacity_ = 0;
 };
 
-// The ends of group positions end[0 .. n) into c (reserved): a pad reads bridge 0's i end and discards it
-// (branch-free: the loop vectorises, its loads gathers).
+// The ends of group positions end[0 .. n) into the columns (pads[s]: the pad lanes of slot s), branch-free:
+// a pad reads the end its code names (a real end of its group) and is overwritten.
 FUSION_CLONES void gather_group(const BridgeEnds& b, FusionAngleRule rule,
-                                const std::uint32_t* __restrict end, std::size_t n, std::uint32_t pad_code,
-                                float* __restrict ux, float* __restrict uy, float* __restrict uz,
-                                float* __restrict t) {
+                                const std::uint32_t* __restrict end, const std::uint16_t* __restrict pads,
+                                std::size_t n, float* __restrict ux, float* __restrict uy,
+                                float* __restrict uz, float* __restrict t) {
   constexpr double quarter_pi_hi = 0.78539816339744828, quarter_pi_lo = 3.0616169978683830e-17;
   const Eigen::Vector3d* normal = b.normal.data();
-  const auto one = [&](std::size_t q, double angle, std::uint32_t k, bool pad, double sign) {
+  for (std::size_t q = 0; q < n; ++q) {
+    const bool pad = (pads[q / group_lanes] >> (q % group_lanes) & 1u) != 0;
+    const std::uint32_t k = end[q] / 2, j_end = end[q] % 2;
+    const double sign = 1.0 - 2.0 * j_end; // the j end sees the branch vector reversed
+    const double angle = fusion_test_angle(b, k, j_end != 0, rule);
     const bool in_range = angle >= 0.0 && angle < half_pi;
     ux[q] = pad ? 0.0f : static_cast<float>(sign * normal[k].x());
     uy[q] = pad ? 0.0f : static_cast<float>(sign * normal[k].y());
@@ -432,32 +436,16 @@ FUSION_CLONES void gather_group(const BridgeEnds& b, FusionAngleRule rule,
     t[q] = pad ? pad_t
                : (in_range ? static_cast<float>((angle - quarter_pi_hi) - quarter_pi_lo)
                            : std::numeric_limits<float>::quiet_NaN());
-  };
-  if (rule == FusionAngleRule::own) {
-    const double *on_i = b.angle_i.data(), *on_j = b.angle_j.data();
-    for (std::size_t q = 0; q < n; ++q) {
-      const bool pad = end[q] == pad_code;
-      const std::uint32_t e = pad ? 0 : end[q], k = e / 2, j_end = e % 2;
-      const double ai = on_i[k], aj = on_j[k]; // fusion_test_angle's own rule, both read
-      one(q, j_end != 0 ? aj : ai, k, pad, 1.0 - 2.0 * j_end);
-    }
-  } else {
-    for (std::size_t q = 0; q < n; ++q) {
-      const bool pad = end[q] == pad_code;
-      const std::uint32_t e = pad ? 0 : end[q], k = e / 2, j_end = e % 2;
-      one(q, fusion_test_angle(b, k, j_end != 0, rule), k, pad, 1.0 - 2.0 * j_end);
-    }
   }
 }
 
 #if WETDEM_FUSION_AVX512
-// One end as [x y z angle] (a pad's code read as bridge 0's i end): its normal by a masked 256-bit load, the
+// One end as [x y z angle]: its normal by a masked 256-bit load, the
 // test angle as the fourth element (the own rule's from angle_i or angle_j by its address, else
 // fusion_test_angle's).
 template <bool own>
 [[gnu::target("avx512f,avx512vl"), gnu::always_inline]] inline __m256d
-end_vector(const BridgeEnds& b, FusionAngleRule rule, std::uint32_t code, std::uint32_t pad_code) {
-  code &= 0u - static_cast<std::uint32_t>(code != pad_code); // branch-free
+end_vector(const BridgeEnds& b, FusionAngleRule rule, std::uint32_t code) {
   const std::uint32_t k = code / 2, j = code % 2;
   const double* const own_angle[2] = {b.angle_i.data(), b.angle_j.data()};
   const __m256d angle =
@@ -467,10 +455,10 @@ end_vector(const BridgeEnds& b, FusionAngleRule rule, std::uint32_t code, std::u
 // Ends c, d as [x y z a x y z a].
 template <bool own>
 [[gnu::target("avx512f,avx512vl"), gnu::always_inline]] inline __m512d
-end_pair(const BridgeEnds& b, FusionAngleRule rule, const std::uint32_t* code, std::uint32_t pad_code) {
+end_pair(const BridgeEnds& b, FusionAngleRule rule, const std::uint32_t* code) {
   const __m512d lo =
-      _mm512_maskz_insertf64x4(0xff, _mm512_setzero_pd(), end_vector<own>(b, rule, code[0], pad_code), 0);
-  return _mm512_maskz_insertf64x4(0xff, lo, end_vector<own>(b, rule, code[1], pad_code), 1);
+      _mm512_maskz_insertf64x4(0xff, _mm512_setzero_pd(), end_vector<own>(b, rule, code[0]), 0);
+  return _mm512_maskz_insertf64x4(0xff, lo, end_vector<own>(b, rule, code[1]), 1);
 }
 
 // gather_group in AVX-512, 8 ends a step: the ends as [x y z angle] (end_vector), transposed into x, y, z and
@@ -478,10 +466,10 @@ end_pair(const BridgeEnds& b, FusionAngleRule rule, const std::uint32_t* code, s
 template <bool own>
 [[gnu::target("avx512f,avx512vl")]] void
 gather_group_avx512(const BridgeEnds& b, FusionAngleRule rule, const std::uint32_t* __restrict end,
-                    std::size_t n, std::uint32_t pad_code, float* __restrict ux, float* __restrict uy,
-                    float* __restrict uz, float* __restrict t) {
+                    const std::uint16_t* __restrict pads, std::size_t n, float* __restrict ux,
+                    float* __restrict uy, float* __restrict uz, float* __restrict t) {
   static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double)); // 3 contiguous doubles, no padding
-  const __m256i pad = _mm256_set1_epi32(static_cast<int>(pad_code)), one = _mm256_set1_epi32(1);
+  const __m256i one = _mm256_set1_epi32(1);
   // Element l of a is l, of b 8 + l: two pairs [x y z a x y z a] to [x0 x1 x2 x3 y0 y1 y2 y3] and
   // [z0 z1 z2 z3 a0 a1 a2 a3].
   const __m512i take_xy = _mm512_set_epi64(13, 9, 5, 1, 12, 8, 4, 0),
@@ -492,12 +480,10 @@ gather_group_avx512(const BridgeEnds& b, FusionAngleRule rule, const std::uint32
                pad_value = _mm256_set1_ps(pad_t);
   for (std::size_t q = 0; q < n; q += 8) {
     const __m256i e = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(end + q));
-    const __mmask8 real = _mm256_cmpneq_epi32_mask(e, pad);
+    const auto real = static_cast<__mmask8>(~(pads[q / group_lanes] >> (q % group_lanes)));
     const __mmask8 j_end = _mm256_mask_test_epi32_mask(real, e, one);
-    const __m512d e01 = end_pair<own>(b, rule, end + q, pad_code),
-                  e23 = end_pair<own>(b, rule, end + q + 2, pad_code),
-                  e45 = end_pair<own>(b, rule, end + q + 4, pad_code),
-                  e67 = end_pair<own>(b, rule, end + q + 6, pad_code);
+    const __m512d e01 = end_pair<own>(b, rule, end + q), e23 = end_pair<own>(b, rule, end + q + 2),
+                  e45 = end_pair<own>(b, rule, end + q + 4), e67 = end_pair<own>(b, rule, end + q + 6);
     const __m512d xy03 = _mm512_permutex2var_pd(e01, take_xy, e23),
                   xy47 = _mm512_permutex2var_pd(e45, take_xy, e67),
                   za03 = _mm512_permutex2var_pd(e01, take_za, e23),
@@ -670,9 +656,9 @@ struct Columns {
 
 // The lane groups of these rows (FusionCounter::LaneGroups).
 void build_groups(const BridgeIncidence& inc, std::size_t particle_count, FusionCounter::LaneGroups& g) {
-  g.pad = static_cast<std::uint32_t>(inc.end.size()); // 2 x bridges: the element after the last end's
   g.begin.assign(1, 0);
   g.end.clear();
+  g.pads.clear();
   g.particle.clear();
   g.exact.clear();
   g.alone.clear();
@@ -698,11 +684,20 @@ void build_groups(const BridgeIncidence& inc, std::size_t particle_count, Fusion
           exact = static_cast<std::uint16_t>(exact | 1u << l);
       }
       g.exact.push_back(exact);
-      for (std::uint32_t s = 0; s < slots; ++s)
+      // A pad takes the code of its lane's first end (of lane 0's in a lane without a particle): the
+      // scatter, last position first, writes the real count over the pad's.
+      const auto first_end = [&](std::size_t l) {
+        return inc.end[inc.offset[order[first + (l < used ? l : 0)]]];
+      };
+      for (std::uint32_t s = 0; s < slots; ++s) {
+        std::uint16_t pads = 0;
         for (std::size_t l = 0; l < group_lanes; ++l) {
-          const std::uint32_t p = l < used ? order[first + l] : none;
-          g.end.push_back(p != none && s < ends(p) ? inc.end[inc.offset[p] + s] : g.pad);
+          const bool real = l < used && s < ends(order[first + l]);
+          g.end.push_back(real ? inc.end[inc.offset[order[first + l]] + s] : first_end(l));
+          pads = static_cast<std::uint16_t>(pads | (real ? 0u : 1u << l));
         }
+        g.pads.push_back(pads);
+      }
       g.begin.push_back(static_cast<std::uint32_t>(g.end.size()));
     }
   }
@@ -720,7 +715,7 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
   // The incidence (the count reads no slots) and its lane groups, both kept while the pairs stay.
   if (incidence_.update(particle_count, b, false) || !groups_.built)
     build_groups(incidence_, particle_count, groups_);
-  end_overlaps_.resize(2 * b.size() + 1); // the last: the pads' counts
+  end_overlaps_.resize(2 * b.size());
   m.resize(b.size());
   // Per group its ends gathered; each end's count written only while its group (or its particle, counted
   // alone) is processed: race-free, and integers: the same for any thread count or order.
@@ -743,16 +738,17 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
     for (std::int64_t sg = 0; sg < groups; ++sg) {
       const auto k = static_cast<std::size_t>(sg);
       const std::uint32_t* end = g.end.data() + g.begin[k];
+      const std::uint16_t* pads = g.pads.data() + g.begin[k] / group_lanes;
       const std::size_t n = g.begin[k + 1] - g.begin[k];
       lanes.reserve(n);
 #if WETDEM_FUSION_AVX512
       if (avx512)
         (rule == FusionAngleRule::own
              ? gather_group_avx512<true>
-             : gather_group_avx512<false>)(b, rule, end, n, g.pad, lanes.ux, lanes.uy, lanes.uz, lanes.t);
+             : gather_group_avx512<false>)(b, rule, end, pads, n, lanes.ux, lanes.uy, lanes.uz, lanes.t);
       else
 #endif
-        gather_group(b, rule, end, n, g.pad, lanes.ux, lanes.uy, lanes.uz, lanes.t);
+        gather_group(b, rule, end, pads, n, lanes.ux, lanes.uy, lanes.uz, lanes.t);
       lane_cos_sin(lanes.t, lanes.cs, lanes.sn, n);
 #if WETDEM_FUSION_AVX512
       unsigned again =
@@ -760,8 +756,8 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
 #else
       unsigned again = count_group(lanes, n / group_lanes);
 #endif
-      for (std::size_t q = 0; q < n; ++q)
-        overlaps[end[q]] = lanes.count[q]; // a pad's to the last element
+      for (std::size_t q = n; q-- > 0;) // last first: a pad's count (0) is overwritten by its real end's
+        overlaps[end[q]] = lanes.count[q];
       for (again |= g.exact[k]; again != 0; again &= again - 1) {
         const std::uint32_t p =
             g.particle[group_lanes * k + static_cast<std::size_t>(std::countr_zero(again))];

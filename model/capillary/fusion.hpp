@@ -83,9 +83,9 @@ public:
   // one lane each, their ends slot by slot; rebuilt with the incidence.
   struct LaneGroups {
     bool built = false;
-    std::uint32_t pad = 0;               // the code of a pad: 2 x bridges
-    std::vector<std::uint32_t> begin;    // group g's positions [begin[g], begin[g + 1]): 16 a slot
-    std::vector<std::uint32_t> end;      // per position: the end code in that slot and lane, or pad
+    std::vector<std::uint32_t> begin; // group g's positions [begin[g], begin[g + 1]): 16 a slot
+    std::vector<std::uint32_t> end;   // per position: the end code in that slot and lane (a pad: fusion.cpp)
+    std::vector<std::uint16_t> pads;  // per slot: its lanes that are pads
     std::vector<std::uint32_t> particle; // 16 per group: each lane's particle, or none
     std::vector<std::uint16_t> exact;    // per group: the lanes whose particle has a bridge to its own image
     std::vector<std::uint32_t> alone;    // particles with too many ends for a group, counted one by one
@@ -94,8 +94,8 @@ public:
 private:
   BridgeIncidence incidence_;
   LaneGroups groups_;
-  // Per bridge end (code 2 k + 0 / 1): the number of other ends overlapping it on its particle; one more
-  // element, where the pads' counts go. The ends' geometry is gathered per group, into per-thread scratch.
+  // Per bridge end (code 2 k + 0 / 1): the number of other ends overlapping it on its particle. The ends'
+  // geometry is gathered per group, into per-thread scratch.
   std::vector<int> end_overlaps_;
 };
 
