@@ -416,13 +416,18 @@ private:
   std::size_t capacity_ = 0;
 };
 
+// A test angle in [0, pi/2) as lane_cos_sin's t = angle - pi/4 (pi/4 in two parts), rounded to float.
+constexpr double quarter_pi_hi = 0.78539816339744828, quarter_pi_lo = 3.0616169978683830e-17;
+inline float lane_t(double angle) {
+  return static_cast<float>((angle - quarter_pi_hi) - quarter_pi_lo);
+}
+
 // The ends of group positions end[0 .. n) into the columns (pads[s]: the pad lanes of slot s), branch-free:
 // a pad reads the end its code names (a real end of its group) and is overwritten.
 FUSION_CLONES void gather_group(const BridgeEnds& b, FusionAngleRule rule,
                                 const std::uint32_t* __restrict end, const std::uint16_t* __restrict pads,
                                 std::size_t n, float* __restrict ux, float* __restrict uy,
                                 float* __restrict uz, float* __restrict t) {
-  constexpr double quarter_pi_hi = 0.78539816339744828, quarter_pi_lo = 3.0616169978683830e-17;
   const Eigen::Vector3d* normal = b.normal.data();
   for (std::size_t q = 0; q < n; ++q) {
     const bool pad = (pads[q / group_lanes] >> (q % group_lanes) & 1u) != 0;
@@ -433,9 +438,7 @@ FUSION_CLONES void gather_group(const BridgeEnds& b, FusionAngleRule rule,
     ux[q] = pad ? 0.0f : static_cast<float>(sign * normal[k].x());
     uy[q] = pad ? 0.0f : static_cast<float>(sign * normal[k].y());
     uz[q] = pad ? 0.0f : static_cast<float>(sign * normal[k].z());
-    t[q] = pad ? pad_t
-               : (in_range ? static_cast<float>((angle - quarter_pi_hi) - quarter_pi_lo)
-                           : std::numeric_limits<float>::quiet_NaN());
+    t[q] = pad ? pad_t : (in_range ? lane_t(angle) : std::numeric_limits<float>::quiet_NaN());
   }
 }
 
@@ -474,8 +477,8 @@ gather_group_avx512(const BridgeEnds& b, FusionAngleRule rule, const std::uint32
   // [z0 z1 z2 z3 a0 a1 a2 a3].
   const __m512i take_xy = _mm512_set_epi64(13, 9, 5, 1, 12, 8, 4, 0),
                 take_za = _mm512_set_epi64(15, 11, 7, 3, 14, 10, 6, 2);
-  const __m512d zero = _mm512_setzero_pd(), hp = _mm512_set1_pd(half_pi),
-                qhi = _mm512_set1_pd(0.78539816339744828), qlo = _mm512_set1_pd(3.0616169978683830e-17);
+  const __m512d zero = _mm512_setzero_pd(), hp = _mm512_set1_pd(half_pi), qhi = _mm512_set1_pd(quarter_pi_hi),
+                qlo = _mm512_set1_pd(quarter_pi_lo);
   const __m256 nan = _mm256_set1_ps(std::numeric_limits<float>::quiet_NaN()),
                pad_value = _mm256_set1_ps(pad_t);
   for (std::size_t q = 0; q < n; q += 8) {
@@ -704,6 +707,13 @@ void build_groups(const BridgeIncidence& inc, std::size_t particle_count, Fusion
   g.built = true;
 }
 } // namespace
+
+void detail::lane_cos_sin_of(const double* angle, float* cos_angle, float* sin_angle, std::size_t n) {
+  std::vector<float> t(n);
+  for (std::size_t q = 0; q < n; ++q)
+    t[q] = lane_t(angle[q]);
+  lane_cos_sin(t.data(), cos_angle, sin_angle, n);
+}
 
 detail::PairKernel& detail::fusion_pair_kernel() {
   static PairKernel kernel = PairKernel::fastest;

@@ -3,6 +3,7 @@
 // internal to model/capillary.
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 
 namespace wetdem::capillary::detail {
@@ -26,6 +27,11 @@ inline int caps_meet(double dot, double da, double dc, double cos_da, double sin
     return caps_meet_exactly(dot, da, dc);
   return margin > 0.0 ? 1 : 0;
 }
+
+// The fusion count's single-precision cosines and sines (fusion.cpp, its lane groups) of test angles in
+// [0, pi/2): the error bound its band's proof takes (tests/capillary/test_fusion_count.cpp measures it).
+inline constexpr double lane_cos_sin_error = 5e-7;
+void lane_cos_sin_of(const double* angle, float* cos_angle, float* sin_angle, std::size_t n);
 
 // The pair kernel of the fusion count (fusion.cpp): the fastest the CPU runs (AVX-512 where present) or the
 // portable one (GCC / Clang vector extensions), which tests select to check it where AVX-512 is present. Both

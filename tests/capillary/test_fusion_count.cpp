@@ -150,3 +150,84 @@ TEST_CASE("fusion count of particles without bridges, one bridge, and only self-
   }
   detail::fusion_pair_kernel() = detail::PairKernel::fastest;
 }
+
+TEST_CASE("the fusion count's single-precision cosines and sines are within the error its band's proof takes",
+          "[capillary][fusion]") {
+  // Reference: std::cos, std::sin in double (error ~1e-16, far below the bound). The proof above
+  // fusion.cpp's lane groups takes |error| <= detail::lane_cos_sin_error (5e-7) for test angles in
+  // [0, pi/2); here every 2^-22 rad of that range and the ends of its float pieces near 0, pi/4 and pi/2.
+  std::vector<double> angle;
+  for (double a = 0.0; a < pi / 2; a += 0x1p-22)
+    angle.push_back(a);
+  for (double a : {0.0, 1e-300, 1e-8, pi / 4, std::nextafter(pi / 4, 0.0), std::nextafter(pi / 2, 0.0)})
+    angle.push_back(a);
+  std::vector<float> c(angle.size()), s(angle.size());
+  detail::lane_cos_sin_of(angle.data(), c.data(), s.data(), angle.size());
+  double worst = 0.0;
+  for (std::size_t q = 0; q < angle.size(); ++q)
+    worst = std::max({worst, std::abs(c[q] - std::cos(angle[q])), std::abs(s[q] - std::sin(angle[q]))});
+  INFO("largest error " << worst);
+  CHECK(worst <= detail::lane_cos_sin_error);
+  CHECK(worst > 0.0); // single precision: the bound is not vacuous
+}
+
+namespace {
+// The literal criterion pair by pair again, through per-particle lists of ends (for bridge sets too large
+// for literal_fusion_numbers' all-pairs loop).
+std::vector<int> literal_by_particle(std::size_t particles, const BridgeEnds& b, FusionAngleRule rule) {
+  std::vector<std::vector<std::pair<std::size_t, bool>>> on(particles);
+  for (std::size_t k = 0; k < b.size(); ++k) {
+    on[static_cast<std::size_t>(b.i[k])].push_back({k, false});
+    on[static_cast<std::size_t>(b.j[k])].push_back({k, true});
+  }
+  std::vector<int> m(b.size(), 0);
+  for (const auto& ends : on)
+    for (const auto& [ka, ja] : ends)
+      for (const auto& [kc, jc] : ends)
+        if (ka != kc)
+          m[ka] += caps_meet_literally(end_dot(b, ka, ja, kc, jc), fusion_test_angle(b, ka, ja, rule),
+                                       fusion_test_angle(b, kc, jc, rule));
+  return m;
+}
+} // namespace
+
+TEST_CASE("the fusion count on many particles, with hubs beyond a lane group, equals the literal criterion",
+          "[capillary][fusion]") {
+  // Reference: the literal criterion pair by pair (literal_by_particle). 1,300 particles (several of the
+  // count's windows of 512), 4 to 20 ends each, and hubs with 47, 48, 49 and 90 ends (a lane group takes
+  // at most 48; more are counted alone), random directions and filling angles in [0.2, 0.9] (a few beyond
+  // pi/2). Tolerance: none (integers).
+  std::mt19937_64 rng(1224);
+  std::uniform_real_distribution<double> u(-1.0, 1.0), angle(0.2, 0.9);
+  std::uniform_int_distribution<int> particle(0, 1299), pick(0, 199);
+  BridgeEnds b;
+  const auto add = [&](int i, int j) {
+    const double x = u(rng), y = u(rng), z = u(rng), a1 = angle(rng), a2 = angle(rng), beyond = pick(rng);
+    b.push_back(i, j, Eigen::Vector3d(x, y, z).normalized(), beyond == 0 ? 1.6 : a1, a2);
+  };
+  for (int k = 0; k < 5000; ++k) {
+    const int i = particle(rng), j = particle(rng);
+    if (i != j) add(std::min(i, j), std::max(i, j));
+  }
+  for (const auto& [hub, ends] : {std::pair{7, 47}, {600, 48}, {601, 49}, {1200, 90}})
+    for (int k = 0; k < ends; ++k) {
+      const int other = particle(rng);
+      if (other != hub) add(std::min(hub, other), std::max(hub, other));
+    }
+  for (FusionAngleRule rule : {FusionAngleRule::own, FusionAngleRule::yade_id_order}) {
+    const std::vector<int> expected = literal_by_particle(1300, b, rule);
+    for (auto kernel : {detail::PairKernel::fastest, detail::PairKernel::portable})
+      for (int threads : {1, 2}) {
+        detail::fusion_pair_kernel() = kernel;
+        wetdem::dem::parallel_min_items() = threads > 1 ? 0 : 4096;
+        omp_set_num_threads(threads);
+        FusionCounter counter;
+        std::vector<int> m;
+        counter.count(1300, b, m, rule);
+        CHECK(m == expected);
+      }
+  }
+  detail::fusion_pair_kernel() = detail::PairKernel::fastest;
+  wetdem::dem::parallel_min_items() = 4096;
+  omp_set_num_threads(omp_get_num_procs());
+}
