@@ -156,12 +156,11 @@ FUSION_CLONES void cos_sin(const double* __restrict angle, double* __restrict cs
     }
 }
 
-// The bridge ends of a chunk of particles, gathered in incidence order into contiguous arrays (structure of
-// arrays, one per thread, grown as needed): the branch direction seen from the particle, the end's test
-// angle (fusion_test_angle, the one definition), its cosine and sine, and its overlap count. Each bridge end
-// belongs to one particle, so each end's angle, cosine and sine are computed once per count, here, in one
-// vector loop per chunk. `slack` ends past the last are zeros: a lane block reads (and adds zeros) past a
-// particle's ends.
+// The bridge ends of particles counted in double precision (count_particles: a particle with more ends than
+// a lane group takes, or a lane of a group counted again), gathered in incidence order into contiguous arrays
+// (structure of arrays, one per thread, grown as needed): the branch direction seen from the particle, the
+// end's test angle (fusion_test_angle, the one definition), its cosine and sine, and its overlap count.
+// `slack` ends past the last are zeros: a lane block reads (and adds zeros) past a particle's ends.
 class ChunkCaps {
 public:
   static constexpr std::size_t slack = 8; // the widest lane block (count_fast_avx512)
@@ -316,7 +315,8 @@ using LaneMask = decltype(Lanes{} < Lanes{});
 }
 #endif
 
-// The overlap counts of the ends of particles [p_lo, p_hi), each end's count written at its end code.
+// The overlap counts of the ends of particles [p_lo, p_hi) in double precision (caps_meet's test, lane blocks
+// of each particle's own ends), each end's count written at its end code.
 FUSION_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds& b, FusionAngleRule rule,
                                    std::size_t p_lo, std::size_t p_hi, bool avx512, ChunkCaps& caps,
                                    int* end_overlaps) {
@@ -339,8 +339,7 @@ FUSION_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds&
     end_overlaps[end[y]] = caps.count[y];
 }
 
-// ---- The lane groups: 16 particles side by side, the pair test in single precision with a rigorous band
-// ----
+// The lane groups: 16 particles side by side, the pair test in single precision with a rigorous band.
 //
 // The particles with 1 to max_group_ends ends are sorted by their end count within windows of group_window
 // particles and taken 16 at a time: a lane group, each particle one lane, its ends slot by slot (position
@@ -368,15 +367,16 @@ FUSION_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds&
 //  acos(-1) = pi > S, else acos(dot) > S + 1e-15: they do not. A NaN fails both comparisons (and the
 //  angle and normal checks catch non-finite input first).
 constexpr std::size_t group_lanes = 16;
-constexpr std::size_t group_window = 2048; // particles sorted by their end count together
+// Particles sorted by their end count together (measured: 128 slower, 512 alike).
+constexpr std::size_t group_window = 2048;
 constexpr std::size_t max_group_ends = 48; // a particle with more: count_particles alone
 constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
 constexpr float lane_band = 0x1p-16f;     // 1.5e-5
 constexpr float lane_norm2_limit = 1.02f; // |n|^2 of a normal (float) the band's proof allows
 constexpr float pad_t = 2.0f;             // a pad's t (outside lane_cos_sin's [-pi/4, pi/4])
-// A pad's cosine and sine: cos_p^2 - sin_p^2 = 12 and cos_p c + (-sin_p) s >= 2 (c + s) >= 1.9 for a real
-// end's c, s >= -eps (c + s >= 1 - 2 eps): with its zero normal a pad's margin is <= -1.9, never met, far
-// from the band.
+// A pad's cosine and sine: cos_p^2 - sin_p^2 = 12 and cos_p c - sin_p s = 4 c + 2 s >= 2 (c + s) >= 1.9 for a
+// real end's c, s >= -eps (c + s >= 1 - 2 eps): with its zero normal a pad's margin is <= -1.9, never met,
+// far from the band.
 constexpr float pad_cos = 4.0f, pad_sin = -2.0f;
 
 // One group's ends in single precision (per-thread scratch, grown as needed): the normal seen from the

@@ -69,8 +69,8 @@ std::vector<int> fusion_numbers(std::size_t particle_count, const BridgeEnds& br
                                 FusionAngleRule rule = FusionAngleRule::own);
 
 // The same with storage kept between calls (the per-bridge arrays not reallocated once sized, only a small
-// per-thread scratch of a chunk of 128 particles' ends per call; the incidence is rebuilt only when the
-// bridges' particle pairs change): for the DEM, which asks every step.
+// per-thread scratch of one lane group's ends per call; the incidence and its lane groups are rebuilt only
+// when the bridges' particle pairs change): for the DEM, which asks every step.
 class FusionCounter {
 public:
   // m is resized to bridges.size(); the same numbers as fusion_numbers().
