@@ -742,7 +742,7 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
              alone = static_cast<std::int64_t>(g.alone.size()), nb = static_cast<std::int64_t>(b.size());
 #pragma omp parallel if (dem::go_parallel(incidence_.end.size()))
   {
-    GroupCaps lanes;
+    GroupCaps columns;
     ChunkCaps caps;
 #pragma omp for schedule(dynamic, 8)
     for (std::int64_t sg = 0; sg < groups; ++sg) {
@@ -750,24 +750,24 @@ void FusionCounter::count(std::size_t particle_count, const BridgeEnds& b, std::
       const std::uint32_t* end = g.end.data() + g.begin[k];
       const std::uint16_t* pads = g.pads.data() + g.begin[k] / group_lanes;
       const std::size_t n = g.begin[k + 1] - g.begin[k];
-      lanes.reserve(n);
+      columns.reserve(n);
 #if WETDEM_FUSION_AVX512
       if (avx512)
-        (rule == FusionAngleRule::own
-             ? gather_group_avx512<true>
-             : gather_group_avx512<false>)(b, rule, end, pads, n, lanes.ux, lanes.uy, lanes.uz, lanes.t);
+        (rule == FusionAngleRule::own ? gather_group_avx512<true>
+                                      : gather_group_avx512<false>)(b, rule, end, pads, n, columns.ux,
+                                                                    columns.uy, columns.uz, columns.t);
       else
 #endif
-        gather_group(b, rule, end, pads, n, lanes.ux, lanes.uy, lanes.uz, lanes.t);
-      lane_cos_sin(lanes.t, lanes.cs, lanes.sn, n);
+        gather_group(b, rule, end, pads, n, columns.ux, columns.uy, columns.uz, columns.t);
+      lane_cos_sin(columns.t, columns.cs, columns.sn, n);
 #if WETDEM_FUSION_AVX512
       unsigned again =
-          avx512 ? count_group_avx512(lanes, n / group_lanes) : count_group(lanes, n / group_lanes);
+          avx512 ? count_group_avx512(columns, n / group_lanes) : count_group(columns, n / group_lanes);
 #else
-      unsigned again = count_group(lanes, n / group_lanes);
+      unsigned again = count_group(columns, n / group_lanes);
 #endif
       for (std::size_t q = n; q-- > 0;) // last first: a pad's count (0) is overwritten by its real end's
-        overlaps[end[q]] = lanes.count[q];
+        overlaps[end[q]] = columns.count[q];
       for (again |= g.exact[k]; again != 0; again &= again - 1) {
         const std::uint32_t p =
             g.particle[group_lanes * k + static_cast<std::size_t>(std::countr_zero(again))];
