@@ -535,45 +535,52 @@ FUSION_CLONES void lane_cos_sin(const float* __restrict t, float* __restrict cs,
 using FLanes = float __attribute__((vector_size(group_lanes * sizeof(float))));
 using ILanes = decltype(FLanes{} < FLanes{});
 
+// The positions' columns (ux, uy, uz, cs, sn of GroupCaps), copied: a store of a count aliases no column.
+struct Columns {
+  const float* __restrict x, * __restrict y, * __restrict z, * __restrict c, * __restrict s;
+};
+// One slot's ends in lanes, copied in (a function returning a vector would change the ABI).
+struct LaneSlot {
+  FLanes x, y, z, c, s;
+};
+[[gnu::always_inline]] inline void load_slot(LaneSlot& v, const Columns& g, std::size_t slot) {
+  const std::size_t p = group_lanes * slot;
+  std::memcpy(&v.x, g.x + p, sizeof v.x);
+  std::memcpy(&v.y, g.y + p, sizeof v.y);
+  std::memcpy(&v.z, g.z + p, sizeof v.z);
+  std::memcpy(&v.c, g.c + p, sizeof v.c);
+  std::memcpy(&v.s, g.s + p, sizeof v.s);
+}
+
 // The pair test of a group of `slots` slots, every pair of slots a < b in its 16 lanes: each met pair added
 // to both positions' counts. Returns the lanes to count again (a pair within the band, a test angle outside
 // [0, pi/2): a NaN cosine, or a normal beyond the check), as bits.
-FUSION_CLONES unsigned count_group(GroupCaps& c, std::size_t slots) {
-  const float* __restrict ux = c.ux, * __restrict uy = c.uy, * __restrict uz = c.uz, * __restrict cs = c.cs, * __restrict sn = c.sn;
-  std::int32_t* __restrict count = c.count;
+FUSION_CLONES unsigned count_group(GroupCaps& caps, std::size_t slots) {
+  const Columns g{caps.ux, caps.uy, caps.uz, caps.cs, caps.sn};
+  std::int32_t* __restrict count = caps.count;
   ILanes bad = {};
   FLanes least = {};
   least += std::numeric_limits<float>::infinity();
   for (std::size_t a = 0; a < slots; ++a) {
-    const std::size_t pa = group_lanes * a;
-    FLanes ax, ay, az, ac, as; // (copied in: a function returning a vector would change the ABI)
+    LaneSlot sa;
     ILanes ca;
-    std::memcpy(&ax, ux + pa, sizeof ax);
-    std::memcpy(&ay, uy + pa, sizeof ay);
-    std::memcpy(&az, uz + pa, sizeof az);
-    std::memcpy(&ac, cs + pa, sizeof ac);
-    std::memcpy(&as, sn + pa, sizeof as);
-    std::memcpy(&ca, count + pa, sizeof ca);
-    bad |= ~((ac == ac) & ((ax * ax + ay * ay) + az * az <= lane_norm2_limit));
+    load_slot(sa, g, a);
+    std::memcpy(&ca, count + group_lanes * a, sizeof ca);
+    bad |= ~((sa.c == sa.c) & ((sa.x * sa.x + sa.y * sa.y) + sa.z * sa.z <= lane_norm2_limit));
     for (std::size_t b = a + 1; b < slots; ++b) {
-      const std::size_t pb = group_lanes * b;
-      FLanes bx, by, bz, bc, bs;
+      LaneSlot sb;
       ILanes cb;
-      std::memcpy(&bx, ux + pb, sizeof bx);
-      std::memcpy(&by, uy + pb, sizeof by);
-      std::memcpy(&bz, uz + pb, sizeof bz);
-      std::memcpy(&bc, cs + pb, sizeof bc);
-      std::memcpy(&bs, sn + pb, sizeof bs);
-      std::memcpy(&cb, count + pb, sizeof cb);
-      const FLanes margin = (ax * bx + ay * by + az * bz) - (ac * bc - as * bs);
+      load_slot(sb, g, b);
+      std::memcpy(&cb, count + group_lanes * b, sizeof cb);
+      const FLanes margin = (sa.x * sb.x + sa.y * sb.y + sa.z * sb.z) - (sa.c * sb.c - sa.s * sb.s);
       const FLanes magnitude = margin < 0.0f ? -margin : margin;
       least = magnitude < least ? magnitude : least;
       const ILanes meets = margin > lane_band;
       ca -= meets; // masks are -1
       cb -= meets;
-      std::memcpy(count + pb, &cb, sizeof cb);
+      std::memcpy(count + group_lanes * b, &cb, sizeof cb);
     }
-    std::memcpy(count + pa, &ca, sizeof ca);
+    std::memcpy(count + group_lanes * a, &ca, sizeof ca);
   }
   bad |= ~(least > lane_band);
   unsigned bits = 0;
@@ -586,10 +593,6 @@ FUSION_CLONES unsigned count_group(GroupCaps& c, std::size_t slots) {
 // One slot's ends in AVX-512 registers.
 struct SlotCaps {
   __m512 x, y, z, c, s;
-};
-// The positions' columns (ux, uy, uz, cs, sn of GroupCaps), copied: a store of a count aliases no column.
-struct Columns {
-  const float* __restrict x, * __restrict y, * __restrict z, * __restrict c, * __restrict s;
 };
 [[gnu::target("avx512f"), gnu::always_inline]] inline SlotCaps slot_caps(const Columns& g, std::size_t slot) {
   const std::size_t p = group_lanes * slot;

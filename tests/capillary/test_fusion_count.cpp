@@ -83,6 +83,26 @@ BridgeEnds random_ends(std::mt19937_64& rng, int used, std::size_t count) {
       }
   return b;
 }
+// The count with each pair kernel on 1 and 2 threads, twice (the second with the incidence kept), against
+// `expected`; the settings restored after.
+void check_every_kernel(std::size_t particles, const BridgeEnds& b, FusionAngleRule rule,
+                        const std::vector<int>& expected) {
+  for (auto kernel : {detail::PairKernel::fastest, detail::PairKernel::portable})
+    for (int threads : {1, 2}) {
+      detail::fusion_pair_kernel() = kernel;
+      wetdem::dem::parallel_min_items() = threads > 1 ? 0 : 4096;
+      omp_set_num_threads(threads);
+      FusionCounter counter;
+      std::vector<int> m;
+      counter.count(particles, b, m, rule);
+      CHECK(m == expected);
+      counter.count(particles, b, m, rule);
+      CHECK(m == expected);
+    }
+  detail::fusion_pair_kernel() = detail::PairKernel::fastest;
+  wetdem::dem::parallel_min_items() = 4096;
+  omp_set_num_threads(omp_get_num_procs());
+}
 } // namespace
 
 TEST_CASE("the fusion count equals the literal acos criterion pair by pair", "[capillary][fusion]") {
@@ -100,25 +120,11 @@ TEST_CASE("the fusion count equals the literal acos criterion pair by pair", "[c
           ++touching;
     for (FusionAngleRule rule : {FusionAngleRule::own, FusionAngleRule::yade_id_order}) {
       const std::vector<int> expected = literal_fusion_numbers(b, rule);
-      for (auto kernel : {detail::PairKernel::fastest, detail::PairKernel::portable})
-        for (int threads : {1, 2}) {
-          detail::fusion_pair_kernel() = kernel;
-          wetdem::dem::parallel_min_items() = threads > 1 ? 0 : 4096;
-          omp_set_num_threads(threads);
-          FusionCounter counter;
-          std::vector<int> m;
-          counter.count(40, b, m, rule); // particles 30..39 hold no bridge
-          CHECK(m == expected);
-          counter.count(40, b, m, rule); // again, the incidence kept
-          CHECK(m == expected);
-        }
+      check_every_kernel(40, b, rule, expected); // particles 30..39 hold no bridge
       for (int v : expected)
         fused += v;
     }
   }
-  detail::fusion_pair_kernel() = detail::PairKernel::fastest;
-  wetdem::dem::parallel_min_items() = 4096;
-  omp_set_num_threads(omp_get_num_procs());
   CHECK(touching >= 100); // caps exactly at the boundary were among the pairs
   CHECK(fused > 0);
 }
@@ -215,19 +221,6 @@ TEST_CASE("the fusion count on many particles, with hubs beyond a lane group, eq
       if (other != hub) add(std::min(hub, other), std::max(hub, other));
     }
   for (FusionAngleRule rule : {FusionAngleRule::own, FusionAngleRule::yade_id_order}) {
-    const std::vector<int> expected = literal_by_particle(1300, b, rule);
-    for (auto kernel : {detail::PairKernel::fastest, detail::PairKernel::portable})
-      for (int threads : {1, 2}) {
-        detail::fusion_pair_kernel() = kernel;
-        wetdem::dem::parallel_min_items() = threads > 1 ? 0 : 4096;
-        omp_set_num_threads(threads);
-        FusionCounter counter;
-        std::vector<int> m;
-        counter.count(1300, b, m, rule);
-        CHECK(m == expected);
-      }
+    check_every_kernel(1300, b, rule, literal_by_particle(1300, b, rule));
   }
-  detail::fusion_pair_kernel() = detail::PairKernel::fastest;
-  wetdem::dem::parallel_min_items() = 4096;
-  omp_set_num_threads(omp_get_num_procs());
 }
