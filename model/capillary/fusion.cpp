@@ -101,10 +101,11 @@ std::string to_string(FusionAngleRule r) {
 }
 
 double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionAngleRule rule) {
-  // Both angles read and one selected: no branch, and a loop over ends vectorises (the count's gather).
+  // The angle picked through a table of the two arrays: no branch (the ends of a group's gather are random
+  // i and j ends; a branch on j_end was mispredicted half the time).
   if (rule == FusionAngleRule::own) {
-    const double on_i = b.angle_i[k], on_j = b.angle_j[k];
-    return j_end ? on_j : on_i;
+    const double* const own[2] = {b.angle_i.data(), b.angle_j.data()};
+    return own[j_end ? 1 : 0][k];
   }
   // The i end is on the lower original id: candidates come with i <= j, and the DEM orients its pairs by
   // original id also when its memory order differs (dem/spatial_order.hpp).
@@ -450,9 +451,8 @@ template <bool own>
 [[gnu::target("avx512f,avx512vl"), gnu::always_inline]] inline __m256d
 end_vector(const BridgeEnds& b, FusionAngleRule rule, std::uint32_t code) {
   const std::uint32_t k = code / 2, j = code % 2;
-  const double* const own_angle[2] = {b.angle_i.data(), b.angle_j.data()};
-  const __m256d angle =
-      own ? _mm256_broadcast_sd(own_angle[j] + k) : _mm256_set1_pd(fusion_test_angle(b, k, j != 0, rule));
+  // fusion_test_angle, the one definition (inlined: the own rule's both angles read, one selected).
+  const __m256d angle = _mm256_set1_pd(fusion_test_angle(b, k, j != 0, own ? FusionAngleRule::own : rule));
   return _mm256_blend_pd(_mm256_maskz_loadu_pd(0x7, b.normal[k].data()), angle, 0x8);
 }
 // Ends c, d as [x y z a x y z a].
