@@ -1,0 +1,142 @@
+// The network builder's vector loops over a block of candidates (network_builder.hpp detail): the branch
+// lengths, unit normals and gaps, and the fused forces. Built with -ffp-contract=off, -fno-math-errno and
+// -fno-trapping-math (capillary/CMakeLists.txt): each lane performs the scalar code's operations in its
+// order (no contraction into FMA on the clones that have it; square roots and divisions of every lane, the
+// selects keeping the scalar code's choice), so the results are the same bits on any CPU.
+#include "capillary/network_builder.hpp"
+
+#include <algorithm>
+
+// The 4-wide vectors of add_bridge_stress stay inside it (GCC and Clang warn that passing them would
+// change the ABI without AVX).
+#if defined(__GNUC__) // GCC and Clang
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
+
+namespace wetdem::capillary::detail {
+
+// Where GCC targets x86-64: clones for AVX-512 (8 lanes), AVX2 (4 lanes) and the baseline, picked at load
+// time. A square root or division costs the divider the same time on 1, 4 or 8 lanes.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define WETDEM_BLOCK_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
+#else
+#define WETDEM_BLOCK_CLONES
+#endif
+
+WETDEM_BLOCK_CLONES void measure_block(QueryBlock& block, bool gaps, double tolerance) {
+  const std::size_t n = block.n;
+  const double* __restrict x = block.branch[0], * __restrict y = block.branch[1], * __restrict z = block.branch[2];
+  double* __restrict nx = block.normal[0], * __restrict ny = block.normal[1], * __restrict nz = block.normal[2];
+  const double* __restrict r1 = block.r1, * __restrict r2 = block.r2;
+  double* __restrict gap = block.gap;
+  if (gaps)
+    for (std::size_t q = 0; q < n; ++q) {
+      const double d = branch_length(x[q], y[q], z[q]);
+      nx[q] = d > 0.0 ? x[q] / d : x[q];
+      ny[q] = d > 0.0 ? y[q] / d : y[q];
+      nz[q] = d > 0.0 ? z[q] / d : z[q];
+      const double apart = d - r1[q] - r2[q];
+      gap[q] = apart <= tolerance * std::min(r1[q], r2[q]) ? 0.0 : apart;
+    }
+  else
+    for (std::size_t q = 0; q < n; ++q) {
+      const double d = branch_length(x[q], y[q], z[q]);
+      nx[q] = d > 0.0 ? x[q] / d : x[q];
+      ny[q] = d > 0.0 ? y[q] / d : y[q];
+      nz[q] = d > 0.0 ? z[q] / d : z[q];
+    }
+}
+
+namespace {
+template <FusedForce f>
+[[gnu::always_inline]] inline void fused_loop(std::size_t n, const double* __restrict pendular,
+                                              const int* __restrict m, double* __restrict force) {
+  for (std::size_t k = 0; k < n; ++k)
+    force[k] = fused_force(f, pendular[k], static_cast<double>(m[k]));
+}
+} // namespace
+
+WETDEM_BLOCK_CLONES void fused_forces(FusedForce f, std::size_t n, const double* pendular, const int* m,
+                                      double* force) {
+  switch (f) {
+  case FusedForce::pendular:
+    return fused_loop<FusedForce::pendular>(n, pendular, m, force);
+  case FusedForce::zero_fused:
+    return fused_loop<FusedForce::zero_fused>(n, pendular, m, force);
+  case FusedForce::reduced:
+    return fused_loop<FusedForce::reduced>(n, pendular, m, force);
+  }
+}
+
+// The three columns as 4-wide vectors (the fourth element unused): column c += f * l_c, element by element
+// the operations of Eigen's sum.noalias() += f * l.transpose().
+WETDEM_BLOCK_CLONES void add_bridge_stress(std::size_t n, const double* force, const Eigen::Vector3d* normal,
+                                           const Eigen::Vector3d* branch, Eigen::Matrix3d& sum,
+                                           double& force_sum) {
+  using Four = double __attribute__((vector_size(4 * sizeof(double))));
+  Four col[3];
+  for (int c = 0; c < 3; ++c)
+    col[c] = Four{sum(0, c), sum(1, c), sum(2, c), 0.0};
+  double total = force_sum;
+  for (std::size_t k = 0; k < n; ++k) {
+    total += force[k];
+    const Eigen::Vector3d& u = normal[k];
+    const Four f = -(Four{u.x(), u.y(), u.z(), 0.0} * force[k]); // -(F n): the force of i on j
+    const Eigen::Vector3d& l = branch[k];
+    col[0] += f * l.x();
+    col[1] += f * l.y();
+    col[2] += f * l.z();
+  }
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r)
+      sum(r, c) = col[c][r];
+  force_sum = total;
+}
+
+bool sorted_by_first_end(const BridgeEnds& ends) {
+  const int *i = ends.i.data(), *j = ends.j.data();
+  bool sorted = true;
+  for (std::size_t k = 0; k < ends.size(); ++k) // no early exit: the loop vectorises
+    sorted &= (k == 0 || i[k - 1] <= i[k]) & (i[k] <= j[k]);
+  return sorted;
+}
+
+WETDEM_BLOCK_CLONES void add_sorted_bridge_forces(const BridgeNetwork& net, Eigen::Vector3d* particle_force,
+                                                  Eigen::Matrix3d& sum, double& force_sum) {
+  using Four = double __attribute__((vector_size(4 * sizeof(double))));
+  Four col[3];
+  for (int c = 0; c < 3; ++c)
+    col[c] = Four{sum(0, c), sum(1, c), sum(2, c), 0.0};
+  double total = force_sum;
+  const std::size_t nb = net.size();
+  const int *end_i = net.ends.i.data(), *end_j = net.ends.j.data();
+  const double* force = net.force.data();
+  const Eigen::Vector3d *normal = net.ends.normal.data(), *branch = net.branch.data();
+  for (std::size_t k = 0; k < nb;) {
+    const int p = end_i[k];
+    Eigen::Vector3d fp = particle_force[p]; // its j-side sums done: those bridges came before
+    do {
+      total += force[k];
+      const Eigen::Vector3d f = force[k] * normal[k];
+      const Four on_j = -Four{f.x(), f.y(), f.z(), 0.0}; // -(F n): the force of i on j
+      const Eigen::Vector3d& l = branch[k];
+      col[0] += on_j * l.x();
+      col[1] += on_j * l.y();
+      col[2] += on_j * l.z();
+      fp += f;
+      const int q = end_j[k];
+      if (q == p) // a bridge to its own image (rare)
+        fp -= f;
+      else
+        particle_force[q] -= f;
+      ++k;
+    } while (k < nb && end_i[k] == p);
+    particle_force[p] = fp;
+  }
+  for (int c = 0; c < 3; ++c)
+    for (int r = 0; r < 3; ++r)
+      sum(r, c) = col[c][r];
+  force_sum = total;
+}
+
+} // namespace wetdem::capillary::detail
