@@ -13,6 +13,7 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+#include <unistd.h>
 #include <vector>
 
 using namespace wetdem::bridge;
@@ -29,7 +30,8 @@ std::vector<double> numbers_of(const std::string& line) {
 } // namespace
 
 TEST_CASE("Yade M(r=...) tables: Yade's structure, rupture rows, values of the law", "[bridge][yade]") {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "wetdem-test-yade-tables";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("wetdem-test-yade-tables-" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   YadeTableGrid g;

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <memory>
 #include <numbers>
+#include <string>
+#include <unistd.h>
 
 using namespace wetdem::dem;
 
@@ -48,7 +50,9 @@ TEST_CASE("resume_preparation from a checkpoint in either stage gives the uninte
           "[dem][sample][restart]") {
   SamplePreparation plan = two_stage_plan();
   const auto psd = SizeDistribution::beta(1.6e-4, 2.4e-4, 1.0, 1.0);
-  const auto file = std::filesystem::temp_directory_path() / "wetdem-test-preparation-checkpoint.h5";
+  // One file per process: the GCC and Clang trees' test runs may run at once.
+  const auto file = std::filesystem::temp_directory_path() /
+                    ("wetdem-test-preparation-checkpoint-" + std::to_string(::getpid()) + ".h5");
   for (const int stage : {0, 1}) {
     // Reference: the uninterrupted preparation, its checkpoint at the 4th check of `stage` kept (a snapshot
     // file, as `wetdem run` writes it).
