@@ -93,14 +93,21 @@ double filter_candidate_bytes(const bridge::BridgeLaw& law) {
   return law.pair_memo_values() > 0 ? sizeof(bridge::PairMemo) : 3 * sizeof(double);
 }
 // Per bridge: force, fusion; BridgeIncidence end (2 ends; no slots for a counting rule), i_, j_;
-// FusionCounter per end: overlaps (the test angles, cosines and sines are per-thread scratch of one
-// particle). build() adds added_volume and air.added_volume.
-constexpr double bridge_bytes =
-    sizeof(double) + sizeof(int) + 2 * sizeof(std::uint32_t) + 2 * sizeof(int) + 2 * sizeof(int);
+// FusionCounter per end: overlaps and its lane groups' position (LaneGroups::end; no pads on the lattice,
+// where every particle has 6 ends) (the test angles, cosines and sines are per-thread scratch of one group).
+// build() adds added_volume and air.added_volume.
+constexpr double bridge_bytes = sizeof(double) + sizeof(int) + 2 * sizeof(std::uint32_t) + 2 * sizeof(int) +
+                                2 * sizeof(int) + 2 * sizeof(std::uint32_t);
 constexpr double swcc_bridge_bytes = bridge_bytes + 2 * sizeof(double);
-constexpr double builder_particle_bytes = sizeof(std::uint32_t); // BridgeIncidence offset
-// dem::Simulation: PairState reference_position, reference_radius; incidence_start_.
-constexpr double dem_particle_bytes = sizeof(V3) + sizeof(double) + sizeof(std::uint32_t);
+// Per particle: BridgeIncidence offset; LaneGroups particle, and per group of 16 its begin, exact and the
+// pads of its 6 slots (the lattice).
+constexpr double builder_particle_bytes =
+    2 * sizeof(std::uint32_t) +
+    (sizeof(std::uint32_t) + sizeof(std::uint16_t) + 6 * sizeof(std::uint16_t)) / 16.0;
+// dem::Simulation: PairState reference_position, reference_radius; incidence_start_; ContactCandidates
+// reference_position, reference_radius (their pair indices: contact_candidate_bytes).
+constexpr double dem_particle_bytes = 2 * (sizeof(V3) + sizeof(double)) + sizeof(std::uint32_t);
+constexpr double contact_candidate_bytes = sizeof(std::uint32_t); // per pair the contact kernel computes
 // Per Verlet pair: Pair, shear_force; pair_force_, pair_torque_i_, pair_torque_j_; incidence_ (2 ends).
 constexpr double dem_pair_bytes = sizeof(dem::Pair) + 4 * sizeof(V3) + 2 * sizeof(std::int64_t);
 // CapillaryPairForces per Verlet pair: the filtered builder (it reads the DEM's pair list, no copy).
@@ -184,7 +191,8 @@ void relaxed_skeleton(int n, double skin, const char* name, const bridge::Bridge
     out.verlet = static_cast<double>(sim->pair_state().pairs.size());
     out.sim_grown = p.grown();
     const double accounted =
-        (particle_bytes + dem_particle_bytes) + dem_pair_bytes * out.verlet / out.particles;
+        (particle_bytes + dem_particle_bytes) + dem_pair_bytes * out.verlet / out.particles +
+        contact_candidate_bytes * static_cast<double>(sim->contact_candidates().size()) / out.particles;
     print(n, name,
           {"dem::Simulation (skin list)", out.particles, p.grown(), p.peak(), accounted, "particle"});
   }
