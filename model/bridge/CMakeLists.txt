@@ -13,8 +13,9 @@ set_target_properties(wetdem_bridge_kernels PROPERTIES POSITION_INDEPENDENT_CODE
 target_compile_options(wetdem_bridge_kernels PRIVATE -ffp-contract=off)
 # The batched memo lookup's square roots in vector lanes: without errno (a square root of a negative number
 # never reaches them), the same correctly rounded result; its selects may compute both arms
-# (-fno-trapping-math: no flag changes a result).
-set_source_files_properties(table_kernels.cpp TARGET_DIRECTORY wetdem_bridge_kernels PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
+# (-fno-trapping-math: no flag changes a result). -Wno-psabi: GCC's note on passing 4-wide vectors (its helpers
+# are always inlined: no call passes one), which the pragma in the file does not silence.
+set_source_files_properties(table_kernels.cpp TARGET_DIRECTORY wetdem_bridge_kernels PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-Wno-psabi")
 target_include_directories(wetdem_bridge_kernels PRIVATE $<TARGET_PROPERTY:wetdem_model,INCLUDE_DIRECTORIES>)
 target_link_libraries(wetdem_bridge_kernels PRIVATE Eigen3::Eigen OpenMP::OpenMP_CXX wetdem_warnings)
 target_compile_features(wetdem_bridge_kernels PRIVATE cxx_std_20)

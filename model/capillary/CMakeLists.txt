@@ -6,5 +6,5 @@ target_sources(wetdem_model PRIVATE fusion.cpp fusion_regularised.cpp air_redist
 set_source_files_properties(fusion.cpp TARGET_DIRECTORY wetdem_model PROPERTIES COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>;-ffp-contract=off")
 # network_builder_kernels.cpp: the builder's vector loops over a block (clones with AVX-512 / AVX2); the
 # scalar code's operations in its order in every lane: no contraction into FMA, square roots without errno,
-# selects that may compute both arms (no flag changes a result).
-set_source_files_properties(network_builder_kernels.cpp TARGET_DIRECTORY wetdem_model PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math")
+# selects that may compute both arms (no flag changes a result); -Wno-psabi as table_kernels.cpp.
+set_source_files_properties(network_builder_kernels.cpp TARGET_DIRECTORY wetdem_model PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-Wno-psabi")
