@@ -1,5 +1,6 @@
 #include "dem/pair_list.hpp"
 
+#include "core/errors.hpp"
 #include "dem/drift_of_all.hpp"
 
 #include <algorithm>
@@ -96,6 +97,8 @@ void rebuild_pair_list(Particles& p, const PeriodicCell& cell, double range, dou
 
 void Incidence::build(std::span<const Pair> pairs, std::size_t particles) {
   const std::size_t np = pairs.size();
+  require_input(np <= max_pairs, "number of Verlet pairs", static_cast<double>(np),
+                "must be at most 2^31 - 1 (32-bit signed incidence entries)");
   start.assign(particles + 1, 0);
   for (const Pair& pr : pairs) {
     ++start[pr.i + 1];
@@ -106,7 +109,7 @@ void Incidence::build(std::span<const Pair> pairs, std::size_t particles) {
   entries.resize(2 * np);
   std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
   for (std::size_t c = 0; c < np; ++c) {
-    const auto sc = static_cast<std::int64_t>(c) + 1;
+    const auto sc = static_cast<std::int32_t>(c + 1);
     entries[fill[pairs[c].i]++] = sc;
     entries[fill[pairs[c].j]++] = -sc;
   }

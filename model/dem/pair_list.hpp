@@ -91,8 +91,10 @@ Pair slot_order_key(const Pair& pr);
 // sums walk them in this order.
 struct Incidence {
   std::vector<std::uint32_t> start;
-  std::vector<std::int64_t> entries;
+  std::vector<std::int32_t> entries;
+  // Throws InputError for more than max_pairs pairs (their signed entries would not fit).
   void build(std::span<const Pair> pairs, std::size_t particles);
+  static constexpr std::size_t max_pairs = 0x7fffffff;
 };
 
 } // namespace wetdem::dem

@@ -154,8 +154,12 @@ void Simulation::select_candidates() {
 void Simulation::renew_candidates() {
   const std::vector<std::uint32_t> old = std::move(candidates_.pairs);
   select_candidates();
-  // The pairs no longer computed hold +0 stored terms again, the ones gather_forces(), add_deferred() and
-  // decoupled_axes() read for every pair of the list.
+  // The pairs no longer computed hold +0 stored terms again, the ones gather_forces() and add_deferred() read
+  // for every pair of the list (if any are stored).
+  if (pair_force_.empty()) {
+    ++candidate_renewals_;
+    return;
+  }
   const std::vector<std::uint32_t>& now = candidates_.pairs;
   std::size_t k = 0;
   for (const std::uint32_t c : old) {
@@ -264,12 +268,23 @@ void Simulation::build_incidence() {
       const std::int64_t e = incidence_.entries[incidence_.start[k]];
       first_pair_[k] = static_cast<std::uint32_t>((e > 0 ? e : -e) - 1);
     }
-  pair_force_.assign(np, Vec3::Zero());
-  pair_torque_i_.assign(np, Vec3::Zero());
-  pair_torque_j_.assign(np, Vec3::Zero());
+  if (!pair_force_.empty()) { // kept by steps on several threads: +0 terms for the new pairs
+    pair_force_.clear();
+    ensure_pair_terms();
+  }
+  contact_count_.assign(packing_.particles.size(), 0); // no contact noted before the next full step
+  contact_normal_.assign(packing_.particles.size(), Vec3::Zero());
   wall_force_.assign(state_.wall_contacts.size(), Vec3::Zero());
   wall_torque_.assign(state_.wall_contacts.size(), Vec3::Zero());
   layout_ = ThreadLayout{}; // laid out again for the new pairs
+}
+
+void Simulation::ensure_pair_terms() {
+  const std::size_t np = state_.pairs.size();
+  if (pair_force_.size() == np) return;
+  pair_force_.assign(np, Vec3::Zero());
+  pair_torque_i_.assign(np, Vec3::Zero());
+  pair_torque_j_.assign(np, Vec3::Zero());
 }
 
 namespace {
@@ -341,6 +356,7 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
           stored_torque_j[c] = b.torque_j(k);
         }
       }
+      if constexpr (D == Diagnostics::full && S == PairSink::all) note_contact(c, pr, b.force(k));
       if constexpr (D != Diagnostics::dynamics) {
         if (!b.touch[k]) continue;
         const Vec3 f = b.force(k), l = b.branch(k);
@@ -359,9 +375,10 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
   }
 }
 
-// Full steps: every pair's force and torques stored (decoupled_axes() reads them), then gather_forces().
+// Full steps on several threads: every pair's force and torques stored, then gather_forces().
 // The sums per fixed chunk of sum_chunk pairs, added in chunk order: the same for any thread count.
 Simulation::Totals Simulation::stored_contact_forces() {
+  ensure_pair_terms();
   const PairKernelInput in = kernel_input();
   const std::size_t np = state_.pairs.size();
   const auto chunks = static_cast<std::int64_t>((np + sum_chunk - 1) / sum_chunk);
@@ -378,6 +395,38 @@ Simulation::Totals Simulation::stored_contact_forces() {
   for (const Totals& c : partial)
     total += c;
   return total;
+}
+
+// Full steps on one thread: the all sink in pair order, so each particle's force and torque take the terms
+// in gather_forces()'s order from +0 (the same bits, dem/contact_candidates.hpp on the pairs not computed),
+// and its contacts are noted as they come (note_contact). The sums per chunk of sum_chunk pairs, added in
+// chunk order, as stored_contact_forces().
+Simulation::Totals Simulation::ordered_contact_forces() {
+  Particles& p = packing_.particles;
+  std::fill(p.force.begin(), p.force.end(), Vec3::Zero());
+  std::fill(p.torque.begin(), p.torque.end(), Vec3::Zero());
+  std::fill(contact_count_.begin(), contact_count_.end(), std::uint8_t{0});
+  const PairKernelInput in = kernel_input();
+  const std::size_t np = state_.pairs.size();
+  Totals total;
+  for (std::size_t lo = 0; lo < np; lo += sum_chunk) {
+    Totals chunk;
+    pair_range<Diagnostics::full, PairSink::all>(in, candidates_.lower(lo),
+                                                 candidates_.lower(std::min(np, lo + sum_chunk)), 0, chunk);
+    total += chunk;
+  }
+  return total;
+}
+
+// A contact of this full step (force not +-0) at both ends of pair c, in pair order: the last one's normal
+// kept, from the normal force f - f_s (f_s the shear force after the step, as the kernel left it).
+void Simulation::note_contact(std::size_t c, const Pair& pr, const Vec3& force) {
+  if (force == Vec3::Zero()) return;
+  const Vec3 n = (force - state_.shear_force[c]).normalized();
+  for (const std::uint32_t e : {pr.i, pr.j}) {
+    contact_count_[e] = static_cast<std::uint8_t>(std::min(contact_count_[e] + 1, 2));
+    contact_normal_[e] = n;
+  }
 }
 
 namespace {
@@ -441,6 +490,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
   if (barrier_rest_ > 0) --barrier_rest_;
   const auto region = [&](bool check) { // a rebuild may move every array: pointers taken here
     if (!layout_.fits(team, align)) layout_.build(first_pair_, incidence_, state_.pairs.size(), team, align);
+    if (team > 1) ensure_pair_terms(); // the owned sink's deferred pairs
     const Motion motion = motion_of(*this);
     const std::size_t np = state_.pairs.size();
     partial.assign(D == Diagnostics::dynamics ? 0 : (np + sum_chunk - 1) / sum_chunk, Totals{});
@@ -556,10 +606,18 @@ void Simulation::gather_forces() {
 #pragma omp parallel for schedule(static) if (go_parallel(p.size()))
   for (std::int64_t k = 0; k < n; ++k) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    for (std::uint32_t s = incidence_.start[k]; s < incidence_.start[k + 1]; ++s)
-      add_pair_term(incidence_.entries[s], pair_force_, pair_torque_i_, pair_torque_j_, f, t);
+    int contacts = 0;
+    std::size_t last = 0;
+    for (std::uint32_t s = incidence_.start[k]; s < incidence_.start[k + 1]; ++s) {
+      const std::int32_t e = incidence_.entries[s];
+      add_pair_term(e, pair_force_, pair_torque_i_, pair_torque_j_, f, t);
+      const auto c = static_cast<std::size_t>((e > 0 ? e : -e) - 1);
+      if (pair_force_[c] != Vec3::Zero()) ++contacts, last = c; // the contacts as note_contact() notes them
+    }
     p.force[k] = f;
     p.torque[k] = t;
+    contact_count_[k] = static_cast<std::uint8_t>(std::min(contacts, 2));
+    if (contacts > 0) contact_normal_[k] = (pair_force_[last] - state_.shear_force[last]).normalized();
   }
 }
 
@@ -663,13 +721,17 @@ void Simulation::step(Diagnostics level) {
   case Diagnostics::servo:
     t = lean_forces<Diagnostics::servo>(moved);
     break;
-  case Diagnostics::full: // the pair forces kept (decoupled_axes() reads them)
+  case Diagnostics::full: // the contacts noted per particle (decoupled_axis() reads them)
     if (pair_list_stale(packing_.particles, packing_.cell, state_, skin_, list_range()))
       rebuild();
     else if (contact_candidates_stale(packing_.particles, packing_.cell, candidates_))
       renew_candidates();
-    t = stored_contact_forces();
-    gather_forces();
+    if (lean_team() == 1) {
+      t = ordered_contact_forces();
+    } else {
+      t = stored_contact_forces();
+      gather_forces();
+    }
     break;
   }
   const WallTotals w = walls ? wall_forces() : WallTotals{};
@@ -744,41 +806,32 @@ void Simulation::run(std::int64_t steps) {
     step(s + 1 == steps ? Diagnostics::full : lean_diagnostics());
 }
 
-std::vector<Vec3> Simulation::decoupled_axes() const {
+Vec3 Simulation::decoupled_axis(std::size_t i) const {
   const Particles& p = packing_.particles;
-  // Contacts of this step (pair_force_ / wall_force_ not zero: overlap > 0): their count per particle and
-  // the normal of the last, from the normal force f - f_s (f_s the stored shear force of the step).
-  std::vector<int> contacts(p.size(), 0);
-  std::vector<Vec3> normal(p.size(), Vec3::Zero());
-  for (std::size_t c = 0; c < state_.pairs.size(); ++c) {
-    if (pair_force_[c] == Vec3::Zero()) continue;
-    const Vec3 n = (pair_force_[c] - state_.shear_force[c]).normalized();
-    const Pair& pr = state_.pairs[c];
-    ++contacts[pr.i];
-    ++contacts[pr.j];
-    normal[pr.i] = normal[pr.j] = n;
-  }
-  for (std::size_t c = 0; c < state_.wall_contacts.size(); ++c) {
-    if (wall_force_[c] == Vec3::Zero()) continue;
-    const std::uint32_t i = state_.wall_contacts[c].particle;
-    ++contacts[i];
-    normal[i] = (wall_force_[c] - state_.wall_shear_force[c]).normalized();
-  }
   const Vec3 coupled = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
-  std::vector<Vec3> axis(p.size(), coupled);
-  for (std::size_t i = 0; i < p.size(); ++i) {
-    if (p.fixed[i]) continue;
-    const Vec3& t = p.torque[i];
-    if (contacts[i] == 0 && t == Vec3::Zero()) axis[i] = Vec3::Zero();
-    // One contact: its torque is normal to n up to round-off (1e-12 of |t| allows it; a torque of the extra
-    // forces along n would not be, and the spin is then counted).
-    if (contacts[i] == 1 && std::abs(t.dot(normal[i])) <= 1e-12 * t.norm()) axis[i] = normal[i];
+  if (p.fixed[i]) return coupled;
+  // Contacts of the last full step: the pairs' (note_contact) and then the walls' (wall_force_ not zero:
+  // overlap > 0), their count and the normal of the last, from the normal force f - f_s.
+  int contacts = contact_count_[i];
+  Vec3 normal = contact_normal_[i];
+  const std::vector<WallContact>& wc = state_.wall_contacts; // sorted by particle
+  const auto first = std::lower_bound(wc.begin(), wc.end(), WallContact{static_cast<std::uint32_t>(i), 0});
+  for (auto it = first; it != wc.end() && it->particle == i; ++it) {
+    const auto c = static_cast<std::size_t>(it - wc.begin());
+    if (wall_force_[c] == Vec3::Zero()) continue;
+    ++contacts;
+    normal = (wall_force_[c] - state_.wall_shear_force[c]).normalized();
   }
-  return axis;
+  const Vec3& t = p.torque[i];
+  if (contacts == 0 && t == Vec3::Zero()) return Vec3::Zero();
+  // One contact: its torque is normal to n up to round-off (1e-12 of |t| allows it; a torque of the extra
+  // forces along n would not be, and the spin is then counted).
+  if (contacts == 1 && std::abs(t.dot(normal)) <= 1e-12 * t.norm()) return normal;
+  return coupled;
 }
 
 namespace {
-// The decoupled part of a spin omega about `axis` (decoupled_axes): all, none (NaN) or the component.
+// The decoupled part of a spin omega about `axis` (decoupled_axis): all, none (NaN) or the component.
 Vec3 decoupled_spin(const Vec3& omega, const Vec3& axis) {
   if (std::isnan(axis.x())) return Vec3::Zero();
   if (axis == Vec3::Zero()) return omega;
@@ -788,18 +841,16 @@ Vec3 decoupled_spin(const Vec3& omega, const Vec3& axis) {
 
 double Simulation::decoupled_spin_energy() const {
   const Particles& p = packing_.particles;
-  const std::vector<Vec3> axis = decoupled_axes();
   return deterministic_sum(p.size(), 0.0, [&](std::size_t i, double& e) {
-    e += 0.5 * p.inertia[i] * decoupled_spin(p.angular_velocity[i], axis[i]).squaredNorm();
+    e += 0.5 * p.inertia[i] * decoupled_spin(p.angular_velocity[i], decoupled_axis(i)).squaredNorm();
   });
 }
 
 double Simulation::kinetic_energy(KineticMeasure m) const {
   if (m == KineticMeasure::all) return stats_.kinetic_energy;
   const Particles& p = packing_.particles;
-  const std::vector<Vec3> axis = decoupled_axes();
   return deterministic_sum(p.size(), 0.0, [&](std::size_t i, double& e) { // as integrate(), less that spin
-    const Vec3 coupled = p.angular_velocity[i] - decoupled_spin(p.angular_velocity[i], axis[i]);
+    const Vec3 coupled = p.angular_velocity[i] - decoupled_spin(p.angular_velocity[i], decoupled_axis(i));
     e += 0.5 * (p.mass[i] * p.velocity[i].squaredNorm() + p.inertia[i] * coupled.squaredNorm());
   });
 }

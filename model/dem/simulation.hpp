@@ -249,13 +249,18 @@ private:
   // - owned (lean steps, several threads): added directly to the particles the range's thread owns
   //   (dem/thread_layout.hpp), stored for the others, which are added after every range (add_deferred);
   // - all (lean steps, one thread): added to both particles as it goes;
-  // - store (full steps): stored for every pair and summed by gather_forces() (decoupled_axes() reads them).
+  // - store (full steps, several threads): stored for every pair and summed by gather_forces(), which notes
+  //   the contacts per particle (decoupled_axis());
+  // Full steps on one thread take the all sink and note the contacts as they come (ordered_contact_forces()).
   enum class PairSink { owned, all, store };
   template <Diagnostics D> Totals lean_forces(bool move);
   template <Diagnostics D, PairSink S>
   void pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own, Totals& t);
   PairKernelInput kernel_input();
   Totals stored_contact_forces();
+  Totals ordered_contact_forces();
+  void ensure_pair_terms(); // pair_force_, pair_torque_*_ sized to the pair list (+0 terms) if they are not
+  void note_contact(std::size_t c, const Pair& pr, const Vec3& force);
   int lean_team() const;
   void add_deferred(std::size_t k, std::size_t end);
   void integrate_lean();
@@ -275,9 +280,9 @@ private:
   void unbalanced_force(const Totals& t, const WallTotals& w);
   void refresh_timestep();
   void refresh_inertia();
-  // Per particle, the spin axis that no force acts through (decoupled_spin_energy): NaN = none (coupled),
-  // zero vector = every axis (no contact), else the unit normal of the one contact.
-  std::vector<Vec3> decoupled_axes() const;
+  // Particle i's spin axis that no force acts through (decoupled_spin_energy): NaN = none (coupled), zero
+  // vector = every axis (no contact), else the unit normal of the one contact.
+  Vec3 decoupled_axis(std::size_t i) const;
 
   Packing packing_;
   ContactLaw law_;
@@ -289,8 +294,13 @@ private:
   PairState state_;
   ContactCandidates candidates_;
   std::int64_t candidate_renewals_ = 0;
-  // Per pair, this step: force on j, torque on i, torque on j.
+  // Per pair, this step: force on j, torque on i, torque on j. Only steps on several threads store them (the
+  // store sink, the owned sink's deferred pairs): empty until one runs (ensure_pair_terms()).
   std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;
+  // Per particle, the sphere-sphere contacts of the last full step (pair force not zero; decoupled_axis()):
+  // how many (2: two or more) and the normal of the last in pair order, (f - f_s) / |f - f_s|.
+  std::vector<std::uint8_t> contact_count_;
+  std::vector<Vec3> contact_normal_;
   Incidence incidence_;                   // pairs of each particle, in pair order
   std::vector<std::uint32_t> first_pair_; // per particle: its first pair (pairs.size() if none)
   ThreadLayout layout_;                   // lean steps: each thread's pairs and particles
