@@ -20,6 +20,7 @@
 #include "capillary/capillary_forces.hpp"
 #include "capillary/network_builder.hpp"
 #include "capillary/suction_test.hpp"
+#include "dem/deterministic_sum.hpp"
 #include "dem/packing_lattice.hpp"
 #include "dem/simulation.hpp"
 
@@ -29,6 +30,7 @@
 #include <fstream>
 #include <malloc.h>
 #include <memory>
+#include <omp.h>
 #include <optional>
 #include <string>
 #include <unistd.h>
@@ -104,12 +106,21 @@ constexpr double swcc_bridge_bytes = bridge_bytes + 2 * sizeof(double);
 constexpr double builder_particle_bytes =
     2 * sizeof(std::uint32_t) +
     (sizeof(std::uint32_t) + sizeof(std::uint16_t) + 6 * sizeof(std::uint16_t)) / 16.0;
-// dem::Simulation: PairState reference_position, reference_radius; incidence_start_; ContactCandidates
-// reference_position, reference_radius (their pair indices: contact_candidate_bytes).
-constexpr double dem_particle_bytes = 2 * (sizeof(V3) + sizeof(double)) + sizeof(std::uint32_t);
+// dem::Simulation: PairState reference_position, reference_radius; ContactCandidates reference_position,
+// reference_radius (their pair indices: contact_candidate_bytes); incidence_.start, first_pair_; ids_, slots_
+// (memory slot <-> original id); the contacts the full steps note (contact_count_, contact_normal_).
+constexpr double dem_particle_bytes = 2 * (sizeof(V3) + sizeof(double)) + 2 * sizeof(std::uint32_t) +
+                                      2 * sizeof(std::uint32_t) + sizeof(std::uint8_t) + sizeof(V3);
 constexpr double contact_candidate_bytes = sizeof(std::uint32_t); // per pair the contact kernel computes
-// Per Verlet pair: Pair, shear_force; pair_force_, pair_torque_i_, pair_torque_j_; incidence_ (2 ends).
-constexpr double dem_pair_bytes = sizeof(dem::Pair) + 4 * sizeof(V3) + 2 * sizeof(std::int64_t);
+// Per Verlet pair: Pair, shear_force; incidence_ (2 ends). Steps on several threads also keep every pair's
+// force and torques (pair_force_, pair_torque_i_, pair_torque_j_: dem_threads_pair_bytes).
+constexpr double dem_pair_bytes =
+    sizeof(dem::Pair) + sizeof(V3) + 2 * sizeof(decltype(dem::Incidence::entries)::value_type);
+constexpr double dem_threads_pair_bytes = 3 * sizeof(V3);
+// What the first step adds per Verlet pair: the stored terms if it runs on several threads.
+double dem_step_pair_bytes(std::size_t particles) {
+  return omp_get_max_threads() > 1 && dem::go_parallel(particles) ? dem_threads_pair_bytes : 0.0;
+}
 // CapillaryPairForces per Verlet pair: the filtered builder (it reads the DEM's pair list, no copy).
 double hook_pair_bytes(const bridge::BridgeLaw& law) {
   return builder_candidate_bytes + filter_candidate_bytes(law);
@@ -128,7 +139,7 @@ void print(int n, const char* range, const Row& r) {
 
 // The measured figures of one lattice size and range, kept for the slopes.
 struct Sample {
-  double particles = 0, candidates = 0, bridges = 0, verlet = 0, hook_bridges = 0;
+  double particles = 0, candidates = 0, bridges = 0, verlet = 0, contact_candidates = 0, hook_bridges = 0;
   double particles_grown = 0, candidates_grown = 0, network_grown = 0, network_peak = 0, sim_grown = 0,
          dem_grown = 0, hook_grown = 0, hook_peak = 0;
 };
@@ -189,10 +200,11 @@ void relaxed_skeleton(int n, double skin, const char* name, const bridge::Bridge
     sim.emplace(dem::simple_cubic_lattice(n, radius), dem::ContactLaw{}, params);
     out.particles = static_cast<double>(sim->particles().size());
     out.verlet = static_cast<double>(sim->pair_state().pairs.size());
+    out.contact_candidates = static_cast<double>(sim->contact_candidates().size());
     out.sim_grown = p.grown();
-    const double accounted =
-        (particle_bytes + dem_particle_bytes) + dem_pair_bytes * out.verlet / out.particles +
-        contact_candidate_bytes * static_cast<double>(sim->contact_candidates().size()) / out.particles;
+    const double accounted = (particle_bytes + dem_particle_bytes) +
+                             dem_pair_bytes * out.verlet / out.particles +
+                             contact_candidate_bytes * out.contact_candidates / out.particles;
     print(n, name,
           {"dem::Simulation (skin list)", out.particles, p.grown(), p.peak(), accounted, "particle"});
   }
@@ -200,7 +212,9 @@ void relaxed_skeleton(int n, double skin, const char* name, const bridge::Bridge
     Probe p;
     sim->step();
     out.dem_grown = p.grown();
-    print(n, name, {"DEM step, no bridges (growth)", out.verlet, p.grown(), p.peak(), 0.0, "pair"});
+    print(n, name,
+          {"DEM step, no bridges (growth)", out.verlet, p.grown(), p.peak(),
+           dem_step_pair_bytes(sim->particles().size()), "pair"});
   }
   capillary::CapillaryPairForces bridges(law, s, suction, radius);
   Probe p;
@@ -239,7 +253,8 @@ void print_slopes(const bridge::BridgeLaw& law, const Sample& a, const Sample& b
   slope("fixed: network peak, per bridge", b.network_peak - a.network_peak, b.bridges - a.bridges,
         net_pb + builder_particle_bytes * dn / (b.bridges - a.bridges));
   slope("relaxed: dem::Simulation, per particle (incl. its list)", b.sim_grown - a.sim_grown, dn,
-        particle_bytes + dem_particle_bytes + dem_pair_bytes * (b.verlet - a.verlet) / dn);
+        particle_bytes + dem_particle_bytes + dem_pair_bytes * (b.verlet - a.verlet) / dn +
+            contact_candidate_bytes * (b.contact_candidates - a.contact_candidates) / dn);
   slope("relaxed: CapillaryPairForces, per bridge (= pair, narrow)", b.hook_grown - a.hook_grown,
         b.hook_bridges - a.hook_bridges,
         hook_pair_bytes(law) + bridge_bytes +
@@ -257,7 +272,9 @@ void print_slopes(const bridge::BridgeLaw& law, const Sample& a, const Sample& b
     slope("fixed: network, per extra candidate", wide->network_grown - narrow->network_grown,
           wide->candidates - narrow->candidates, builder_candidate_bytes - unwritten_room_bytes);
     const double dsim = wide->sim_grown - narrow->sim_grown, dp = wide->verlet - narrow->verlet;
-    slope("relaxed: dem::Simulation, per extra Verlet pair", dsim, dp, dem_pair_bytes);
+    slope("relaxed: dem::Simulation, per extra Verlet pair", dsim, dp,
+          dem_pair_bytes +
+              contact_candidate_bytes * (wide->contact_candidates - narrow->contact_candidates) / dp);
     slope("relaxed: CapillaryPairForces, per extra Verlet pair", wide->hook_grown - narrow->hook_grown, dp,
           hook_pair_bytes(law) - unwritten_room_bytes);
   }
