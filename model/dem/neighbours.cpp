@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <string>
 #include <tuple>
 
 #ifdef _OPENMP
@@ -146,6 +147,11 @@ void pairs_of(const Particles& p, const PeriodicCell& cell, const Grid& g, std::
   out.insert(out.end(), local.begin(), local.end());
 }
 } // namespace
+
+void PairShift::throw_out_of_range(int component) {
+  throw InputError("pair image shift component " + std::to_string(component) +
+                   ": allowed is -127 .. 127 cells (positions that far outside the cell? fold them into it)");
+}
 
 bool operator<(const Pair& a, const Pair& b) {
   return key(a) < key(b);

@@ -14,15 +14,43 @@
 #include "dem/cell.hpp"
 #include "dem/particles.hpp"
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
 namespace wetdem::dem {
 
+// A pair's image shift in 3 bytes (a Pair takes 12 B instead of 20): a pair list's images lie a few cells
+// away; one outside [-127, 127] throws InputError. Converts to and from Shift.
+class PairShift {
+public:
+  PairShift() = default;
+  PairShift(const Shift& s) { // NOLINT(google-explicit-constructor): a Shift where a Pair takes one
+    for (int k = 0; k < 3; ++k) {
+      if (s[k] < -127 || s[k] > 127) throw_out_of_range(s[k]);
+      v_[static_cast<std::size_t>(k)] = static_cast<std::int8_t>(s[k]);
+    }
+  }
+  operator Shift() const { return {v_[0], v_[1], v_[2]}; } // NOLINT(google-explicit-constructor)
+  int operator[](int k) const { return v_[static_cast<std::size_t>(k)]; }
+  int x() const { return v_[0]; }
+  int y() const { return v_[1]; }
+  int z() const { return v_[2]; }
+  Shift operator-() const { return -Shift(*this); }
+  PairShift& operator+=(const Shift& d) { return *this = Shift(Shift(*this) + d); }
+  friend bool operator==(const PairShift& a, const PairShift& b) = default;
+  friend bool operator==(const PairShift& a, const Shift& b) { return Shift(a) == b; }
+
+private:
+  [[noreturn]] static void throw_out_of_range(int component);
+  std::array<std::int8_t, 3> v_{};
+};
+
 struct Pair {
   std::uint32_t i = 0;
   std::uint32_t j = 0;
-  Shift shift = Shift::Zero();
+  PairShift shift;
 };
 
 bool operator<(const Pair& a, const Pair& b);

@@ -100,3 +100,21 @@ TEST_CASE("affine cell deformation keeps the image shifts valid", "[dem][cell]")
     if (std::abs(l.x()) > 1.0) CHECK(pair_gap(pk.particles, pk.cell, p) == Approx(-0.02).epsilon(1e-12));
   }
 }
+
+TEST_CASE("a pair's image shift is kept in 3 bytes, exactly, and refused beyond 127 cells",
+          "[dem][neighbours]") {
+  const Shift s(-127, 0, 127);
+  const Pair pr{1, 2, s};
+  CHECK(Shift(pr.shift) == s);
+  CHECK(pr.shift == s);
+  CHECK(pr.shift.x() == -127);
+  CHECK(pr.shift[2] == 127);
+  CHECK(Shift(-pr.shift) == Shift(127, 0, -127));
+  PairShift moved = s;
+  moved += Shift(1, -1, 0);
+  CHECK(moved == Shift(-126, -1, 127));
+  CHECK(sizeof(Pair) == 12);
+  CHECK_THROWS_WITH(PairShift(Shift(0, 128, 0)),
+                    Catch::Contains("shift component 128") && Catch::Contains("allowed is -127 .. 127"));
+  CHECK_THROWS_AS(PairShift(Shift(-128, 0, 0)), wetdem::InputError);
+}
