@@ -107,10 +107,12 @@ constexpr double builder_particle_bytes =
     2 * sizeof(std::uint32_t) +
     (sizeof(std::uint32_t) + sizeof(std::uint16_t) + 6 * sizeof(std::uint16_t)) / 16.0;
 // dem::Simulation: PairState reference_position, reference_radius; ContactCandidates reference_position,
-// reference_radius (their pair indices: contact_candidate_bytes); incidence_.start, first_pair_; ids_, slots_
-// (memory slot <-> original id); the contacts the full steps note (contact_count_, contact_normal_).
-constexpr double dem_particle_bytes = 2 * (sizeof(V3) + sizeof(double)) + 2 * sizeof(std::uint32_t) +
-                                      2 * sizeof(std::uint32_t) + sizeof(std::uint8_t) + sizeof(V3);
+// reference_radius (their pair indices: contact_candidate_bytes); incidence_.start, first_pair_; the contacts
+// the full steps note (contact_count_, contact_normal_). With a spatial order also ids_, slots_ (memory slot
+// <-> original id: dem_order_bytes; none here).
+constexpr double dem_particle_bytes =
+    2 * (sizeof(V3) + sizeof(double)) + 2 * sizeof(std::uint32_t) + sizeof(std::uint8_t) + sizeof(V3);
+constexpr double dem_order_bytes = 2 * sizeof(std::uint32_t);
 constexpr double contact_candidate_bytes = sizeof(std::uint32_t); // per pair the contact kernel computes
 // Per Verlet pair: Pair, shear_force; incidence_ (2 ends). Steps on several threads also keep every pair's
 // force and torques (pair_force_, pair_torque_i_, pair_torque_j_: dem_threads_pair_bytes).
@@ -202,9 +204,10 @@ void relaxed_skeleton(int n, double skin, const char* name, const bridge::Bridge
     out.verlet = static_cast<double>(sim->pair_state().pairs.size());
     out.contact_candidates = static_cast<double>(sim->contact_candidates().size());
     out.sim_grown = p.grown();
-    const double accounted = (particle_bytes + dem_particle_bytes) +
-                             dem_pair_bytes * out.verlet / out.particles +
-                             contact_candidate_bytes * out.contact_candidates / out.particles;
+    const double accounted =
+        (particle_bytes + dem_particle_bytes + (sim->reordered() ? dem_order_bytes : 0.0)) +
+        dem_pair_bytes * out.verlet / out.particles +
+        contact_candidate_bytes * out.contact_candidates / out.particles;
     print(n, name,
           {"dem::Simulation (skin list)", out.particles, p.grown(), p.peak(), accounted, "particle"});
   }

@@ -47,7 +47,7 @@ PreparedSample run_stages(std::unique_ptr<Simulation> sim_owned, PreparationChec
   PreparedSample out;
   out.sim = std::move(sim_owned);
   Simulation& sim = *out.sim;
-  const auto radius_of_first = [&sim] { return sim.particles().radius[sim.particle_slots()[0]]; };
+  const auto radius_of_first = [&sim] { return sim.particles().radius[sim.particle_slot(0)]; };
   const int stages = 1 + static_cast<int>(plan.consolidation.size());
   require_input(at.stage >= 0 && at.stage < stages &&
                     at.finished.size() == static_cast<std::size_t>(at.stage),
@@ -97,7 +97,7 @@ PreparedSample prepare_sample(const SizeDistribution& psd, const SamplePreparati
   auto sim =
       std::make_unique<Simulation>(random_loose_packing(psd, plan.packing), generation, plan.integration);
   PreparationCheckpoint start;
-  start.first_radius = sim->particles().radius[sim->particle_slots()[0]]; // original id 0, wherever it is
+  start.first_radius = sim->particles().radius[sim->particle_slot(0)]; // original id 0, wherever it is
   return run_stages(std::move(sim), std::move(start), psd, plan, progress);
 }
 

@@ -85,10 +85,12 @@ Simulation::Simulation(Packing packing, ContactLaw law, IntegrationParams params
     mean += x;
   mean /= static_cast<double>(r.size());
   skin_ = params_.skin > 0.0 ? params_.skin : 0.1 * mean;
-  ids_.resize(r.size());
-  for (std::size_t k = 0; k < ids_.size(); ++k)
-    ids_[k] = static_cast<std::uint32_t>(k);
-  slots_ = ids_;
+  if (reordered()) {
+    ids_.resize(r.size());
+    for (std::size_t k = 0; k < ids_.size(); ++k)
+      ids_[k] = static_cast<std::uint32_t>(k);
+    slots_ = ids_;
+  }
   refresh_timestep();
   rebuild();
 }
@@ -242,11 +244,11 @@ PairState Simulation::pair_state_by_id() const {
 
 // After restore(): the memory order of the last rebuild, from its folded positions (the reference ones).
 void Simulation::order_restored_state() {
+  if (!reordered()) return; // the slots are the ids
   const std::size_t n = packing_.particles.size();
+  ids_.resize(n);
   for (std::size_t k = 0; k < n; ++k)
     ids_[k] = static_cast<std::uint32_t>(k);
-  slots_ = ids_;
-  if (!reordered()) return;
   const std::vector<std::uint32_t> order =
       curve_order(state_.reference_position, ids_, params_.spatial_order);
   apply_order(packing_.particles, order);
@@ -923,7 +925,6 @@ void Simulation::restore(Packing packing, const PairState& state, double time, d
                   static_cast<double>(wc.particle), "must be below the number of particles (wall below 6)");
   packing_ = std::move(packing);
   state_ = state;
-  ids_.resize(n);
   order_restored_state();
   build_incidence();
   select_candidates();

@@ -146,10 +146,11 @@ public:
 
   // Memory order. particles(), packing() and pair_state() hold the particles in their memory slots: slot k
   // is the particle of original id particle_ids()[k] (its index in the packing the simulation was built
-  // from). With spatial_order none the slots are the ids. Outputs and every id-dependent rule use the
-  // original ids: packing_by_id(), pair_state_by_id().
+  // from). With spatial_order none the slots are the ids, and both maps are empty (nothing stored).
+  // Outputs and every id-dependent rule use the original ids: packing_by_id(), pair_state_by_id().
   std::span<const std::uint32_t> particle_ids() const { return ids_; }     // slot -> original id
   std::span<const std::uint32_t> particle_slots() const { return slots_; } // original id -> slot
+  std::uint32_t particle_slot(std::uint32_t id) const { return reordered() ? slots_[id] : id; }
   bool reordered() const { return params_.spatial_order != SpatialOrder::none; }
   Packing packing_by_id() const;
   PairState pair_state_by_id() const; // pairs (i, j) by original id in Pair's order, references by id
@@ -319,7 +320,7 @@ private:
   double time_ = 0.0;
   std::int64_t steps_ = 0;
   std::int64_t rebuilds_ = 0;
-  std::vector<std::uint32_t> ids_, slots_; // original id of each slot, slot of each original id
+  std::vector<std::uint32_t> ids_, slots_; // original id of each slot, slot of each original id (reordered())
 };
 
 } // namespace wetdem::dem

@@ -129,6 +129,14 @@ TEST_CASE("a sorted simulation gives its state by original id, as the unsorted o
   // In memory the pairs keep their orientation by original id.
   for (const Pair& pr : morton.pair_state().pairs)
     CHECK(morton.particle_ids()[pr.i] <= morton.particle_ids()[pr.j]);
+  // The slot of each id: the map's inverse; without an order the identity, and no map stored.
+  bool inverse = true;
+  for (std::uint32_t k = 0; k < morton.particle_ids().size(); ++k)
+    inverse = inverse && morton.particle_slot(morton.particle_ids()[k]) == k;
+  CHECK(inverse);
+  CHECK(none.particle_ids().empty());
+  CHECK(none.particle_slots().empty());
+  CHECK(none.particle_slot(7) == 7);
   // Its snapshot holds the same datasets as the unsorted one's.
   const fs::path a = scratch("none.h5"), b = scratch("morton.h5");
   io::write_snapshot(a, none, {"order", "scene"});
