@@ -275,7 +275,7 @@ void Simulation::build_incidence() {
     ensure_pair_terms();
   }
   contact_count_.assign(packing_.particles.size(), 0); // no contact noted before the next full step
-  contact_normal_.assign(packing_.particles.size(), Vec3::Zero());
+  contact_normal_force_.assign(packing_.particles.size(), Vec3::Zero());
   wall_force_.assign(state_.wall_contacts.size(), Vec3::Zero());
   wall_torque_.assign(state_.wall_contacts.size(), Vec3::Zero());
   layout_ = ThreadLayout{}; // laid out again for the new pairs
@@ -421,13 +421,13 @@ Simulation::Totals Simulation::ordered_contact_forces() {
 }
 
 // A contact of this full step (force not +-0) at both ends of pair c, in pair order: the last one's normal
-// kept, from the normal force f - f_s (f_s the shear force after the step, as the kernel left it).
+// force f - f_s kept (f_s the shear force after the step, as the kernel left it).
 void Simulation::note_contact(std::size_t c, const Pair& pr, const Vec3& force) {
   if (force == Vec3::Zero()) return;
-  const Vec3 n = (force - state_.shear_force[c]).normalized();
+  const Vec3 normal_force = force - state_.shear_force[c];
   for (const std::uint32_t e : {pr.i, pr.j}) {
     contact_count_[e] = static_cast<std::uint8_t>(std::min(contact_count_[e] + 1, 2));
-    contact_normal_[e] = n;
+    contact_normal_force_[e] = normal_force;
   }
 }
 
@@ -619,7 +619,7 @@ void Simulation::gather_forces() {
     p.force[k] = f;
     p.torque[k] = t;
     contact_count_[k] = static_cast<std::uint8_t>(std::min(contacts, 2));
-    if (contacts > 0) contact_normal_[k] = (pair_force_[last] - state_.shear_force[last]).normalized();
+    if (contacts > 0) contact_normal_force_[k] = pair_force_[last] - state_.shear_force[last];
   }
 }
 
@@ -813,23 +813,24 @@ Vec3 Simulation::decoupled_axis(std::size_t i) const {
   const Vec3 coupled = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
   if (p.fixed[i]) return coupled;
   // Contacts of the last full step: the pairs' (note_contact) and then the walls' (wall_force_ not zero:
-  // overlap > 0), their count and the normal of the last, from the normal force f - f_s.
+  // overlap > 0), their count and the normal force f - f_s of the last.
   int contacts = contact_count_[i];
-  Vec3 normal = contact_normal_[i];
+  Vec3 normal_force = contact_normal_force_[i];
   const std::vector<WallContact>& wc = state_.wall_contacts; // sorted by particle
   const auto first = std::lower_bound(wc.begin(), wc.end(), WallContact{static_cast<std::uint32_t>(i), 0});
   for (auto it = first; it != wc.end() && it->particle == i; ++it) {
     const auto c = static_cast<std::size_t>(it - wc.begin());
     if (wall_force_[c] == Vec3::Zero()) continue;
     ++contacts;
-    normal = (wall_force_[c] - state_.wall_shear_force[c]).normalized();
+    normal_force = wall_force_[c] - state_.wall_shear_force[c];
   }
   const Vec3& t = p.torque[i];
   if (contacts == 0 && t == Vec3::Zero()) return Vec3::Zero();
+  if (contacts != 1) return coupled;
   // One contact: its torque is normal to n up to round-off (1e-12 of |t| allows it; a torque of the extra
   // forces along n would not be, and the spin is then counted).
-  if (contacts == 1 && std::abs(t.dot(normal)) <= 1e-12 * t.norm()) return normal;
-  return coupled;
+  const Vec3 normal = normal_force.normalized();
+  return std::abs(t.dot(normal)) <= 1e-12 * t.norm() ? normal : coupled;
 }
 
 namespace {

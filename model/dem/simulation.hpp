@@ -299,9 +299,10 @@ private:
   // store sink, the owned sink's deferred pairs): empty until one runs (ensure_pair_terms()).
   std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;
   // Per particle, the sphere-sphere contacts of the last full step (pair force not zero; decoupled_axis()):
-  // how many (2: two or more) and the normal of the last in pair order, (f - f_s) / |f - f_s|.
+  // how many (2: two or more) and the normal force f - f_s of the last in pair order (its direction the
+  // normal, normalised where it is read).
   std::vector<std::uint8_t> contact_count_;
-  std::vector<Vec3> contact_normal_;
+  std::vector<Vec3> contact_normal_force_;
   Incidence incidence_;                   // pairs of each particle, in pair order
   std::vector<std::uint32_t> first_pair_; // per particle: its first pair (pairs.size() if none)
   ThreadLayout layout_;                   // lean steps: each thread's pairs and particles
