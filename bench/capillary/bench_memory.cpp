@@ -108,11 +108,10 @@ constexpr double builder_particle_bytes =
     (sizeof(std::uint32_t) + sizeof(std::uint16_t) + 6 * sizeof(std::uint16_t)) / 16.0;
 // dem::Simulation: PairState reference_position, reference_radius; ContactCandidates reference_position,
 // reference_radius (their pair indices: contact_candidate_bytes); incidence_.start, first_pair_; the contacts
-// the full steps note (contact_count_, contact_normal_force_). With a spatial order also ids_, slots_ (memory
-// slot
-// <-> original id: dem_order_bytes; none here).
+// the full steps note (contact_count_ uint32, contact_normal_force_). With a spatial order also ids_, slots_
+// (memory slot <-> original id: dem_order_bytes; none here).
 constexpr double dem_particle_bytes =
-    2 * (sizeof(V3) + sizeof(double)) + 2 * sizeof(std::uint32_t) + sizeof(std::uint8_t) + sizeof(V3);
+    2 * (sizeof(V3) + sizeof(double)) + 2 * sizeof(std::uint32_t) + sizeof(std::uint32_t) + sizeof(V3);
 constexpr double dem_order_bytes = 2 * sizeof(std::uint32_t);
 constexpr double contact_candidate_bytes = sizeof(std::uint32_t); // per pair the contact kernel computes
 // Per Verlet pair: Pair, shear_force; incidence_ (2 ends). Steps on several threads also keep every pair's

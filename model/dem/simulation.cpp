@@ -330,6 +330,8 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
   Vec3* const stored_torque_i = pair_torque_i_.data();
   Vec3* const stored_torque_j = pair_torque_j_.data();
   const std::uint32_t* const first_pair = first_pair_.data();
+  std::uint32_t* const noted = contact_count_.data();
+  Vec3* const noted_force = contact_normal_force_.data();
   PairBlock b;
   for (std::size_t s = lo; s < hi; s += PairBlock::lanes) {
     const std::size_t n = std::min(PairBlock::lanes, hi - s);
@@ -358,7 +360,13 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
           stored_torque_j[c] = b.torque_j(k);
         }
       }
-      if constexpr (D == Diagnostics::full && S == PairSink::all) note_contact(c, pr, b.force(k));
+      if constexpr (D == Diagnostics::full && S == PairSink::all) { // the contacts, for decoupled_axis()
+        if (b.force(k) != Vec3::Zero()) { // as the kernel left the shear force (after the step)
+          const Vec3 normal_force = b.force(k) - in.shear_force[c];
+          ++noted[pr.i], ++noted[pr.j];
+          noted_force[pr.i] = noted_force[pr.j] = normal_force; // the last in pair order stays
+        }
+      }
       if constexpr (D != Diagnostics::dynamics) {
         if (!b.touch[k]) continue;
         const Vec3 f = b.force(k), l = b.branch(k);
@@ -401,13 +409,13 @@ Simulation::Totals Simulation::stored_contact_forces() {
 
 // Full steps on one thread: the all sink in pair order, so each particle's force and torque take the terms
 // in gather_forces()'s order from +0 (the same bits, dem/contact_candidates.hpp on the pairs not computed),
-// and its contacts are noted as they come (note_contact). The sums per chunk of sum_chunk pairs, added in
-// chunk order, as stored_contact_forces().
+// and its contacts are noted as they come (contact_count_, contact_normal_force_). The sums per chunk of
+// sum_chunk pairs, added in chunk order, as stored_contact_forces().
 Simulation::Totals Simulation::ordered_contact_forces() {
   Particles& p = packing_.particles;
   std::fill(p.force.begin(), p.force.end(), Vec3::Zero());
   std::fill(p.torque.begin(), p.torque.end(), Vec3::Zero());
-  std::fill(contact_count_.begin(), contact_count_.end(), std::uint8_t{0});
+  std::fill(contact_count_.begin(), contact_count_.end(), 0u);
   const PairKernelInput in = kernel_input();
   const std::size_t np = state_.pairs.size();
   Totals total;
@@ -418,17 +426,6 @@ Simulation::Totals Simulation::ordered_contact_forces() {
     total += chunk;
   }
   return total;
-}
-
-// A contact of this full step (force not +-0) at both ends of pair c, in pair order: the last one's normal
-// force f - f_s kept (f_s the shear force after the step, as the kernel left it).
-void Simulation::note_contact(std::size_t c, const Pair& pr, const Vec3& force) {
-  if (force == Vec3::Zero()) return;
-  const Vec3 normal_force = force - state_.shear_force[c];
-  for (const std::uint32_t e : {pr.i, pr.j}) {
-    contact_count_[e] = static_cast<std::uint8_t>(std::min(contact_count_[e] + 1, 2));
-    contact_normal_force_[e] = normal_force;
-  }
 }
 
 namespace {
@@ -608,17 +605,17 @@ void Simulation::gather_forces() {
 #pragma omp parallel for schedule(static) if (go_parallel(p.size()))
   for (std::int64_t k = 0; k < n; ++k) {
     Vec3 f = Vec3::Zero(), t = Vec3::Zero();
-    int contacts = 0;
+    std::uint32_t contacts = 0;
     std::size_t last = 0;
     for (std::uint32_t s = incidence_.start[k]; s < incidence_.start[k + 1]; ++s) {
       const std::int32_t e = incidence_.entries[s];
       add_pair_term(e, pair_force_, pair_torque_i_, pair_torque_j_, f, t);
       const auto c = static_cast<std::size_t>((e > 0 ? e : -e) - 1);
-      if (pair_force_[c] != Vec3::Zero()) ++contacts, last = c; // the contacts as note_contact() notes them
+      if (pair_force_[c] != Vec3::Zero()) ++contacts, last = c; // the contacts as pair_range() notes them
     }
     p.force[k] = f;
     p.torque[k] = t;
-    contact_count_[k] = static_cast<std::uint8_t>(std::min(contacts, 2));
+    contact_count_[k] = contacts;
     if (contacts > 0) contact_normal_force_[k] = pair_force_[last] - state_.shear_force[last];
   }
 }
@@ -812,9 +809,9 @@ Vec3 Simulation::decoupled_axis(std::size_t i) const {
   const Particles& p = packing_.particles;
   const Vec3 coupled = Vec3::Constant(std::numeric_limits<double>::quiet_NaN());
   if (p.fixed[i]) return coupled;
-  // Contacts of the last full step: the pairs' (note_contact) and then the walls' (wall_force_ not zero:
-  // overlap > 0), their count and the normal force f - f_s of the last.
-  int contacts = contact_count_[i];
+  // Contacts of the last full step: the pairs' (pair_range, gather_forces) and then the walls' (wall_force_
+  // not zero: overlap > 0), their count and the normal force f - f_s of the last.
+  std::uint32_t contacts = contact_count_[i];
   Vec3 normal_force = contact_normal_force_[i];
   const std::vector<WallContact>& wc = state_.wall_contacts; // sorted by particle
   const auto first = std::lower_bound(wc.begin(), wc.end(), WallContact{static_cast<std::uint32_t>(i), 0});

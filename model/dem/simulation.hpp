@@ -261,7 +261,6 @@ private:
   Totals stored_contact_forces();
   Totals ordered_contact_forces();
   void ensure_pair_terms(); // pair_force_, pair_torque_*_ sized to the pair list (+0 terms) if they are not
-  void note_contact(std::size_t c, const Pair& pr, const Vec3& force);
   int lean_team() const;
   void add_deferred(std::size_t k, std::size_t end);
   void integrate_lean();
@@ -299,9 +298,9 @@ private:
   // store sink, the owned sink's deferred pairs): empty until one runs (ensure_pair_terms()).
   std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;
   // Per particle, the sphere-sphere contacts of the last full step (pair force not zero; decoupled_axis()):
-  // how many (2: two or more) and the normal force f - f_s of the last in pair order (its direction the
-  // normal, normalised where it is read).
-  std::vector<std::uint8_t> contact_count_;
+  // how many and the normal force f - f_s of the last in pair order (its direction the normal, normalised
+  // where it is read). 32-bit counts: a store of a byte may alias every array the pair loop reads.
+  std::vector<std::uint32_t> contact_count_;
   std::vector<Vec3> contact_normal_force_;
   Incidence incidence_;                   // pairs of each particle, in pair order
   std::vector<std::uint32_t> first_pair_; // per particle: its first pair (pairs.size() if none)
