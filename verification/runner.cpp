@@ -138,6 +138,14 @@ std::size_t finished_commands(const RunContext& ctx, const fs::path& dir, const 
 bool is_wetdem_run(const RunContext& ctx, const std::vector<std::string>& argv) {
   return argv.size() >= 2 && argv[0] == ctx.wetdem && argv[1] == "run";
 }
+// A case's `wetdem run` that does not choose how to resume itself (--resume / --resume-or-start excludes
+// both, so a case command that already names one is run as written).
+bool takes_resume_or_start(const RunContext& ctx, const std::vector<std::string>& argv) {
+  if (!is_wetdem_run(ctx, argv)) return false;
+  for (const std::string& a : argv)
+    if (a == "--resume" || a.rfind("--resume=", 0) == 0 || a == "--resume-or-start") return false;
+  return true;
+}
 } // namespace
 
 RunOutcome run_case(const RunContext& ctx, const CaseSpec& spec) {
@@ -169,7 +177,7 @@ RunOutcome run_case(const RunContext& ctx, const CaseSpec& spec) {
   const double limit = case_timeout_s(spec);
   for (std::size_t k = first; k < commands.size(); ++k) {
     std::vector<std::string> argv = commands[k];
-    if (ctx.resume && is_wetdem_run(ctx, argv)) argv.push_back("--resume-or-start"); // its checkpoint
+    if (ctx.resume && takes_resume_or_start(ctx, argv)) argv.push_back("--resume-or-start"); // its checkpoint
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     const int rc = run_process(argv, spec.dir, (dir / "run.log").string(), std::max(limit - elapsed, 1e-3));
     if (rc == timed_out_code) {

@@ -61,6 +61,11 @@ sed -i 's/echo ran >> /echo ran-again >> /' root/cases/c/case.toml
 expect 0 "passed" -- "$W" verify --root root --out v --resume
 grep -q "starting over (its command 1 changed)" $case_dir/run.log && [[ "$(cat $case_dir/first.log)" == ran-again ]] &&
   pass "a changed command: the case started over" || fail "changed command: run.log: $(head -3 $case_dir/run.log)"
+# A case's run command that already says how to resume is run as written (not given the flag twice).
+sed -i 's/"--checkpoint-interval", "0"/"--checkpoint-interval", "0", "--resume-or-start"/' root/cases/c/case.toml
+expect 0 "passed" -- "$W" verify --root root --out v --resume
+[[ $(grep -- "run $name.toml" $case_dir/run.log | grep -o -- "--resume-or-start" | wc -l) -eq 1 ]] &&
+  pass "a command with --resume-or-start: run as written" || fail "run.log: $(grep -- "run $name" $case_dir/run.log)"
 # Without --resume a verify starts every case over, as before.
 "$W" verify --root root --out v >plain.out 2>&1 || fail "plain verify: $(cat plain.out)"
 ! grep -q -- "--resume" plain.out && ! grep -q "verify --resume" $case_dir/run.log &&
