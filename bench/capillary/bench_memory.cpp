@@ -84,6 +84,8 @@ constexpr double candidate_bytes = 2 * sizeof(int) + sizeof(V3); // CandidatePai
 // angle_j; branch, pendular_volume, pendular_force); its queries and the law's answers are held a block at a
 // time (capillary::detail::QueryBlock, one per thread: a fixed size).
 constexpr double builder_candidate_bytes = 2 * sizeof(int) + 2 * sizeof(V3) + 4 * sizeof(double);
+// The DEM hook's builder keeps no pendular volumes (NetworkBuilder without pendular_volumes): 8 B less.
+constexpr double hook_builder_candidate_bytes = builder_candidate_bytes - sizeof(double);
 // Of that room the normal and branch (Eigen vectors, not initialised) are written only where a bridge is
 // compacted: a candidate without a bridge leaves them untouched, never resident.
 constexpr double unwritten_room_bytes = 2 * sizeof(V3);
@@ -110,9 +112,10 @@ constexpr double dem_particle_bytes = 2 * (sizeof(V3) + sizeof(double)) + sizeof
 constexpr double contact_candidate_bytes = sizeof(std::uint32_t); // per pair the contact kernel computes
 // Per Verlet pair: Pair, shear_force; pair_force_, pair_torque_i_, pair_torque_j_; incidence_ (2 ends).
 constexpr double dem_pair_bytes = sizeof(dem::Pair) + 4 * sizeof(V3) + 2 * sizeof(std::int64_t);
-// CapillaryPairForces per Verlet pair: the filtered builder (it reads the DEM's pair list, no copy).
+// CapillaryPairForces per Verlet pair: the filtered builder without volumes (it reads the DEM's pair list, no
+// copy).
 double hook_pair_bytes(const bridge::BridgeLaw& law) {
-  return builder_candidate_bytes + filter_candidate_bytes(law);
+  return hook_builder_candidate_bytes + filter_candidate_bytes(law);
 }
 
 struct Row {
@@ -288,12 +291,13 @@ int main(int argc, char** argv) {
     sizes.push_back(std::atoi(argv[k]));
   if (sizes.empty()) sizes = {20, 50, 100};
   const auto law = make_law();
-  std::printf("accounted: particle %.0f B, DEM per particle %.0f B, Verlet pair %.0f B; candidate %.0f B, "
-              "builder per candidate %.0f B (+%.0f B with the rupture filter and this law; PairMemo %zu B), "
-              "per bridge "
-              "%.0f B (SWCC %.0f B)\n",
-              particle_bytes, dem_particle_bytes, dem_pair_bytes, candidate_bytes, builder_candidate_bytes,
-              filter_candidate_bytes(*law), sizeof(bridge::PairMemo), bridge_bytes, swcc_bridge_bytes);
+  std::printf(
+      "accounted: particle %.0f B, DEM per particle %.0f B, Verlet pair %.0f B; candidate %.0f B, "
+      "builder per candidate %.0f B (the hook's %.0f B, +%.0f B with the rupture filter and this law; "
+      "PairMemo %zu B), per bridge %.0f B (SWCC %.0f B)\n",
+      particle_bytes, dem_particle_bytes, dem_pair_bytes, candidate_bytes, builder_candidate_bytes,
+      hook_builder_candidate_bytes, filter_candidate_bytes(*law), sizeof(bridge::PairMemo), bridge_bytes,
+      swcc_bridge_bytes);
   std::printf(
       "  n    range  stage                                   items per        grown      peak accounted"
       "  (bytes per item)\n");

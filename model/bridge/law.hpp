@@ -43,9 +43,9 @@ inline constexpr std::array<BridgeStateField, 6> bridge_state_fields{
 // candidate of a Verlet list) and hands it back with that pair's next query. Only the law instance that wrote
 // it (`owner`) reads it, and it changes only the cost, never a result. What the values mean is the law's own
 // (the table law's layout: bridge/table_kernels.hpp); each law declares how many it uses,
-// pair_memo_values(), at most `capacity`. 168 B: one is kept per DEM pair.
+// pair_memo_values(), at most `capacity`. 136 B: one is kept per DEM pair.
 struct PairMemo {
-  static constexpr int capacity = 20; // the most any law declares (the table law)
+  static constexpr int capacity = 16; // the most any law declares (the table law)
   std::uint32_t owner = 0;            // 0: empty
   std::int32_t tag = -1;              // a small integer the law may keep (the table law: its stencil's node)
   double values[capacity] = {};
@@ -53,7 +53,9 @@ struct PairMemo {
 
 // A run of pairs sharing suction, contact angle and surface tension, as arrays of n (the bridge network's
 // layout: no query structure per pair, the run's checks once), and the answers, arrays of n: whether a bridge
-// exists and its volume, force, filling angles (0 past rupture) and rupture gap; no neck radius.
+// exists and its volume, force, filling angles (0 past rupture) and rupture gap; no neck radius. `volume`
+// may be nullptr where no volume is asked for (it is then not written; the memo path of a law keeping memos
+// never answers one, evaluate_run below).
 struct PairRun {
   std::size_t n = 0;
   const double* r1 = nullptr;
@@ -76,7 +78,7 @@ struct PairAnswers {
   // Answer k from a BridgeState (its neck radius dropped).
   void set(std::size_t k, const BridgeState& b) const {
     exists[k] = b.exists;
-    volume[k] = b.volume;
+    if (volume) volume[k] = b.volume;
     force[k] = b.force;
     filling_angle_1[k] = b.filling_angle_1;
     filling_angle_2[k] = b.filling_angle_2;
@@ -96,14 +98,15 @@ public:
   // table's suction slice). Called by the capillary network inside its own OpenMP loop, one chunk per thread.
   virtual void evaluate_many(std::span<const BridgeQuery> queries, std::span<BridgeState> out) const;
   // As evaluate_many, with memos[i] kept by the caller for the pair of queries[i] (not shared between threads
-  // or between pairs evaluated in one call). Bitwise the results of evaluate_many, except neck_radius, which
-  // a law keeping memos leaves 0 (a bridge network keeps no neck radius; the table law's memo holds the four
-  // fields a network keeps); the default ignores the memos.
+  // or between pairs evaluated in one call): the DEM step's path. Bitwise the results of evaluate_many,
+  // except the volume and neck_radius, which a law keeping memos leaves 0 (a DEM step needs the force and
+  // the filling angles; the table law's memo holds those three fields); the default ignores the memos.
   virtual void evaluate_pairs(std::span<const BridgeQuery> queries, std::span<BridgeState> out,
                               std::span<PairMemo* const> memos) const;
   // The run's pairs: bitwise the answers of evaluate_pairs() (run.memo given) or evaluate_many() (no memos)
-  // on its queries, whatever the run's length; throws their InputError. The default calls them in chunks; a
-  // law may override it to work on the arrays directly (the table law's memo lookups).
+  // on its queries, whatever the run's length; throws their InputError. With run.memo a law keeping memos
+  // neither reads nor writes out.volume (it may be nullptr). The default calls them in chunks; a law may
+  // override it to work on the arrays directly (the table law's memo lookups).
   virtual void evaluate_run(const PairRun& run, const PairAnswers& out) const;
   // How many of PairMemo::values evaluate_pairs() uses (0: it keeps nothing per pair).
   virtual int pair_memo_values() const { return 0; }

@@ -171,12 +171,14 @@ void TableLaw::evaluate_many(std::span<const BridgeQuery> queries, std::span<Bri
   flush();
 }
 
-void TableLaw::evaluate_run(const PairRun& run, const PairAnswers& out) const {
+void TableLaw::evaluate_run(const PairRun& run, const PairAnswers& answers) const {
   const BridgeQuery common{1.0, 1.0, 0.0, run.suction, run.contact_angle, run.surface_tension};
   if (!run.memo) {
-    BridgeLaw::evaluate_run(run, out); // evaluate_many's blocks
+    BridgeLaw::evaluate_run(run, answers); // evaluate_many's blocks
     return;
   }
+  PairAnswers out = answers; // the memo path answers no volume (law.hpp)
+  out.volume = nullptr;
   if (!common_inputs_ok(common, table_.grid.contact_angle)) [[unlikely]] {
     for (std::size_t k = 0; k < run.n; ++k)
       out.set(k, evaluate(run.query(k))); // throws evaluate's InputError
@@ -189,9 +191,9 @@ void TableLaw::evaluate_run(const PairRun& run, const PairAnswers& out) const {
     ScaledQueries scaled;
     scaled.scale(table_, q);
     PairMemo& m = *run.memo[k];
-    const bool kept_key = m.owner == memo_owner_ && m.values[memo::key] == scaled.pair.rs &&
-                          m.values[memo::key + 1] == scaled.pair.rl &&
-                          m.values[memo::key + 2] == scaled.pair.s;
+    const bool kept_key = m.owner == memo_owner_ && m.values[memo::key_at(0)] == scaled.pair.rs &&
+                          m.values[memo::key_at(1)] == scaled.pair.rl &&
+                          m.values[memo::key_at(2)] == scaled.pair.s;
     if (!scaled.accept_scaled(table_, q)) [[unlikely]] {
       out.set(k, evaluate(q)); // throws evaluate's InputError (the same checks failed)
       slices.slice = nullptr;
@@ -201,9 +203,9 @@ void TableLaw::evaluate_run(const PairRun& run, const PairAnswers& out) const {
     const Query query{ratio, rs, q.gap, q.surface_tension, first_small};
     if (!kept_key) {
       m.owner = memo_owner_;
-      m.values[memo::key] = rs;
-      m.values[memo::key + 1] = rl;
-      m.values[memo::key + 2] = s;
+      m.values[memo::key_at(0)] = rs;
+      m.values[memo::key_at(1)] = rl;
+      m.values[memo::key_at(2)] = s;
     }
     if (!slices.holds(s)) slices.find(table_, id_, s);
     out.set(k, slices.slice ? fill_memo_from_slice(*slices.slice, m, query, !kept_key)
@@ -230,8 +232,9 @@ void TableLaw::evaluate_run(const PairRun& run, const PairAnswers& out) const {
     lanes.r2 = run.r2 + base;
     lanes.gap = run.gap + base;
     lanes.memo = run.memo + base;
-    const PairAnswers at{out.exists + base,          out.volume + base,          out.force + base,
-                         out.filling_angle_1 + base, out.filling_angle_2 + base, out.rupture_gap + base};
+    const PairAnswers at{out.exists + base,          nullptr,
+                         out.force + base,           out.filling_angle_1 + base,
+                         out.filling_angle_2 + base, out.rupture_gap + base};
     memo_lookup_lanes(table_, lanes, at, done);
     for (int i = 0; i < lanes.n; ++i)
       if (!done[i]) refill(base + static_cast<std::size_t>(i));
@@ -247,9 +250,9 @@ void TableLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<Br
   // Runs of queries sharing suction, contact angle and surface tension, in chunks of arrays for
   // evaluate_run().
   constexpr std::size_t chunk = 64;
-  double r1[chunk], r2[chunk], gap[chunk], volume[chunk], force[chunk], a1[chunk], a2[chunk], rupture[chunk];
+  double r1[chunk], r2[chunk], gap[chunk], force[chunk], a1[chunk], a2[chunk], rupture[chunk];
   bool exists[chunk];
-  const PairAnswers answers{exists, volume, force, a1, a2, rupture};
+  const PairAnswers answers{exists, nullptr, force, a1, a2, rupture}; // no volume on the memo path
   for (std::size_t base = 0; base < queries.size();) {
     const BridgeQuery& q0 = queries[base];
     std::size_t n = 0;
@@ -267,7 +270,7 @@ void TableLaw::evaluate_pairs(std::span<const BridgeQuery> queries, std::span<Br
     for (std::size_t k = 0; k < n; ++k) {
       BridgeState& b = out[base + k];
       b.exists = exists[k];
-      b.volume = volume[k];
+      b.volume = 0.0;
       b.force = force[k];
       b.filling_angle_1 = a1[k];
       b.filling_angle_2 = a2[k];

@@ -107,8 +107,8 @@ public:
   void evaluate_many(std::span<const BridgeQuery> queries, std::span<BridgeState> out) const override;
   // The DEM step's path: a pair whose radii and suction stay keeps its rupture gap and the ratio- and
   // suction-interpolated values of its gap stencil in its memo, so while the gap stays within one w interval
-  // a lookup is the 1-D cubic in w alone. Bitwise equal to evaluate() on each query but for the neck radius
-  // (0: the memo holds the four fields a network keeps).
+  // a lookup is the 1-D cubic in w alone. Bitwise equal to evaluate() on each query but for the volume and
+  // the neck radius (0: the memo holds the three fields a DEM step needs, force and filling angles).
   void evaluate_pairs(std::span<const BridgeQuery> queries, std::span<BridgeState> out,
                       std::span<PairMemo* const> memos) const override;
   // evaluate_pairs() on arrays (the network builder's path; evaluate_pairs() calls it): batches of memo

@@ -187,16 +187,26 @@ template <class Rows>
   return from_row(along_ratio(rows, p.unit_ratio, p.sk, p.sw.first, buffer), p.sw, p.rupture, q);
 }
 
-// The last contraction of a memo's row (fields 0-3 of 4 w nodes, memo::row_fields apart): from_row's
-// operations for those fields, the neck radius left 0.
-[[gnu::always_inline]] inline BridgeState from_memo_row(const double* row, const Stencil& sw, double rupture,
-                                                        const Query& q) {
-  static_assert(memo::row_fields == 4);
-  return four_fields<memo::row_fields>(row, sw, rupture, q);
+// The last contraction of a memo's values (force and the filling angles of 4 w nodes, memo::slots apart):
+// from_row's operations for those fields, the volume and the neck radius left 0.
+[[gnu::always_inline]] inline BridgeState from_memo_row(const double* values, const Stencil& sw,
+                                                        double rupture, const Query& q) {
+  static_assert(memo::row_fields == 3 && memo::first_field == 1);
+  double f[memo::row_fields];
+  for (int i = 0; i < memo::row_fields; ++i)
+    f[i] = combine(sw.weight, values[memo::value(0, i)], values[memo::value(1, i)], values[memo::value(2, i)],
+                   values[memo::value(3, i)]);
+  BridgeState out;
+  out.rupture_gap = rupture;
+  out.exists = true;
+  out.force = scaled_force(f[0], q.rs, q.gamma);
+  out.filling_angle_1 = q.first_small ? f[1] : f[2];
+  out.filling_angle_2 = q.first_small ? f[2] : f[1];
+  return out;
 }
 
 // Refills the memo from the rows (all of it for a new key, else the stencil's values) and looks up: the
-// operations of plan() and finish(), so bitwise their result (but for the neck radius, 0).
+// operations of plan() and finish(), so bitwise their result (but for the volume and neck radius, 0).
 template <class Rows>
 [[gnu::always_inline]] inline BridgeState fill_memo(const BridgeTable& t, const Rows& rows, PairMemo& m,
                                                     const Query& q, bool new_key) {
@@ -218,12 +228,11 @@ template <class Rows>
   if (!p.exists) return finish(rows, p, q);
   double buffer[5][row_values];
   const double* a = along_ratio(rows, p.unit_ratio, p.sk, p.sw.first, buffer);
-  double* row = m.values + memo::row;
   for (int node = 0; node < 4; ++node)
     for (int i = 0; i < memo::row_fields; ++i)
-      row[node * memo::row_fields + i] = a[node * nf + i];
+      m.values[memo::value(node, i)] = a[node * nf + memo::first_field + i];
   m.tag = p.sw.first;
-  return from_memo_row(row, p.sw, p.rupture, q);
+  return from_memo_row(m.values, p.sw, p.rupture, q);
 }
 } // namespace
 
@@ -255,12 +264,13 @@ using Four = double __attribute__((vector_size(4 * sizeof(double))));
   return v;
 }
 
-// For lanes l = 0..3 of a group: c_l = combine(w_l, node 0, node 1, node 2, node 3) of memo row `row[l]` (4
-// fields a node), each field in its own element; then transposed so that field c of the four lanes is f[c].
+// For lanes l = 0..3 of a group: c_l = combine(w_l, node 0, node 1, node 2, node 3) of the memo values
+// `row[l]` (4 slots a node: force, the filling angles and a key slot, each in its own element; the key's
+// element unused); then transposed so that slot c of the four lanes is f[c].
 [[gnu::always_inline]] inline void contract_four_rows(const double* const* row, const double* w0,
                                                       const double* w1, const double* w2, const double* w3,
                                                       Four* f) {
-  static_assert(memo::row_fields == 4);
+  static_assert(memo::slots == 4);
   Four c[4];
   for (int l = 0; l < 4; ++l) {
     const double* r = row[l];
@@ -293,7 +303,7 @@ using Mask = long long __attribute__((vector_size(4 * sizeof(double))));
 }
 
 // A row of zeros for the padding lanes.
-alignas(32) constexpr double zero_row[memo::row_fields * 4] = {};
+alignas(32) constexpr double zero_row[memo::size] = {};
 
 // The lanes as arrays: their radius order and suction (vector loop), the memo fields (one read per lane),
 // the keys, w stencils and outcomes (vector loops: the divisions, square roots and stencils run in vector
@@ -349,11 +359,11 @@ WETDEM_VECTOR_CLONES void memo_lookup_lanes(const BridgeTable& t, const MemoLane
     const PairMemo& m = *in.memo[i];
     owner[i] = m.owner; // exact as a double: compared in the vector loop below
     tag[i] = m.tag;
-    key0[i] = m.values[memo::key];
-    key1[i] = m.values[memo::key + 1];
-    key2[i] = m.values[memo::key + 2];
+    key0[i] = m.values[memo::key_at(0)];
+    key1[i] = m.values[memo::key_at(1)];
+    key2[i] = m.values[memo::key_at(2)];
     rupture[i] = m.values[memo::rupture];
-    row[i] = m.values + memo::row;
+    row[i] = m.values;
   }
   const double own = in.owner;
   alignas(32) double gap[nb], w0[nb], w1[nb], w2[nb], w3[nb], valid[nb];
@@ -377,16 +387,15 @@ WETDEM_VECTOR_CLONES void memo_lookup_lanes(const BridgeTable& t, const MemoLane
     out.exists[i] = exists;
     done[i] = (valid[i] != 0.0) & (!exists | (first[i] == tag[i]));
   }
-  // The answers, four lanes at a time: scaled_volume() and scaled_force() (the same products), the filling
-  // angles in the pair's order, all 0 past rupture (bit masks: the outcomes alternate at random).
+  // The answers, four lanes at a time: scaled_force() (the same products), the filling angles in the pair's
+  // order, all 0 past rupture (bit masks: the outcomes alternate at random); no volume (law.hpp).
   for (int i = 0; i < n; i += 4) {
     const Four g = load_four(gap + i), r = load_four(rupture + i), a = load_four(rs + i);
     const Mask exists = ~(g > r), first_small = load_four(r1 + i) <= load_four(r2 + i);
     const Four* c = f[i / 4];
-    const Four volume = (c[0] * c[0]) * (c[0] * c[0]) * (a * a * a), force = (c[1] * c[1]) * (in.gamma * a);
-    const Four a1 = select(first_small, c[2], c[3]), a2 = select(first_small, c[3], c[2]);
+    const Four force = (c[0] * c[0]) * (in.gamma * a);
+    const Four a1 = select(first_small, c[1], c[2]), a2 = select(first_small, c[2], c[1]);
     const Four zero = {0.0, 0.0, 0.0, 0.0};
-    store_lanes(select(exists, volume, zero), out.volume + i, n - i);
     store_lanes(select(exists, force, zero), out.force + i, n - i);
     store_lanes(select(exists, a1, zero), out.filling_angle_1 + i, n - i);
     store_lanes(select(exists, a2, zero), out.filling_angle_2 + i, n - i);

@@ -21,15 +21,26 @@ struct Query {
 };
 
 // The table law's pair memo (law.hpp PairMemo): `tag` the first node of the w stencil held (-1: none), and in
-// `values` the pair's key {r_s, r_l, s} from `key`, its rupture gap (SI), and from `row` the values
-// along_ratio() gives for that stencil, fields 0-3 of its 4 w nodes (node by node, `row_fields` each; the
-// neck radius, field 4, is not kept: evaluate_pairs leaves it 0).
+// `values` 4 slots per w node of that stencil: the values along_ratio() gives there for fields 1-3 (force and
+// the two filling angles; the volume, field 0, and the neck radius, field 4, are not kept: the memo path
+// answers what a DEM step needs, law.hpp), and in the fourth slot of node 0-2 the pair's key {r_s, r_l, s},
+// of node 3 its rupture gap (SI). Four slots a node: one 4-wide vector per node in the batched lookup.
 namespace memo {
-constexpr int key = 0, rupture = 3, row = 4;
-constexpr int row_fields = 4;              // volume, force, the two filling angles
-constexpr int size = row + 4 * row_fields; // TableLaw::pair_memo_values()
+constexpr int slots = 4;                 // per w node
+constexpr int row_fields = 3;            // force, the two filling angles (table fields 1-3)
+constexpr int first_field = 1;           // the table field in slot 0
+constexpr int key = row_fields;          // r_s at key + 0 * slots, r_l at key + slots, s at key + 2 * slots
+constexpr int rupture = 3 * slots + key; // the rupture gap, in the fourth slot of node 3
+constexpr int size = 4 * slots;          // TableLaw::pair_memo_values()
+// Where node 0-3 keeps field 0-2 (force, angle 1, angle 2), and key i = 0-2 (r_s, r_l, s).
+constexpr int value(int node, int field) {
+  return node * slots + field;
+}
+constexpr int key_at(int i) {
+  return key + i * slots;
+}
 static_assert(size <= PairMemo::capacity);
-static_assert(row_fields < nf); // the neck radius is the table's last field
+static_assert(first_field + row_fields < nf); // the neck radius is the table's last field
 } // namespace memo
 
 // A lookup at s = Su r_s / gamma straight from the table, and one from a slice at its suction.
@@ -53,7 +64,7 @@ struct MemoLanes {
 };
 void memo_lookup_lanes(const BridgeTable& t, const MemoLanes& in, const PairAnswers& out, bool* done);
 // Refill the memo (all of it for a new key, else the stencil's values) and look up: bitwise the result of
-// slice_lookup / direct_lookup but for the neck radius (0).
+// slice_lookup / direct_lookup but for the volume and the neck radius (0).
 BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q, bool new_key);
 BridgeState fill_memo_direct(const BridgeTable& t, double s, PairMemo& m, const Query& q, bool new_key);
 

@@ -31,10 +31,11 @@ namespace {
   }
 }
 
-void resize_bridges(BridgeNetwork& net, std::size_t n) {
+// Room for n bridges; the pendular volumes only if asked for (else emptied).
+void resize_bridges(BridgeNetwork& net, std::size_t n, bool volumes) {
   net.ends.resize(n);
   net.branch.resize(n);
-  net.pendular_volume.resize(n);
+  net.pendular_volume.resize(volumes ? n : 0);
   net.pendular_force.resize(n);
 }
 
@@ -64,7 +65,7 @@ double NetworkBuilder::rupture_gap(const bridge::BridgeLaw& law, std::size_t k, 
 }
 
 void NetworkBuilder::prepare_rupture_filter(const bridge::BridgeLaw& law, double suction,
-                                            const CapillarySettings& s, std::size_t n) {
+                                            const CapillarySettings& s, std::size_t n, bool volumes) {
   if (rupture_law_ != &law || rupture_suction_ != suction || rupture_angle_ != s.contact_angle ||
       rupture_gamma_ != s.surface_tension) { // another law or suction: no gap kept applies
     rupture_ri_.clear();
@@ -75,9 +76,10 @@ void NetworkBuilder::prepare_rupture_filter(const bridge::BridgeLaw& law, double
     rupture_gamma_ = s.surface_tension;
   }
   // A law keeping pair memos holds each pair's rupture gap in its memo and answers a pair past it from there:
-  // it gets memos instead of gaps (no bridge changes: past rupture every law gives exists = false). A law
-  // that keeps nothing per pair: gaps, no memos.
-  const bool memos = law.pair_memo_values() > 0;
+  // it gets memos instead of gaps (no bridge changes: past rupture every law gives exists = false), unless
+  // this build needs the volumes, which the memo path does not answer (law.hpp). A law that keeps nothing
+  // per pair: gaps, no memos.
+  const bool memos = law.pair_memo_values() > 0 && !volumes;
   filter_gaps_ = !memos;
   rupture_ri_.resize(memos ? 0 : n, std::numeric_limits<double>::quiet_NaN());
   rupture_rj_.resize(memos ? 0 : n, std::numeric_limits<double>::quiet_NaN());
@@ -179,7 +181,9 @@ bool evaluate_block(const bridge::BridgeLaw& law, bool with_memos, double suctio
   }
 }
 
-// The block's bridges into `net` from position o on, in candidate order; returns their count.
+// The block's bridges into `net` from position o on, in candidate order (their pendular volumes if
+// `volumes`); returns their count.
+template <bool volumes>
 std::size_t write_bridges(const detail::QueryBlock& block, std::size_t o, BridgeNetwork& net) {
   // Every query is written at o, which moves on only past a bridge (without a branch on exists: bridges and
   // ruptured pairs alternate at random): o <= the query's candidate index, inside this share's room.
@@ -195,7 +199,7 @@ std::size_t write_bridges(const detail::QueryBlock& block, std::size_t o, Bridge
     angle_i[o] = block.angle_1[q];
     angle_j[o] = block.angle_2[q];
     branch[o] = Eigen::Vector3d(block.branch[0][q], block.branch[1][q], block.branch[2][q]);
-    volume[o] = block.volume[q];
+    if constexpr (volumes) volume[o] = block.volume[q];
     force[o] = block.force[q];
     o += block.exists[q] ? 1 : 0;
   }
@@ -216,7 +220,7 @@ void move_bridges(BridgeNetwork& net, std::size_t from, std::size_t to, std::siz
   move(net.ends.angle_i);
   move(net.ends.angle_j);
   move(net.branch);
-  move(net.pendular_volume);
+  if (!net.pendular_volume.empty()) move(net.pendular_volume);
   move(net.pendular_force);
 }
 } // namespace
@@ -232,21 +236,23 @@ std::size_t NetworkBuilder::evaluate_share(const bridge::BridgeLaw& law, std::sp
   for (std::size_t k = lo; k < hi;) {
     k = fill_block(law, radius, pairs, suction, s, k, hi, block);
     if (!evaluate_block(law, !memo_.empty(), suction, s, block, failure)) break;
-    written += write_bridges(block, lo + written, net);
+    written += net.pendular_volume.empty() ? write_bridges<false>(block, lo + written, net)
+                                           : write_bridges<true>(block, lo + written, net);
   }
   return written;
 }
 
 void NetworkBuilder::evaluate_and_compact(const bridge::BridgeLaw& law, std::span<const double> radius,
                                           const CandidateView& pairs, double suction,
-                                          const CapillarySettings& s, BridgeNetwork& net) {
+                                          const CapillarySettings& s, bool volumes, BridgeNetwork& net) {
   const std::size_t n = pairs.size();
   filter_gaps_ = false;
-  if (rupture_filter_) prepare_rupture_filter(law, suction, s, n);
+  if (rupture_filter_) prepare_rupture_filter(law, suction, s, n, volumes);
   const int threads = dem::go_parallel(n) ? omp_get_max_threads() : 1;
   blocks_.resize(static_cast<std::size_t>(threads));
   share_bridges_.assign(static_cast<std::size_t>(threads), 0);
-  resize_bridges(net, n); // room for every candidate: each share writes from its own first candidate on
+  // Room for every candidate: each share writes from its own first candidate on.
+  resize_bridges(net, n, volumes);
   detail::FirstFailure failure{n, nullptr};
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
@@ -276,7 +282,7 @@ void NetworkBuilder::evaluate_and_compact(const bridge::BridgeLaw& law, std::spa
   std::size_t total = 0;
   for (std::size_t b : share_bridges_)
     total += b;
-  resize_bridges(net, total);
+  resize_bridges(net, total, volumes);
   if (failure.error) rethrow_with_pair(failure.error, pairs, radius, failure.candidate, suction);
 }
 
@@ -290,8 +296,14 @@ void NetworkBuilder::update_held_pairs(const BridgeNetwork& net) {
 void NetworkBuilder::build_forces(const bridge::BridgeLaw& law, std::span<const double> radius,
                                   const CandidateView& pairs, double suction, const CapillarySettings& s,
                                   BridgeNetwork& net) {
+  build_forces(law, radius, pairs, suction, s, pendular_volumes_, net);
+}
+
+void NetworkBuilder::build_forces(const bridge::BridgeLaw& law, std::span<const double> radius,
+                                  const CandidateView& pairs, double suction, const CapillarySettings& s,
+                                  bool volumes, BridgeNetwork& net) {
   require_positive("suction", suction);
-  evaluate_and_compact(law, radius, pairs, suction, s, net);
+  evaluate_and_compact(law, radius, pairs, suction, s, volumes, net);
   if (s.network == BridgeNetworkRule::contacts) update_held_pairs(net);
   const FusionRule& rule = fusion_rule(s.variant);
   const std::size_t nb = net.size();
@@ -322,7 +334,7 @@ void NetworkBuilder::build_forces(const bridge::BridgeLaw& law, std::span<const 
 void NetworkBuilder::build(const bridge::BridgeLaw& law, std::span<const double> radius,
                            const CandidateView& pairs, double suction, const CapillarySettings& s,
                            double max_me, double pore_volume, BridgeNetwork& net) {
-  build_forces(law, radius, pairs, suction, s, net);
+  build_forces(law, radius, pairs, suction, s, true, net); // eq. (5) needs the pendular volumes
   // Eq. (5) only for the rules that redistribute the air (with the fusion number the rule uses); the others
   // keep the pendular volumes (f = 0).
   const FusionRule& rule = fusion_rule(s.variant);

@@ -132,10 +132,15 @@ public:
   // index and reused while its two radii, the law and the suction are unchanged, so the filter pays when the
   // same candidates come again (the DEM's Verlet list between rebuilds), not in a single build.
   // With a law that keeps pair memos (BridgeLaw::pair_memo_values() > 0) each candidate gets a memo instead,
-  // which holds its rupture gap (a candidate past it costs the law a comparison).
-  explicit NetworkBuilder(bool rupture_filter = false) : rupture_filter_(rupture_filter) {}
+  // which holds its rupture gap (a candidate past it costs the law a comparison), in the builds that need no
+  // pendular volumes (the memo path answers none, law.hpp).
+  // Without `pendular_volumes` build_forces() leaves the network's pendular_volume empty (the DEM hook: the
+  // forces need none; 8 B per candidate, and with memos the memo's volume values); build() has them.
+  explicit NetworkBuilder(bool rupture_filter = false, bool pendular_volumes = true)
+      : rupture_filter_(rupture_filter), pendular_volumes_(pendular_volumes) {}
 
-  // The same network as build_bridge_forces(), into `net` (its storage reused; air and added_volume emptied).
+  // The same network as build_bridge_forces(), into `net` (its storage reused; air and added_volume emptied;
+  // pendular_volume as the constructor asked).
   void build_forces(const bridge::BridgeLaw& law, std::span<const double> radius, const CandidateView& pairs,
                     double suction, const CapillarySettings& s, BridgeNetwork& net);
   // The same network as build_bridge_network(), into `net`.
@@ -154,12 +159,14 @@ public:
   std::vector<std::uint64_t>& held_pairs() { return held_; }
 
 private:
+  void build_forces(const bridge::BridgeLaw& law, std::span<const double> radius, const CandidateView& pairs,
+                    double suction, const CapillarySettings& s, bool volumes, BridgeNetwork& net);
   void update_held_pairs(const BridgeNetwork& net);
   void evaluate_and_compact(const bridge::BridgeLaw& law, std::span<const double> radius,
                             const CandidateView& pairs, double suction, const CapillarySettings& s,
-                            BridgeNetwork& net);
+                            bool volumes, BridgeNetwork& net);
   void prepare_rupture_filter(const bridge::BridgeLaw& law, double suction, const CapillarySettings& s,
-                              std::size_t n);
+                              std::size_t n, bool volumes);
   std::size_t evaluate_share(const bridge::BridgeLaw& law, std::span<const double> radius,
                              const CandidateView& pairs, double suction, const CapillarySettings& s,
                              std::size_t lo, std::size_t hi, detail::QueryBlock& block,
@@ -171,6 +178,7 @@ private:
                      const CapillarySettings& s);
 
   bool rupture_filter_;
+  bool pendular_volumes_;
   bool filter_gaps_ = false; // this build filters by the kept rupture gaps (the filter, a law without memos)
   std::vector<detail::QueryBlock> blocks_; // per thread
   std::vector<bridge::PairMemo> memo_;     // rupture filter, a law keeping pair memos: per candidate

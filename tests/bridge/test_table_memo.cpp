@@ -22,14 +22,18 @@ using wetdem::bridge::test::small_table;
 
 namespace {
 
-// Every field but the neck radius, which the table law's evaluate_pairs leaves 0 (law.hpp).
-bool same_but_neck(const BridgeState& a, const BridgeState& b) {
-  return a.exists == b.exists && a.volume == b.volume && a.force == b.force &&
-         a.filling_angle_1 == b.filling_angle_1 && a.filling_angle_2 == b.filling_angle_2 &&
-         a.rupture_gap == b.rupture_gap;
+// Every field the memo path answers: all but the volume and the neck radius, which the table law's
+// evaluate_pairs leaves 0 (law.hpp).
+bool same_memo_fields(const BridgeState& a, const BridgeState& b) {
+  return a.exists == b.exists && a.force == b.force && a.filling_angle_1 == b.filling_angle_1 &&
+         a.filling_angle_2 == b.filling_angle_2 && a.rupture_gap == b.rupture_gap;
+}
+// An answer of evaluate_pairs against evaluate's: the memo path's fields bitwise, the other two 0.
+bool same_as_memo_path(const BridgeState& pairs, const BridgeState& single) {
+  return same_memo_fields(pairs, single) && pairs.volume == 0.0 && pairs.neck_radius == 0.0;
 }
 bool same(const BridgeState& a, const BridgeState& b) {
-  return same_but_neck(a, b) && a.neck_radius == b.neck_radius;
+  return same_memo_fields(a, b) && a.volume == b.volume && a.neck_radius == b.neck_radius;
 }
 
 struct Pair {
@@ -75,7 +79,7 @@ std::size_t run_steps(const std::vector<Pair>& start, double drift, std::mt19937
     law.evaluate_pairs(qs, out, memo_of);
     for (std::size_t p = 0; p < qs.size(); ++p) {
       const BridgeState ref = reference.evaluate(qs[p]);
-      differ += same_but_neck(out[p], ref) && out[p].neck_radius == 0.0 ? 0 : 1;
+      differ += same_as_memo_path(out[p], ref) ? 0 : 1;
       existing += ref.exists ? 1 : 0;
     }
   }
@@ -84,8 +88,9 @@ std::size_t run_steps(const std::vector<Pair>& start, double drift, std::mt19937
 } // namespace
 
 TEST_CASE("table evaluate_pairs equals evaluate bitwise through every memo state", "[bridge][table]") {
-  // Exact equality (every field but the neck radius, left 0): a memo holds the rupture gap and the very
-  // values along_ratio() computes for the stencil, and the last contraction performs the same operations.
+  // Exact equality (every field but the volume and the neck radius, left 0): a memo holds the rupture gap and
+  // the very values along_ratio() computes for the stencil, and the last contraction performs the same
+  // operations.
   // Drifts of 1e-4 (mostly hits) to 0.05 (the stencil moving most steps) of the rupture gap per step; equal
   // spheres, two sizes and continuous radii.
   std::mt19937_64 rng(12345);
@@ -107,7 +112,8 @@ TEST_CASE("table evaluate_pairs: batched memo lookups equal evaluate bitwise for
   // The memo lookups run in batches (table_kernels.hpp MemoBatch: vector lanes, padding lanes past the
   // queries, lanes refilled in order). The same pairs and steps handed over in calls of 1, 15, 16, 17 and 33
   // queries (batch boundaries anywhere, a call shorter than a batch), with ruptured, touching (gap 0) and
-  // refilled pairs mixed in each batch, give evaluate()'s results bit for bit (but the neck radius, 0).
+  // refilled pairs mixed in each batch, give evaluate()'s results bit for bit (but the volume and the neck
+  // radius, 0).
   std::mt19937_64 rng(777);
   const std::vector<Pair> start = make_pairs(200, true, {}, rng);
   TableLaw law(small_table()), reference(small_table());
@@ -143,7 +149,7 @@ TEST_CASE("table evaluate_pairs: batched memo lookups equal evaluate bitwise for
       }
       for (std::size_t p = 0; p < qs.size(); ++p) {
         const BridgeState ref = reference.evaluate(qs[p]);
-        differ += same_but_neck(out[p], ref) && out[p].neck_radius == 0.0 ? 0 : 1;
+        differ += same_as_memo_path(out[p], ref) ? 0 : 1;
       }
     }
     INFO("queries per call " << call);
@@ -169,13 +175,14 @@ TEST_CASE("table evaluate_pairs reads the memo: the equality above is not the re
   law.evaluate_pairs(qs, first, memo_of);
   REQUIRE(law.pair_memo_values() == table_kernels::memo::size); // the layout read below
   for (auto& m : memo)
-    for (int i = table_kernels::memo::row; i < table_kernels::memo::size; ++i)
-      m.values[i] *= 2.0;
+    for (int node = 0; node < 4; ++node)
+      for (int field = 0; field < table_kernels::memo::row_fields; ++field)
+        m.values[table_kernels::memo::value(node, field)] *= 2.0;
   law.evaluate_pairs(qs, again, memo_of);
   for (std::size_t i = 0; i < qs.size(); ++i) {
     INFO("query " << i);
     CHECK(first[i].exists == (i % 4 != 3));
-    CHECK(same(first[i], again[i]) == !first[i].exists);
+    CHECK(same_memo_fields(first[i], again[i]) == !first[i].exists);
   }
 }
 

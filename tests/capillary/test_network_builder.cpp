@@ -80,6 +80,15 @@ void require_same(const BridgeNetwork& a, const BridgeNetwork& b) {
   CHECK(a.air.overfilled == b.air.overfilled);
 }
 
+// A network without pendular volumes (the DEM hook's: NetworkBuilder without pendular_volumes) against one
+// with: empty volumes, the rest bitwise.
+void require_same_but_volumes(const BridgeNetwork& a, const BridgeNetwork& b) {
+  CHECK(a.pendular_volume.empty());
+  BridgeNetwork without = b;
+  without.pendular_volume.clear();
+  require_same(a, without);
+}
+
 struct LawCase {
   const char* name;
   std::unique_ptr<bridge::BridgeLaw> law;
@@ -108,11 +117,13 @@ TEST_CASE("a reused builder gives the networks of fresh builds, filtered or not,
     const std::vector<double> suctions{500.0, 2000.0, 8000.0, 30000.0, 500.0};
     const double range = bridge_search_range(*lc.law, p.particles.max_radius(), suctions.front(), s);
     const CandidatePairs pairs = candidate_pairs(p, range, s.contact_tolerance);
-    std::vector<BridgeNetwork> fresh;
+    std::vector<BridgeNetwork> fresh, fresh_forces;
     {
       Threads one(1);
-      for (double su : suctions)
+      for (double su : suctions) {
         fresh.push_back(build_bridge_network(*lc.law, p.particles.radius, pairs, su, s, 8.0, pore));
+        fresh_forces.push_back(build_bridge_forces(*lc.law, p.particles.radius, pairs, su, s));
+      }
     }
     for (int threads : {1, 2, 3}) // 3: the builder's compaction moves the shares one after the other
       for (bool filter : {false, true}) {
@@ -124,6 +135,14 @@ TEST_CASE("a reused builder gives the networks of fresh builds, filtered or not,
           builder.build(*lc.law, p.particles.radius, pairs, suctions[k], s, 8.0, pore, net);
           require_same(net, fresh[k]);
         }
+        // The DEM hook's builder: forces only, no pendular volumes (the table law's memos: law.hpp), twice
+        // per suction (the second build from the memos).
+        NetworkBuilder forces(filter, false);
+        for (std::size_t k = 0; k < suctions.size(); ++k)
+          for (int again = 0; again < 2; ++again) {
+            forces.build_forces(*lc.law, p.particles.radius, pairs, suctions[k], s, net);
+            require_same_but_volumes(net, fresh_forces[k]);
+          }
       }
     CHECK(fresh.front().size() > fresh[3].size()); // bridges did rupture along the path
     CHECK(fresh[3].size() > 0);
@@ -294,7 +313,7 @@ TEST_CASE("the DEM hook applies the network's forces and stress as the plain com
     std::fill(p.particles.force.begin(), p.particles.force.end(), Eigen::Vector3d::Zero());
     dem::StressAccumulator stress;
     hook.add(dem::ForceContext{p.cell, list, 0.0, 0.0}, p.particles, stress);
-    require_same(hook.last_network(), expected.net);
+    require_same_but_volumes(hook.last_network(), expected.net);
     CHECK(p.particles.force == expected.force);
     CHECK(stress.sum == expected.stress.sum);
     CHECK(hook.force_count() == expected.net.size());
