@@ -84,8 +84,9 @@ constexpr double candidate_bytes = 2 * sizeof(int) + sizeof(V3); // CandidatePai
 // angle_j; branch, pendular_volume, pendular_force); its queries and the law's answers are held a block at a
 // time (capillary::detail::QueryBlock, one per thread: a fixed size).
 constexpr double builder_candidate_bytes = 2 * sizeof(int) + 2 * sizeof(V3) + 4 * sizeof(double);
-// The DEM hook's builder keeps no pendular volumes (NetworkBuilder without pendular_volumes): 8 B less.
-constexpr double hook_builder_candidate_bytes = builder_candidate_bytes - sizeof(double);
+// The DEM hook's builder keeps what a step reads (capillary::NetworkContent::forces): room for the ends, the
+// branch and the force (fused in place); no pendular volume or pendular force.
+constexpr double hook_builder_candidate_bytes = 2 * sizeof(int) + 2 * sizeof(V3) + 3 * sizeof(double);
 // Of that room the normal and branch (Eigen vectors, not initialised) are written only where a bridge is
 // compacted: a candidate without a bridge leaves them untouched, never resident.
 constexpr double unwritten_room_bytes = 2 * sizeof(V3);
@@ -101,6 +102,7 @@ double filter_candidate_bytes(const bridge::BridgeLaw& law) {
 constexpr double bridge_bytes = sizeof(double) + sizeof(int) + 2 * sizeof(std::uint32_t) + 2 * sizeof(int) +
                                 2 * sizeof(int) + 2 * sizeof(std::uint32_t);
 constexpr double swcc_bridge_bytes = bridge_bytes + 2 * sizeof(double);
+constexpr double hook_bridge_bytes = bridge_bytes - sizeof(double); // its force in the room above
 // Per particle: BridgeIncidence offset; LaneGroups particle, and per group of 16 its begin, exact and the
 // pads of its 6 slots (the lattice).
 constexpr double builder_particle_bytes =
@@ -112,8 +114,7 @@ constexpr double dem_particle_bytes = 2 * (sizeof(V3) + sizeof(double)) + sizeof
 constexpr double contact_candidate_bytes = sizeof(std::uint32_t); // per pair the contact kernel computes
 // Per Verlet pair: Pair, shear_force; pair_force_, pair_torque_i_, pair_torque_j_; incidence_ (2 ends).
 constexpr double dem_pair_bytes = sizeof(dem::Pair) + 4 * sizeof(V3) + 2 * sizeof(std::int64_t);
-// CapillaryPairForces per Verlet pair: the filtered builder without volumes (it reads the DEM's pair list, no
-// copy).
+// CapillaryPairForces per Verlet pair: the filtered builder (it reads the DEM's pair list, no copy).
 double hook_pair_bytes(const bridge::BridgeLaw& law) {
   return hook_builder_candidate_bytes + filter_candidate_bytes(law);
 }
@@ -217,8 +218,8 @@ void relaxed_skeleton(int n, double skin, const char* name, const bridge::Bridge
   out.hook_bridges = static_cast<double>(bridges.last_network().size());
   out.hook_grown = p.grown();
   out.hook_peak = p.peak();
-  const double accounted =
-      accounted_per_bridge(hook_pair_bytes(law), out.verlet, bridge_bytes, out.hook_bridges, out.particles);
+  const double accounted = accounted_per_bridge(hook_pair_bytes(law), out.verlet, hook_bridge_bytes,
+                                                out.hook_bridges, out.particles);
   print(n, name,
         {"CapillaryPairForces, 3 steps", out.hook_bridges, p.grown(), p.peak(), accounted, "bridge"});
 }
@@ -245,11 +246,11 @@ void print_slopes(const bridge::BridgeLaw& law, const Sample& a, const Sample& b
         particle_bytes + dem_particle_bytes + dem_pair_bytes * (b.verlet - a.verlet) / dn);
   slope("relaxed: CapillaryPairForces, per bridge (= pair, narrow)", b.hook_grown - a.hook_grown,
         b.hook_bridges - a.hook_bridges,
-        hook_pair_bytes(law) + bridge_bytes +
+        hook_pair_bytes(law) + hook_bridge_bytes +
             builder_particle_bytes * dn / (b.hook_bridges - a.hook_bridges));
   slope("relaxed: CapillaryPairForces peak, per bridge", b.hook_peak - a.hook_peak,
         b.hook_bridges - a.hook_bridges,
-        hook_pair_bytes(law) + bridge_bytes +
+        hook_pair_bytes(law) + hook_bridge_bytes +
             builder_particle_bytes * dn / (b.hook_bridges - a.hook_bridges));
   for (const auto& [narrow, wide] : {std::pair{&a, wa}, std::pair{&b, wb}}) {
     if (!wide) continue;
@@ -294,10 +295,10 @@ int main(int argc, char** argv) {
   std::printf(
       "accounted: particle %.0f B, DEM per particle %.0f B, Verlet pair %.0f B; candidate %.0f B, "
       "builder per candidate %.0f B (the hook's %.0f B, +%.0f B with the rupture filter and this law; "
-      "PairMemo %zu B), per bridge %.0f B (SWCC %.0f B)\n",
+      "PairMemo %zu B), per bridge %.0f B (SWCC %.0f B, the hook's %.0f B)\n",
       particle_bytes, dem_particle_bytes, dem_pair_bytes, candidate_bytes, builder_candidate_bytes,
       hook_builder_candidate_bytes, filter_candidate_bytes(*law), sizeof(bridge::PairMemo), bridge_bytes,
-      swcc_bridge_bytes);
+      swcc_bridge_bytes, hook_bridge_bytes);
   std::printf(
       "  n    range  stage                                   items per        grown      peak accounted"
       "  (bytes per item)\n");

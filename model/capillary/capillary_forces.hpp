@@ -26,7 +26,7 @@ public:
   // rule's fused pairs, the contacts rule's held pairs -- follow the particles to their new indices (the
   // law's pair memos and the rupture gaps are checked against their radii and need nothing).
   void permute(std::span<const std::uint32_t> new_from_old) override;
-  // The last step's network (no pendular volumes: the forces need none, law.hpp's memo path answers none).
+  // The last step's network: what the step reads (NetworkContent::forces: no pendular volumes and forces).
   const BridgeNetwork& last_network() const { return network_; }
   NetworkBuilder& builder() { return builder_; } // e.g. its fusion history (hysteresis rule)
 
@@ -34,7 +34,7 @@ private:
   const bridge::BridgeLaw& law_;
   CapillarySettings settings_;
   double suction_, range_;
-  NetworkBuilder builder_{true, false}; // rupture filter; no pendular volumes (the forces need none)
+  NetworkBuilder builder_{true, NetworkContent::forces}; // rupture filter; what the step reads
   BridgeNetwork network_;
   double force_sum_ = 0.0;
 };

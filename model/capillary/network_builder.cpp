@@ -31,14 +31,6 @@ namespace {
   }
 }
 
-// Room for n bridges; the pendular volumes only if asked for (else emptied).
-void resize_bridges(BridgeNetwork& net, std::size_t n, bool volumes) {
-  net.ends.resize(n);
-  net.branch.resize(n);
-  net.pendular_volume.resize(volumes ? n : 0);
-  net.pendular_force.resize(n);
-}
-
 std::uint64_t pair_key(int i, int j) {
   return (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 32) | static_cast<std::uint32_t>(j);
 }
@@ -181,17 +173,18 @@ bool evaluate_block(const bridge::BridgeLaw& law, bool with_memos, double suctio
   }
 }
 
-// The block's bridges into `net` from position o on, in candidate order (their pendular volumes if
-// `volumes`); returns their count.
-template <bool volumes>
+// The block's bridges into `net` from position o on, in candidate order, with what `content` keeps (forces:
+// the law's force into net.force, to be fused in place); returns their count.
+template <NetworkContent content>
 std::size_t write_bridges(const detail::QueryBlock& block, std::size_t o, BridgeNetwork& net) {
   // Every query is written at o, which moves on only past a bridge (without a branch on exists: bridges and
   // ruptured pairs alternate at random): o <= the query's candidate index, inside this share's room.
+  constexpr bool full = content == NetworkContent::full;
   const std::size_t first = o;
   int *end_i = net.ends.i.data(), *end_j = net.ends.j.data();
   Eigen::Vector3d *normal = net.ends.normal.data(), *branch = net.branch.data();
   double *angle_i = net.ends.angle_i.data(), *angle_j = net.ends.angle_j.data();
-  double *volume = net.pendular_volume.data(), *force = net.pendular_force.data();
+  double *volume = net.pendular_volume.data(), *force = full ? net.pendular_force.data() : net.force.data();
   for (std::size_t q = 0; q < block.n; ++q) {
     end_i[o] = block.i[q];
     end_j[o] = block.j[q];
@@ -199,17 +192,29 @@ std::size_t write_bridges(const detail::QueryBlock& block, std::size_t o, Bridge
     angle_i[o] = block.angle_1[q];
     angle_j[o] = block.angle_2[q];
     branch[o] = Eigen::Vector3d(block.branch[0][q], block.branch[1][q], block.branch[2][q]);
-    if constexpr (volumes) volume[o] = block.volume[q];
+    if constexpr (full) volume[o] = block.volume[q];
     force[o] = block.force[q];
     o += block.exists[q] ? 1 : 0;
   }
   return o - first;
 }
+} // namespace
+
+// Room for n bridges with what `content` keeps (the other arrays emptied).
+void NetworkBuilder::resize_bridges(BridgeNetwork& net, std::size_t n, NetworkContent content) {
+  const bool full = content == NetworkContent::full;
+  net.ends.resize(n);
+  net.branch.resize(n);
+  net.pendular_volume.resize(full ? n : 0);
+  net.pendular_force.resize(full ? n : 0);
+  if (!full) net.force.resize(n); // (full: sized after the compaction)
+}
 
 // Bridges [from, from + count) moved to position to <= from.
-void move_bridges(BridgeNetwork& net, std::size_t from, std::size_t to, std::size_t count) {
+void NetworkBuilder::move_bridges(BridgeNetwork& net, std::size_t from, std::size_t to, std::size_t count) {
   if (from == to || count == 0) return;
   const auto move = [&](auto& v) {
+    if (v.empty()) return; // not kept in this build
     std::copy(v.begin() + static_cast<std::ptrdiff_t>(from),
               v.begin() + static_cast<std::ptrdiff_t>(from + count),
               v.begin() + static_cast<std::ptrdiff_t>(to));
@@ -220,10 +225,10 @@ void move_bridges(BridgeNetwork& net, std::size_t from, std::size_t to, std::siz
   move(net.ends.angle_i);
   move(net.ends.angle_j);
   move(net.branch);
-  if (!net.pendular_volume.empty()) move(net.pendular_volume);
+  move(net.pendular_volume);
   move(net.pendular_force);
+  if (building_ == NetworkContent::forces) move(net.force);
 }
-} // namespace
 
 // One thread's share [lo, hi) of the candidates, a block at a time; its bridges written in candidate order
 // from position lo on. Returns their count; a failure ends the share.
@@ -236,23 +241,29 @@ std::size_t NetworkBuilder::evaluate_share(const bridge::BridgeLaw& law, std::sp
   for (std::size_t k = lo; k < hi;) {
     k = fill_block(law, radius, pairs, suction, s, k, hi, block);
     if (!evaluate_block(law, !memo_.empty(), suction, s, block, failure)) break;
-    written += net.pendular_volume.empty() ? write_bridges<false>(block, lo + written, net)
-                                           : write_bridges<true>(block, lo + written, net);
+    // One thread grows the room as it goes (more threads: room for every candidate, never short here).
+    if (lo + written + block.n > net.ends.size()) resize_bridges(net, lo + written + block.n, building_);
+    written += building_ == NetworkContent::full
+                   ? write_bridges<NetworkContent::full>(block, lo + written, net)
+                   : write_bridges<NetworkContent::forces>(block, lo + written, net);
   }
   return written;
 }
 
 void NetworkBuilder::evaluate_and_compact(const bridge::BridgeLaw& law, std::span<const double> radius,
                                           const CandidateView& pairs, double suction,
-                                          const CapillarySettings& s, bool volumes, BridgeNetwork& net) {
+                                          const CapillarySettings& s, NetworkContent content,
+                                          BridgeNetwork& net) {
   const std::size_t n = pairs.size();
+  building_ = content;
   filter_gaps_ = false;
-  if (rupture_filter_) prepare_rupture_filter(law, suction, s, n, volumes);
+  if (rupture_filter_) prepare_rupture_filter(law, suction, s, n, content == NetworkContent::full);
   const int threads = dem::go_parallel(n) ? omp_get_max_threads() : 1;
   blocks_.resize(static_cast<std::size_t>(threads));
   share_bridges_.assign(static_cast<std::size_t>(threads), 0);
-  // Room for every candidate: each share writes from its own first candidate on.
-  resize_bridges(net, n, volumes);
+  // Room for every candidate: each share writes from its own first candidate on. One thread writes from 0 and
+  // grows the room as it goes (evaluate_share): the last build's room, no more filled with zeros again.
+  resize_bridges(net, threads > 1 ? n : std::min(n, net.ends.size()), content);
   detail::FirstFailure failure{n, nullptr};
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
@@ -282,7 +293,7 @@ void NetworkBuilder::evaluate_and_compact(const bridge::BridgeLaw& law, std::spa
   std::size_t total = 0;
   for (std::size_t b : share_bridges_)
     total += b;
-  resize_bridges(net, total, volumes);
+  resize_bridges(net, total, content);
   if (failure.error) rethrow_with_pair(failure.error, pairs, radius, failure.candidate, suction);
 }
 
@@ -296,32 +307,37 @@ void NetworkBuilder::update_held_pairs(const BridgeNetwork& net) {
 void NetworkBuilder::build_forces(const bridge::BridgeLaw& law, std::span<const double> radius,
                                   const CandidateView& pairs, double suction, const CapillarySettings& s,
                                   BridgeNetwork& net) {
-  build_forces(law, radius, pairs, suction, s, pendular_volumes_, net);
+  build_forces(law, radius, pairs, suction, s, content_, net);
 }
 
 void NetworkBuilder::build_forces(const bridge::BridgeLaw& law, std::span<const double> radius,
                                   const CandidateView& pairs, double suction, const CapillarySettings& s,
-                                  bool volumes, BridgeNetwork& net) {
+                                  NetworkContent content, BridgeNetwork& net) {
   require_positive("suction", suction);
-  evaluate_and_compact(law, radius, pairs, suction, s, volumes, net);
+  evaluate_and_compact(law, radius, pairs, suction, s, content, net);
+  const bool in_place = content == NetworkContent::forces; // net.force holds the law's forces
   if (s.network == BridgeNetworkRule::contacts) update_held_pairs(net);
   const FusionRule& rule = fusion_rule(s.variant);
   const std::size_t nb = net.size();
-  net.force.resize(nb);
+  net.force.resize(nb); // (in place: already)
   if (rule.uses_band()) {
     require_input(s.angle_rule == FusionAngleRule::own, "fusion angle rule", 0.0,
                   "yade-id-order only with a counting fusion rule (Yade's checkFusion counts)");
     regularised_.evaluate(radius.size(), net.ends, rule.measure, s.fusion_band, net.fusion,
                           net.fusion_weight);
     incidence_ = &regularised_.incidence();
+    const double* pendular = in_place ? net.force.data() : net.pendular_force.data();
     for (std::size_t k = 0; k < nb; ++k)
-      net.force[k] = fused_force(rule.force, net.pendular_force[k], net.fusion_weight[k]);
+      net.force[k] = fused_force(rule.force, pendular[k], net.fusion_weight[k]);
   } else {
     fusion_.count(radius.size(), net.ends, net.fusion, s.angle_rule);
     incidence_ = &fusion_.incidence();
     net.fusion_weight.clear();
     // serial (vector lanes): too cheap for a parallel region (a barrier under load)
-    detail::fused_forces(rule.force, nb, net.pendular_force.data(), net.fusion.data(), net.force.data());
+    if (in_place)
+      detail::fuse_forces_in_place(rule.force, nb, net.fusion.data(), net.force.data());
+    else
+      detail::fused_forces(rule.force, nb, net.pendular_force.data(), net.fusion.data(), net.force.data());
   }
   // No eq. (5) here: the air totals and added volumes are left empty (their storage kept).
   std::vector<double> keep = std::move(net.air.added_volume);
@@ -334,7 +350,7 @@ void NetworkBuilder::build_forces(const bridge::BridgeLaw& law, std::span<const 
 void NetworkBuilder::build(const bridge::BridgeLaw& law, std::span<const double> radius,
                            const CandidateView& pairs, double suction, const CapillarySettings& s,
                            double max_me, double pore_volume, BridgeNetwork& net) {
-  build_forces(law, radius, pairs, suction, s, true, net); // eq. (5) needs the pendular volumes
+  build_forces(law, radius, pairs, suction, s, NetworkContent::full, net); // eq. (5): pendular volumes
   // Eq. (5) only for the rules that redistribute the air (with the fusion number the rule uses); the others
   // keep the pendular volumes (f = 0).
   const FusionRule& rule = fusion_rule(s.variant);

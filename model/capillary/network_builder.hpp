@@ -109,6 +109,8 @@ inline double branch_length(double x, double y, double z) {
 void measure_block(QueryBlock& block, bool gaps, double tolerance);
 // force[k] = fused_force(f, pendular[k], m[k]) for k < n (fusion.hpp), in vector lanes.
 void fused_forces(FusedForce f, std::size_t n, const double* pendular, const int* m, double* force);
+// The same in place: force[k] = fused_force(f, force[k], m[k]).
+void fuse_forces_in_place(FusedForce f, std::size_t n, const int* m, double* force);
 // sum += (-(force[k] n_k)) (x) branch[k] (dem::StressAccumulator::add, the force of i on j) and the sum of
 // the forces, over the bridges in order: each element's sum in bridge order, so bitwise the serial loop's.
 void add_bridge_stress(std::size_t n, const double* force, const Eigen::Vector3d* normal,
@@ -124,6 +126,13 @@ void add_sorted_bridge_forces(const BridgeNetwork& net, Eigen::Vector3d* particl
 struct FirstFailure; // the failure of the lowest candidate index, over the threads (network_builder.cpp)
 } // namespace detail
 
+// What a build keeps of each bridge besides its ends, force and fusion number.
+enum class NetworkContent {
+  full,   // its pendular volume and force and its branch (build_bridge_network, build_bridge_forces)
+  forces, // only what a DEM step reads (the hook, capillary_forces.hpp): no pendular volumes (none asked of
+          // the law) and no pendular forces (the force fused in place)
+};
+
 class NetworkBuilder {
 public:
   // With `rupture_filter`, a candidate farther apart than its rupture gap (the law's rupture_gap of its two
@@ -134,13 +143,14 @@ public:
   // With a law that keeps pair memos (BridgeLaw::pair_memo_values() > 0) each candidate gets a memo instead,
   // which holds its rupture gap (a candidate past it costs the law a comparison), in the builds that need no
   // pendular volumes (the memo path answers none, law.hpp).
-  // Without `pendular_volumes` build_forces() leaves the network's pendular_volume empty (the DEM hook: the
-  // forces need none; 8 B per candidate, and with memos the memo's volume values); build() has them.
-  explicit NetworkBuilder(bool rupture_filter = false, bool pendular_volumes = true)
-      : rupture_filter_(rupture_filter), pendular_volumes_(pendular_volumes) {}
+  // `content`: what build_forces() keeps (NetworkContent::forces: the DEM hook, 16 B per candidate less and,
+  // with memos, no volumes in them); build() keeps everything.
+  explicit NetworkBuilder(bool rupture_filter = false, NetworkContent content = NetworkContent::full)
+      : rupture_filter_(rupture_filter), content_(content) {}
 
-  // The same network as build_bridge_forces(), into `net` (its storage reused; air and added_volume emptied;
-  // pendular_volume as the constructor asked).
+  // The same network as build_bridge_forces(), into `net` (its storage reused; air and added_volume emptied),
+  // with what the constructor's `content` asks for: NetworkContent::forces leaves pendular_volume and
+  // pendular_force empty.
   void build_forces(const bridge::BridgeLaw& law, std::span<const double> radius, const CandidateView& pairs,
                     double suction, const CapillarySettings& s, BridgeNetwork& net);
   // The same network as build_bridge_network(), into `net`.
@@ -160,11 +170,13 @@ public:
 
 private:
   void build_forces(const bridge::BridgeLaw& law, std::span<const double> radius, const CandidateView& pairs,
-                    double suction, const CapillarySettings& s, bool volumes, BridgeNetwork& net);
+                    double suction, const CapillarySettings& s, NetworkContent content, BridgeNetwork& net);
   void update_held_pairs(const BridgeNetwork& net);
   void evaluate_and_compact(const bridge::BridgeLaw& law, std::span<const double> radius,
                             const CandidateView& pairs, double suction, const CapillarySettings& s,
-                            bool volumes, BridgeNetwork& net);
+                            NetworkContent content, BridgeNetwork& net);
+  void resize_bridges(BridgeNetwork& net, std::size_t n, NetworkContent content);
+  void move_bridges(BridgeNetwork& net, std::size_t from, std::size_t to, std::size_t count);
   void prepare_rupture_filter(const bridge::BridgeLaw& law, double suction, const CapillarySettings& s,
                               std::size_t n, bool volumes);
   std::size_t evaluate_share(const bridge::BridgeLaw& law, std::span<const double> radius,
@@ -178,7 +190,8 @@ private:
                      const CapillarySettings& s);
 
   bool rupture_filter_;
-  bool pendular_volumes_;
+  NetworkContent content_;
+  NetworkContent building_ = NetworkContent::full; // what the build under way keeps
   bool filter_gaps_ = false; // this build filters by the kept rupture gaps (the filter, a law without memos)
   std::vector<detail::QueryBlock> blocks_; // per thread
   std::vector<bridge::PairMemo> memo_;     // rupture filter, a law keeping pair memos: per candidate

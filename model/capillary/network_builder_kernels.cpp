@@ -54,6 +54,12 @@ template <FusedForce f>
   for (std::size_t k = 0; k < n; ++k)
     force[k] = fused_force(f, pendular[k], static_cast<double>(m[k]));
 }
+template <FusedForce f>
+[[gnu::always_inline]] inline void fused_in_place(std::size_t n, const int* __restrict m,
+                                                  double* __restrict force) {
+  for (std::size_t k = 0; k < n; ++k)
+    force[k] = fused_force(f, force[k], static_cast<double>(m[k]));
+}
 } // namespace
 
 WETDEM_BLOCK_CLONES void fused_forces(FusedForce f, std::size_t n, const double* pendular, const int* m,
@@ -65,6 +71,17 @@ WETDEM_BLOCK_CLONES void fused_forces(FusedForce f, std::size_t n, const double*
     return fused_loop<FusedForce::zero_fused>(n, pendular, m, force);
   case FusedForce::reduced:
     return fused_loop<FusedForce::reduced>(n, pendular, m, force);
+  }
+}
+
+WETDEM_BLOCK_CLONES void fuse_forces_in_place(FusedForce f, std::size_t n, const int* m, double* force) {
+  switch (f) {
+  case FusedForce::pendular:
+    return; // F unchanged
+  case FusedForce::zero_fused:
+    return fused_in_place<FusedForce::zero_fused>(n, m, force);
+  case FusedForce::reduced:
+    return fused_in_place<FusedForce::reduced>(n, m, force);
   }
 }
 

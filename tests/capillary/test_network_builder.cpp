@@ -80,12 +80,14 @@ void require_same(const BridgeNetwork& a, const BridgeNetwork& b) {
   CHECK(a.air.overfilled == b.air.overfilled);
 }
 
-// A network without pendular volumes (the DEM hook's: NetworkBuilder without pendular_volumes) against one
-// with: empty volumes, the rest bitwise.
-void require_same_but_volumes(const BridgeNetwork& a, const BridgeNetwork& b) {
+// A network with what a DEM step reads (the hook's: NetworkContent::forces) against a full one: no pendular
+// volumes and forces, the rest bitwise.
+void require_same_forces(const BridgeNetwork& a, const BridgeNetwork& b) {
   CHECK(a.pendular_volume.empty());
+  CHECK(a.pendular_force.empty());
   BridgeNetwork without = b;
   without.pendular_volume.clear();
+  without.pendular_force.clear();
   require_same(a, without);
 }
 
@@ -135,13 +137,13 @@ TEST_CASE("a reused builder gives the networks of fresh builds, filtered or not,
           builder.build(*lc.law, p.particles.radius, pairs, suctions[k], s, 8.0, pore, net);
           require_same(net, fresh[k]);
         }
-        // The DEM hook's builder: forces only, no pendular volumes (the table law's memos: law.hpp), twice
-        // per suction (the second build from the memos).
-        NetworkBuilder forces(filter, false);
+        // The DEM hook's builder: what a step reads (no volumes asked of the table law's memos, law.hpp),
+        // twice per suction (the second build from the memos).
+        NetworkBuilder forces(filter, NetworkContent::forces);
         for (std::size_t k = 0; k < suctions.size(); ++k)
           for (int again = 0; again < 2; ++again) {
             forces.build_forces(*lc.law, p.particles.radius, pairs, suctions[k], s, net);
-            require_same_but_volumes(net, fresh_forces[k]);
+            require_same_forces(net, fresh_forces[k]);
           }
       }
     CHECK(fresh.front().size() > fresh[3].size()); // bridges did rupture along the path
@@ -313,7 +315,7 @@ TEST_CASE("the DEM hook applies the network's forces and stress as the plain com
     std::fill(p.particles.force.begin(), p.particles.force.end(), Eigen::Vector3d::Zero());
     dem::StressAccumulator stress;
     hook.add(dem::ForceContext{p.cell, list, 0.0, 0.0}, p.particles, stress);
-    require_same_but_volumes(hook.last_network(), expected.net);
+    require_same_forces(hook.last_network(), expected.net);
     CHECK(p.particles.force == expected.force);
     CHECK(stress.sum == expected.stress.sum);
     CHECK(hook.force_count() == expected.net.size());
