@@ -9,4 +9,4 @@ target_link_libraries(bench_relaxed_step PRIVATE wetdem_yade_bench)
 target_link_libraries(bench_fusion_count PRIVATE wetdem_yade_bench)
 # Resident memory per particle, candidate and bridge (plain program, no Google Benchmark: it measures bytes).
 add_executable(bench_memory bench_memory.cpp)
-target_link_libraries(bench_memory PRIVATE wetdem::model wetdem_warnings)
+target_link_libraries(bench_memory PRIVATE wetdem::model OpenMP::OpenMP_CXX wetdem_warnings)

@@ -29,6 +29,7 @@
 #include <fstream>
 #include <malloc.h>
 #include <memory>
+#include <omp.h>
 #include <optional>
 #include <string>
 #include <unistd.h>
@@ -115,8 +116,19 @@ constexpr double contact_candidate_bytes = sizeof(std::uint32_t); // per pair th
 // Per Verlet pair: Pair, shear_force; pair_force_, pair_torque_i_, pair_torque_j_; incidence_ (2 ends).
 constexpr double dem_pair_bytes = sizeof(dem::Pair) + 4 * sizeof(V3) + 2 * sizeof(std::int64_t);
 // CapillaryPairForces per Verlet pair: the filtered builder (it reads the DEM's pair list, no copy).
+// On one thread the builder grows the network's room as it writes (room for the bridges, not for every
+// candidate); with more (and candidates enough for dem::go_parallel), room for every candidate.
+bool hook_room_per_bridge() {
+  return omp_get_max_threads() == 1;
+}
 double hook_pair_bytes(const bridge::BridgeLaw& law) {
-  return hook_builder_candidate_bytes + filter_candidate_bytes(law);
+  return (hook_room_per_bridge() ? 0.0 : hook_builder_candidate_bytes) + filter_candidate_bytes(law);
+}
+double hook_per_bridge_bytes() {
+  return hook_bridge_bytes + (hook_room_per_bridge() ? hook_builder_candidate_bytes : 0.0);
+}
+double hook_unwritten_room_bytes() {
+  return hook_room_per_bridge() ? 0.0 : unwritten_room_bytes;
 }
 
 struct Row {
@@ -140,9 +152,9 @@ struct Sample {
 // The bytes a bridge should cost by the accounting above: per candidate (or Verlet pair) and per bridge, the
 // builder's per-particle share, less the room of the candidates that hold no bridge (never written).
 double accounted_per_bridge(double per_candidate_bytes, double candidates, double per_bridge_bytes,
-                            double bridges, double particles) {
+                            double bridges, double particles, double unwritten = unwritten_room_bytes) {
   return (per_candidate_bytes * candidates + per_bridge_bytes * bridges + builder_particle_bytes * particles -
-          unwritten_room_bytes * (candidates - bridges)) /
+          unwritten * (candidates - bridges)) /
          bridges;
 }
 
@@ -218,8 +230,8 @@ void relaxed_skeleton(int n, double skin, const char* name, const bridge::Bridge
   out.hook_bridges = static_cast<double>(bridges.last_network().size());
   out.hook_grown = p.grown();
   out.hook_peak = p.peak();
-  const double accounted = accounted_per_bridge(hook_pair_bytes(law), out.verlet, hook_bridge_bytes,
-                                                out.hook_bridges, out.particles);
+  const double accounted = accounted_per_bridge(hook_pair_bytes(law), out.verlet, hook_per_bridge_bytes(),
+                                                out.hook_bridges, out.particles, hook_unwritten_room_bytes());
   print(n, name,
         {"CapillaryPairForces, 3 steps", out.hook_bridges, p.grown(), p.peak(), accounted, "bridge"});
 }
@@ -246,11 +258,11 @@ void print_slopes(const bridge::BridgeLaw& law, const Sample& a, const Sample& b
         particle_bytes + dem_particle_bytes + dem_pair_bytes * (b.verlet - a.verlet) / dn);
   slope("relaxed: CapillaryPairForces, per bridge (= pair, narrow)", b.hook_grown - a.hook_grown,
         b.hook_bridges - a.hook_bridges,
-        hook_pair_bytes(law) + hook_bridge_bytes +
+        hook_pair_bytes(law) + hook_per_bridge_bytes() +
             builder_particle_bytes * dn / (b.hook_bridges - a.hook_bridges));
   slope("relaxed: CapillaryPairForces peak, per bridge", b.hook_peak - a.hook_peak,
         b.hook_bridges - a.hook_bridges,
-        hook_pair_bytes(law) + hook_bridge_bytes +
+        hook_pair_bytes(law) + hook_per_bridge_bytes() +
             builder_particle_bytes * dn / (b.hook_bridges - a.hook_bridges));
   for (const auto& [narrow, wide] : {std::pair{&a, wa}, std::pair{&b, wb}}) {
     if (!wide) continue;
@@ -263,7 +275,7 @@ void print_slopes(const bridge::BridgeLaw& law, const Sample& a, const Sample& b
     const double dsim = wide->sim_grown - narrow->sim_grown, dp = wide->verlet - narrow->verlet;
     slope("relaxed: dem::Simulation, per extra Verlet pair", dsim, dp, dem_pair_bytes);
     slope("relaxed: CapillaryPairForces, per extra Verlet pair", wide->hook_grown - narrow->hook_grown, dp,
-          hook_pair_bytes(law) - unwritten_room_bytes);
+          hook_pair_bytes(law) - hook_unwritten_room_bytes());
   }
 }
 

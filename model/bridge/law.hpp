@@ -43,13 +43,14 @@ inline constexpr std::array<BridgeStateField, 6> bridge_state_fields{
 // candidate of a Verlet list) and hands it back with that pair's next query. Only the law instance that wrote
 // it (`owner`) reads it, and it changes only the cost, never a result. What the values mean is the law's own
 // (the table law's layout: bridge/table_kernels.hpp); each law declares how many it uses,
-// pair_memo_values(), at most `capacity`. 136 B: one is kept per DEM pair.
-struct PairMemo {
-  static constexpr int capacity = 16; // the most any law declares (the table law)
-  std::uint32_t owner = 0;            // 0: empty
-  std::int32_t tag = -1;              // a small integer the law may keep (the table law: its stencil's node)
+// pair_memo_values(), at most `capacity`. 128 B, two cache lines: one is kept per DEM pair.
+struct alignas(64) PairMemo {
+  static constexpr int capacity = 15; // the most any law declares (the table law)
   double values[capacity] = {};
+  std::uint32_t owner = 0; // 0: empty (the table law: an id of the law and the run's Su / gamma)
+  std::int32_t tag = -1;   // a small integer the law may keep (the table law: its stencil's node)
 };
+static_assert(sizeof(PairMemo) == 128);
 
 // A run of pairs sharing suction, contact angle and surface tension, as arrays of n (the bridge network's
 // layout: no query structure per pair, the run's checks once), and the answers, arrays of n: whether a bridge

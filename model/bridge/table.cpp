@@ -13,6 +13,8 @@
 #include <atomic>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <numbers>
 #include <string>
 
@@ -57,6 +59,30 @@ ScaledState to_scaled(const BridgeState& b) {
 }
 
 std::atomic<std::uint64_t> next_table_id{1};
+
+// The pair memos' owner (PairMemo::owner, bridge/table_kernels.hpp): one id, process-wide, per table law and
+// Su / gamma that a run with memos used, so that a memo's key needs no s = Su r_s / gamma. The thread's last
+// one answers without the lock (a DEM step's runs share it).
+std::uint32_t memo_owner(std::uint64_t law, double su_over_gamma) {
+  struct Last {
+    std::uint64_t law = 0;
+    double su_over_gamma = 0;
+    std::uint32_t owner = 0;
+  };
+  thread_local Last last;
+  if (last.owner != 0 && last.law == law && last.su_over_gamma == su_over_gamma) return last.owner;
+  static std::mutex mutex;
+  static std::map<std::pair<std::uint64_t, double>, std::uint32_t> owners;
+  const std::lock_guard lock(mutex);
+  const auto [at, added] = owners.try_emplace({law, su_over_gamma}, 0);
+  if (added) {
+    if (owners.size() >= std::numeric_limits<std::uint32_t>::max())
+      throw InputError("table law: more than 2^32 - 2 (law, suction) pairs evaluated with pair memos");
+    at->second = static_cast<std::uint32_t>(owners.size());
+  }
+  last = {law, su_over_gamma, at->second};
+  return at->second;
+}
 } // namespace
 
 ScaledState interpolate_in_slice(const SuctionSlice& slice, double k, double gap) {
@@ -68,10 +94,7 @@ ScaledState interpolate_bridge(const BridgeTable& t, double k, double gap, doubl
   return to_scaled(direct_lookup(t, s, {k, 1.0, gap, 1.0, true}));
 }
 
-TableLaw::TableLaw(BridgeTable table)
-    : table_(std::move(table)), id_(next_table_id++), memo_owner_(static_cast<std::uint32_t>(id_)) {
-  if (id_ != memo_owner_) throw InputError("table law: more than 2^32 - 1 table laws made in one process");
-}
+TableLaw::TableLaw(BridgeTable table) : table_(std::move(table)), id_(next_table_id++) {}
 
 namespace {
 // The batch calls' checks: the quick tests of suction, surface tension and contact angle once per run of
@@ -185,15 +208,15 @@ void TableLaw::evaluate_run(const PairRun& run, const PairAnswers& answers) cons
     return;
   }
   SliceRun slices{thread_slice_cache()};
+  const std::uint32_t owner = memo_owner(id_, run.suction / run.surface_tension);
   // A pair its memo does not answer: its checks, then the memo refilled (all of it for a new key).
   const auto refill = [&](std::size_t k) {
     const BridgeQuery q = run.query(k);
     ScaledQueries scaled;
     scaled.scale(table_, q);
     PairMemo& m = *run.memo[k];
-    const bool kept_key = m.owner == memo_owner_ && m.values[memo::key_at(0)] == scaled.pair.rs &&
-                          m.values[memo::key_at(1)] == scaled.pair.rl &&
-                          m.values[memo::key_at(2)] == scaled.pair.s;
+    const bool kept_key = m.owner == owner && m.values[memo::key_at(0)] == scaled.pair.rs &&
+                          m.values[memo::key_at(1)] == scaled.pair.rl;
     if (!scaled.accept_scaled(table_, q)) [[unlikely]] {
       out.set(k, evaluate(q)); // throws evaluate's InputError (the same checks failed)
       slices.slice = nullptr;
@@ -202,10 +225,9 @@ void TableLaw::evaluate_run(const PairRun& run, const PairAnswers& answers) cons
     const auto [first_small, rs, rl, ratio, s] = scaled.pair;
     const Query query{ratio, rs, q.gap, q.surface_tension, first_small};
     if (!kept_key) {
-      m.owner = memo_owner_;
+      m.owner = owner;
       m.values[memo::key_at(0)] = rs;
       m.values[memo::key_at(1)] = rl;
-      m.values[memo::key_at(2)] = s;
     }
     if (!slices.holds(s)) slices.find(table_, id_, s);
     out.set(k, slices.slice ? fill_memo_from_slice(*slices.slice, m, query, !kept_key)
@@ -214,15 +236,7 @@ void TableLaw::evaluate_run(const PairRun& run, const PairAnswers& answers) cons
   // Batches of memo lookups (table_kernels.hpp memo_lookup_lanes: the memo path does not read the ratio k;
   // the key passed the pair's checks when it was filled); the pairs the memos do not answer are refilled in
   // order.
-  MemoLanes lanes{0,
-                  0,
-                  nullptr,
-                  nullptr,
-                  nullptr,
-                  nullptr,
-                  run.suction / run.surface_tension,
-                  run.surface_tension,
-                  memo_owner_};
+  MemoLanes lanes{0, 0, nullptr, nullptr, nullptr, nullptr, run.surface_tension, owner};
   bool done[memo_batch];
   for (std::size_t base = 0; base < run.n; base += memo_batch) {
     lanes.n = static_cast<int>(std::min<std::size_t>(memo_batch, run.n - base));

@@ -121,8 +121,7 @@ public:
 
 private:
   BridgeTable table_;
-  std::uint64_t id_;         // identifies this law's slices in the per-thread cache
-  std::uint32_t memo_owner_; // id_ in 32 bits (PairMemo::owner; checked to fit)
+  std::uint64_t id_; // identifies this law's slices in the per-thread cache and, with Su / gamma, its memos
 };
 
 } // namespace wetdem::bridge

@@ -265,17 +265,19 @@ using Four = double __attribute__((vector_size(4 * sizeof(double))));
 }
 
 // For lanes l = 0..3 of a group: c_l = combine(w_l, node 0, node 1, node 2, node 3) of the memo values
-// `row[l]` (4 slots a node: force, the filling angles and a key slot, each in its own element; the key's
-// element unused); then transposed so that slot c of the four lanes is f[c].
+// `row[l]` (force, the filling angles and a key slot, each in its own element; the key's element unused;
+// node 3 read from the rupture gap on and turned into that order); then transposed so that slot c of the
+// four lanes is f[c].
 [[gnu::always_inline]] inline void contract_four_rows(const double* const* row, const double* w0,
                                                       const double* w1, const double* w2, const double* w3,
                                                       Four* f) {
-  static_assert(memo::slots == 4);
+  static_assert(memo::slots == 4 && memo::rupture == 11 && memo::value(3, 0) == 12 && memo::size == 15);
   Four c[4];
   for (int l = 0; l < 4; ++l) {
     const double* r = row[l];
+    const Four last = load_four(r + memo::rupture); // rupture gap, node 3's three fields
     c[l] = load_four(r) * w0[l] + load_four(r + 4) * w1[l] + load_four(r + 8) * w2[l] +
-           load_four(r + 12) * w3[l];
+           __builtin_shufflevector(last, last, 1, 2, 3, 0) * w3[l];
   }
   const Four lo01 = __builtin_shufflevector(c[0], c[1], 0, 4, 2, 6),
              hi01 = __builtin_shufflevector(c[0], c[1], 1, 5, 3, 7),
@@ -331,22 +333,21 @@ WETDEM_VECTOR_CLONES void memo_lookup_lanes(const BridgeTable& t, const MemoLane
       gap_in[i] = i < n ? in.gap[i] : 0.0;
     }
   }
-  alignas(32) double rs[nb], rl[nb], s[nb];
+  alignas(32) double rs[nb], rl[nb];
   for (int i = 0; i < nb; ++i) {
     // Without a branch: in a polydisperse packing the order of a pair's radii is random.
     const bool first_small = r1[i] <= r2[i];
     rs[i] = first_small ? r1[i] : r2[i];
     rl[i] = first_small ? r2[i] : r1[i];
-    s[i] = in.su_over_gamma * rs[i];
   }
-  alignas(32) double key0[nb], key1[nb], key2[nb], rupture[nb], owner[nb];
+  alignas(32) double key0[nb], key1[nb], rupture[nb], owner[nb];
   alignas(32) int tag[nb], first[nb];
   const double* row[nb];
   for (int i = 0; i < nb; ++i) {
     if (i >= n) {
       owner[i] = 0.0;
       tag[i] = -1;
-      key0[i] = key1[i] = key2[i] = 0.0;
+      key0[i] = key1[i] = 0.0;
       rupture[i] = 1.0;
       row[i] = zero_row;
       continue;
@@ -361,15 +362,14 @@ WETDEM_VECTOR_CLONES void memo_lookup_lanes(const BridgeTable& t, const MemoLane
     tag[i] = m.tag;
     key0[i] = m.values[memo::key_at(0)];
     key1[i] = m.values[memo::key_at(1)];
-    key2[i] = m.values[memo::key_at(2)];
     rupture[i] = m.values[memo::rupture];
     row[i] = m.values;
   }
   const double own = in.owner;
   alignas(32) double gap[nb], w0[nb], w1[nb], w2[nb], w3[nb], valid[nb];
   for (int i = 0; i < nb; ++i) {
-    const bool ok = (owner[i] == own) & (key0[i] == rs[i]) & (key1[i] == rl[i]) & (key2[i] == s[i]) &
-                    std::isfinite(gap_in[i]) & (gap_in[i] >= 0.0);
+    const bool ok = (owner[i] == own) & (key0[i] == rs[i]) & (key1[i] == rl[i]) & std::isfinite(gap_in[i]) &
+                    (gap_in[i] >= 0.0);
     valid[i] = ok ? 1.0 : 0.0;
     gap[i] = ok ? gap_in[i] : 0.0;
     rupture[i] = ok ? rupture[i] : 1.0;

@@ -21,18 +21,20 @@ struct Query {
 };
 
 // The table law's pair memo (law.hpp PairMemo): `tag` the first node of the w stencil held (-1: none), and in
-// `values` 4 slots per w node of that stencil: the values along_ratio() gives there for fields 1-3 (force and
-// the two filling angles; the volume, field 0, and the neck radius, field 4, are not kept: the memo path
-// answers what a DEM step needs, law.hpp), and in the fourth slot of node 0-2 the pair's key {r_s, r_l, s},
-// of node 3 its rupture gap (SI). Four slots a node: one 4-wide vector per node in the batched lookup.
+// `values` the values along_ratio() gives at the 4 w nodes of that stencil for fields 1-3 (force and the two
+// filling angles; the volume, field 0, and the neck radius, field 4, are not kept: the memo path answers what
+// a DEM step needs, law.hpp), nodes 0-2 in 4 slots each, the fourth the pair's key r_s, r_l and its rupture
+// gap (SI), node 3 in the last 3 values (the batched lookup reads it as the 4 values from the rupture gap on:
+// one 4-wide vector per node). The owner is an id of the law and the run's Su / gamma (TableLaw), so the key
+// needs no s = Su r_s / gamma.
 namespace memo {
-constexpr int slots = 4;                 // per w node
-constexpr int row_fields = 3;            // force, the two filling angles (table fields 1-3)
-constexpr int first_field = 1;           // the table field in slot 0
-constexpr int key = row_fields;          // r_s at key + 0 * slots, r_l at key + slots, s at key + 2 * slots
-constexpr int rupture = 3 * slots + key; // the rupture gap, in the fourth slot of node 3
-constexpr int size = 4 * slots;          // TableLaw::pair_memo_values()
-// Where node 0-3 keeps field 0-2 (force, angle 1, angle 2), and key i = 0-2 (r_s, r_l, s).
+constexpr int slots = 4;               // per w node 0-2
+constexpr int row_fields = 3;          // force, the two filling angles (table fields 1-3)
+constexpr int first_field = 1;         // the table field in slot 0
+constexpr int key = row_fields;        // r_s at key, r_l at key + slots
+constexpr int rupture = 2 * slots + 3; // the rupture gap, in the fourth slot of node 2
+constexpr int size = 3 * slots + 3;    // TableLaw::pair_memo_values()
+// Where node 0-3 keeps field 0-2 (force, angle 1, angle 2), and key i = 0, 1 (r_s, r_l).
 constexpr int value(int node, int field) {
   return node * slots + field;
 }
@@ -47,8 +49,8 @@ static_assert(first_field + row_fields < nf); // the neck radius is the table's 
 BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q);
 BridgeState slice_lookup(const SuctionSlice& slice, const Query& q);
 // Memo lookups of a batch of pairs of one run (law.hpp PairRun: arrays r1, r2, gap and memos, n <=
-// memo_batch), suction over surface tension `su_over_gamma` and surface tension `gamma` (the run's checks
-// passed). Lane i is valid if its memo belongs to `owner` with the key {r_s, r_l, s} of the pair and its gap
+// memo_batch), surface tension `gamma` (the run's checks passed). Lane i is valid if its memo belongs to
+// `owner` (the law and the run's Su / gamma) with the key {r_s, r_l} of the pair and its gap
 // is finite and >= 0. A valid lane past its memo's rupture gap, or whose w stencil starts at the memo's node
 // (`tag`), is done (done[i], its answers set): the last contraction of the row fill_memo kept, so bitwise
 // slice_lookup / direct_lookup's result. Any other lane is to be refilled (its answers to be overwritten).
@@ -59,7 +61,7 @@ struct MemoLanes {
 
   const double *r1, *r2, *gap;
   PairMemo* const* memo;
-  double su_over_gamma, gamma;
+  double gamma;
   std::uint32_t owner;
 };
 void memo_lookup_lanes(const BridgeTable& t, const MemoLanes& in, const PairAnswers& out, bool* done);
