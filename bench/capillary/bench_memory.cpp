@@ -86,6 +86,9 @@ constexpr double candidate_bytes = 2 * sizeof(int) + sizeof(V3); // CandidatePai
 // angle_j; branch, pendular_volume, pendular_force); its queries and the law's answers are held a block at a
 // time (capillary::detail::QueryBlock, one per thread: a fixed size).
 constexpr double builder_candidate_bytes = 2 * sizeof(int) + 2 * sizeof(V3) + 4 * sizeof(double);
+// The DEM hook's builder keeps what a step reads (capillary::NetworkContent::forces): room for the ends, the
+// branch and the force (fused in place); no pendular volume or pendular force.
+constexpr double hook_builder_candidate_bytes = 2 * sizeof(int) + 2 * sizeof(V3) + 3 * sizeof(double);
 // Of that room the normal and branch (Eigen vectors, not initialised) are written only where a bridge is
 // compacted: a candidate without a bridge leaves them untouched, never resident.
 constexpr double unwritten_room_bytes = 2 * sizeof(V3);
@@ -101,6 +104,7 @@ double filter_candidate_bytes(const bridge::BridgeLaw& law) {
 constexpr double bridge_bytes = sizeof(double) + sizeof(int) + 2 * sizeof(std::uint32_t) + 2 * sizeof(int) +
                                 2 * sizeof(int) + 2 * sizeof(std::uint32_t);
 constexpr double swcc_bridge_bytes = bridge_bytes + 2 * sizeof(double);
+constexpr double hook_bridge_bytes = bridge_bytes - sizeof(double); // its force in the room above
 // Per particle: BridgeIncidence offset; LaneGroups particle, and per group of 16 its begin, exact and the
 // pads of its 6 slots (the lattice).
 constexpr double builder_particle_bytes =
@@ -124,8 +128,19 @@ double dem_step_pair_bytes(std::size_t particles) {
   return omp_get_max_threads() > 1 && dem::go_parallel(particles) ? dem_threads_pair_bytes : 0.0;
 }
 // CapillaryPairForces per Verlet pair: the filtered builder (it reads the DEM's pair list, no copy).
+// On one thread the builder grows the network's room as it writes (room for the bridges, not for every
+// candidate); with more (and candidates enough for dem::go_parallel), room for every candidate.
+bool hook_room_per_bridge() {
+  return omp_get_max_threads() == 1;
+}
 double hook_pair_bytes(const bridge::BridgeLaw& law) {
-  return builder_candidate_bytes + filter_candidate_bytes(law);
+  return (hook_room_per_bridge() ? 0.0 : hook_builder_candidate_bytes) + filter_candidate_bytes(law);
+}
+double hook_per_bridge_bytes() {
+  return hook_bridge_bytes + (hook_room_per_bridge() ? hook_builder_candidate_bytes : 0.0);
+}
+double hook_unwritten_room_bytes() {
+  return hook_room_per_bridge() ? 0.0 : unwritten_room_bytes;
 }
 
 struct Row {
@@ -149,9 +164,9 @@ struct Sample {
 // The bytes a bridge should cost by the accounting above: per candidate (or Verlet pair) and per bridge, the
 // builder's per-particle share, less the room of the candidates that hold no bridge (never written).
 double accounted_per_bridge(double per_candidate_bytes, double candidates, double per_bridge_bytes,
-                            double bridges, double particles) {
+                            double bridges, double particles, double unwritten = unwritten_room_bytes) {
   return (per_candidate_bytes * candidates + per_bridge_bytes * bridges + builder_particle_bytes * particles -
-          unwritten_room_bytes * (candidates - bridges)) /
+          unwritten * (candidates - bridges)) /
          bridges;
 }
 
@@ -231,8 +246,8 @@ void relaxed_skeleton(int n, double skin, const char* name, const bridge::Bridge
   out.hook_bridges = static_cast<double>(bridges.last_network().size());
   out.hook_grown = p.grown();
   out.hook_peak = p.peak();
-  const double accounted =
-      accounted_per_bridge(hook_pair_bytes(law), out.verlet, bridge_bytes, out.hook_bridges, out.particles);
+  const double accounted = accounted_per_bridge(hook_pair_bytes(law), out.verlet, hook_per_bridge_bytes(),
+                                                out.hook_bridges, out.particles, hook_unwritten_room_bytes());
   print(n, name,
         {"CapillaryPairForces, 3 steps", out.hook_bridges, p.grown(), p.peak(), accounted, "bridge"});
 }
@@ -260,11 +275,11 @@ void print_slopes(const bridge::BridgeLaw& law, const Sample& a, const Sample& b
             contact_candidate_bytes * (b.contact_candidates - a.contact_candidates) / dn);
   slope("relaxed: CapillaryPairForces, per bridge (= pair, narrow)", b.hook_grown - a.hook_grown,
         b.hook_bridges - a.hook_bridges,
-        hook_pair_bytes(law) + bridge_bytes +
+        hook_pair_bytes(law) + hook_per_bridge_bytes() +
             builder_particle_bytes * dn / (b.hook_bridges - a.hook_bridges));
   slope("relaxed: CapillaryPairForces peak, per bridge", b.hook_peak - a.hook_peak,
         b.hook_bridges - a.hook_bridges,
-        hook_pair_bytes(law) + bridge_bytes +
+        hook_pair_bytes(law) + hook_per_bridge_bytes() +
             builder_particle_bytes * dn / (b.hook_bridges - a.hook_bridges));
   for (const auto& [narrow, wide] : {std::pair{&a, wa}, std::pair{&b, wb}}) {
     if (!wide) continue;
@@ -279,7 +294,7 @@ void print_slopes(const bridge::BridgeLaw& law, const Sample& a, const Sample& b
           dem_pair_bytes +
               contact_candidate_bytes * (wide->contact_candidates - narrow->contact_candidates) / dp);
     slope("relaxed: CapillaryPairForces, per extra Verlet pair", wide->hook_grown - narrow->hook_grown, dp,
-          hook_pair_bytes(law) - unwritten_room_bytes);
+          hook_pair_bytes(law) - hook_unwritten_room_bytes());
   }
 }
 
@@ -308,12 +323,13 @@ int main(int argc, char** argv) {
     sizes.push_back(std::atoi(argv[k]));
   if (sizes.empty()) sizes = {20, 50, 100};
   const auto law = make_law();
-  std::printf("accounted: particle %.0f B, DEM per particle %.0f B, Verlet pair %.0f B; candidate %.0f B, "
-              "builder per candidate %.0f B (+%.0f B with the rupture filter and this law; PairMemo %zu B), "
-              "per bridge "
-              "%.0f B (SWCC %.0f B)\n",
-              particle_bytes, dem_particle_bytes, dem_pair_bytes, candidate_bytes, builder_candidate_bytes,
-              filter_candidate_bytes(*law), sizeof(bridge::PairMemo), bridge_bytes, swcc_bridge_bytes);
+  std::printf(
+      "accounted: particle %.0f B, DEM per particle %.0f B, Verlet pair %.0f B; candidate %.0f B, "
+      "builder per candidate %.0f B (the hook's %.0f B, +%.0f B with the rupture filter and this law; "
+      "PairMemo %zu B), per bridge %.0f B (SWCC %.0f B, the hook's %.0f B)\n",
+      particle_bytes, dem_particle_bytes, dem_pair_bytes, candidate_bytes, builder_candidate_bytes,
+      hook_builder_candidate_bytes, filter_candidate_bytes(*law), sizeof(bridge::PairMemo), bridge_bytes,
+      swcc_bridge_bytes, hook_bridge_bytes);
   std::printf(
       "  n    range  stage                                   items per        grown      peak accounted"
       "  (bytes per item)\n");
