@@ -130,8 +130,15 @@ double dem_step_pair_bytes(std::size_t particles) {
 // CapillaryPairForces per Verlet pair: the filtered builder (it reads the DEM's pair list, no copy).
 // On one thread the builder grows the network's room as it writes (room for the bridges, not for every
 // candidate); with more (and candidates enough for dem::go_parallel), room for every candidate.
-bool hook_room_per_bridge() {
+// The same holds for the fixed skeleton's build() (NetworkBuilder::evaluate_share).
+bool builder_room_per_bridge() {
   return omp_get_max_threads() == 1;
+}
+double builder_unwritten_room_bytes() {
+  return builder_room_per_bridge() ? 0.0 : unwritten_room_bytes;
+}
+bool hook_room_per_bridge() {
+  return builder_room_per_bridge();
 }
 double hook_pair_bytes(const bridge::BridgeLaw& law) {
   return (hook_room_per_bridge() ? 0.0 : hook_builder_candidate_bytes) + filter_candidate_bytes(law);
@@ -198,8 +205,10 @@ void fixed_skeleton(int n, double extra, const char* name, const bridge::BridgeL
   out.bridges = static_cast<double>(net.size());
   out.network_grown = p.grown();
   out.network_peak = p.peak();
-  const double accounted = accounted_per_bridge(builder_candidate_bytes, out.candidates, swcc_bridge_bytes,
-                                                out.bridges, out.particles);
+  const double accounted =
+      accounted_per_bridge(builder_room_per_bridge() ? 0.0 : builder_candidate_bytes, out.candidates,
+                           swcc_bridge_bytes + (builder_room_per_bridge() ? builder_candidate_bytes : 0.0),
+                           out.bridges, out.particles, builder_unwritten_room_bytes());
   print(n, name, {"network (builder), 1st build", out.bridges, p.grown(), p.peak(), accounted, "bridge"});
   Probe again;
   builder.build(law, packing->particles.radius, *pairs, suction, s, 8.0, pore, net);
@@ -288,7 +297,8 @@ void print_slopes(const bridge::BridgeLaw& law, const Sample& a, const Sample& b
     slope("fixed: candidate pairs, per extra candidate", wide->candidates_grown - narrow->candidates_grown,
           wide->candidates - narrow->candidates, candidate_bytes);
     slope("fixed: network, per extra candidate", wide->network_grown - narrow->network_grown,
-          wide->candidates - narrow->candidates, builder_candidate_bytes - unwritten_room_bytes);
+          wide->candidates - narrow->candidates,
+          builder_room_per_bridge() ? 0.0 : builder_candidate_bytes - unwritten_room_bytes);
     const double dsim = wide->sim_grown - narrow->sim_grown, dp = wide->verlet - narrow->verlet;
     slope("relaxed: dem::Simulation, per extra Verlet pair", dsim, dp,
           dem_pair_bytes +
