@@ -531,6 +531,130 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
   return total;
 }
 
+bool Simulation::team_steps_apply() const {
+#ifdef _OPENMP
+  return lean_diagnostics() == Diagnostics::dynamics && packing_.cell.periodic() && !extra_ &&
+         lean_team() > 1 && !omp_in_parallel();
+#else
+  return false;
+#endif
+}
+
+namespace {
+// A thread's barrier rest count (steps left without spinning), on a cache line of its own.
+struct alignas(64) PaddedRest {
+  int steps = 0;
+};
+} // namespace
+
+// The steps of lean_forces<dynamics>(true) and step() in one region: each thread v computes the pairs of its
+// range (owned sink), waits, adds the deferred terms of its share, moves it and takes its drift, which the
+// next step's check reads after the next barrier (the positions checked are the ones a separate check would
+// read: nothing moves the particles between two such steps). Every thread takes the same branch at a check
+// (the maxima merged in thread order). The same forces and motion, bit for bit, as the steps one at a time.
+Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
+  const int team = lean_team();
+  const auto nt = static_cast<std::size_t>(team);
+  if (!layout_.fits(team, PairBlock::lanes))
+    layout_.build(first_pair_, incidence_, state_.pairs.size(), team, PairBlock::lanes);
+  const Motion motion = motion_of(*this);
+  const PairKernelInput in = kernel_input();
+  const Vec3 scale = reference_scale(packing_.cell, state_);
+  const Vec3 candidate_scale_now = candidate_scale(packing_.cell, candidates_);
+  Particles& p = packing_.particles;
+  std::vector<PaddedDrift> drift(nt);
+  std::vector<PaddedRest> rest(nt, PaddedRest{barrier_rest_});
+  TeamBarrier barrier(team, barrier_spin);
+  TeamSteps result;
+  // Fixed-size arithmetic only: nothing in this region can throw.
+#pragma omp parallel num_threads(team)
+  {
+    const TeamSeat seat = team_seat();
+    const auto u = static_cast<std::size_t>(seat.first);
+    if (seat.stride != team) {
+      if (seat.first == 0) result.whole = false;
+    } else {
+      const std::size_t lo = layout_.shares[u], hi = layout_.shares[u + 1];
+      int& rest_steps = rest[u].steps;
+      bool spun = false;
+      const auto sync = [&] {
+        spun = barrier.wait(rest_steps > 0 ? std::chrono::nanoseconds(0) : barrier_spin) || spun;
+      };
+      const auto take_drift = [&] {
+        ListDrift d, dc;
+        for (std::size_t i = lo; i < hi; ++i) {
+          add_drift(p, state_, scale, i, d);
+          add_candidate_drift(p, candidates_, candidate_scale_now, i, dc);
+        }
+        drift[u] = {d, dc};
+      };
+      if (check) take_drift();
+      std::int64_t n = 0;
+      for (; n < count; ++n) {
+        if (check || n > 0) {
+          sync();
+          ListDrift all, all_candidates;
+          for (const PaddedDrift& d : drift) {
+            all.merge(d.drift);
+            all_candidates.merge(d.candidates);
+          }
+          const bool list_stale = pair_list_stale(all, packing_.cell, state_, skin_, list_range());
+          const bool candidates_stale =
+              !list_stale && contact_candidates_stale(all_candidates, packing_.cell, candidates_);
+          if (list_stale || candidates_stale) {
+            if (u == 0) result.stale = list_stale, result.renew = candidates_stale;
+            break;
+          }
+        }
+        for (const ThreadLayout::Run& r : layout_.owned(seat.first))
+          for (std::size_t i = r.begin; i < r.end; ++i)
+            p.force[i] = p.torque[i] = Vec3::Zero();
+        Totals none;
+        pair_range<Diagnostics::dynamics, PairSink::owned>(in, candidates_.lower(layout_.bounds[u]),
+                                                           candidates_.lower(layout_.bounds[u + 1]),
+                                                           layout_.bounds[u], none);
+        sync();
+        for (const ThreadLayout::Deferred& d : layout_.deferred_of(seat.first))
+          add_deferred(d.particle, d.end);
+        move_particles(p, lo, hi, motion);
+        if (n + 1 < count) take_drift();
+        if (spun)
+          rest_steps = barrier_rest_steps, spun = false;
+        else if (rest_steps > 0)
+          --rest_steps;
+      }
+      if (u == 0) result.done = n;
+    }
+  }
+  barrier_rest_ = 0;
+  for (const PaddedRest& r : rest)
+    barrier_rest_ = std::max(barrier_rest_, r.steps);
+  return result;
+}
+
+void Simulation::lean_steps(std::int64_t count) {
+  bool check = true;
+  while (count > 0 && team_steps_apply()) {
+    const TeamSteps r = team_steps(count, check);
+    for (std::int64_t s = 0; s < r.done; ++s) { // what step() adds to them
+      time_ += dt_;
+      ++steps_;
+    }
+    if (r.done > 0) growth_ = Vec3::Zero(); // servo_update() without a servo
+    count -= r.done;
+    if (!r.whole) break;
+    if (r.stale)
+      rebuild();
+    else if (r.renew)
+      renew_candidates();
+    else
+      break;
+    check = false; // as lean_forces() after a rebuild or renewal
+  }
+  for (; count > 0; --count)
+    step(lean_diagnostics());
+}
+
 // The integration of lean steps whose forces are not complete after the pair loop (walls, extra forces):
 // each thread its share of the particles, as lean_forces() moves them.
 void Simulation::integrate_lean() {
@@ -740,8 +864,9 @@ void Simulation::scale_geometry(double s) {
 }
 
 void Simulation::run(std::int64_t steps) {
-  for (std::int64_t s = 0; s < steps; ++s)
-    step(s + 1 == steps ? Diagnostics::full : lean_diagnostics());
+  if (steps <= 0) return;
+  lean_steps(steps - 1);
+  step(Diagnostics::full);
 }
 
 std::vector<Vec3> Simulation::decoupled_axes() const {
@@ -831,10 +956,12 @@ RelaxResult Simulation::relax(const EquilibriumCriterion& c, std::int64_t max_st
   r.min_unbalanced_force = done.min_unbalanced_force;
   bool checked = done.steps > 0;
   while (r.steps < max_steps) {
-    // The criterion and the result read the stats of the checks and of the last step only.
-    const std::int64_t next = r.steps + 1;
-    step(next % c.check_every == 0 || next == max_steps ? Diagnostics::full : lean_diagnostics());
-    ++r.steps;
+    // The criterion and the result read the stats of the checks and of the last step only: lean steps up
+    // to the next of them.
+    const std::int64_t full = std::min(max_steps, (r.steps / c.check_every + 1) * c.check_every);
+    lean_steps(full - 1 - r.steps);
+    step(Diagnostics::full);
+    r.steps = full;
     if (r.steps % c.check_every != 0) continue;
     r.min_unbalanced_force =
         checked ? std::min(r.min_unbalanced_force, stats_.unbalanced_force) : stats_.unbalanced_force;

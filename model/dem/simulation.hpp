@@ -252,6 +252,19 @@ private:
   // - store (full steps): stored for every pair and summed by gather_forces() (decoupled_axes() reads them).
   enum class PairSink { owned, all, store };
   template <Diagnostics D> Totals lean_forces(bool move);
+  // `count` steps at lean_diagnostics(): in one parallel region for as long as they allow (team_steps),
+  // else one at a time.
+  void lean_steps(std::int64_t count);
+  // Lean steps whose whole work is the pair loop and the leapfrog (the dynamics level in a periodic cell
+  // without extra forces), on a team of several threads: up to `count` in one parallel region, the drift
+  // check of each step folded into the previous one's leapfrog (two barriers a step, no fork and join).
+  struct TeamSteps {
+    std::int64_t done = 0;             // steps completed
+    bool stale = false, renew = false; // stopped before step `done`: rebuild / renew the candidates first
+    bool whole = true;                 // false: the region had fewer threads than the layout (nested)
+  };
+  bool team_steps_apply() const;
+  TeamSteps team_steps(std::int64_t count, bool check);
   template <Diagnostics D, PairSink S>
   void pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own, Totals& t);
   PairKernelInput kernel_input();

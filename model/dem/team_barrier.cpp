@@ -10,18 +10,18 @@ inline void relax_cpu() {
 }
 } // namespace
 
-void TeamBarrier::wait() {
+bool TeamBarrier::wait(std::chrono::nanoseconds spin) {
   const std::uint32_t gen = generation_.load(std::memory_order_acquire);
   if (arrived_.fetch_add(1, std::memory_order_acq_rel) + 1 == team_) { // the last: release the others
     arrived_.store(0, std::memory_order_relaxed);
     generation_.store(gen + 1, std::memory_order_release);
     generation_.notify_all();
-    return;
+    return false;
   }
-  if (spin_.count() > 0) {
-    const auto until = std::chrono::steady_clock::now() + spin_;
+  if (spin.count() > 0) {
+    const auto until = std::chrono::steady_clock::now() + spin;
     for (unsigned k = 1;; ++k) {
-      if (generation_.load(std::memory_order_acquire) != gen) return;
+      if (generation_.load(std::memory_order_acquire) != gen) return false;
       relax_cpu();
       if (k % 64 == 0 && std::chrono::steady_clock::now() > until) break;
     }
@@ -29,6 +29,7 @@ void TeamBarrier::wait() {
   }
   for (std::uint32_t g = gen; g == gen; g = generation_.load(std::memory_order_acquire))
     generation_.wait(gen, std::memory_order_acquire);
+  return spin.count() > 0;
 }
 
 } // namespace wetdem::dem

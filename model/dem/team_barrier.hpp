@@ -22,7 +22,9 @@ public:
 
   // Returns when every thread of the team has called it (the n-th time); what each wrote before is then
   // visible to all.
-  void wait();
+  void wait() { wait(spin_); }
+  // The same, spinning at most `spin` (threads may pass different bounds); true if this wait outlasted it.
+  bool wait(std::chrono::nanoseconds spin);
   // Whether some wait outlasted its spin (a partner without a core: spinning did not pay).
   bool spun_out() const { return spun_out_.load(std::memory_order_relaxed); }
 
