@@ -2,6 +2,7 @@
 // Leapfrog with local non-viscous damping (Cundall & Strack 1979), one particle (the reference) or a range
 // (vectorised across particles where the CPU has AVX-512, each lane the reference's operations in its order:
 // the same bits; dem/leapfrog.cpp is compiled without FMA contraction, as the pair kernel).
+#include "dem/pair_list.hpp"
 #include "dem/particles.hpp"
 
 #include <cmath>
@@ -34,5 +35,18 @@ inline void move_particle(Particles& p, std::size_t i, const Motion& m) {
 
 // Particles lo .. hi - 1, each as move_particle moves it.
 void move_particles(Particles& p, std::size_t lo, std::size_t hi, const Motion& m);
+
+// A reference the particles' drift is measured from (the pair list's, the contact candidates'): per particle
+// its position and radius, and the scale of the positions (dem/pair_list.hpp reference_scale).
+struct DriftReference {
+  const Vec3* position = nullptr;
+  const double* radius = nullptr;
+  Vec3 scale = Vec3::Ones();
+};
+// The drift of particles lo .. hi - 1 from the references a and b, merged into da and db: add_drift's
+// values for each particle (the same operations, vectorised across particles where the CPU has AVX-512),
+// whose maxima are exact in any order.
+void add_drifts(const Particles& p, std::size_t lo, std::size_t hi, const DriftReference& a, ListDrift& da,
+                const DriftReference& b, ListDrift& db);
 
 } // namespace wetdem::dem

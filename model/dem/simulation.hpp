@@ -14,6 +14,7 @@
 #include "dem/contact_candidates.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/extra_forces.hpp"
+#include "dem/leapfrog.hpp"
 #include "dem/neighbours.hpp"
 #include "dem/packing.hpp"
 #include "dem/pair_list.hpp"
@@ -29,6 +30,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wetdem::dem {
@@ -270,6 +272,7 @@ private:
   PairKernelInput kernel_input();
   Totals stored_contact_forces();
   int lean_team() const;
+  std::pair<DriftReference, DriftReference> drift_references() const;
   void add_deferred(std::size_t k, std::size_t end);
   void integrate_lean();
   double list_range() const;
