@@ -154,8 +154,8 @@ void Simulation::select_candidates() {
 void Simulation::renew_candidates() {
   const std::vector<std::uint32_t> old = std::move(candidates_.pairs);
   select_candidates();
-  // The pairs no longer computed hold +0 stored terms again, the ones gather_forces(), add_deferred() and
-  // decoupled_axes() read for every pair of the list.
+  // The pairs no longer computed hold +0 stored terms again, the ones gather_forces() and decoupled_axes()
+  // read for every pair of the list (and add_deferred() for the deferred ones: ThreadLayout::forget).
   const std::vector<std::uint32_t>& now = candidates_.pairs;
   std::size_t k = 0;
   for (const std::uint32_t c : old) {
@@ -163,6 +163,7 @@ void Simulation::renew_candidates() {
       ++k;
     if (k < now.size() && now[k] == c) continue;
     pair_force_[c] = pair_torque_i_[c] = pair_torque_j_[c] = Vec3::Zero();
+    layout_.forget(c); // the lean steps' deferred terms likewise
   }
   ++candidate_renewals_;
 }
@@ -300,8 +301,8 @@ PairKernelInput Simulation::kernel_input() {
 // the scalar law's operations per pair), their sums (D: which the step needs) into t in pair order. Store:
 // every pair's force and torques into pair_force_ / pair_torque_*_ (full steps); else each is added to the
 // ends whose first pair is at or after `own` (the first pair of the caller's range: the particles it owns,
-// dem/thread_layout.hpp) and stored for the others (add_deferred). Every level and sink compute the same
-// forces with the same operations.
+// dem/thread_layout.hpp) and stored in the layout's terms for the others (add_deferred). Every level and sink
+// compute the same forces with the same operations.
 template <Simulation::Diagnostics D, Simulation::PairSink S>
 void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own,
                             Totals& t) {
@@ -313,6 +314,10 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
   Vec3* const stored_torque_i = pair_torque_i_.data();
   Vec3* const stored_torque_j = pair_torque_j_.data();
   const std::uint32_t* const first_pair = first_pair_.data();
+  // Owned: the deferred terms' slots, met in pair order (dem/thread_layout.hpp).
+  const ThreadLayout::Store* store =
+      S == PairSink::owned && lo < hi ? layout_.store_from(in.index[lo]) : nullptr;
+  ThreadLayout::Term* const terms = layout_.terms.data();
   PairBlock b;
   for (std::size_t s = lo; s < hi; s += PairBlock::lanes) {
     const std::size_t n = std::min(PairBlock::lanes, hi - s);
@@ -335,10 +340,11 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
           force[pr.j] += b.force(k);
           torque[pr.j] += b.torque_j(k);
         }
-        if (!(direct_i && direct_j)) { // added by the owner after every range: add_deferred()
-          stored_force[c] = b.force(k);
-          stored_torque_i[c] = b.torque_i(k);
-          stored_torque_j[c] = b.torque_j(k);
+        if (S == PairSink::owned && !(direct_i && direct_j)) { // added by the owner after every range:
+          while (store->pair < c) // add_deferred(); the pairs not computed keep +0 terms
+            ++store;
+          if (!direct_i) terms[store->slot_i] = {b.force(k), b.torque_i(k)};
+          if (!direct_j) terms[store->slot_j] = {b.force(k), b.torque_j(k)};
         }
       }
       if constexpr (D != Diagnostics::dynamics) {
@@ -402,13 +408,17 @@ struct alignas(64) PaddedDrift {
 
 // Particle k's terms from the pairs at or after `end` (the end of the range of its owner, which added the
 // others directly), in pair order, onto what the owner added.
-void Simulation::add_deferred(std::size_t k, std::size_t end) {
+void Simulation::add_deferred(const ThreadLayout::Deferred& d) {
   Particles& p = packing_.particles;
+  const std::size_t k = d.particle;
   Vec3 f = p.force[k], t = p.torque[k];
-  for (std::uint32_t s = incidence_.start[k]; s < incidence_.start[k + 1]; ++s) {
-    const std::int64_t e = incidence_.entries[s];
-    if (static_cast<std::size_t>((e > 0 ? e : -e) - 1) >= end)
-      add_pair_term(e, pair_force_, pair_torque_i_, pair_torque_j_, f, t);
+  const ThreadLayout::Term* term = layout_.terms.data() + d.slot;
+  for (std::uint32_t s = d.from; s < incidence_.start[k + 1]; ++s, ++term) { // add_pair_term's operations
+    if (incidence_.entries[s] > 0)
+      f -= term->force;
+    else
+      f += term->force;
+    t += term->torque;
   }
   p.force[k] = f;
   p.torque[k] = t;
@@ -508,7 +518,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
         sync();
         for (int v = first; v < team; v += stride) {
           for (const ThreadLayout::Deferred& d : layout_.deferred_of(v))
-            add_deferred(d.particle, d.end);
+            add_deferred(d);
           if (move) move_particles(p, share(v), share(v + 1), motion);
         }
         sync(); // the region's own end barrier then finds every thread there
@@ -615,7 +625,7 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
                                                            layout_.bounds[u], none);
         sync();
         for (const ThreadLayout::Deferred& d : layout_.deferred_of(seat.first))
-          add_deferred(d.particle, d.end);
+          add_deferred(d);
         move_particles(p, lo, hi, motion);
         if (n + 1 < count) take_drift();
         if (spun)

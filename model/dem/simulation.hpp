@@ -273,7 +273,7 @@ private:
   Totals stored_contact_forces();
   int lean_team() const;
   std::pair<DriftReference, DriftReference> drift_references() const;
-  void add_deferred(std::size_t k, std::size_t end);
+  void add_deferred(const ThreadLayout::Deferred& d);
   void integrate_lean();
   double list_range() const;
   void rebuild();

@@ -25,6 +25,12 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
   std::vector<std::vector<Run>> by_thread(nt);
   std::vector<double> work(n + 1, 0.0); // prefix: the phase-after-the-barrier work of particles below k
   deferred.clear();
+  struct Slot {
+    std::uint32_t pair;
+    bool end_i;
+    std::uint32_t slot;
+  };
+  std::vector<Slot> slots;
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t fp = first_pair[k];
     // The range holding fp (the last bound <= fp: empty ranges have equal bounds), or the index share.
@@ -39,12 +45,31 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
       ++r.back().end;
     else
       r.push_back({i, i + 1});
-    double terms = 0.0;
     const std::size_t end = bounds[owner + 1];
-    for (std::uint32_t s = incidence.start[k]; s < incidence.start[k + 1]; ++s)
-      terms += pair_of(incidence.entries[s]) >= end ? 1.0 : 0.0;
-    if (terms > 0.0) deferred.push_back({i, static_cast<std::uint32_t>(end)});
-    work[k + 1] = work[k] + 1.0 + deferred_work * terms;
+    // The incidence is in pair order: the terms at or after `end` are its last ones.
+    std::uint32_t from = incidence.start[k + 1];
+    while (from > incidence.start[k] && pair_of(incidence.entries[from - 1]) >= end)
+      --from;
+    const std::uint32_t count = incidence.start[k + 1] - from;
+    if (count > 0) {
+      const auto slot = static_cast<std::uint32_t>(slots.size());
+      deferred.push_back({i, from, slot});
+      for (std::uint32_t s = from; s < incidence.start[k + 1]; ++s) {
+        const std::int64_t e = incidence.entries[s];
+        slots.push_back(
+            {static_cast<std::uint32_t>(pair_of(e)), e > 0, static_cast<std::uint32_t>(slots.size())});
+      }
+    }
+    work[k + 1] = work[k] + 1.0 + deferred_work * static_cast<double>(count);
+  }
+  terms.assign(slots.size(), Term{});
+  std::sort(slots.begin(), slots.end(), [](const Slot& a, const Slot& b) {
+    return a.pair < b.pair || (a.pair == b.pair && a.end_i < b.end_i);
+  });
+  stores.clear();
+  for (const Slot& sl : slots) {
+    if (stores.empty() || stores.back().pair != sl.pair) stores.push_back({sl.pair, no_slot, no_slot});
+    (sl.end_i ? stores.back().slot_i : stores.back().slot_j) = sl.slot;
   }
   owned_runs.clear();
   run_start.assign(1, 0);
@@ -65,6 +90,20 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
                          [](const Deferred& d, std::size_t k) { return d.particle < k; }) -
         deferred.begin());
   }
+}
+
+const ThreadLayout::Store* ThreadLayout::store_from(std::size_t c) const {
+  return stores.data() + (std::lower_bound(stores.begin(), stores.end(), c,
+                                           [](const Store& st, std::size_t pair) { return st.pair < pair; }) -
+                          stores.begin());
+}
+
+void ThreadLayout::forget(std::size_t c) {
+  const auto it = std::lower_bound(stores.begin(), stores.end(), c,
+                                   [](const Store& st, std::size_t pair) { return st.pair < pair; });
+  if (it == stores.end() || it->pair != c) return;
+  for (const std::uint32_t slot : {it->slot_i, it->slot_j})
+    if (slot != no_slot) terms[slot] = Term{};
 }
 
 } // namespace wetdem::dem

@@ -6,8 +6,12 @@
 // - after a barrier, takes the particles shares[t] .. shares[t + 1] - 1: adds the stored (deferred) terms
 //   of those listed in `deferred`, in pair order onto what their owner added, checks the pair list's drift
 //   and integrates them. The shares balance particles and deferred terms.
-// Every particle's force is thus summed in pair order, as one thread sums it. The layout depends on the pair
-// list and the team alone; no result depends on it.
+// The deferred terms go to `terms`, each deferred particle's consecutively in its pair order (so its adds
+// read them in sequence); `stores` tells the pair loop, by pair, which slots its ends' terms take. Every
+// particle's force is thus summed in pair order, as one thread sums it. The layout depends on the pair list
+// and the team alone; no result depends on it.
+#include "dem/vec.hpp"
+
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -38,8 +42,17 @@ struct ThreadLayout {
     std::uint32_t begin, end; // particles begin .. end - 1
   };
   struct Deferred {
-    std::uint32_t particle; // has terms from pairs at or after `end`, the end of its owner's range
-    std::uint32_t end;
+    std::uint32_t particle; // has terms from pairs at or after the end of its owner's range:
+    std::uint32_t from;     // its incidence entries from .. (its last), in pair order,
+    std::uint32_t slot;     // in terms[slot], terms[slot + 1], ...
+  };
+  static constexpr std::uint32_t no_slot = UINT32_MAX;
+  struct Store {
+    std::uint32_t pair;
+    std::uint32_t slot_i, slot_j; // the terms of the pair's ends i and j, or no_slot (added directly)
+  };
+  struct Term { // a pair's force on j and torque on the particle (the pair kernel's b.force, b.torque_*)
+    Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
   };
   // A deferred term's cost against a particle's (its integration and drift check), for the shares: about
   // the same (measured on 10,000 relaxed spheres). Only the split depends on it, never a result.
@@ -51,7 +64,9 @@ struct ThreadLayout {
   std::vector<std::size_t> shares;    // threads + 1 particle indices
   std::vector<Deferred> deferred;     // by particle
   std::vector<std::size_t> deferred_start; // threads + 1: thread t's share of `deferred`
-  int threads = 0;                         // 0: not built
+  std::vector<Store> stores;               // by pair
+  std::vector<Term> terms; // zero when laid out; a pair that is not computed keeps +0 (forget())
+  int threads = 0;         // 0: not built
   std::size_t align = 0;
 
   // first_pair[k]: particle k's first pair (`pairs` if it has none); `incidence`: the pairs of each particle
@@ -61,6 +76,10 @@ struct ThreadLayout {
   bool fits(int team, std::size_t alignment) const { return threads == team && align == alignment; }
   std::span<const Run> owned(int t) const { return slice(owned_runs, run_start, t); }
   std::span<const Deferred> deferred_of(int t) const { return slice(deferred, deferred_start, t); }
+  // The first store at or after pair c.
+  const Store* store_from(std::size_t c) const;
+  // Pair c is no longer computed (dropped from the contact candidates): its terms +0 again.
+  void forget(std::size_t c);
 
 private:
   template <class T>
