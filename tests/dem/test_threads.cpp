@@ -6,6 +6,7 @@
 
 #include <catch2/catch.hpp>
 #include <omp.h>
+#include <random>
 #include <vector>
 
 using namespace wetdem::dem;
@@ -115,4 +116,66 @@ TEST_CASE("a step inside another parallel region (a team smaller than asked) giv
     CHECK(one.pair_state().pairs == other.pair_state().pairs); // find_pairs: every block of i, too
     CHECK(one.pair_state().shear_force == other.pair_state().shear_force);
   }
+}
+
+TEST_CASE("lean steps on one team across steps give the bits of single full steps, through rebuilds and "
+          "candidate renewals",
+          "[dem][threads]") {
+  // run() and relax() without a servo, walls or extra forces take their lean steps in one parallel region
+  // (Simulation::team_steps: the drift check folded into the leapfrog, the list rebuilt or the candidates
+  // renewed between two regions, the deferred terms in the layout). Reference: step() one at a time on one
+  // thread (every diagnostic, stored pair forces gathered), the same build. A moving, colliding packing with
+  // a thin skin, so that both the pair list and the candidates go stale many times inside the team's steps.
+  const auto make = [] {
+    RandomPackingSpec spec;
+    spec.count = 2000;
+    spec.solid_fraction = 0.45;
+    spec.seed = 7;
+    Packing pk = random_loose_packing(SizeDistribution::beta(1e-4, 3e-4, 1.5, 2.0), spec);
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (Vec3& v : pk.particles.velocity) {
+      const double x = u(rng), y = u(rng), z = u(rng);
+      v = 0.5 * Vec3(x, y, z);
+    }
+    IntegrationParams params;
+    params.skin = 4e-6;
+    return Simulation(std::move(pk), ContactLaw{}, params);
+  };
+  constexpr std::int64_t steps = 700;
+  const std::size_t keep = parallel_min_items();
+  parallel_min_items() = 0;
+  omp_set_num_threads(1);
+  Simulation reference = make();
+  for (std::int64_t s = 0; s < steps; ++s)
+    reference.step();
+  const auto same = [&](const Simulation& other) {
+    CHECK(reference.steps_done() == other.steps_done());
+    CHECK(reference.time() == other.time());
+    CHECK(reference.rebuilds() == other.rebuilds());
+    CHECK(reference.stats().stress == other.stats().stress);
+    CHECK(testing::same_particles(reference.particles(), other.particles()));
+    CHECK(reference.particles().angular_velocity == other.particles().angular_velocity);
+    CHECK(reference.pair_state().pairs == other.pair_state().pairs);
+    CHECK(reference.pair_state().shear_force == other.pair_state().shear_force);
+  };
+  for (const int threads : {1, 2, 3}) {
+    INFO("threads " << threads);
+    omp_set_num_threads(threads);
+    Simulation ran = make();
+    ran.run(steps);
+    same(ran);
+    Simulation relaxed = make(); // checks every 37 steps that never hold: full steps between the teams
+    EquilibriumCriterion c;
+    c.unbalanced_force = 1e-300;
+    c.check_every = 37;
+    const RelaxResult r = relaxed.relax(c, steps);
+    CHECK_FALSE(r.converged);
+    same(relaxed);
+  }
+  parallel_min_items() = keep;
+  REQUIRE(reference.rebuilds() > 10);
+  REQUIRE(reference.candidate_renewals() > 10);
+  INFO("rebuilds " << reference.rebuilds() << ", renewals " << reference.candidate_renewals());
+  REQUIRE(reference.stats().contacts > 10);
 }
