@@ -450,7 +450,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
   const std::chrono::nanoseconds spin = barrier_rest_ > 0 ? std::chrono::nanoseconds(0) : barrier_spin;
   if (barrier_rest_ > 0) --barrier_rest_;
   const auto region = [&](bool check) { // a rebuild may move every array: pointers taken here
-    if (!layout_.fits(team, align)) layout_.build(first_pair_, incidence_, state_.pairs.size(), team, align);
+    if (!layout_.fits(team, align)) layout_.build(first_pair_, incidence_, state_.pairs, team, align);
     const Motion motion = motion_of(*this);
     const std::size_t np = state_.pairs.size();
     partial.assign(D == Diagnostics::dynamics ? 0 : (np + sum_chunk - 1) / sum_chunk, Totals{});
@@ -566,7 +566,7 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
   const int team = lean_team();
   const auto nt = static_cast<std::size_t>(team);
   if (!layout_.fits(team, PairBlock::lanes))
-    layout_.build(first_pair_, incidence_, state_.pairs.size(), team, PairBlock::lanes);
+    layout_.build(first_pair_, incidence_, state_.pairs, team, PairBlock::lanes);
   const Motion motion = motion_of(*this);
   const PairKernelInput in = kernel_input();
   const Vec3 scale = reference_scale(packing_.cell, state_);

@@ -1,5 +1,6 @@
 #include "dem/thread_layout.hpp"
 
+#include "dem/neighbours.hpp"
 #include "dem/pair_list.hpp"
 
 #include <algorithm>
@@ -13,7 +14,8 @@ std::size_t pair_of(std::int64_t entry) {
 } // namespace
 
 void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incidence& incidence,
-                         std::size_t pairs, int team, std::size_t alignment) {
+                         std::span<const Pair> pair_list, int team, std::size_t alignment) {
+  const std::size_t pairs = pair_list.size();
   threads = team;
   align = alignment;
   const auto nt = static_cast<std::size_t>(team);
@@ -77,7 +79,7 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
     owned_runs.insert(owned_runs.end(), r.begin(), r.end());
     run_start.push_back(owned_runs.size());
   }
-  // Shares of equal work: shares[t] the first k with work below it >= t / nt of the total.
+  // Shares of equal work: shares[t] the first k with work below it >= t / nt of the total, or:
   shares.assign(nt + 1, n);
   deferred_start.assign(nt + 1, deferred.size());
   shares[0] = deferred_start[0] = 0;
@@ -85,6 +87,11 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
     const double goal = work[n] * static_cast<double>(t) / static_cast<double>(nt);
     shares[t] = static_cast<std::size_t>(std::lower_bound(work.begin(), work.end(), goal) - work.begin());
     shares[t] = std::min(std::max(shares[t], shares[t - 1]), n);
+    // From the first particle i of the range's first pair, when it has one: with the pairs in increasing i
+    // the pair loop of thread t then reads as i only the particles thread t moved (and checked), whose
+    // positions and velocities stay in that core's cache (docs/measurements.md, "Two threads").
+    if (bounds[t] < pairs)
+      shares[t] = std::min(std::max(shares[t - 1], std::size_t{pair_list[bounds[t]].i}), n);
     deferred_start[t] = static_cast<std::size_t>(
         std::lower_bound(deferred.begin(), deferred.end(), shares[t],
                          [](const Deferred& d, std::size_t k) { return d.particle < k; }) -

@@ -5,7 +5,8 @@
 //   forces and adds their terms of its pairs as the pair loop goes, storing the other ends' terms;
 // - after a barrier, takes the particles shares[t] .. shares[t + 1] - 1: adds the stored (deferred) terms
 //   of those listed in `deferred`, in pair order onto what their owner added, checks the pair list's drift
-//   and integrates them. The shares balance particles and deferred terms.
+//   and integrates them. Share t starts at the first particle i of range t's first pair (else, for ranges
+//   without pairs, the shares balance particles and deferred terms).
 // The deferred terms go to `terms`, each deferred particle's consecutively in its pair order (so its adds
 // read them in sequence); `stores` tells the pair loop, by pair, which slots its ends' terms take. Every
 // particle's force is thus summed in pair order, as one thread sums it. The layout depends on the pair list
@@ -36,6 +37,7 @@ inline TeamSeat team_seat() {
 }
 
 struct Incidence;
+struct Pair;
 
 struct ThreadLayout {
   struct Run {
@@ -69,10 +71,10 @@ struct ThreadLayout {
   int threads = 0;         // 0: not built
   std::size_t align = 0;
 
-  // first_pair[k]: particle k's first pair (`pairs` if it has none); `incidence`: the pairs of each particle
-  // in pair order.
-  void build(std::span<const std::uint32_t> first_pair, const Incidence& incidence, std::size_t pairs,
-             int team, std::size_t alignment);
+  // first_pair[k]: particle k's first pair (pairs.size() if it has none); `incidence`: the pairs of each
+  // particle in pair order.
+  void build(std::span<const std::uint32_t> first_pair, const Incidence& incidence,
+             std::span<const Pair> pairs, int team, std::size_t alignment);
   bool fits(int team, std::size_t alignment) const { return threads == team && align == alignment; }
   std::span<const Run> owned(int t) const { return slice(owned_runs, run_start, t); }
   std::span<const Deferred> deferred_of(int t) const { return slice(deferred, deferred_start, t); }
