@@ -299,12 +299,13 @@ PairKernelInput Simulation::kernel_input() {
 // Wang & Li (2015) eqs. (1)-(3) for the contact candidates lo .. hi - 1 (positions in candidates_.pairs; the
 // other pairs add +0 terms: dem/contact_candidates.hpp), a block at a time (dem/pair_kernel.hpp: vectorised,
 // the scalar law's operations per pair), their sums (D: which the step needs) into t in pair order. Store:
-// every pair's force and torques into pair_force_ / pair_torque_*_ (full steps); all: added to both ends;
-// owned: added to the ends thread `me` adds directly (ThreadLayout::direct) and stored in the layout's terms
-// for the others (add_deferred). Every level and sink
+// every pair's force and torques into pair_force_ / pair_torque_*_ (full steps); else each is added to the
+// ends whose first pair is at or after `own` (the first pair of the caller's range: the particles it owns,
+// dem/thread_layout.hpp) and stored in the layout's terms for the others (add_deferred). Every level and sink
 // compute the same forces with the same operations.
 template <Simulation::Diagnostics D, Simulation::PairSink S>
-void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, int me, Totals& t) {
+void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own,
+                            Totals& t) {
   // The arrays' addresses held here: the stores to the doubles below could otherwise alias the vectors'
   // own pointers, reloaded at every term.
   Vec3* const force = packing_.particles.force.data();
@@ -312,7 +313,7 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
   Vec3* const stored_force = pair_force_.data();
   Vec3* const stored_torque_i = pair_torque_i_.data();
   Vec3* const stored_torque_j = pair_torque_j_.data();
-  const std::int32_t* const direct = layout_.direct.data();
+  const std::uint32_t* const first_pair = first_pair_.data();
   // Owned: the deferred terms' slots, met in pair order (dem/thread_layout.hpp).
   const ThreadLayout::Store* store =
       S == PairSink::owned && lo < hi ? layout_.store_from(in.index[lo]) : nullptr;
@@ -329,8 +330,8 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
         stored_torque_i[c] = b.torque_i(k);
         stored_torque_j[c] = b.torque_j(k);
       } else { // gather_forces() order: i's reaction and torque, then j's (+0 terms if no contact)
-        const bool direct_i = S == PairSink::all || direct[pr.i] == me;
-        const bool direct_j = S == PairSink::all || direct[pr.j] == me;
+        const bool direct_i = S == PairSink::all || first_pair[pr.i] >= own;
+        const bool direct_j = S == PairSink::all || first_pair[pr.j] >= own;
         if (direct_i) {
           force[pr.i] -= b.force(k);
           torque[pr.i] += b.torque_i(k);
@@ -410,7 +411,7 @@ struct alignas(64) PaddedDrift {
 void Simulation::add_deferred(const ThreadLayout::Deferred& d) {
   Particles& p = packing_.particles;
   const std::size_t k = d.particle;
-  Vec3 f = d.all ? Vec3::Zero() : p.force[k], t = d.all ? Vec3::Zero() : p.torque[k];
+  Vec3 f = p.force[k], t = p.torque[k];
   const ThreadLayout::Term* term = layout_.terms.data() + d.slot;
   for (std::uint32_t s = d.from; s < incidence_.start[k + 1]; ++s, ++term) { // add_pair_term's operations
     if (incidence_.entries[s] > 0)
@@ -504,7 +505,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
             if (team == 1)
               pair_range<D, PairSink::all>(in, clo, chi, 0, t);
             else
-              pair_range<D, PairSink::owned>(in, clo, chi, v, t);
+              pair_range<D, PairSink::owned>(in, clo, chi, bounds[u], t);
           };
           if constexpr (D == Diagnostics::dynamics) {
             Totals none;
@@ -621,7 +622,7 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
         Totals none;
         pair_range<Diagnostics::dynamics, PairSink::owned>(in, candidates_.lower(layout_.bounds[u]),
                                                            candidates_.lower(layout_.bounds[u + 1]),
-                                                           seat.first, none);
+                                                           layout_.bounds[u], none);
         sync();
         for (const ThreadLayout::Deferred& d : layout_.deferred_of(seat.first))
           add_deferred(d);

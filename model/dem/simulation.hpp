@@ -268,7 +268,7 @@ private:
   bool team_steps_apply() const;
   TeamSteps team_steps(std::int64_t count, bool check);
   template <Diagnostics D, PairSink S>
-  void pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, int me, Totals& t);
+  void pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own, Totals& t);
   PairKernelInput kernel_input();
   Totals stored_contact_forces();
   int lean_team() const;

@@ -24,16 +24,8 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
   for (std::size_t t = 0; t <= nt; ++t)
     bounds[t] = std::min(pairs, units * t / nt * alignment);
   const std::size_t n = first_pair.size();
-  // Share t from the first particle i of range t's first pair: with the pairs in increasing i, the pair loop
-  // of thread t then reads as i only particles thread t moved (and checked), whose positions and velocities
-  // stay in that core's cache (docs/measurements.md, "Two threads"). A range without pairs: an empty share.
-  shares.assign(nt + 1, n);
-  shares[0] = 0;
-  for (std::size_t t = 1; t < nt; ++t)
-    shares[t] =
-        bounds[t] < pairs ? std::min(std::max(shares[t - 1], std::size_t{pair_list[bounds[t]].i}), n) : n;
   std::vector<std::vector<Run>> by_thread(nt);
-  direct.assign(n, no_thread);
+  std::vector<double> work(n + 1, 0.0); // prefix: the phase-after-the-barrier work of particles below k
   deferred.clear();
   struct Slot {
     std::uint32_t pair;
@@ -41,39 +33,36 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
     std::uint32_t slot;
   };
   std::vector<Slot> slots;
-  const auto holder = [](const std::vector<std::size_t>& starts, std::size_t x) { // the last start <= x
-    return static_cast<std::size_t>(std::upper_bound(starts.begin(), starts.end(), x) - starts.begin()) - 1;
-  };
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t fp = first_pair[k];
-    const std::size_t share = holder(shares, k);
-    // The range holding fp (empty ranges have equal bounds), or the share (no pairs). It adds the particle's
-    // terms directly only if the particle is in its share: no thread writes another share's forces while the
-    // pairs are computed (no cache line of them is written from both cores).
-    const std::size_t owner = fp < pairs ? holder(bounds, fp) : share;
+    // The range holding fp (the last bound <= fp: empty ranges have equal bounds), or the index share.
+    const std::size_t owner =
+        fp < pairs
+            ? static_cast<std::size_t>(std::upper_bound(bounds.begin(), bounds.end(), fp) - bounds.begin()) -
+                  1
+            : k * nt / n;
+    std::vector<Run>& r = by_thread[owner];
     const auto i = static_cast<std::uint32_t>(k);
-    std::uint32_t from = incidence.start[k]; // not direct: every term deferred, summed from zero
-    if (owner == share) {
-      direct[k] = static_cast<std::int32_t>(owner);
-      std::vector<Run>& r = by_thread[owner];
-      if (!r.empty() && r.back().end == i)
-        ++r.back().end;
-      else
-        r.push_back({i, i + 1});
-      // The incidence is in pair order: the terms at or after the range's end are its last ones.
-      const std::size_t end = bounds[owner + 1];
-      from = incidence.start[k + 1];
-      while (from > incidence.start[k] && pair_of(incidence.entries[from - 1]) >= end)
-        --from;
-    }
-    if (from < incidence.start[k + 1]) {
-      deferred.push_back({i, from, static_cast<std::uint32_t>(slots.size()), owner != share});
+    if (!r.empty() && r.back().end == i)
+      ++r.back().end;
+    else
+      r.push_back({i, i + 1});
+    const std::size_t end = bounds[owner + 1];
+    // The incidence is in pair order: the terms at or after `end` are its last ones.
+    std::uint32_t from = incidence.start[k + 1];
+    while (from > incidence.start[k] && pair_of(incidence.entries[from - 1]) >= end)
+      --from;
+    const std::uint32_t count = incidence.start[k + 1] - from;
+    if (count > 0) {
+      const auto slot = static_cast<std::uint32_t>(slots.size());
+      deferred.push_back({i, from, slot});
       for (std::uint32_t s = from; s < incidence.start[k + 1]; ++s) {
         const std::int64_t e = incidence.entries[s];
         slots.push_back(
             {static_cast<std::uint32_t>(pair_of(e)), e > 0, static_cast<std::uint32_t>(slots.size())});
       }
     }
+    work[k + 1] = work[k] + 1.0 + deferred_work * static_cast<double>(count);
   }
   terms.assign(slots.size(), Term{});
   std::sort(slots.begin(), slots.end(), [](const Slot& a, const Slot& b) {
@@ -90,13 +79,24 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
     owned_runs.insert(owned_runs.end(), r.begin(), r.end());
     run_start.push_back(owned_runs.size());
   }
+  // Shares of equal work: shares[t] the first k with work below it >= t / nt of the total, or:
+  shares.assign(nt + 1, n);
   deferred_start.assign(nt + 1, deferred.size());
-  deferred_start[0] = 0;
-  for (std::size_t t = 1; t < nt; ++t)
+  shares[0] = deferred_start[0] = 0;
+  for (std::size_t t = 1; t < nt; ++t) {
+    const double goal = work[n] * static_cast<double>(t) / static_cast<double>(nt);
+    shares[t] = static_cast<std::size_t>(std::lower_bound(work.begin(), work.end(), goal) - work.begin());
+    shares[t] = std::min(std::max(shares[t], shares[t - 1]), n);
+    // From the first particle i of the range's first pair, when it has one: with the pairs in increasing i
+    // the pair loop of thread t then reads as i only the particles thread t moved (and checked), whose
+    // positions and velocities stay in that core's cache (docs/measurements.md, "Two threads").
+    if (bounds[t] < pairs)
+      shares[t] = std::min(std::max(shares[t - 1], std::size_t{pair_list[bounds[t]].i}), n);
     deferred_start[t] = static_cast<std::size_t>(
         std::lower_bound(deferred.begin(), deferred.end(), shares[t],
                          [](const Deferred& d, std::size_t k) { return d.particle < k; }) -
         deferred.begin());
+  }
 }
 
 const ThreadLayout::Store* ThreadLayout::store_from(std::size_t c) const {

@@ -1,17 +1,16 @@
 #pragma once
 // Who does what in the parallel region of a lean DEM step (dem/simulation.hpp). Thread t:
-// - computes the pairs bounds[t] .. bounds[t + 1] - 1 (equal counts); of the particles of its share (below)
-//   whose first pair (in pair order) lies in that range, plus the pair-less ones of its share, it zeroes the
-//   forces and adds their terms of its pairs as the pair loop goes (direct[k] == t); every other end's term
-//   it stores (deferred);
-// - after a barrier, takes the particles shares[t] .. shares[t + 1] - 1 (from the first particle i of range
-//   t's first pair): adds the deferred terms of those listed in `deferred`, in pair order, onto what the
-//   direct adds left (or onto zero: a particle no thread adds directly), checks the pair list's drift and
-//   integrates them.
+// - computes the pairs bounds[t] .. bounds[t + 1] - 1 (equal counts) and owns the particles whose first pair
+//   (in pair order) lies in that range, plus the pair-less particles of its index share: it zeroes their
+//   forces and adds their terms of its pairs as the pair loop goes, storing the other ends' terms;
+// - after a barrier, takes the particles shares[t] .. shares[t + 1] - 1: adds the stored (deferred) terms
+//   of those listed in `deferred`, in pair order onto what their owner added, checks the pair list's drift
+//   and integrates them. Share t starts at the first particle i of range t's first pair (else, for ranges
+//   without pairs, the shares balance particles and deferred terms).
 // The deferred terms go to `terms`, each deferred particle's consecutively in its pair order (so its adds
 // read them in sequence); `stores` tells the pair loop, by pair, which slots its ends' terms take. Every
-// particle's force is thus summed in pair order from zero, as one thread sums it. The layout depends on the
-// pair list and the team alone; no result depends on it.
+// particle's force is thus summed in pair order, as one thread sums it. The layout depends on the pair list
+// and the team alone; no result depends on it.
 #include "dem/vec.hpp"
 
 #include <cstddef>
@@ -45,12 +44,10 @@ struct ThreadLayout {
     std::uint32_t begin, end; // particles begin .. end - 1
   };
   struct Deferred {
-    std::uint32_t particle; // has deferred terms:
+    std::uint32_t particle; // has terms from pairs at or after the end of its owner's range:
     std::uint32_t from;     // its incidence entries from .. (its last), in pair order,
     std::uint32_t slot;     // in terms[slot], terms[slot + 1], ...
-    bool all;               // every term (no thread adds it directly): summed from zero
   };
-  static constexpr std::int32_t no_thread = -1;
   static constexpr std::uint32_t no_slot = UINT32_MAX;
   struct Store {
     std::uint32_t pair;
@@ -59,11 +56,14 @@ struct ThreadLayout {
   struct Term { // a pair's force on j and torque on the particle (the pair kernel's b.force, b.torque_*)
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
   };
+  // A deferred term's cost against a particle's (its integration and drift check), for the shares: about
+  // the same (measured on 10,000 relaxed spheres). Only the split depends on it, never a result.
+  static constexpr double deferred_work = 1.0;
+
   std::vector<std::size_t> bounds;    // threads + 1 pair indices; multiples of `align` but the last
   std::vector<Run> owned_runs;        // the owned particles as runs of consecutive indices, by thread
   std::vector<std::size_t> run_start; // threads + 1: thread t's runs are run_start[t] .. run_start[t + 1] - 1
   std::vector<std::size_t> shares;    // threads + 1 particle indices
-  std::vector<std::int32_t> direct;   // per particle: the thread that adds its terms directly, or no_thread
   std::vector<Deferred> deferred;     // by particle
   std::vector<std::size_t> deferred_start; // threads + 1: thread t's share of `deferred`
   std::vector<Store> stores;               // by pair
