@@ -148,10 +148,11 @@ public:
 
   // Memory order. particles(), packing() and pair_state() hold the particles in their memory slots: slot k
   // is the particle of original id particle_ids()[k] (its index in the packing the simulation was built
-  // from). With spatial_order none the slots are the ids. Outputs and every id-dependent rule use the
-  // original ids: packing_by_id(), pair_state_by_id().
+  // from). With spatial_order none the slots are the ids, and both maps are empty (nothing stored).
+  // Outputs and every id-dependent rule use the original ids: packing_by_id(), pair_state_by_id().
   std::span<const std::uint32_t> particle_ids() const { return ids_; }     // slot -> original id
   std::span<const std::uint32_t> particle_slots() const { return slots_; } // original id -> slot
+  std::uint32_t particle_slot(std::uint32_t id) const { return reordered() ? slots_[id] : id; }
   bool reordered() const { return params_.spatial_order != SpatialOrder::none; }
   Packing packing_by_id() const;
   PairState pair_state_by_id() const; // pairs (i, j) by original id in Pair's order, references by id
@@ -251,7 +252,9 @@ private:
   // - owned (lean steps, several threads): added directly to the particles the range's thread owns
   //   (dem/thread_layout.hpp), stored for the others, which are added after every range (add_deferred);
   // - all (lean steps, one thread): added to both particles as it goes;
-  // - store (full steps): stored for every pair and summed by gather_forces() (decoupled_axes() reads them).
+  // - store (full steps, several threads): stored for every pair and summed by gather_forces(), which notes
+  //   the contacts per particle (decoupled_axis());
+  // Full steps on one thread take the all sink and note the contacts as they come (ordered_contact_forces()).
   enum class PairSink { owned, all, store };
   template <Diagnostics D> Totals lean_forces(bool move);
   // `count` steps at lean_diagnostics(): in one parallel region for as long as they allow (team_steps),
@@ -271,6 +274,8 @@ private:
   void pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own, Totals& t);
   PairKernelInput kernel_input();
   Totals stored_contact_forces();
+  Totals ordered_contact_forces();
+  void ensure_pair_terms(); // pair_force_, pair_torque_*_ sized to the pair list (+0 terms) if they are not
   int lean_team() const;
   std::pair<DriftReference, DriftReference> drift_references() const;
   void add_deferred(const ThreadLayout::Deferred& d);
@@ -291,9 +296,9 @@ private:
   void unbalanced_force(const Totals& t, const WallTotals& w);
   void refresh_timestep();
   void refresh_inertia();
-  // Per particle, the spin axis that no force acts through (decoupled_spin_energy): NaN = none (coupled),
-  // zero vector = every axis (no contact), else the unit normal of the one contact.
-  std::vector<Vec3> decoupled_axes() const;
+  // Particle i's spin axis that no force acts through (decoupled_spin_energy): NaN = none (coupled), zero
+  // vector = every axis (no contact), else the unit normal of the one contact.
+  Vec3 decoupled_axis(std::size_t i) const;
 
   Packing packing_;
   ContactLaw law_;
@@ -305,8 +310,14 @@ private:
   PairState state_;
   ContactCandidates candidates_;
   std::int64_t candidate_renewals_ = 0;
-  // Per pair, this step: force on j, torque on i, torque on j.
+  // Per pair, this step: force on j, torque on i, torque on j. Only steps on several threads store them (the
+  // store sink, the owned sink's deferred pairs): empty until one runs (ensure_pair_terms()).
   std::vector<Vec3> pair_force_, pair_torque_i_, pair_torque_j_;
+  // Per particle, the sphere-sphere contacts of the last full step (pair force not zero; decoupled_axis()):
+  // how many and the normal force f - f_s of the last in pair order (its direction the normal, normalised
+  // where it is read). 32-bit counts: a store of a byte may alias every array the pair loop reads.
+  std::vector<std::uint32_t> contact_count_;
+  std::vector<Vec3> contact_normal_force_;
   Incidence incidence_;                   // pairs of each particle, in pair order
   std::vector<std::uint32_t> first_pair_; // per particle: its first pair (pairs.size() if none)
   ThreadLayout layout_;                   // lean steps: each thread's pairs and particles
@@ -325,7 +336,7 @@ private:
   double time_ = 0.0;
   std::int64_t steps_ = 0;
   std::int64_t rebuilds_ = 0;
-  std::vector<std::uint32_t> ids_, slots_; // original id of each slot, slot of each original id
+  std::vector<std::uint32_t> ids_, slots_; // original id of each slot, slot of each original id (reordered())
 };
 
 } // namespace wetdem::dem
