@@ -156,19 +156,16 @@ void Simulation::select_candidates() {
 void Simulation::renew_candidates() {
   const std::vector<std::uint32_t> old = std::move(candidates_.pairs);
   select_candidates();
-  // The pairs no longer computed hold +0 stored terms again, the ones gather_forces() and add_deferred() read
-  // for every pair of the list (if any are stored).
-  if (pair_force_.empty()) {
-    ++candidate_renewals_;
-    return;
-  }
+  // The pairs no longer computed hold +0 stored terms again: the ones gather_forces() reads for every pair of
+  // the list (if any are stored), and the lean steps' deferred ones (add_deferred(): ThreadLayout::forget).
   const std::vector<std::uint32_t>& now = candidates_.pairs;
   std::size_t k = 0;
   for (const std::uint32_t c : old) {
     while (k < now.size() && now[k] < c)
       ++k;
     if (k < now.size() && now[k] == c) continue;
-    pair_force_[c] = pair_torque_i_[c] = pair_torque_j_[c] = Vec3::Zero();
+    if (!pair_force_.empty()) pair_force_[c] = pair_torque_i_[c] = pair_torque_j_[c] = Vec3::Zero();
+    layout_.forget(c);
   }
   ++candidate_renewals_;
 }
@@ -317,8 +314,8 @@ PairKernelInput Simulation::kernel_input() {
 // the scalar law's operations per pair), their sums (D: which the step needs) into t in pair order. Store:
 // every pair's force and torques into pair_force_ / pair_torque_*_ (full steps); else each is added to the
 // ends whose first pair is at or after `own` (the first pair of the caller's range: the particles it owns,
-// dem/thread_layout.hpp) and stored for the others (add_deferred). Every level and sink compute the same
-// forces with the same operations.
+// dem/thread_layout.hpp) and stored in the layout's terms for the others (add_deferred). Every level and sink
+// compute the same forces with the same operations.
 template <Simulation::Diagnostics D, Simulation::PairSink S>
 void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own,
                             Totals& t) {
@@ -330,6 +327,10 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
   Vec3* const stored_torque_i = pair_torque_i_.data();
   Vec3* const stored_torque_j = pair_torque_j_.data();
   const std::uint32_t* const first_pair = first_pair_.data();
+  // Owned: the deferred terms' slots, met in pair order (dem/thread_layout.hpp).
+  const ThreadLayout::Store* store =
+      S == PairSink::owned && lo < hi ? layout_.store_from(in.index[lo]) : nullptr;
+  ThreadLayout::Term* const terms = layout_.terms.data();
   std::uint32_t* const noted = contact_count_.data();
   Vec3* const noted_force = contact_normal_force_.data();
   PairBlock b;
@@ -354,10 +355,11 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
           force[pr.j] += b.force(k);
           torque[pr.j] += b.torque_j(k);
         }
-        if (!(direct_i && direct_j)) { // added by the owner after every range: add_deferred()
-          stored_force[c] = b.force(k);
-          stored_torque_i[c] = b.torque_i(k);
-          stored_torque_j[c] = b.torque_j(k);
+        if (S == PairSink::owned && !(direct_i && direct_j)) { // added by the owner after every range:
+          while (store->pair < c) // add_deferred(); the pairs not computed keep +0 terms
+            ++store;
+          if (!direct_i) terms[store->slot_i] = {b.force(k), b.torque_i(k)};
+          if (!direct_j) terms[store->slot_j] = {b.force(k), b.torque_j(k)};
         }
       }
       if constexpr (D == Diagnostics::full && S == PairSink::all) { // the contacts, for decoupled_axis()
@@ -450,13 +452,17 @@ struct alignas(64) PaddedDrift {
 
 // Particle k's terms from the pairs at or after `end` (the end of the range of its owner, which added the
 // others directly), in pair order, onto what the owner added.
-void Simulation::add_deferred(std::size_t k, std::size_t end) {
+void Simulation::add_deferred(const ThreadLayout::Deferred& d) {
   Particles& p = packing_.particles;
+  const std::size_t k = d.particle;
   Vec3 f = p.force[k], t = p.torque[k];
-  for (std::uint32_t s = incidence_.start[k]; s < incidence_.start[k + 1]; ++s) {
-    const std::int64_t e = incidence_.entries[s];
-    if (static_cast<std::size_t>((e > 0 ? e : -e) - 1) >= end)
-      add_pair_term(e, pair_force_, pair_torque_i_, pair_torque_j_, f, t);
+  const ThreadLayout::Term* term = layout_.terms.data() + d.slot;
+  for (std::uint32_t s = d.from; s < incidence_.start[k + 1]; ++s, ++term) { // add_pair_term's operations
+    if (incidence_.entries[s] > 0)
+      f -= term->force;
+    else
+      f += term->force;
+    t += term->torque;
   }
   p.force[k] = f;
   p.torque[k] = t;
@@ -488,8 +494,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
   const std::chrono::nanoseconds spin = barrier_rest_ > 0 ? std::chrono::nanoseconds(0) : barrier_spin;
   if (barrier_rest_ > 0) --barrier_rest_;
   const auto region = [&](bool check) { // a rebuild may move every array: pointers taken here
-    if (!layout_.fits(team, align)) layout_.build(first_pair_, incidence_, state_.pairs.size(), team, align);
-    if (team > 1) ensure_pair_terms(); // the owned sink's deferred pairs
+    if (!layout_.fits(team, align)) layout_.build(first_pair_, incidence_, state_.pairs, team, align);
     const Motion motion = motion_of(*this);
     const std::size_t np = state_.pairs.size();
     partial.assign(D == Diagnostics::dynamics ? 0 : (np + sum_chunk - 1) / sum_chunk, Totals{});
@@ -557,7 +562,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
         sync();
         for (int v = first; v < team; v += stride) {
           for (const ThreadLayout::Deferred& d : layout_.deferred_of(v))
-            add_deferred(d.particle, d.end);
+            add_deferred(d);
           if (move) move_particles(p, share(v), share(v + 1), motion);
         }
         sync(); // the region's own end barrier then finds every thread there
@@ -578,6 +583,130 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
   for (const Totals& c : partial)
     total += c;
   return total;
+}
+
+bool Simulation::team_steps_apply() const {
+#ifdef _OPENMP
+  return lean_diagnostics() == Diagnostics::dynamics && packing_.cell.periodic() && !extra_ &&
+         lean_team() > 1 && !omp_in_parallel();
+#else
+  return false;
+#endif
+}
+
+namespace {
+// A thread's barrier rest count (steps left without spinning), on a cache line of its own.
+struct alignas(64) PaddedRest {
+  int steps = 0;
+};
+} // namespace
+
+// The steps of lean_forces<dynamics>(true) and step() in one region: each thread v computes the pairs of its
+// range (owned sink), waits, adds the deferred terms of its share, moves it and takes its drift, which the
+// next step's check reads after the next barrier (the positions checked are the ones a separate check would
+// read: nothing moves the particles between two such steps). Every thread takes the same branch at a check
+// (the maxima merged in thread order). The same forces and motion, bit for bit, as the steps one at a time.
+Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
+  const int team = lean_team();
+  const auto nt = static_cast<std::size_t>(team);
+  if (!layout_.fits(team, PairBlock::lanes))
+    layout_.build(first_pair_, incidence_, state_.pairs, team, PairBlock::lanes);
+  const Motion motion = motion_of(*this);
+  const PairKernelInput in = kernel_input();
+  const Vec3 scale = reference_scale(packing_.cell, state_);
+  const Vec3 candidate_scale_now = candidate_scale(packing_.cell, candidates_);
+  Particles& p = packing_.particles;
+  std::vector<PaddedDrift> drift(nt);
+  std::vector<PaddedRest> rest(nt, PaddedRest{barrier_rest_});
+  TeamBarrier barrier(team, barrier_spin);
+  TeamSteps result;
+  // Fixed-size arithmetic only: nothing in this region can throw.
+#pragma omp parallel num_threads(team)
+  {
+    const TeamSeat seat = team_seat();
+    const auto u = static_cast<std::size_t>(seat.first);
+    if (seat.stride != team) {
+      if (seat.first == 0) result.whole = false;
+    } else {
+      const std::size_t lo = layout_.shares[u], hi = layout_.shares[u + 1];
+      int& rest_steps = rest[u].steps;
+      bool spun = false;
+      const auto sync = [&] {
+        spun = barrier.wait(rest_steps > 0 ? std::chrono::nanoseconds(0) : barrier_spin) || spun;
+      };
+      const auto take_drift = [&] {
+        ListDrift d, dc;
+        for (std::size_t i = lo; i < hi; ++i) {
+          add_drift(p, state_, scale, i, d);
+          add_candidate_drift(p, candidates_, candidate_scale_now, i, dc);
+        }
+        drift[u] = {d, dc};
+      };
+      if (check) take_drift();
+      std::int64_t n = 0;
+      for (; n < count; ++n) {
+        if (check || n > 0) {
+          sync();
+          ListDrift all, all_candidates;
+          for (const PaddedDrift& d : drift) {
+            all.merge(d.drift);
+            all_candidates.merge(d.candidates);
+          }
+          const bool list_stale = pair_list_stale(all, packing_.cell, state_, skin_, list_range());
+          const bool candidates_stale =
+              !list_stale && contact_candidates_stale(all_candidates, packing_.cell, candidates_);
+          if (list_stale || candidates_stale) {
+            if (u == 0) result.stale = list_stale, result.renew = candidates_stale;
+            break;
+          }
+        }
+        for (const ThreadLayout::Run& r : layout_.owned(seat.first))
+          for (std::size_t i = r.begin; i < r.end; ++i)
+            p.force[i] = p.torque[i] = Vec3::Zero();
+        Totals none;
+        pair_range<Diagnostics::dynamics, PairSink::owned>(in, candidates_.lower(layout_.bounds[u]),
+                                                           candidates_.lower(layout_.bounds[u + 1]),
+                                                           layout_.bounds[u], none);
+        sync();
+        for (const ThreadLayout::Deferred& d : layout_.deferred_of(seat.first))
+          add_deferred(d);
+        move_particles(p, lo, hi, motion);
+        if (n + 1 < count) take_drift();
+        if (spun)
+          rest_steps = barrier_rest_steps, spun = false;
+        else if (rest_steps > 0)
+          --rest_steps;
+      }
+      if (u == 0) result.done = n;
+    }
+  }
+  barrier_rest_ = 0;
+  for (const PaddedRest& r : rest)
+    barrier_rest_ = std::max(barrier_rest_, r.steps);
+  return result;
+}
+
+void Simulation::lean_steps(std::int64_t count) {
+  bool check = true;
+  while (count > 0 && team_steps_apply()) {
+    const TeamSteps r = team_steps(count, check);
+    for (std::int64_t s = 0; s < r.done; ++s) { // what step() adds to them
+      time_ += dt_;
+      ++steps_;
+    }
+    if (r.done > 0) growth_ = Vec3::Zero(); // servo_update() without a servo
+    count -= r.done;
+    if (!r.whole) break;
+    if (r.stale)
+      rebuild();
+    else if (r.renew)
+      renew_candidates();
+    else
+      break;
+    check = false; // as lean_forces() after a rebuild or renewal
+  }
+  for (; count > 0; --count)
+    step(lean_diagnostics());
 }
 
 // The integration of lean steps whose forces are not complete after the pair loop (walls, extra forces):
@@ -801,8 +930,9 @@ void Simulation::scale_geometry(double s) {
 }
 
 void Simulation::run(std::int64_t steps) {
-  for (std::int64_t s = 0; s < steps; ++s)
-    step(s + 1 == steps ? Diagnostics::full : lean_diagnostics());
+  if (steps <= 0) return;
+  lean_steps(steps - 1);
+  step(Diagnostics::full);
 }
 
 Vec3 Simulation::decoupled_axis(std::size_t i) const {
@@ -882,10 +1012,12 @@ RelaxResult Simulation::relax(const EquilibriumCriterion& c, std::int64_t max_st
   r.min_unbalanced_force = done.min_unbalanced_force;
   bool checked = done.steps > 0;
   while (r.steps < max_steps) {
-    // The criterion and the result read the stats of the checks and of the last step only.
-    const std::int64_t next = r.steps + 1;
-    step(next % c.check_every == 0 || next == max_steps ? Diagnostics::full : lean_diagnostics());
-    ++r.steps;
+    // The criterion and the result read the stats of the checks and of the last step only: lean steps up
+    // to the next of them.
+    const std::int64_t full = std::min(max_steps, (r.steps / c.check_every + 1) * c.check_every);
+    lean_steps(full - 1 - r.steps);
+    step(Diagnostics::full);
+    r.steps = full;
     if (r.steps % c.check_every != 0) continue;
     r.min_unbalanced_force =
         checked ? std::min(r.min_unbalanced_force, stats_.unbalanced_force) : stats_.unbalanced_force;

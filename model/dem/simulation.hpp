@@ -14,6 +14,7 @@
 #include "dem/contact_candidates.hpp"
 #include "dem/contact_law.hpp"
 #include "dem/extra_forces.hpp"
+#include "dem/leapfrog.hpp"
 #include "dem/neighbours.hpp"
 #include "dem/packing.hpp"
 #include "dem/pair_list.hpp"
@@ -29,6 +30,7 @@
 #include <functional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace wetdem::dem {
@@ -255,6 +257,19 @@ private:
   // Full steps on one thread take the all sink and note the contacts as they come (ordered_contact_forces()).
   enum class PairSink { owned, all, store };
   template <Diagnostics D> Totals lean_forces(bool move);
+  // `count` steps at lean_diagnostics(): in one parallel region for as long as they allow (team_steps),
+  // else one at a time.
+  void lean_steps(std::int64_t count);
+  // Lean steps whose whole work is the pair loop and the leapfrog (the dynamics level in a periodic cell
+  // without extra forces), on a team of several threads: up to `count` in one parallel region, the drift
+  // check of each step folded into the previous one's leapfrog (two barriers a step, no fork and join).
+  struct TeamSteps {
+    std::int64_t done = 0;             // steps completed
+    bool stale = false, renew = false; // stopped before step `done`: rebuild / renew the candidates first
+    bool whole = true;                 // false: the region had fewer threads than the layout (nested)
+  };
+  bool team_steps_apply() const;
+  TeamSteps team_steps(std::int64_t count, bool check);
   template <Diagnostics D, PairSink S>
   void pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own, Totals& t);
   PairKernelInput kernel_input();
@@ -262,7 +277,8 @@ private:
   Totals ordered_contact_forces();
   void ensure_pair_terms(); // pair_force_, pair_torque_*_ sized to the pair list (+0 terms) if they are not
   int lean_team() const;
-  void add_deferred(std::size_t k, std::size_t end);
+  std::pair<DriftReference, DriftReference> drift_references() const;
+  void add_deferred(const ThreadLayout::Deferred& d);
   void integrate_lean();
   double list_range() const;
   void rebuild();

@@ -1,5 +1,6 @@
 #include "dem/thread_layout.hpp"
 
+#include "dem/neighbours.hpp"
 #include "dem/pair_list.hpp"
 
 #include <algorithm>
@@ -13,7 +14,8 @@ std::size_t pair_of(std::int64_t entry) {
 } // namespace
 
 void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incidence& incidence,
-                         std::size_t pairs, int team, std::size_t alignment) {
+                         std::span<const Pair> pair_list, int team, std::size_t alignment) {
+  const std::size_t pairs = pair_list.size();
   threads = team;
   align = alignment;
   const auto nt = static_cast<std::size_t>(team);
@@ -25,6 +27,12 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
   std::vector<std::vector<Run>> by_thread(nt);
   std::vector<double> work(n + 1, 0.0); // prefix: the phase-after-the-barrier work of particles below k
   deferred.clear();
+  struct Slot {
+    std::uint32_t pair;
+    bool end_i;
+    std::uint32_t slot;
+  };
+  std::vector<Slot> slots;
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t fp = first_pair[k];
     // The range holding fp (the last bound <= fp: empty ranges have equal bounds), or the index share.
@@ -39,12 +47,31 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
       ++r.back().end;
     else
       r.push_back({i, i + 1});
-    double terms = 0.0;
     const std::size_t end = bounds[owner + 1];
-    for (std::uint32_t s = incidence.start[k]; s < incidence.start[k + 1]; ++s)
-      terms += pair_of(incidence.entries[s]) >= end ? 1.0 : 0.0;
-    if (terms > 0.0) deferred.push_back({i, static_cast<std::uint32_t>(end)});
-    work[k + 1] = work[k] + 1.0 + deferred_work * terms;
+    // The incidence is in pair order: the terms at or after `end` are its last ones.
+    std::uint32_t from = incidence.start[k + 1];
+    while (from > incidence.start[k] && pair_of(incidence.entries[from - 1]) >= end)
+      --from;
+    const std::uint32_t count = incidence.start[k + 1] - from;
+    if (count > 0) {
+      const auto slot = static_cast<std::uint32_t>(slots.size());
+      deferred.push_back({i, from, slot});
+      for (std::uint32_t s = from; s < incidence.start[k + 1]; ++s) {
+        const std::int64_t e = incidence.entries[s];
+        slots.push_back(
+            {static_cast<std::uint32_t>(pair_of(e)), e > 0, static_cast<std::uint32_t>(slots.size())});
+      }
+    }
+    work[k + 1] = work[k] + 1.0 + deferred_work * static_cast<double>(count);
+  }
+  terms.assign(slots.size(), Term{});
+  std::sort(slots.begin(), slots.end(), [](const Slot& a, const Slot& b) {
+    return a.pair < b.pair || (a.pair == b.pair && a.end_i < b.end_i);
+  });
+  stores.clear();
+  for (const Slot& sl : slots) {
+    if (stores.empty() || stores.back().pair != sl.pair) stores.push_back({sl.pair, no_slot, no_slot});
+    (sl.end_i ? stores.back().slot_i : stores.back().slot_j) = sl.slot;
   }
   owned_runs.clear();
   run_start.assign(1, 0);
@@ -52,7 +79,7 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
     owned_runs.insert(owned_runs.end(), r.begin(), r.end());
     run_start.push_back(owned_runs.size());
   }
-  // Shares of equal work: shares[t] the first k with work below it >= t / nt of the total.
+  // Shares of equal work: shares[t] the first k with work below it >= t / nt of the total, or:
   shares.assign(nt + 1, n);
   deferred_start.assign(nt + 1, deferred.size());
   shares[0] = deferred_start[0] = 0;
@@ -60,11 +87,30 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
     const double goal = work[n] * static_cast<double>(t) / static_cast<double>(nt);
     shares[t] = static_cast<std::size_t>(std::lower_bound(work.begin(), work.end(), goal) - work.begin());
     shares[t] = std::min(std::max(shares[t], shares[t - 1]), n);
+    // From the first particle i of the range's first pair, when it has one: with the pairs in increasing i
+    // the pair loop of thread t then reads as i only the particles thread t moved (and checked), whose
+    // positions and velocities stay in that core's cache (docs/measurements.md, "Two threads").
+    if (bounds[t] < pairs)
+      shares[t] = std::min(std::max(shares[t - 1], std::size_t{pair_list[bounds[t]].i}), n);
     deferred_start[t] = static_cast<std::size_t>(
         std::lower_bound(deferred.begin(), deferred.end(), shares[t],
                          [](const Deferred& d, std::size_t k) { return d.particle < k; }) -
         deferred.begin());
   }
+}
+
+const ThreadLayout::Store* ThreadLayout::store_from(std::size_t c) const {
+  return stores.data() + (std::lower_bound(stores.begin(), stores.end(), c,
+                                           [](const Store& st, std::size_t pair) { return st.pair < pair; }) -
+                          stores.begin());
+}
+
+void ThreadLayout::forget(std::size_t c) {
+  const auto it = std::lower_bound(stores.begin(), stores.end(), c,
+                                   [](const Store& st, std::size_t pair) { return st.pair < pair; });
+  if (it == stores.end() || it->pair != c) return;
+  for (const std::uint32_t slot : {it->slot_i, it->slot_j})
+    if (slot != no_slot) terms[slot] = Term{};
 }
 
 } // namespace wetdem::dem
