@@ -448,6 +448,34 @@ void add_pair_term(std::int64_t e, const std::vector<Vec3>& force, const std::ve
 struct alignas(64) PaddedDrift {
   ListDrift drift, candidates;
 };
+// The drift of particles lo .. hi - 1 from the pair list's reference (positions scaled by `scale`) and from
+// the candidates' (by `c_scale`).
+PaddedDrift drift_of_share(const Particles& p, const PairState& s, const Vec3& scale,
+                           const ContactCandidates& c, const Vec3& c_scale, std::size_t lo, std::size_t hi) {
+  PaddedDrift d;
+  for (std::size_t i = lo; i < hi; ++i) {
+    add_drift(p, s, scale, i, d.drift);
+    add_candidate_drift(p, c, c_scale, i, d.candidates);
+  }
+  return d;
+}
+// Whether the threads' drifts, merged in thread order, may have outgrown the pair list (list), else the
+// contact candidates (candidates).
+struct Staleness {
+  bool list = false, candidates = false;
+};
+Staleness staleness(std::span<const PaddedDrift> drift, const PeriodicCell& cell, const PairState& s,
+                    double skin, double range, const ContactCandidates& c) {
+  ListDrift all, all_candidates;
+  for (const PaddedDrift& d : drift) {
+    all.merge(d.drift);
+    all_candidates.merge(d.candidates);
+  }
+  Staleness st;
+  st.list = pair_list_stale(all, cell, s, skin, range);
+  st.candidates = !st.list && contact_candidates_stale(all_candidates, cell, c);
+  return st;
+}
 } // namespace
 
 // Particle k's terms from the pairs at or after `end` (the end of the range of its owner, which added the
@@ -518,25 +546,13 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
       };
       bool go = true;
       if (check) {
-        for (int v = first; v < team; v += stride) {
-          ListDrift d, dc;
-          for (std::size_t i = share(v); i < share(v + 1); ++i) {
-            add_drift(p, state_, scale, i, d);
-            add_candidate_drift(p, candidates_, candidate_scale_now, i, dc);
-          }
-          drift[static_cast<std::size_t>(v)] = {d, dc};
-        }
+        for (int v = first; v < team; v += stride)
+          drift[static_cast<std::size_t>(v)] =
+              drift_of_share(p, state_, scale, candidates_, candidate_scale_now, share(v), share(v + 1));
         sync();
-        ListDrift all, all_candidates;
-        for (const PaddedDrift& d : drift) {
-          all.merge(d.drift);
-          all_candidates.merge(d.candidates);
-        }
-        const bool list_stale = pair_list_stale(all, packing_.cell, state_, skin_, list_range());
-        const bool candidates_stale =
-            !list_stale && contact_candidates_stale(all_candidates, packing_.cell, candidates_);
-        go = !list_stale && !candidates_stale;
-        if (first == 0) stale = list_stale, renew = candidates_stale;
+        const Staleness st = staleness(drift, packing_.cell, state_, skin_, list_range(), candidates_);
+        go = !st.list && !st.candidates;
+        if (first == 0) stale = st.list, renew = st.candidates;
       }
       if (go) {
         for (int v = first; v < team; v += stride) {
@@ -635,28 +651,16 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
         spun = barrier.wait(rest_steps > 0 ? std::chrono::nanoseconds(0) : barrier_spin) || spun;
       };
       const auto take_drift = [&] {
-        ListDrift d, dc;
-        for (std::size_t i = lo; i < hi; ++i) {
-          add_drift(p, state_, scale, i, d);
-          add_candidate_drift(p, candidates_, candidate_scale_now, i, dc);
-        }
-        drift[u] = {d, dc};
+        drift[u] = drift_of_share(p, state_, scale, candidates_, candidate_scale_now, lo, hi);
       };
       if (check) take_drift();
       std::int64_t n = 0;
       for (; n < count; ++n) {
         if (check || n > 0) {
           sync();
-          ListDrift all, all_candidates;
-          for (const PaddedDrift& d : drift) {
-            all.merge(d.drift);
-            all_candidates.merge(d.candidates);
-          }
-          const bool list_stale = pair_list_stale(all, packing_.cell, state_, skin_, list_range());
-          const bool candidates_stale =
-              !list_stale && contact_candidates_stale(all_candidates, packing_.cell, candidates_);
-          if (list_stale || candidates_stale) {
-            if (u == 0) result.stale = list_stale, result.renew = candidates_stale;
+          const Staleness st = staleness(drift, packing_.cell, state_, skin_, list_range(), candidates_);
+          if (st.list || st.candidates) {
+            if (u == 0) result.stale = st.list, result.renew = st.candidates;
             break;
           }
         }
