@@ -22,15 +22,28 @@ void CapillaryPairForces::add(const dem::ForceContext& ctx, dem::Particles& p,
   // The force sum and the stress serial in bridge order (deterministic sums); F n formed again for the
   // particles' sums (no per-bridge array of it: 24 B per bridge, README "Memory").
   double force_sum = 0.0;
-  // One thread, bridges in the DEM's pair order: the stress and the particles' forces in one pass; else the
-  // stress serial, the forces per particle in parallel (the same bits either way).
-  const bool one_thread = omp_get_max_threads() == 1 || !dem::go_parallel(network_.size());
-  if (one_thread && detail::sorted_by_first_end(network_.ends)) {
+  // Bridges in the DEM's pair order (increasing i, j >= i): the particles' forces in one pass over them. On
+  // one thread the stress in the same pass; on more, the stress (serial in bridge order) and the forces at
+  // the same time, one task each, taken by the first free thread (a late thread leaves both to the other).
+  // Out of order: the stress serial, then the forces per particle in parallel. The same bits on every path.
+  const std::size_t nb = network_.size();
+  const bool one_thread = omp_get_max_threads() == 1 || !dem::go_parallel(nb);
+  const auto stress_of_bridges = [&] {
+    detail::add_bridge_stress(nb, network_.force.data(), network_.ends.normal.data(), network_.branch.data(),
+                              stress.sum, force_sum);
+  };
+  if (!detail::sorted_by_first_end(network_.ends)) {
+    stress_of_bridges();
+    add_capillary_forces(network_, builder_.incidence(), p.force);
+  } else if (one_thread) {
     detail::add_sorted_bridge_forces(network_, p.force.data(), stress.sum, force_sum);
   } else {
-    detail::add_bridge_stress(network_.size(), network_.force.data(), network_.ends.normal.data(),
-                              network_.branch.data(), stress.sum, force_sum);
-    add_capillary_forces(network_, builder_.incidence(), p.force);
+#pragma omp parallel for schedule(dynamic, 1) num_threads(2)
+    for (int task = 0; task < 2; ++task) // fixed-size arithmetic only: nothing here can throw
+      if (task == 0)
+        detail::add_sorted_particle_forces(network_, p.force.data());
+      else
+        stress_of_bridges();
   }
   force_sum_ = force_sum;
 }

@@ -123,6 +123,9 @@ bool sorted_by_first_end(const BridgeEnds& ends);
 // sum in bridge order, so bitwise add_capillary_forces()'s (serial, one thread).
 void add_sorted_bridge_forces(const BridgeNetwork& net, Eigen::Vector3d* particle_force, Eigen::Matrix3d& sum,
                               double& force_sum);
+// Only the particles' forces of add_sorted_bridge_forces(), the same bits (another thread sums the stress:
+// capillary_forces.cpp).
+void add_sorted_particle_forces(const BridgeNetwork& net, Eigen::Vector3d* particle_force);
 struct FirstFailure; // the failure of the lowest candidate index, over the threads (network_builder.cpp)
 } // namespace detail
 

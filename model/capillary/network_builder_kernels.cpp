@@ -118,13 +118,20 @@ bool sorted_by_first_end(const BridgeEnds& ends) {
   return sorted;
 }
 
-WETDEM_BLOCK_CLONES void add_sorted_bridge_forces(const BridgeNetwork& net, Eigen::Vector3d* particle_force,
-                                                  Eigen::Matrix3d& sum, double& force_sum) {
+namespace {
+// The one pass over bridges sorted by their first end: the particles' forces (f_i += F n summed in registers
+// over the run of particle i, f_j -= F n) and, `with_stress`, the stress and the force sum.
+template <bool with_stress>
+[[gnu::always_inline]] inline void sorted_pass(const BridgeNetwork& net, Eigen::Vector3d* particle_force,
+                                               Eigen::Matrix3d* sum, double* force_sum) {
   using Four = double __attribute__((vector_size(4 * sizeof(double))));
-  Four col[3];
-  for (int c = 0; c < 3; ++c)
-    col[c] = Four{sum(0, c), sum(1, c), sum(2, c), 0.0};
-  double total = force_sum;
+  Four col[3] = {};
+  double total = 0.0;
+  if constexpr (with_stress) {
+    for (int c = 0; c < 3; ++c)
+      col[c] = Four{(*sum)(0, c), (*sum)(1, c), (*sum)(2, c), 0.0};
+    total = *force_sum;
+  }
   const std::size_t nb = net.size();
   const int *end_i = net.ends.i.data(), *end_j = net.ends.j.data();
   const double* force = net.force.data();
@@ -133,13 +140,15 @@ WETDEM_BLOCK_CLONES void add_sorted_bridge_forces(const BridgeNetwork& net, Eige
     const int p = end_i[k];
     Eigen::Vector3d fp = particle_force[p]; // its j-side sums done: those bridges came before
     do {
-      total += force[k];
       const Eigen::Vector3d f = force[k] * normal[k];
-      const Four on_j = -Four{f.x(), f.y(), f.z(), 0.0}; // -(F n): the force of i on j
-      const Eigen::Vector3d& l = branch[k];
-      col[0] += on_j * l.x();
-      col[1] += on_j * l.y();
-      col[2] += on_j * l.z();
+      if constexpr (with_stress) {
+        total += force[k];
+        const Four on_j = -Four{f.x(), f.y(), f.z(), 0.0}; // -(F n): the force of i on j
+        const Eigen::Vector3d& l = branch[k];
+        col[0] += on_j * l.x();
+        col[1] += on_j * l.y();
+        col[2] += on_j * l.z();
+      }
       fp += f;
       const int q = end_j[k];
       if (q == p) // a bridge to its own image (rare)
@@ -150,10 +159,23 @@ WETDEM_BLOCK_CLONES void add_sorted_bridge_forces(const BridgeNetwork& net, Eige
     } while (k < nb && end_i[k] == p);
     particle_force[p] = fp;
   }
-  for (int c = 0; c < 3; ++c)
-    for (int r = 0; r < 3; ++r)
-      sum(r, c) = col[c][r];
-  force_sum = total;
+  if constexpr (with_stress) {
+    for (int c = 0; c < 3; ++c)
+      for (int r = 0; r < 3; ++r)
+        (*sum)(r, c) = col[c][r];
+    *force_sum = total;
+  }
+}
+} // namespace
+
+WETDEM_BLOCK_CLONES void add_sorted_bridge_forces(const BridgeNetwork& net, Eigen::Vector3d* particle_force,
+                                                  Eigen::Matrix3d& sum, double& force_sum) {
+  sorted_pass<true>(net, particle_force, &sum, &force_sum);
+}
+
+WETDEM_BLOCK_CLONES void add_sorted_particle_forces(const BridgeNetwork& net,
+                                                    Eigen::Vector3d* particle_force) {
+  sorted_pass<false>(net, particle_force, nullptr, nullptr);
 }
 
 } // namespace wetdem::capillary::detail

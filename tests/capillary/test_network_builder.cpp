@@ -272,8 +272,9 @@ struct HookScene {
 TEST_CASE("the DEM hook's one-pass forces need the pair order, out of order it sums per particle",
           "[capillary][forces]") {
   // Reference: build_bridge_forces() on the same pairs, forces added by the serial loop, stress in bridge
-  // order. On one thread the hook sums stress and forces in one pass when the bridges run in increasing i
-  // with j >= i (the DEM's sorted pair list); the same list reversed takes the incidence loop. Both exact.
+  // order. When the bridges run in increasing i with j >= i (the DEM's sorted pair list) the hook sums the
+  // forces in one pass, on one thread with the stress, on 2 and 3 threads beside the stress; the same list
+  // reversed takes the incidence loop. All exact.
   HookScene scene;
   auto& [p, law, s, su] = scene;
   const double range = bridge_search_range(*law, p.particles.max_radius(), su, s) + 5e-6;
@@ -284,13 +285,16 @@ TEST_CASE("the DEM hook's one-pass forces need the pair order, out of order it s
     const PlainForces expected(*law, p, list, su, s, Eigen::Vector3d(1e-9, -2e-9, 3e-9));
     REQUIRE(expected.net.size() > 100);
     CHECK(detail::sorted_by_first_end(expected.net.ends) == !reversed);
-    Threads one(1);
-    CapillaryPairForces hook(*law, s, su, p.particles.max_radius());
-    std::fill(p.particles.force.begin(), p.particles.force.end(), Eigen::Vector3d(1e-9, -2e-9, 3e-9));
-    dem::StressAccumulator stress;
-    hook.add(dem::ForceContext{p.cell, list, 0.0, 0.0}, p.particles, stress);
-    CHECK(p.particles.force == expected.force);
-    CHECK(stress.sum == expected.stress.sum);
+    for (const int threads : {1, 2, 3}) {
+      CAPTURE(threads);
+      Threads t(threads);
+      CapillaryPairForces hook(*law, s, su, p.particles.max_radius());
+      std::fill(p.particles.force.begin(), p.particles.force.end(), Eigen::Vector3d(1e-9, -2e-9, 3e-9));
+      dem::StressAccumulator stress;
+      hook.add(dem::ForceContext{p.cell, list, 0.0, 0.0}, p.particles, stress);
+      CHECK(p.particles.force == expected.force);
+      CHECK(stress.sum == expected.stress.sum);
+    }
   }
 }
 
