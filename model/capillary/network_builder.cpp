@@ -173,19 +173,23 @@ bool evaluate_block(const bridge::BridgeLaw& law, bool with_memos, double suctio
   }
 }
 
-// The block's bridges into `net` from position o on, in candidate order, with what `content` keeps (forces:
-// the law's force into net.force, to be fused in place); returns their count.
-template <NetworkContent content>
-std::size_t write_bridges(const detail::QueryBlock& block, std::size_t o, BridgeNetwork& net) {
+// The block's bridges from query q on into `net` from position o on, in candidate order, with what `content`
+// keeps (forces: the law's force into net.force, to be fused in place); returns their count. `bounded`: only
+// below position `limit` (q left at the first query not written).
+template <NetworkContent content, bool bounded = false>
+std::size_t write_bridges(const detail::QueryBlock& block, std::size_t& q, std::size_t o, std::size_t limit,
+                          BridgeNetwork& net) {
   // Every query is written at o, which moves on only past a bridge (without a branch on exists: bridges and
-  // ruptured pairs alternate at random): o <= the query's candidate index, inside this share's room.
+  // ruptured pairs alternate at random): o stays inside this share's room.
   constexpr bool full = content == NetworkContent::full;
   const std::size_t first = o;
   int *end_i = net.ends.i.data(), *end_j = net.ends.j.data();
   Eigen::Vector3d *normal = net.ends.normal.data(), *branch = net.branch.data();
   double *angle_i = net.ends.angle_i.data(), *angle_j = net.ends.angle_j.data();
   double *volume = net.pendular_volume.data(), *force = full ? net.pendular_force.data() : net.force.data();
-  for (std::size_t q = 0; q < block.n; ++q) {
+  for (; q < block.n; ++q) {
+    if constexpr (bounded)
+      if (o == limit) break;
     end_i[o] = block.i[q];
     end_j[o] = block.j[q];
     normal[o] = Eigen::Vector3d(block.normal[0][q], block.normal[1][q], block.normal[2][q]);
@@ -197,6 +201,12 @@ std::size_t write_bridges(const detail::QueryBlock& block, std::size_t o, Bridge
     o += block.exists[q] ? 1 : 0;
   }
   return o - first;
+}
+
+template <NetworkContent content>
+std::size_t write_block(const detail::QueryBlock& block, std::size_t o, BridgeNetwork& net) {
+  std::size_t q = 0;
+  return write_bridges<content>(block, q, o, 0, net);
 }
 } // namespace
 
@@ -210,44 +220,63 @@ void NetworkBuilder::resize_bridges(BridgeNetwork& net, std::size_t n, NetworkCo
   if (!full) net.force.resize(n); // (full: sized after the compaction)
 }
 
-// Bridges [from, from + count) moved to position to <= from.
-void NetworkBuilder::move_bridges(BridgeNetwork& net, std::size_t from, std::size_t to, std::size_t count) {
-  if (from == to || count == 0) return;
-  const auto move = [&](auto& v) {
-    if (v.empty()) return; // not kept in this build
-    std::copy(v.begin() + static_cast<std::ptrdiff_t>(from),
-              v.begin() + static_cast<std::ptrdiff_t>(from + count),
-              v.begin() + static_cast<std::ptrdiff_t>(to));
+// Bridges [from, from + count) of `source` copied to [to, to + count) of `target`, which may be the same
+// network (overlapping ranges allowed), with what the build under way keeps.
+void NetworkBuilder::copy_bridges(const BridgeNetwork& source, std::size_t from, BridgeNetwork& target,
+                                  std::size_t to, std::size_t count) const {
+  if ((&source == &target && from == to) || count == 0) return;
+  const auto copy = [&](const auto& src, auto& dst) {
+    const auto first = src.begin() + static_cast<std::ptrdiff_t>(from),
+               last = src.begin() + static_cast<std::ptrdiff_t>(from + count);
+    if (&source == &target && to > from)
+      std::copy_backward(first, last, dst.begin() + static_cast<std::ptrdiff_t>(to + count));
+    else
+      std::copy(first, last, dst.begin() + static_cast<std::ptrdiff_t>(to));
   };
-  move(net.ends.i);
-  move(net.ends.j);
-  move(net.ends.normal);
-  move(net.ends.angle_i);
-  move(net.ends.angle_j);
-  move(net.branch);
-  move(net.pendular_volume);
-  move(net.pendular_force);
-  if (building_ == NetworkContent::forces) move(net.force);
+  copy(source.ends.i, target.ends.i);
+  copy(source.ends.j, target.ends.j);
+  copy(source.ends.normal, target.ends.normal);
+  copy(source.ends.angle_i, target.ends.angle_i);
+  copy(source.ends.angle_j, target.ends.angle_j);
+  copy(source.branch, target.branch);
+  if (building_ == NetworkContent::full) {
+    copy(source.pendular_volume, target.pendular_volume);
+    copy(source.pendular_force, target.pendular_force);
+  } else {
+    copy(source.force, target.force);
+  }
 }
 
 // One thread's share [lo, hi) of the candidates, a block at a time; its bridges written in candidate order
-// from position lo on. Returns their count; a failure ends the share.
-std::size_t NetworkBuilder::evaluate_share(const bridge::BridgeLaw& law, std::span<const double> radius,
-                                           const CandidateView& pairs, double suction,
-                                           const CapillarySettings& s, std::size_t lo, std::size_t hi,
-                                           detail::QueryBlock& block, detail::FirstFailure& failure,
-                                           BridgeNetwork& net) {
-  std::size_t written = 0;
+// from position `start` on. One thread (limit none) grows the room as it goes; more write below `limit` (the
+// next share's start) and the rest of the share into `spill`. A failure ends the share.
+NetworkBuilder::ShareWrite NetworkBuilder::evaluate_share(
+    const bridge::BridgeLaw& law, std::span<const double> radius, const CandidateView& pairs, double suction,
+    const CapillarySettings& s, std::size_t lo, std::size_t hi, std::size_t start, std::size_t limit,
+    detail::QueryBlock& block, detail::FirstFailure& failure, BridgeNetwork& net, BridgeNetwork& spill) {
+  const bool full = building_ == NetworkContent::full;
+  ShareWrite w;
   for (std::size_t k = lo; k < hi;) {
     k = fill_block(law, radius, pairs, suction, s, k, hi, block);
     if (!evaluate_block(law, !memo_.empty(), suction, s, block, failure)) break;
-    // One thread grows the room as it goes (more threads: room for every candidate, never short here).
-    if (lo + written + block.n > net.ends.size()) resize_bridges(net, lo + written + block.n, building_);
-    written += building_ == NetworkContent::full
-                   ? write_bridges<NetworkContent::full>(block, lo + written, net)
-                   : write_bridges<NetworkContent::forces>(block, lo + written, net);
+    const std::size_t o = start + w.in_place;
+    if (limit == no_limit) {
+      if (o + block.n > net.ends.size()) resize_bridges(net, o + block.n, building_);
+    } else if (o + block.n > limit) { // the share's room may end inside this block
+      std::size_t q = 0;
+      w.in_place += full ? write_bridges<NetworkContent::full, true>(block, q, o, limit, net)
+                         : write_bridges<NetworkContent::forces, true>(block, q, o, limit, net);
+      if (q == block.n) continue;
+      if (spill.ends.size() < w.spilled + (block.n - q))
+        resize_bridges(spill, w.spilled + block.n - q, building_);
+      w.spilled += full ? write_bridges<NetworkContent::full>(block, q, w.spilled, 0, spill)
+                        : write_bridges<NetworkContent::forces>(block, q, w.spilled, 0, spill);
+      continue;
+    }
+    w.in_place += full ? write_block<NetworkContent::full>(block, o, net)
+                       : write_block<NetworkContent::forces>(block, o, net);
   }
-  return written;
+  return w;
 }
 
 void NetworkBuilder::evaluate_and_compact(const bridge::BridgeLaw& law, std::span<const double> radius,
@@ -259,42 +288,89 @@ void NetworkBuilder::evaluate_and_compact(const bridge::BridgeLaw& law, std::spa
   filter_gaps_ = false;
   if (rupture_filter_) prepare_rupture_filter(law, suction, s, n, content == NetworkContent::full);
   const int threads = dem::go_parallel(n) ? omp_get_max_threads() : 1;
-  blocks_.resize(static_cast<std::size_t>(threads));
-  share_bridges_.assign(static_cast<std::size_t>(threads), 0);
-  // Room for every candidate: each share writes from its own first candidate on. One thread writes from 0 and
-  // grows the room as it goes (evaluate_share): the last build's room, no more filled with zeros again.
-  resize_bridges(net, threads > 1 ? n : std::min(n, net.ends.size()), content);
+  const auto nt = static_cast<std::size_t>(threads);
+  const auto share = [n, nt](std::size_t u) { return n * u / nt; };
+  blocks_.resize(nt);
+  spills_.resize(nt);
+  // Where each share writes: after the bridges the lower shares held in the last build, if it split as many
+  // candidates among as many threads (a DEM step between list rebuilds: then no bridge moves unless a lower
+  // share's count changed); else from its first candidate's index. Share u's room ends at the next share's
+  // start, the last share's after room for each of its candidates. One thread writes from 0 and grows the
+  // room as it goes (evaluate_share): the last build's room, no more filled with zeros again.
+  const bool predicted = n == last_candidates_ && share_count_.size() == nt;
+  start_.resize(nt + 1);
+  start_[0] = 0;
+  for (std::size_t u = 1; u < nt; ++u)
+    start_[u] = predicted ? start_[u - 1] + share_count_[u - 1] : share(u);
+  start_[nt] = start_[nt - 1] + (n - share(nt - 1));
+  resize_bridges(net, threads > 1 ? start_[nt] : std::min(n, net.ends.size()), content);
+  share_write_.assign(nt, ShareWrite{});
   detail::FirstFailure failure{n, nullptr};
 #pragma omp parallel num_threads(threads) if (threads > 1)
   {
+    // A team smaller than asked (a region inside another) takes the shares in turn.
     const auto t = static_cast<std::size_t>(omp_get_thread_num()),
-               nt = static_cast<std::size_t>(omp_get_num_threads());
-    const auto share = [n, nt](std::size_t u) { return n * u / nt; };
-    share_bridges_[t] =
-        evaluate_share(law, radius, pairs, suction, s, share(t), share(t + 1), blocks_[t], failure, net);
+               team = static_cast<std::size_t>(omp_get_num_threads());
+    for (std::size_t u = t; u < nt; u += team)
+      share_write_[u] =
+          evaluate_share(law, radius, pairs, suction, s, share(u), share(u + 1), start_[u],
+                         nt > 1 ? start_[u + 1] : no_limit, blocks_[u], failure, net, spills_[u]);
 #pragma omp barrier
-    // Compaction in candidate order: each share's bridges after those of the lower shares. With two threads
-    // the second share's target lies past the first share's bridges; with more a target may cover a lower
-    // share's bridges not yet moved, so one thread moves them all in order.
+    // Compaction in candidate order: each share's bridges after those of the lower shares. With no share
+    // spilled every share moves down (or stays): with two threads the second share's target lies past the
+    // first share's bridges; with more a target may cover a lower share's bridges not yet moved, so one
+    // thread moves them all in order. A spill (rare: a lower share gained bridges) is placed by one thread.
     const auto target = [this](std::size_t u) {
       std::size_t o = 0;
       for (std::size_t v = 0; v < u; ++v)
-        o += share_bridges_[v];
+        o += share_write_[v].in_place + share_write_[v].spilled;
       return o;
     };
-    if (nt <= 2) {
-      move_bridges(net, share(t), target(t), share_bridges_[t]);
+    bool spilled = false;
+    for (const ShareWrite& w : share_write_)
+      spilled = spilled || w.spilled > 0;
+    if (!spilled && nt <= 2) {
+      for (std::size_t u = t; u < nt; u += team)
+        copy_bridges(net, start_[u], net, target(u), share_write_[u].in_place);
     } else {
 #pragma omp single
-      for (std::size_t u = 1; u < nt; ++u)
-        move_bridges(net, share(u), target(u), share_bridges_[u]);
+      {
+        if (spilled) {
+          place_spilled(net);
+        } else {
+          for (std::size_t u = 1; u < nt; ++u)
+            copy_bridges(net, start_[u], net, target(u), share_write_[u].in_place);
+        }
+      }
     }
   }
   std::size_t total = 0;
-  for (std::size_t b : share_bridges_)
-    total += b;
+  share_count_.resize(nt);
+  for (std::size_t u = 0; u < nt; ++u)
+    total += share_count_[u] = share_write_[u].in_place + share_write_[u].spilled;
+  last_candidates_ = failure.error ? 0 : n;
   resize_bridges(net, total, content);
   if (failure.error) rethrow_with_pair(failure.error, pairs, radius, failure.candidate, suction);
+}
+
+// The shares' bridges in candidate order when some spilled: share u's in-place bridges at start_[u], its
+// spilled ones in spills_[u], to go at T_u (the bridges of the lower shares before it). First the shares
+// that move down, lowest first, then those that move up, highest first, each followed by its spilled
+// bridges: no share is overwritten before it has moved (a share's target lies past where every lower share
+// now lies, and below where every higher one goes).
+void NetworkBuilder::place_spilled(BridgeNetwork& net) {
+  const std::size_t nt = share_write_.size();
+  std::vector<std::size_t> to(nt, 0);
+  for (std::size_t u = 1; u < nt; ++u)
+    to[u] = to[u - 1] + share_write_[u - 1].in_place + share_write_[u - 1].spilled;
+  const std::size_t total = to[nt - 1] + share_write_[nt - 1].in_place + share_write_[nt - 1].spilled;
+  if (total > net.ends.size()) resize_bridges(net, total, building_);
+  for (std::size_t u = 0; u < nt; ++u)
+    if (to[u] < start_[u]) copy_bridges(net, start_[u], net, to[u], share_write_[u].in_place);
+  for (std::size_t u = nt; u-- > 0;) {
+    if (to[u] > start_[u]) copy_bridges(net, start_[u], net, to[u], share_write_[u].in_place);
+    copy_bridges(spills_[u], 0, net, to[u] + share_write_[u].in_place, share_write_[u].spilled);
+  }
 }
 
 void NetworkBuilder::update_held_pairs(const BridgeNetwork& net) {

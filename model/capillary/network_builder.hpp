@@ -178,14 +178,22 @@ private:
   void evaluate_and_compact(const bridge::BridgeLaw& law, std::span<const double> radius,
                             const CandidateView& pairs, double suction, const CapillarySettings& s,
                             NetworkContent content, BridgeNetwork& net);
+  // What a thread's share wrote: bridges at its start in `net`, and past its room into its spill.
+  struct ShareWrite {
+    std::size_t in_place = 0, spilled = 0;
+  };
+  static constexpr std::size_t no_limit = static_cast<std::size_t>(-1);
   void resize_bridges(BridgeNetwork& net, std::size_t n, NetworkContent content);
-  void move_bridges(BridgeNetwork& net, std::size_t from, std::size_t to, std::size_t count);
+  void copy_bridges(const BridgeNetwork& source, std::size_t from, BridgeNetwork& target, std::size_t to,
+                    std::size_t count) const;
+  void place_spilled(BridgeNetwork& net);
   void prepare_rupture_filter(const bridge::BridgeLaw& law, double suction, const CapillarySettings& s,
                               std::size_t n, bool volumes);
-  std::size_t evaluate_share(const bridge::BridgeLaw& law, std::span<const double> radius,
-                             const CandidateView& pairs, double suction, const CapillarySettings& s,
-                             std::size_t lo, std::size_t hi, detail::QueryBlock& block,
-                             detail::FirstFailure& failure, BridgeNetwork& net);
+  ShareWrite evaluate_share(const bridge::BridgeLaw& law, std::span<const double> radius,
+                            const CandidateView& pairs, double suction, const CapillarySettings& s,
+                            std::size_t lo, std::size_t hi, std::size_t start, std::size_t limit,
+                            detail::QueryBlock& block, detail::FirstFailure& failure, BridgeNetwork& net,
+                            BridgeNetwork& spill);
   std::size_t fill_block(const bridge::BridgeLaw& law, std::span<const double> radius,
                          const CandidateView& pairs, double suction, const CapillarySettings& s,
                          std::size_t k, std::size_t hi, detail::QueryBlock& block);
@@ -198,7 +206,13 @@ private:
   bool filter_gaps_ = false; // this build filters by the kept rupture gaps (the filter, a law without memos)
   std::vector<detail::QueryBlock> blocks_; // per thread
   std::vector<bridge::PairMemo> memo_;     // rupture filter, a law keeping pair memos: per candidate
-  std::vector<std::size_t> share_bridges_; // per thread
+  // Per thread: where its share writes (and, last, the room's end), what it wrote, its spilled bridges; the
+  // bridges of each share in the last build, and its candidate count (the next build's starts).
+  std::vector<std::size_t> start_;
+  std::vector<ShareWrite> share_write_;
+  std::vector<BridgeNetwork> spills_;
+  std::vector<std::size_t> share_count_;
+  std::size_t last_candidates_ = 0;
   // Rupture filter: per candidate, the radii its rupture gap was computed for, and the gap.
   std::vector<double> rupture_ri_, rupture_rj_, rupture_;
   const bridge::BridgeLaw* rupture_law_ = nullptr;
