@@ -13,8 +13,52 @@ CapillaryPairForces::CapillaryPairForces(const bridge::BridgeLaw& law, const Cap
       range_(bridge_search_range(law, largest_radius, suction, settings) +
              settings.contact_tolerance * largest_radius) {}
 
+HookThreads::Policy& HookThreads::policy() {
+  static Policy p = Policy::faster;
+  return p;
+}
+
+int HookThreads::pick(int most) {
+  if (most <= 1 || policy() == Policy::all) return most;
+  if (policy() == Policy::one) return 1;
+  if (call_ < 2 * trial_calls) return call_ < trial_calls ? most : 1;
+  return one_ ? 1 : most;
+}
+
+void HookThreads::record(int threads, double seconds) {
+  if (policy() != Policy::faster) return;
+  if (call_ < 2 * trial_calls) {
+    double& best = threads == 1 ? best_one_ : best_all_;
+    const int first = call_ < trial_calls ? 0 : trial_calls; // the trial's first call of each choice
+    if (call_ == first || seconds < best) best = seconds;
+    if (threads == 1) ++trials_one_;
+  }
+  if (++call_ == 2 * trial_calls) one_ = best_one_ < best_all_;
+  if (call_ == 2 * trial_calls + run_calls) call_ = 0;
+}
+
 void CapillaryPairForces::add(const dem::ForceContext& ctx, dem::Particles& p,
                               dem::StressAccumulator& stress) {
+  const int most = omp_get_max_threads();
+  const int threads = threads_.pick(most);
+  const auto start = std::chrono::steady_clock::now();
+  if (threads == most) {
+    add_on_this_team(ctx, p, stress);
+  } else { // the builder's, the fusion count's and the forces' regions on one thread
+    omp_set_num_threads(threads);
+    try {
+      add_on_this_team(ctx, p, stress);
+    } catch (...) {
+      omp_set_num_threads(most);
+      throw;
+    }
+    omp_set_num_threads(most);
+  }
+  threads_.record(threads, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+}
+
+void CapillaryPairForces::add_on_this_team(const dem::ForceContext& ctx, dem::Particles& p,
+                                           dem::StressAccumulator& stress) {
   // Forces need only the law, fusion and eq. (6); eq. (5) (volumes) is left to the record of the relaxed
   // state.
   builder_.build_forces(law_, p.radius, CandidateView(ctx.pairs, ctx.cell, p.position), suction_, settings_,

@@ -9,7 +9,33 @@
 #include "capillary/network_builder.hpp"
 #include "dem/extra_forces.hpp"
 
+#include <chrono>
+
 namespace wetdem::capillary {
+
+// How many threads the hook runs on (its results are the same bits on any count): all of the OpenMP team, or
+// one. A second virtual core can cost more than it gives -- sharing a physical core, or taken by another
+// process -- and then a step on two threads is slower than on one (docs/measurements.md, "Capillary hook on
+// two threads"). So the hook times its calls on all threads and on one, a few of each in turn, and runs on
+// the faster until it tries both again.
+class HookThreads {
+public:
+  enum class Policy { faster, all, one }; // faster: timed choice; all, one: fixed (tests)
+  static Policy& policy();                // process-wide, default faster
+  // The thread count for the next call, given the team's size.
+  int pick(int most);
+  // The call took `seconds` on `threads`.
+  void record(int threads, double seconds);
+  int trials_of_one() const { return trials_one_; } // calls timed on one thread (tests)
+
+  static constexpr int trial_calls = 6; // per choice in a trial (the fastest counts)
+  static constexpr int run_calls = 250; // on the faster choice, then a trial again
+private:
+  int call_ = 0; // calls since the trial began (trial: 2 trial_calls, the first half on all)
+  double best_all_ = 0, best_one_ = 0;
+  bool one_ = false; // the faster choice of the last trial
+  int trials_one_ = 0;
+};
 
 class CapillaryPairForces final : public dem::ExtraPairForces {
 public:
@@ -29,12 +55,16 @@ public:
   // The last step's network: what the step reads (NetworkContent::forces: no pendular volumes and forces).
   const BridgeNetwork& last_network() const { return network_; }
   NetworkBuilder& builder() { return builder_; } // e.g. its fusion history (hysteresis rule)
+  const HookThreads& threads() const { return threads_; }
 
 private:
   const bridge::BridgeLaw& law_;
   CapillarySettings settings_;
   double suction_, range_;
+  void add_on_this_team(const dem::ForceContext& ctx, dem::Particles& p, dem::StressAccumulator& stress);
+
   NetworkBuilder builder_{true, NetworkContent::forces}; // rupture filter; what the step reads
+  HookThreads threads_;
   BridgeNetwork network_;
   double force_sum_ = 0.0;
 };

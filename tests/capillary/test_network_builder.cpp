@@ -49,14 +49,16 @@ private:
   const bridge::BridgeLaw& law_;
 };
 
-struct Threads { // runs with n threads and every loop parallel; restores the defaults
+struct Threads { // runs with n threads and every loop parallel (the hook too); restores the defaults
   explicit Threads(int n) {
     omp_set_num_threads(n);
     dem::parallel_min_items() = 0;
+    HookThreads::policy() = HookThreads::Policy::all;
   }
   ~Threads() {
     omp_set_num_threads(omp_get_num_procs());
     dem::parallel_min_items() = 4096;
+    HookThreads::policy() = HookThreads::Policy::faster;
   }
 };
 
@@ -323,5 +325,73 @@ TEST_CASE("the DEM hook applies the network's forces and stress as the plain com
     CHECK(p.particles.force == expected.force);
     CHECK(stress.sum == expected.stress.sum);
     CHECK(hook.force_count() == expected.net.size());
+  }
+}
+
+TEST_CASE("the hook runs on the faster of all threads and one, timed in turn", "[capillary][forces]") {
+  // Reference: the choice rule itself (capillary_forces.hpp HookThreads): a trial of trial_calls calls on all
+  // threads, then as many on one, the fastest call of each deciding; run_calls calls on the faster; a trial
+  // again. Fixed policies ignore the times.
+  using H = HookThreads;
+  REQUIRE(H::policy() == H::Policy::faster);
+  const auto trial = [](H& h, double all, double one) {
+    for (int c = 0; c < 2 * H::trial_calls; ++c) {
+      const int t = h.pick(4);
+      REQUIRE(t == (c < H::trial_calls ? 4 : 1));
+      h.record(t, (t == 1 ? one : all) * (c % 3 == 0 ? 1.5 : 1.0)); // the fastest counts, not the mean
+    }
+  };
+  H h;
+  CHECK(h.pick(1) == 1);
+  trial(h, 1e-3, 2e-3); // all faster
+  for (int c = 0; c < H::run_calls; ++c) {
+    REQUIRE(h.pick(4) == 4);
+    h.record(4, 9.0); // a slow call outside a trial changes nothing
+  }
+  trial(h, 2e-3, 1e-3); // one faster
+  for (int c = 0; c < H::run_calls; ++c) {
+    REQUIRE(h.pick(4) == 1);
+    h.record(1, 1e-3);
+  }
+  CHECK(h.trials_of_one() == 2 * H::trial_calls);
+  CHECK(h.pick(4) == 4); // the next trial begins on all threads
+  H::policy() = H::Policy::all;
+  CHECK(h.pick(4) == 4);
+  H::policy() = H::Policy::one;
+  CHECK(h.pick(4) == 1);
+  H::policy() = H::Policy::faster;
+}
+
+TEST_CASE("the hook's results do not depend on the threads its timed choice takes", "[capillary][forces]") {
+  // Reference: the same hook calls with the policy fixed to all threads (2 and 3); with the timed choice
+  // the trial runs calls on one thread in between. Bitwise.
+  HookScene scene;
+  auto& [p, law, s, su] = scene;
+  const std::vector<dem::Pair> list =
+      dem::find_pairs(p.particles, p.cell, bridge_search_range(*law, p.particles.max_radius(), su, s) + 5e-6);
+  for (const int threads : {2, 3}) {
+    CAPTURE(threads);
+    const auto run = [&](HookThreads::Policy policy, int& on_one) {
+      Threads t(threads);
+      HookThreads::policy() = policy;
+      CapillaryPairForces hook(*law, s, su, p.particles.max_radius());
+      std::vector<std::vector<Eigen::Vector3d>> forces;
+      for (int call = 0; call < 2 * HookThreads::trial_calls + 2; ++call) {
+        std::fill(p.particles.force.begin(), p.particles.force.end(), Eigen::Vector3d(1e-9, -2e-9, 3e-9));
+        dem::StressAccumulator stress;
+        hook.add(dem::ForceContext{p.cell, list, 0.0, 0.0}, p.particles, stress);
+        forces.push_back(p.particles.force);
+        forces.back().push_back(stress.sum.col(0));
+      }
+      on_one = hook.threads().trials_of_one();
+      HookThreads::policy() = HookThreads::Policy::all;
+      return forces;
+    };
+    int fixed_one = 0, timed_one = 0;
+    const auto fixed = run(HookThreads::Policy::all, fixed_one);
+    const auto timed = run(HookThreads::Policy::faster, timed_one);
+    CHECK(fixed_one == 0);
+    CHECK(timed_one == HookThreads::trial_calls);
+    CHECK(timed == fixed);
   }
 }
