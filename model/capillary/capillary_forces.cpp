@@ -19,18 +19,23 @@ HookThreads::Policy& HookThreads::policy() {
 }
 
 int HookThreads::pick(int most) {
+  counted_ = most > 1 && policy() == Policy::faster;
   if (most <= 1 || policy() == Policy::all) return most;
   if (policy() == Policy::one) return 1;
-  if (call_ < 2 * trial_calls) return call_ < trial_calls ? most : 1;
+  if (warm_ < warm_calls) return most;
+  if (call_ < 2 * trial_calls) return call_ % 2 == 0 ? most : 1;
   return one_ ? 1 : most;
 }
 
 void HookThreads::record(int threads, double seconds) {
-  if (policy() != Policy::faster) return;
+  if (!counted_) return;
+  if (warm_ < warm_calls) {
+    ++warm_;
+    return;
+  }
   if (call_ < 2 * trial_calls) {
     double& best = threads == 1 ? best_one_ : best_all_;
-    const int first = call_ < trial_calls ? 0 : trial_calls; // the trial's first call of each choice
-    if (call_ == first || seconds < best) best = seconds;
+    if (call_ < 2 || seconds < best) best = seconds; // calls 0 and 1: the first of each choice
     if (threads == 1) ++trials_one_;
   }
   if (++call_ == 2 * trial_calls) one_ = best_one_ < best_all_;

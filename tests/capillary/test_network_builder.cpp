@@ -329,20 +329,25 @@ TEST_CASE("the DEM hook applies the network's forces and stress as the plain com
 }
 
 TEST_CASE("the hook runs on the faster of all threads and one, timed in turn", "[capillary][forces]") {
-  // Reference: the choice rule itself (capillary_forces.hpp HookThreads): a trial of trial_calls calls on all
-  // threads, then as many on one, the fastest call of each deciding; run_calls calls on the faster; a trial
-  // again. Fixed policies ignore the times.
+  // Reference: the choice rule itself (capillary_forces.hpp HookThreads): warm_calls calls on all threads,
+  // then a trial of 2 trial_calls calls on all threads and on one in turn, the fastest call of each
+  // deciding; run_calls calls on the faster; a trial again. Fixed policies ignore the times.
   using H = HookThreads;
   REQUIRE(H::policy() == H::Policy::faster);
   const auto trial = [](H& h, double all, double one) {
     for (int c = 0; c < 2 * H::trial_calls; ++c) {
       const int t = h.pick(4);
-      REQUIRE(t == (c < H::trial_calls ? 4 : 1));
+      REQUIRE(t == (c % 2 == 0 ? 4 : 1));
       h.record(t, (t == 1 ? one : all) * (c % 3 == 0 ? 1.5 : 1.0)); // the fastest counts, not the mean
     }
   };
   H h;
   CHECK(h.pick(1) == 1);
+  h.record(1, 1.0); // one thread in the team: not timed
+  for (int c = 0; c < H::warm_calls; ++c) {
+    REQUIRE(h.pick(4) == 4);
+    h.record(4, 1.0); // slow warm-up calls do not count
+  }
   trial(h, 1e-3, 2e-3); // all faster
   for (int c = 0; c < H::run_calls; ++c) {
     REQUIRE(h.pick(4) == 4);
@@ -376,7 +381,7 @@ TEST_CASE("the hook's results do not depend on the threads its timed choice take
       HookThreads::policy() = policy;
       CapillaryPairForces hook(*law, s, su, p.particles.max_radius());
       std::vector<std::vector<Eigen::Vector3d>> forces;
-      for (int call = 0; call < 2 * HookThreads::trial_calls + 2; ++call) {
+      for (int call = 0; call < HookThreads::warm_calls + 2 * HookThreads::trial_calls + 2; ++call) {
         std::fill(p.particles.force.begin(), p.particles.force.end(), Eigen::Vector3d(1e-9, -2e-9, 3e-9));
         dem::StressAccumulator stress;
         hook.add(dem::ForceContext{p.cell, list, 0.0, 0.0}, p.particles, stress);
