@@ -28,33 +28,15 @@ public:
   void record(int threads, double seconds);
   int trials_of_one() const { return trials_one_; } // calls timed on one thread (tests)
 
-  static constexpr int warm_calls = 4;  // the first calls, on all threads, untimed (storage grows)
-  static constexpr int trial_calls = 6; // per choice in a trial, in turn (the fastest of each counts)
-  static constexpr int run_calls = 250; // on the faster choice, then a trial again
+  static constexpr int warm_calls = 4;   // the first calls, on all threads, untimed (storage grows)
+  static constexpr int trial_calls = 6;  // per choice in a trial, in turn (the fastest of each counts)
+  static constexpr int run_calls = 1000; // on the faster choice, then a trial again (~1 s)
 private:
   int warm_ = 0, call_ = 0; // calls since the trial began (trial: 2 trial_calls, all first)
   bool counted_ = false;    // the call picked is timed (policy faster, more than one thread)
   double best_all_ = 0, best_one_ = 0;
   bool one_ = false; // the faster choice of the last trial
   int trials_one_ = 0;
-};
-// faster: timed choice; all, one: fixed (tests)
-static Policy& policy(); // process-wide, default faster
-// The thread count for the next call, given the team's size.
-int pick(int most);
-// The call took `seconds` on `threads`.
-void record(int threads, double seconds);
-int trials_of_one() const {
-  return trials_one_;
-} // calls timed on one thread (tests)
-
-static constexpr int trial_calls = 6; // per choice in a trial (the fastest counts)
-static constexpr int run_calls = 250; // on the faster choice, then a trial again
-private:
-int call_ = 0; // calls since the trial began (trial: 2 trial_calls, the first half on all)
-double best_all_ = 0, best_one_ = 0;
-bool one_ = false; // the faster choice of the last trial
-int trials_one_ = 0;
 };
 
 class CapillaryPairForces final : public dem::ExtraPairForces {
