@@ -312,13 +312,12 @@ PairKernelInput Simulation::kernel_input() {
 // Wang & Li (2015) eqs. (1)-(3) for the contact candidates lo .. hi - 1 (positions in candidates_.pairs; the
 // other pairs add +0 terms: dem/contact_candidates.hpp), a block at a time (dem/pair_kernel.hpp: vectorised,
 // the scalar law's operations per pair), their sums (D: which the step needs) into t in pair order. Store:
-// every pair's force and torques into pair_force_ / pair_torque_*_ (full steps); else each is added to the
-// ends whose first pair is at or after `own` (the first pair of the caller's range: the particles it owns,
-// dem/thread_layout.hpp) and stored in the layout's terms for the others (add_deferred). Every level and sink
-// compute the same forces with the same operations.
+// every pair's force and torques into pair_force_ / pair_torque_*_ (full steps); all: each added to both
+// ends; owned (a thread's range): each added to the ends the caller owns, into its carried sums for those of
+// them in another share, and stored in the layout's terms for the others (add_deferred), as the layout's
+// stores say (dem/thread_layout.hpp). Every level and sink compute the same forces with the same operations.
 template <Simulation::Diagnostics D, Simulation::PairSink S>
-void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own,
-                            Totals& t) {
+void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, Totals& t) {
   // The arrays' addresses held here: the stores to the doubles below could otherwise alias the vectors'
   // own pointers, reloaded at every term.
   Vec3* const force = packing_.particles.force.data();
@@ -326,11 +325,11 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
   Vec3* const stored_force = pair_force_.data();
   Vec3* const stored_torque_i = pair_torque_i_.data();
   Vec3* const stored_torque_j = pair_torque_j_.data();
-  const std::uint32_t* const first_pair = first_pair_.data();
   // Owned: the deferred terms' slots, met in pair order (dem/thread_layout.hpp).
   const ThreadLayout::Store* store =
       S == PairSink::owned && lo < hi ? layout_.store_from(in.index[lo]) : nullptr;
   ThreadLayout::Term* const terms = layout_.terms.data();
+  ThreadLayout::Term* const carry = layout_.carry.data();
   std::uint32_t* const noted = contact_count_.data();
   Vec3* const noted_force = contact_normal_force_.data();
   PairBlock b;
@@ -344,22 +343,41 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
         stored_force[c] = b.force(k);
         stored_torque_i[c] = b.torque_i(k);
         stored_torque_j[c] = b.torque_j(k);
-      } else { // gather_forces() order: i's reaction and torque, then j's (+0 terms if no contact)
-        const bool direct_i = S == PairSink::all || first_pair[pr.i] >= own;
-        const bool direct_j = S == PairSink::all || first_pair[pr.j] >= own;
-        if (direct_i) {
+      } else if (S == PairSink::all) { // gather_forces() order: i's reaction and torque, then j's (+0 terms
+        force[pr.i] -= b.force(k);     // if no contact)
+        torque[pr.i] += b.torque_i(k);
+        force[pr.j] += b.force(k);
+        torque[pr.j] += b.torque_j(k);
+      } else { // the same, or into the owner's carried sum, or stored for add_deferred() (the pairs not
+        while (store->pair < c) // computed keep +0 terms)
+          ++store;
+        if (store->pair != c) {
           force[pr.i] -= b.force(k);
           torque[pr.i] += b.torque_i(k);
-        }
-        if (direct_j) {
           force[pr.j] += b.force(k);
           torque[pr.j] += b.torque_j(k);
-        }
-        if (S == PairSink::owned && !(direct_i && direct_j)) { // added by the owner after every range:
-          while (store->pair < c) // add_deferred(); the pairs not computed keep +0 terms
-            ++store;
-          if (!direct_i) terms[store->slot_i] = {b.force(k), b.torque_i(k)};
-          if (!direct_j) terms[store->slot_j] = {b.force(k), b.torque_j(k)};
+        } else {
+          const std::uint32_t si = store->slot_i, sj = store->slot_j;
+          if (si == ThreadLayout::no_slot) {
+            force[pr.i] -= b.force(k);
+            torque[pr.i] += b.torque_i(k);
+          } else if (si & ThreadLayout::carry_bit) {
+            ThreadLayout::Term& sum = carry[si & ~ThreadLayout::carry_bit];
+            sum.force -= b.force(k);
+            sum.torque += b.torque_i(k);
+          } else {
+            terms[si] = {b.force(k), b.torque_i(k)};
+          }
+          if (sj == ThreadLayout::no_slot) {
+            force[pr.j] += b.force(k);
+            torque[pr.j] += b.torque_j(k);
+          } else if (sj & ThreadLayout::carry_bit) {
+            ThreadLayout::Term& sum = carry[sj & ~ThreadLayout::carry_bit];
+            sum.force += b.force(k);
+            sum.torque += b.torque_j(k);
+          } else {
+            terms[sj] = {b.force(k), b.torque_j(k)};
+          }
         }
       }
       if constexpr (D == Diagnostics::full && S == PairSink::all) { // the contacts, for decoupled_axis()
@@ -400,7 +418,7 @@ Simulation::Totals Simulation::stored_contact_forces() {
   for (std::int64_t c = 0; c < chunks; ++c) {
     const auto lo = static_cast<std::size_t>(c) * sum_chunk;
     pair_range<Diagnostics::full, PairSink::store>(in, candidates_.lower(lo),
-                                                   candidates_.lower(std::min(np, lo + sum_chunk)), 0,
+                                                   candidates_.lower(std::min(np, lo + sum_chunk)),
                                                    partial[static_cast<std::size_t>(c)]);
   }
   Totals total;
@@ -424,7 +442,7 @@ Simulation::Totals Simulation::ordered_contact_forces() {
   for (std::size_t lo = 0; lo < np; lo += sum_chunk) {
     Totals chunk;
     pair_range<Diagnostics::full, PairSink::all>(in, candidates_.lower(lo),
-                                                 candidates_.lower(std::min(np, lo + sum_chunk)), 0, chunk);
+                                                 candidates_.lower(std::min(np, lo + sum_chunk)), chunk);
     total += chunk;
   }
   return total;
@@ -478,12 +496,25 @@ Staleness staleness(std::span<const PaddedDrift> drift, const PeriodicCell& cell
 }
 } // namespace
 
+// Thread t's sums before its pair range: the forces and torques of the particles it owns, and its carried
+// sums.
+void Simulation::zero_owned(int t) {
+  Particles& p = packing_.particles;
+  for (const ThreadLayout::Run& r : layout_.owned(t))
+    for (std::size_t i = r.begin; i < r.end; ++i)
+      p.force[i] = p.torque[i] = Vec3::Zero();
+  for (ThreadLayout::Term& sum : layout_.carried(t))
+    sum = ThreadLayout::Term{};
+}
+
 // Particle k's terms from the pairs at or after `end` (the end of the range of its owner, which added the
 // others directly), in pair order, onto what the owner added.
 void Simulation::add_deferred(const ThreadLayout::Deferred& d) {
   Particles& p = packing_.particles;
   const std::size_t k = d.particle;
-  Vec3 f = p.force[k], t = p.torque[k];
+  const bool carried = d.carry != ThreadLayout::no_slot;
+  Vec3 f = carried ? layout_.carry[d.carry].force : p.force[k];
+  Vec3 t = carried ? layout_.carry[d.carry].torque : p.torque[k];
   const ThreadLayout::Term* term = layout_.terms.data() + d.slot;
   for (std::uint32_t s = d.from; s < incidence_.start[k + 1]; ++s, ++term) { // add_pair_term's operations
     if (incidence_.entries[s] > 0)
@@ -557,15 +588,13 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
       if (go) {
         for (int v = first; v < team; v += stride) {
           const auto u = static_cast<std::size_t>(v);
-          for (const ThreadLayout::Run& r : layout_.owned(v))
-            for (std::size_t i = r.begin; i < r.end; ++i)
-              p.force[i] = p.torque[i] = Vec3::Zero();
+          zero_owned(v);
           const auto range = [&](std::size_t lo, std::size_t hi, Totals& t) { // pair indices
             const std::size_t clo = candidates_.lower(lo), chi = candidates_.lower(hi);
             if (team == 1)
-              pair_range<D, PairSink::all>(in, clo, chi, 0, t);
+              pair_range<D, PairSink::all>(in, clo, chi, t);
             else
-              pair_range<D, PairSink::owned>(in, clo, chi, bounds[u], t);
+              pair_range<D, PairSink::owned>(in, clo, chi, t);
           };
           if constexpr (D == Diagnostics::dynamics) {
             Totals none;
@@ -664,13 +693,10 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
             break;
           }
         }
-        for (const ThreadLayout::Run& r : layout_.owned(seat.first))
-          for (std::size_t i = r.begin; i < r.end; ++i)
-            p.force[i] = p.torque[i] = Vec3::Zero();
+        zero_owned(seat.first);
         Totals none;
         pair_range<Diagnostics::dynamics, PairSink::owned>(in, candidates_.lower(layout_.bounds[u]),
-                                                           candidates_.lower(layout_.bounds[u + 1]),
-                                                           layout_.bounds[u], none);
+                                                           candidates_.lower(layout_.bounds[u + 1]), none);
         sync();
         for (const ThreadLayout::Deferred& d : layout_.deferred_of(seat.first))
           add_deferred(d);

@@ -271,7 +271,7 @@ private:
   bool team_steps_apply() const;
   TeamSteps team_steps(std::int64_t count, bool check);
   template <Diagnostics D, PairSink S>
-  void pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, std::size_t own, Totals& t);
+  void pair_range(const PairKernelInput& in, std::size_t lo, std::size_t hi, Totals& t);
   PairKernelInput kernel_input();
   Totals stored_contact_forces();
   Totals ordered_contact_forces();
@@ -279,6 +279,7 @@ private:
   int lean_team() const;
   std::pair<DriftReference, DriftReference> drift_references() const;
   void add_deferred(const ThreadLayout::Deferred& d);
+  void zero_owned(int t);
   void integrate_lean();
   double list_range() const;
   void rebuild();

@@ -4,6 +4,7 @@
 #include "dem/pair_list.hpp"
 
 #include <algorithm>
+#include <stdexcept>
 
 namespace wetdem::dem {
 
@@ -24,47 +25,77 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
   for (std::size_t t = 0; t <= nt; ++t)
     bounds[t] = std::min(pairs, units * t / nt * alignment);
   const std::size_t n = first_pair.size();
-  std::vector<std::vector<Run>> by_thread(nt);
+  // Each particle's owner (the range holding its first pair; the last bound <= it, as empty ranges have
+  // equal bounds) and its first term at or after the owner's range (the incidence is in pair order).
+  constexpr std::size_t pairless = SIZE_MAX; // owned by its share's thread
+  std::vector<std::size_t> owner(n, pairless);
+  std::vector<std::uint32_t> from(n);
   std::vector<double> work(n + 1, 0.0); // prefix: the phase-after-the-barrier work of particles below k
-  deferred.clear();
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t fp = first_pair[k];
+    from[k] = incidence.start[k + 1];
+    if (fp < pairs) {
+      owner[k] =
+          static_cast<std::size_t>(std::upper_bound(bounds.begin(), bounds.end(), fp) - bounds.begin()) - 1;
+      while (from[k] > incidence.start[k] && pair_of(incidence.entries[from[k] - 1]) >= bounds[owner[k] + 1])
+        --from[k];
+    }
+    const std::uint32_t count = incidence.start[k + 1] - from[k];
+    work[k + 1] = work[k] + 1.0 + deferred_work * static_cast<double>(count);
+  }
+  lay_out_shares(work, pair_list);
+  // Who sums what: the owner its particles' first terms (into the force, or carried when the particle is in
+  // another share), the share's thread the rest (deferred).
+  std::vector<std::vector<Run>> by_thread(nt);
+  std::vector<std::vector<std::uint32_t>> carried_by(nt);
+  std::vector<std::uint32_t> carry_of(n, no_slot);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t share = share_of(k);
+    if (owner[k] == pairless) owner[k] = share;
+    const auto i = static_cast<std::uint32_t>(k);
+    if (owner[k] != share) {
+      carried_by[owner[k]].push_back(i);
+      continue;
+    }
+    std::vector<Run>& r = by_thread[owner[k]];
+    if (!r.empty() && r.back().end == i)
+      ++r.back().end;
+    else
+      r.push_back({i, i + 1});
+  }
+  carry_start.assign(1, 0);
+  for (const std::vector<std::uint32_t>& c : carried_by) {
+    for (std::size_t s = 0; s < c.size(); ++s)
+      carry_of[c[s]] = static_cast<std::uint32_t>(carry_start.back() + s);
+    carry_start.push_back(carry_start.back() + c.size());
+  }
+  carry.assign(carry_start.back(), Term{});
   struct Slot {
     std::uint32_t pair;
     bool end_i;
     std::uint32_t slot;
   };
   std::vector<Slot> slots;
-  for (std::size_t k = 0; k < n; ++k) {
-    const std::size_t fp = first_pair[k];
-    // The range holding fp (the last bound <= fp: empty ranges have equal bounds), or the index share.
-    const std::size_t owner =
-        fp < pairs
-            ? static_cast<std::size_t>(std::upper_bound(bounds.begin(), bounds.end(), fp) - bounds.begin()) -
-                  1
-            : k * nt / n;
-    std::vector<Run>& r = by_thread[owner];
-    const auto i = static_cast<std::uint32_t>(k);
-    if (!r.empty() && r.back().end == i)
-      ++r.back().end;
-    else
-      r.push_back({i, i + 1});
-    const std::size_t end = bounds[owner + 1];
-    // The incidence is in pair order: the terms at or after `end` are its last ones.
-    std::uint32_t from = incidence.start[k + 1];
-    while (from > incidence.start[k] && pair_of(incidence.entries[from - 1]) >= end)
-      --from;
-    const std::uint32_t count = incidence.start[k + 1] - from;
-    if (count > 0) {
-      const auto slot = static_cast<std::uint32_t>(slots.size());
-      deferred.push_back({i, from, slot});
-      for (std::uint32_t s = from; s < incidence.start[k + 1]; ++s) {
-        const std::int64_t e = incidence.entries[s];
-        slots.push_back(
-            {static_cast<std::uint32_t>(pair_of(e)), e > 0, static_cast<std::uint32_t>(slots.size())});
-      }
+  const auto slot_ends = [&](std::uint32_t lo, std::uint32_t hi,
+                             auto slot) { // incidence entries lo .. hi - 1
+    for (std::uint32_t s = lo; s < hi; ++s) {
+      const std::int64_t e = incidence.entries[s];
+      slots.push_back({static_cast<std::uint32_t>(pair_of(e)), e > 0, slot()});
     }
-    work[k + 1] = work[k] + 1.0 + deferred_work * static_cast<double>(count);
+  };
+  deferred.clear();
+  std::size_t term_count = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::uint32_t first = incidence.start[k], last = incidence.start[k + 1];
+    if (carry_of[k] != no_slot) slot_ends(first, from[k], [&] { return carry_of[k] | carry_bit; });
+    if (from[k] == last && carry_of[k] == no_slot) continue;
+    const auto slot = static_cast<std::uint32_t>(term_count);
+    deferred.push_back({static_cast<std::uint32_t>(k), from[k], slot, carry_of[k]});
+    slot_ends(from[k], last, [&] { return static_cast<std::uint32_t>(term_count++); });
   }
-  terms.assign(slots.size(), Term{});
+  if (term_count >= carry_bit || carry.size() >= carry_bit)
+    throw std::length_error("dem::ThreadLayout: more than 2^31 - 1 deferred or carried terms");
+  terms.assign(term_count, Term{});
   std::sort(slots.begin(), slots.end(), [](const Slot& a, const Slot& b) {
     return a.pair < b.pair || (a.pair == b.pair && a.end_i < b.end_i);
   });
@@ -73,16 +104,28 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
     if (stores.empty() || stores.back().pair != sl.pair) stores.push_back({sl.pair, no_slot, no_slot});
     (sl.end_i ? stores.back().slot_i : stores.back().slot_j) = sl.slot;
   }
+  stores.push_back({UINT32_MAX, no_slot, no_slot});
   owned_runs.clear();
   run_start.assign(1, 0);
   for (const std::vector<Run>& r : by_thread) {
     owned_runs.insert(owned_runs.end(), r.begin(), r.end());
     run_start.push_back(owned_runs.size());
   }
-  // Shares of equal work: shares[t] the first k with work below it >= t / nt of the total, or:
-  shares.assign(nt + 1, n);
   deferred_start.assign(nt + 1, deferred.size());
-  shares[0] = deferred_start[0] = 0;
+  deferred_start[0] = 0;
+  for (std::size_t t = 1; t < nt; ++t)
+    deferred_start[t] = static_cast<std::size_t>(
+        std::lower_bound(deferred.begin(), deferred.end(), shares[t],
+                         [](const Deferred& d, std::size_t k) { return d.particle < k; }) -
+        deferred.begin());
+}
+
+// Shares of equal work: shares[t] the first k with work below it >= t / nt of the total, or:
+void ThreadLayout::lay_out_shares(const std::vector<double>& work, std::span<const Pair> pair_list) {
+  const auto nt = static_cast<std::size_t>(threads);
+  const std::size_t n = work.size() - 1, pairs = pair_list.size();
+  shares.assign(nt + 1, n);
+  shares[0] = 0;
   for (std::size_t t = 1; t < nt; ++t) {
     const double goal = work[n] * static_cast<double>(t) / static_cast<double>(nt);
     shares[t] = static_cast<std::size_t>(std::lower_bound(work.begin(), work.end(), goal) - work.begin());
@@ -92,11 +135,11 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
     // positions and velocities stay in that core's cache (docs/measurements.md, "Two threads").
     if (bounds[t] < pairs)
       shares[t] = std::min(std::max(shares[t - 1], std::size_t{pair_list[bounds[t]].i}), n);
-    deferred_start[t] = static_cast<std::size_t>(
-        std::lower_bound(deferred.begin(), deferred.end(), shares[t],
-                         [](const Deferred& d, std::size_t k) { return d.particle < k; }) -
-        deferred.begin());
   }
+}
+
+std::size_t ThreadLayout::share_of(std::size_t k) const {
+  return static_cast<std::size_t>(std::upper_bound(shares.begin(), shares.end() - 1, k) - shares.begin()) - 1;
 }
 
 const ThreadLayout::Store* ThreadLayout::store_from(std::size_t c) const {
@@ -110,7 +153,7 @@ void ThreadLayout::forget(std::size_t c) {
                                    [](const Store& st, std::size_t pair) { return st.pair < pair; });
   if (it == stores.end() || it->pair != c) return;
   for (const std::uint32_t slot : {it->slot_i, it->slot_j})
-    if (slot != no_slot) terms[slot] = Term{};
+    if (slot != no_slot && !(slot & carry_bit)) terms[slot] = Term{}; // a carried sum starts from +0 anyway
 }
 
 } // namespace wetdem::dem

@@ -8,9 +8,13 @@
 //   and integrates them. Share t starts at the first particle i of range t's first pair (else, for ranges
 //   without pairs, the shares balance particles and deferred terms).
 // The deferred terms go to `terms`, each deferred particle's consecutively in its pair order (so its adds
-// read them in sequence); `stores` tells the pair loop, by pair, which slots its ends' terms take. Every
-// particle's force is thus summed in pair order, as one thread sums it. The layout depends on the pair list
-// and the team alone; no result depends on it.
+// read them in sequence); `stores` tells the pair loop, by pair, which slots its ends' terms take. An owned
+// particle outside its owner's share (an end j of the range's last pairs, or an i whose pairs the range
+// bound splits) is summed by its owner in `carry` instead of its force, and its share's thread starts from
+// that sum: no thread writes the forces in another's share, whose cache lines would move between the cores
+// at every step (docs/measurements.md, "Two threads"). Every particle's force is thus summed in pair order,
+// from +0, as one thread sums it. The layout depends on the pair list and the team alone; no result depends
+// on it.
 #include "dem/vec.hpp"
 
 #include <cstddef>
@@ -47,11 +51,15 @@ struct ThreadLayout {
     std::uint32_t particle; // has terms from pairs at or after the end of its owner's range:
     std::uint32_t from;     // its incidence entries from .. (its last), in pair order,
     std::uint32_t slot;     // in terms[slot], terms[slot + 1], ...
+    std::uint32_t carry;    // its owner's sum in carry[carry] (outside the owner's share), or no_slot
   };
   static constexpr std::uint32_t no_slot = UINT32_MAX;
+  static constexpr std::uint32_t carry_bit = 1u << 31; // a store's slot that is carry[slot & ~carry_bit]
   struct Store {
-    std::uint32_t pair;
-    std::uint32_t slot_i, slot_j; // the terms of the pair's ends i and j, or no_slot (added directly)
+    std::uint32_t pair; // UINT32_MAX: the end of the stores
+    // Where the pair's ends i and j take their terms: no_slot the particle's force (added directly), with
+    // carry_bit its owner's carried sum (added), else terms[slot] (stored).
+    std::uint32_t slot_i, slot_j;
   };
   struct Term { // a pair's force on j and torque on the particle (the pair kernel's b.force, b.torque_*)
     Vec3 force = Vec3::Zero(), torque = Vec3::Zero();
@@ -66,9 +74,11 @@ struct ThreadLayout {
   std::vector<std::size_t> shares;    // threads + 1 particle indices
   std::vector<Deferred> deferred;     // by particle
   std::vector<std::size_t> deferred_start; // threads + 1: thread t's share of `deferred`
-  std::vector<Store> stores;               // by pair
-  std::vector<Term> terms; // zero when laid out; a pair that is not computed keeps +0 (forget())
-  int threads = 0;         // 0: not built
+  std::vector<Store> stores;               // by pair, then the end (pair UINT32_MAX)
+  std::vector<Term> terms;              // zero when laid out; a pair that is not computed keeps +0 (forget())
+  std::vector<Term> carry;              // by owner, then particle: zeroed by the owner at every step
+  std::vector<std::size_t> carry_start; // threads + 1: thread t's carried sums
+  int threads = 0;                      // 0: not built
   std::size_t align = 0;
 
   // first_pair[k]: particle k's first pair (pairs.size() if it has none); `incidence`: the pairs of each
@@ -78,12 +88,18 @@ struct ThreadLayout {
   bool fits(int team, std::size_t alignment) const { return threads == team && align == alignment; }
   std::span<const Run> owned(int t) const { return slice(owned_runs, run_start, t); }
   std::span<const Deferred> deferred_of(int t) const { return slice(deferred, deferred_start, t); }
+  std::span<Term> carried(int t) {
+    const auto u = static_cast<std::size_t>(t);
+    return {carry.data() + carry_start[u], carry.data() + carry_start[u + 1]};
+  }
   // The first store at or after pair c.
   const Store* store_from(std::size_t c) const;
   // Pair c is no longer computed (dropped from the contact candidates): its terms +0 again.
   void forget(std::size_t c);
 
 private:
+  void lay_out_shares(const std::vector<double>& work, std::span<const Pair> pairs);
+  std::size_t share_of(std::size_t k) const; // the share holding particle k
   template <class T>
   static std::span<const T> slice(const std::vector<T>& v, const std::vector<std::size_t>& start, int t) {
     const auto u = static_cast<std::size_t>(t);
