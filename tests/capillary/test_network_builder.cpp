@@ -371,15 +371,18 @@ TEST_CASE("the hook's results do not depend on the threads its timed choice take
   // Reference: the same hook calls with the policy fixed to all threads (2 and 3); with the timed choice
   // the trial runs calls on one thread in between. Bitwise.
   HookScene scene;
-  auto& [p, law, s, su] = scene;
+  dem::Packing& p = scene.p; // (references, not a structured binding: Clang 14 lambdas cannot capture one)
+  const bridge::BridgeLaw& law = *scene.law;
+  const CapillarySettings& s = scene.s;
+  const double su = scene.su;
   const std::vector<dem::Pair> list =
-      dem::find_pairs(p.particles, p.cell, bridge_search_range(*law, p.particles.max_radius(), su, s) + 5e-6);
+      dem::find_pairs(p.particles, p.cell, bridge_search_range(law, p.particles.max_radius(), su, s) + 5e-6);
   for (const int threads : {2, 3}) {
     CAPTURE(threads);
     const auto run = [&](HookThreads::Policy policy, int& on_one) {
       Threads t(threads);
       HookThreads::policy() = policy;
-      CapillaryPairForces hook(*law, s, su, p.particles.max_radius());
+      CapillaryPairForces hook(law, s, su, p.particles.max_radius());
       std::vector<std::vector<Eigen::Vector3d>> forces;
       for (int call = 0; call < HookThreads::warm_calls + 2 * HookThreads::trial_calls + 2; ++call) {
         std::fill(p.particles.force.begin(), p.particles.force.end(), Eigen::Vector3d(1e-9, -2e-9, 3e-9));
