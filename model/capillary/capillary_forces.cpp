@@ -23,7 +23,7 @@ int HookThreads::pick(int most) {
   if (most <= 1 || policy() == Policy::all) return most;
   if (policy() == Policy::one) return 1;
   if (warm_ < warm_calls) return most;
-  if (call_ < 2 * trial_calls) return call_ % 2 == 0 ? most : 1;
+  if (call_ < 2 * trial_calls) return call_ < trial_calls ? most : 1;
   return one_ ? 1 : most;
 }
 
@@ -35,7 +35,7 @@ void HookThreads::record(int threads, double seconds) {
   }
   if (call_ < 2 * trial_calls) {
     double& best = threads == 1 ? best_one_ : best_all_;
-    if (call_ < 2 || seconds < best) best = seconds; // calls 0 and 1: the first of each choice
+    if (call_ % trial_calls == 0 || seconds < best) best = seconds; // the first call of each choice
     if (threads == 1) ++trials_one_;
   }
   if (++call_ == 2 * trial_calls) one_ = best_one_ < best_all_;

@@ -16,8 +16,9 @@ namespace wetdem::capillary {
 // How many threads the hook runs on (its results are the same bits on any count): all of the OpenMP team, or
 // one. A second virtual core can cost more than it gives -- sharing a physical core, or taken by another
 // process -- and then a step on two threads is slower than on one (docs/measurements.md, "Capillary hook on
-// two threads"). So the hook times its calls on all threads and on one, a few of each in turn, and runs on
-// the faster until it tries both again.
+// two threads"). So the hook times a few calls on all threads, then as many on one (a run of calls settles
+// its data in its cores' caches; taken in turn, each call would pay for the other's), and runs on the faster
+// until it tries both again.
 class HookThreads {
 public:
   enum class Policy { faster, all, one }; // faster: timed choice; all, one: fixed (tests)
@@ -29,10 +30,10 @@ public:
   int trials_of_one() const { return trials_one_; } // calls timed on one thread (tests)
 
   static constexpr int warm_calls = 4;   // the first calls, on all threads, untimed (storage grows)
-  static constexpr int trial_calls = 6;  // per choice in a trial, in turn (the fastest of each counts)
+  static constexpr int trial_calls = 6;  // per choice in a trial, all first (the fastest of each counts)
   static constexpr int run_calls = 1000; // on the faster choice, then a trial again (~1 s)
 private:
-  int warm_ = 0, call_ = 0; // calls since the trial began (trial: 2 trial_calls, all first)
+  int warm_ = 0, call_ = 0; // calls since the trial began (trial_calls on all, as many on one)
   bool counted_ = false;    // the call picked is timed (policy faster, more than one thread)
   double best_all_ = 0, best_one_ = 0;
   bool one_ = false; // the faster choice of the last trial

@@ -330,14 +330,14 @@ TEST_CASE("the DEM hook applies the network's forces and stress as the plain com
 
 TEST_CASE("the hook runs on the faster of all threads and one, timed in turn", "[capillary][forces]") {
   // Reference: the choice rule itself (capillary_forces.hpp HookThreads): warm_calls calls on all threads,
-  // then a trial of 2 trial_calls calls on all threads and on one in turn, the fastest call of each
-  // deciding; run_calls calls on the faster; a trial again. Fixed policies ignore the times.
+  // then a trial of trial_calls calls on all threads and as many on one, the fastest call of each deciding;
+  // run_calls calls on the faster; a trial again. Fixed policies ignore the times.
   using H = HookThreads;
   REQUIRE(H::policy() == H::Policy::faster);
   const auto trial = [](H& h, double all, double one) {
     for (int c = 0; c < 2 * H::trial_calls; ++c) {
       const int t = h.pick(4);
-      REQUIRE(t == (c % 2 == 0 ? 4 : 1));
+      REQUIRE(t == (c < H::trial_calls ? 4 : 1));
       h.record(t, (t == 1 ? one : all) * (c % 3 == 0 ? 1.5 : 1.0)); // the fastest counts, not the mean
     }
   };
