@@ -175,10 +175,10 @@ bool evaluate_block(const bridge::BridgeLaw& law, bool with_memos, double suctio
 
 // The block's bridges from query q on into `net` from position o on, in candidate order, with what `content`
 // keeps (forces: the law's force into net.force, to be fused in place); returns their count. `bounded`: only
-// below position `limit` (q left at the first query not written).
+// below position `limit` (*next set to the first query not written).
 template <NetworkContent content, bool bounded = false>
-std::size_t write_bridges(const detail::QueryBlock& block, std::size_t& q, std::size_t o, std::size_t limit,
-                          BridgeNetwork& net) {
+std::size_t write_bridges(const detail::QueryBlock& block, std::size_t q, std::size_t o, std::size_t limit,
+                          BridgeNetwork& net, std::size_t* next = nullptr) {
   // Every query is written at o, which moves on only past a bridge (without a branch on exists: bridges and
   // ruptured pairs alternate at random): o stays inside this share's room.
   constexpr bool full = content == NetworkContent::full;
@@ -187,7 +187,8 @@ std::size_t write_bridges(const detail::QueryBlock& block, std::size_t& q, std::
   Eigen::Vector3d *normal = net.ends.normal.data(), *branch = net.branch.data();
   double *angle_i = net.ends.angle_i.data(), *angle_j = net.ends.angle_j.data();
   double *volume = net.pendular_volume.data(), *force = full ? net.pendular_force.data() : net.force.data();
-  for (; q < block.n; ++q) {
+  const std::size_t n = block.n;
+  for (; q < n; ++q) {
     if constexpr (bounded)
       if (o == limit) break;
     end_i[o] = block.i[q];
@@ -200,13 +201,13 @@ std::size_t write_bridges(const detail::QueryBlock& block, std::size_t& q, std::
     force[o] = block.force[q];
     o += block.exists[q] ? 1 : 0;
   }
+  if (next) *next = q;
   return o - first;
 }
 
 template <NetworkContent content>
 std::size_t write_block(const detail::QueryBlock& block, std::size_t o, BridgeNetwork& net) {
-  std::size_t q = 0;
-  return write_bridges<content>(block, q, o, 0, net);
+  return write_bridges<content>(block, 0, o, 0, net);
 }
 } // namespace
 
@@ -264,8 +265,8 @@ NetworkBuilder::ShareWrite NetworkBuilder::evaluate_share(
       if (o + block.n > net.ends.size()) resize_bridges(net, o + block.n, building_);
     } else if (o + block.n > limit) { // the share's room may end inside this block
       std::size_t q = 0;
-      w.in_place += full ? write_bridges<NetworkContent::full, true>(block, q, o, limit, net)
-                         : write_bridges<NetworkContent::forces, true>(block, q, o, limit, net);
+      w.in_place += full ? write_bridges<NetworkContent::full, true>(block, 0, o, limit, net, &q)
+                         : write_bridges<NetworkContent::forces, true>(block, 0, o, limit, net, &q);
       if (q == block.n) continue;
       if (spill.ends.size() < w.spilled + (block.n - q))
         resize_bridges(spill, w.spilled + block.n - q, building_);
