@@ -45,6 +45,7 @@ void HookThreads::record(int threads, double seconds) {
 void CapillaryPairForces::add(const dem::ForceContext& ctx, dem::Particles& p,
                               dem::StressAccumulator& stress) {
   const int most = omp_get_max_threads();
+  if (most == 1) return add_on_this_team(ctx, p, stress); // nothing to choose, nothing timed
   const int threads = threads_.pick(most);
   const auto start = std::chrono::steady_clock::now();
   if (threads == most) {
