@@ -309,6 +309,32 @@ PairKernelInput Simulation::kernel_input() {
                          dt_};
 }
 
+namespace {
+// A pair's term onto an end's sums: its force (the reaction -F on i, F on j) and its torque.
+template <bool reaction> inline void add_term(Vec3& f_sum, Vec3& t_sum, const Vec3& f, const Vec3& t) {
+  if constexpr (reaction)
+    f_sum -= f;
+  else
+    f_sum += f;
+  t_sum += t;
+}
+
+// The same where a layout store's slot puts it (dem/thread_layout.hpp): no_slot the particle's own sums,
+// carry_bit its owner's carried sum, else stored whole in terms[slot] for add_deferred().
+template <bool reaction>
+inline void add_end_term(std::uint32_t slot, Vec3& f_sum, Vec3& t_sum, ThreadLayout::Term* carry,
+                         ThreadLayout::Term* terms, const Vec3& f, const Vec3& t) {
+  if (slot == ThreadLayout::no_slot) {
+    add_term<reaction>(f_sum, t_sum, f, t);
+  } else if (slot & ThreadLayout::carry_bit) {
+    ThreadLayout::Term& sum = carry[slot & ~ThreadLayout::carry_bit];
+    add_term<reaction>(sum.force, sum.torque, f, t);
+  } else {
+    terms[slot] = {f, t};
+  }
+}
+} // namespace
+
 // Wang & Li (2015) eqs. (1)-(3) for the contact candidates lo .. hi - 1 (positions in candidates_.pairs; the
 // other pairs add +0 terms: dem/contact_candidates.hpp), a block at a time (dem/pair_kernel.hpp: vectorised,
 // the scalar law's operations per pair), their sums (D: which the step needs) into t in pair order. Store:
@@ -344,41 +370,16 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
         stored_torque_i[c] = b.torque_i(k);
         stored_torque_j[c] = b.torque_j(k);
       } else if (S == PairSink::all) { // gather_forces() order: i's reaction and torque, then j's (+0 terms
-        force[pr.i] -= b.force(k);     // if no contact)
-        torque[pr.i] += b.torque_i(k);
-        force[pr.j] += b.force(k);
-        torque[pr.j] += b.torque_j(k);
-      } else { // the same, or into the owner's carried sum, or stored for add_deferred() (the pairs not
-        while (store->pair < c) // computed keep +0 terms)
+        add_term<true>(force[pr.i], torque[pr.i], b.force(k), b.torque_i(k)); // if no contact)
+        add_term<false>(force[pr.j], torque[pr.j], b.force(k), b.torque_j(k));
+      } else { // the same, each end where the layout's store says (the pairs not computed keep +0 terms)
+        while (store->pair < c)
           ++store;
-        if (store->pair != c) {
-          force[pr.i] -= b.force(k);
-          torque[pr.i] += b.torque_i(k);
-          force[pr.j] += b.force(k);
-          torque[pr.j] += b.torque_j(k);
-        } else {
-          const std::uint32_t si = store->slot_i, sj = store->slot_j;
-          if (si == ThreadLayout::no_slot) {
-            force[pr.i] -= b.force(k);
-            torque[pr.i] += b.torque_i(k);
-          } else if (si & ThreadLayout::carry_bit) {
-            ThreadLayout::Term& sum = carry[si & ~ThreadLayout::carry_bit];
-            sum.force -= b.force(k);
-            sum.torque += b.torque_i(k);
-          } else {
-            terms[si] = {b.force(k), b.torque_i(k)};
-          }
-          if (sj == ThreadLayout::no_slot) {
-            force[pr.j] += b.force(k);
-            torque[pr.j] += b.torque_j(k);
-          } else if (sj & ThreadLayout::carry_bit) {
-            ThreadLayout::Term& sum = carry[sj & ~ThreadLayout::carry_bit];
-            sum.force += b.force(k);
-            sum.torque += b.torque_j(k);
-          } else {
-            terms[sj] = {b.force(k), b.torque_j(k)};
-          }
-        }
+        const bool listed = store->pair == c;
+        add_end_term<true>(listed ? store->slot_i : ThreadLayout::no_slot, force[pr.i], torque[pr.i], carry,
+                           terms, b.force(k), b.torque_i(k));
+        add_end_term<false>(listed ? store->slot_j : ThreadLayout::no_slot, force[pr.j], torque[pr.j], carry,
+                            terms, b.force(k), b.torque_j(k));
       }
       if constexpr (D == Diagnostics::full && S == PairSink::all) { // the contacts, for decoupled_axis()
         if (b.force(k) != Vec3::Zero()) { // as the kernel left the shear force (after the step)

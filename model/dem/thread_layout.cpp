@@ -76,10 +76,10 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
     std::uint32_t slot;
   };
   std::vector<Slot> slots;
-  const auto slot_ends = [&](std::uint32_t lo, std::uint32_t hi,
-                             auto slot) { // incidence entries lo .. hi - 1
+  // The slots of incidence entries lo .. hi - 1, each taking slot().
+  const auto slot_ends = [&](std::uint32_t lo, std::uint32_t hi, auto slot) {
     for (std::uint32_t s = lo; s < hi; ++s) {
-      const std::int64_t e = incidence.entries[s];
+      const std::int32_t e = incidence.entries[s];
       slots.push_back({static_cast<std::uint32_t>(pair_of(e)), e > 0, slot()});
     }
   };
