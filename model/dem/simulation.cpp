@@ -472,11 +472,23 @@ struct alignas(64) PaddedDrift {
 PaddedDrift drift_of_share(const Particles& p, const PairState& s, const Vec3& scale,
                            const ContactCandidates& c, const Vec3& c_scale, std::size_t lo, std::size_t hi) {
   PaddedDrift d;
-  for (std::size_t i = lo; i < hi; ++i) {
-    add_drift(p, s, scale, i, d.drift);
-    add_candidate_drift(p, c, c_scale, i, d.candidates);
-  }
+  const DriftReference list{s.reference_position.data(), s.reference_radius.data(), scale};
+  const DriftReference candidates{c.reference_position.data(), c.reference_radius.data(), c_scale};
+  add_drifts(p, lo, hi, list, d.drift, candidates, d.candidates); // add_drift's values, both in one pass
   return d;
+}
+// The same over runs of particles, merged into d (maxima: exact in any order).
+void add_drift_of_runs(const Particles& p, const PairState& s, const Vec3& scale, const ContactCandidates& c,
+                       const Vec3& c_scale, std::span<const ThreadLayout::Run> runs, PaddedDrift& d) {
+  for (const ThreadLayout::Run& r : runs) {
+    const PaddedDrift part = drift_of_share(p, s, scale, c, c_scale, r.begin, r.end);
+    d.drift.merge(part.drift);
+    d.candidates.merge(part.candidates);
+  }
+}
+void move_runs(Particles& p, std::span<const ThreadLayout::Run> runs, const Motion& m) {
+  for (const ThreadLayout::Run& r : runs)
+    move_particles(p, r.begin, r.end, m);
 }
 // Whether the threads' drifts, merged in thread order, may have outgrown the pair list (list), else the
 // contact candidates (candidates).
@@ -497,15 +509,16 @@ Staleness staleness(std::span<const PaddedDrift> drift, const PeriodicCell& cell
 }
 } // namespace
 
-// Thread t's sums before its pair range: the forces and torques of the particles it owns, and its carried
-// sums.
-void Simulation::zero_owned(int t) {
+// Thread t's sums before its pair range: the forces and torques of the particles it owns, and (with
+// `carried`) its carried sums, which add_deferred() otherwise leaves at +0.
+void Simulation::zero_owned(int t, bool carried) {
   Particles& p = packing_.particles;
   for (const ThreadLayout::Run& r : layout_.owned(t))
     for (std::size_t i = r.begin; i < r.end; ++i)
       p.force[i] = p.torque[i] = Vec3::Zero();
-  for (ThreadLayout::Term& sum : layout_.carried(t))
-    sum = ThreadLayout::Term{};
+  if (carried)
+    for (ThreadLayout::Term& sum : layout_.carried(t))
+      sum = ThreadLayout::Term{};
 }
 
 // Particle k's terms from the pairs at or after `end` (the end of the range of its owner, which added the
@@ -516,6 +529,7 @@ void Simulation::add_deferred(const ThreadLayout::Deferred& d) {
   const bool carried = d.carry != ThreadLayout::no_slot;
   Vec3 f = carried ? layout_.carry[d.carry].force : p.force[k];
   Vec3 t = carried ? layout_.carry[d.carry].torque : p.torque[k];
+  if (carried) layout_.carry[d.carry] = ThreadLayout::Term{}; // +0 for the owner's next step
   const ThreadLayout::Term* term = layout_.terms.data() + d.slot;
   for (std::uint32_t s = d.from; s < incidence_.start[k + 1]; ++s, ++term) { // add_pair_term's operations
     if (incidence_.entries[s] > 0)
@@ -648,10 +662,14 @@ struct alignas(64) PaddedRest {
 } // namespace
 
 // The steps of lean_forces<dynamics>(true) and step() in one region: each thread v computes the pairs of its
-// range (owned sink), waits, adds the deferred terms of its share, moves it and takes its drift, which the
-// next step's check reads after the next barrier (the positions checked are the ones a separate check would
-// read: nothing moves the particles between two such steps). Every thread takes the same branch at a check
-// (the maxima merged in thread order). The same forces and motion, bit for bit, as the steps one at a time.
+// range (owned sink) and arrives at a barrier; while the others finish their ranges it moves the interior of
+// its share (dem/thread_layout.hpp: particles no other range reads or adds to) and takes its drift; after the
+// barrier it adds the deferred terms of its border, moves the border and takes its drift, which the next
+// step's check reads after the next barrier (the positions checked are the ones a separate check would read:
+// nothing moves the particles between two such steps). Arriving there, it zeroes its owned sums for the next
+// step while the others finish their moves (split-phase barriers, dem/team_barrier.hpp). Every thread takes
+// the same branch at a check (the maxima merged in thread order). The same forces and motion, bit for bit,
+// as the steps one at a time: each particle's operations are the same, only the moment differs.
 Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
   const int team = lean_team();
   const auto nt = static_cast<std::size_t>(team);
@@ -677,32 +695,48 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
       const std::size_t lo = layout_.shares[u], hi = layout_.shares[u + 1];
       int& rest_steps = rest[u].steps;
       bool spun = false;
-      const auto sync = [&] {
-        spun = barrier.wait(rest_steps > 0 ? std::chrono::nanoseconds(0) : barrier_spin) || spun;
+      const auto wait = [&](std::uint32_t ticket) {
+        spun = barrier.wait(ticket, rest_steps > 0 ? std::chrono::nanoseconds(0) : barrier_spin) || spun;
       };
-      const auto take_drift = [&] {
+      const auto add_drift = [&](std::span<const ThreadLayout::Run> runs, PaddedDrift& d) {
+        add_drift_of_runs(p, state_, scale, candidates_, candidate_scale_now, runs, d);
+      };
+      std::uint32_t moved = 0; // the ticket of the barrier after the moves
+      if (check) {
         drift[u] = drift_of_share(p, state_, scale, candidates_, candidate_scale_now, lo, hi);
-      };
-      if (check) take_drift();
+        moved = barrier.arrive();
+      }
       std::int64_t n = 0;
       for (; n < count; ++n) {
         if (check || n > 0) {
-          sync();
+          wait(moved);
           const Staleness st = staleness(drift, packing_.cell, state_, skin_, list_range(), candidates_);
           if (st.list || st.candidates) {
             if (u == 0) result.stale = st.list, result.renew = st.candidates;
             break;
           }
         }
-        zero_owned(seat.first);
+        if (n == 0) zero_owned(seat.first); // later steps: zeroed after the last one's moves
         Totals none;
         pair_range<Diagnostics::dynamics, PairSink::owned>(in, candidates_.lower(layout_.bounds[u]),
                                                            candidates_.lower(layout_.bounds[u + 1]), none);
-        sync();
-        for (const ThreadLayout::Deferred& d : layout_.deferred_of(seat.first))
-          add_deferred(d);
-        move_particles(p, lo, hi, motion);
-        if (n + 1 < count) take_drift();
+        // The range's terms are in place and its reads done. The interior moves while the others finish
+        // theirs (no other range reads it), the border once every term has come.
+        const std::uint32_t summed = barrier.arrive();
+        const bool more = n + 1 < count;
+        PaddedDrift d;
+        move_runs(p, layout_.interior(seat.first), motion);
+        if (more) add_drift(layout_.interior(seat.first), d);
+        wait(summed);
+        for (const ThreadLayout::Deferred& def : layout_.deferred_of(seat.first))
+          add_deferred(def);
+        move_runs(p, layout_.border(seat.first), motion);
+        if (more) { // the next step's check reads the drifts after `moved`; the owned sums start again
+          add_drift(layout_.border(seat.first), d);
+          drift[u] = d;
+          moved = barrier.arrive();
+          zero_owned(seat.first, false);
+        }
         if (spun)
           rest_steps = barrier_rest_steps, spun = false;
         else if (rest_steps > 0)

@@ -24,7 +24,13 @@ public:
   // visible to all.
   void wait() { wait(spin_); }
   // The same, spinning at most `spin` (threads may pass different bounds); true if this wait outlasted it.
-  bool wait(std::chrono::nanoseconds spin);
+  bool wait(std::chrono::nanoseconds spin) { return wait(arrive(), spin); }
+  // The same in two halves (a split-phase barrier): arrive() publishes what the thread wrote before it and
+  // returns a ticket; wait(ticket, spin) returns when every thread has arrived with that ticket, after which
+  // what each wrote before arriving is visible to all. Between the two the thread may do work that neither
+  // reads nor writes what the others touch before their own wait.
+  std::uint32_t arrive();
+  bool wait(std::uint32_t ticket, std::chrono::nanoseconds spin);
   // Whether some wait outlasted its spin (a partner without a core: spinning did not pay).
   bool spun_out() const { return spun_out_.load(std::memory_order_relaxed); }
 

@@ -118,6 +118,41 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
         std::lower_bound(deferred.begin(), deferred.end(), shares[t],
                          [](const Deferred& d, std::size_t k) { return d.particle < k; }) -
         deferred.begin());
+  split_shares();
+}
+
+// Each share's particles into its interior and its border (the deferred particles and their neighbours
+// within line_reach), both as runs in index order.
+void ThreadLayout::split_shares() {
+  interior_runs.clear();
+  border_runs.clear();
+  interior_start.assign(1, 0);
+  border_start.assign(1, 0);
+  const auto add = [](std::vector<Run>& runs, std::size_t first_of_thread, std::uint32_t begin,
+                      std::uint32_t end) {
+    if (begin == end) return;
+    if (runs.size() > first_of_thread && runs.back().end == begin)
+      runs.back().end = end;
+    else
+      runs.push_back({begin, end});
+  };
+  for (int t = 0; t < threads; ++t) {
+    const auto u = static_cast<std::size_t>(t);
+    const std::size_t first_interior = interior_runs.size(), first_border = border_runs.size();
+    const auto lo = static_cast<std::uint32_t>(shares[u]), hi = static_cast<std::uint32_t>(shares[u + 1]);
+    std::uint32_t k = lo;
+    for (const Deferred& d : deferred_of(t)) {
+      // d.particle and its neighbours within line_reach, in the share and after the border so far
+      const std::uint32_t from = std::max(k, d.particle - std::min(d.particle - lo, line_reach));
+      const std::uint32_t to = std::min(hi, d.particle + line_reach + 1);
+      add(interior_runs, first_interior, k, from);
+      add(border_runs, first_border, from, to);
+      k = to;
+    }
+    add(interior_runs, first_interior, k, hi);
+    interior_start.push_back(interior_runs.size());
+    border_start.push_back(border_runs.size());
+  }
 }
 
 // Shares of equal work: shares[t] the first k with work below it >= t / nt of the total, or:

@@ -13,8 +13,11 @@
 // bound splits) is summed by its owner in `carry` instead of its force, and its share's thread starts from
 // that sum: no thread writes the forces in another's share, whose cache lines would move between the cores
 // at every step (docs/measurements.md, "Two threads"). Every particle's force is thus summed in pair order,
-// from +0, as one thread sums it. The layout depends on the pair list and the team alone; no result depends
-// on it.
+// from +0, as one thread sums it. Share t's particles split into its border (the deferred ones, and their
+// neighbours within line_reach) and its interior: particles not in `deferred`, so owned by thread t with
+// every pair in range t, which no other thread reads or adds to; thread t may move them while the others
+// still run their pair ranges. The layout depends on the pair list and the team alone; no result depends on
+// it.
 #include "dem/vec.hpp"
 
 #include <cstddef>
@@ -67,6 +70,9 @@ struct ThreadLayout {
   // A deferred term's cost against a particle's (its integration and drift check), for the shares: about
   // the same (measured on 10,000 relaxed spheres). Only the split depends on it, never a result.
   static constexpr double deferred_work = 1.0;
+  // A border reaches this far either side: a Vec3 (24 B) shares a 64-byte cache line only with the Vec3s of
+  // the particles up to 2 indices away, so the interior moves no line another thread's pair range reads.
+  static constexpr std::uint32_t line_reach = 2;
 
   std::vector<std::size_t> bounds;    // threads + 1 pair indices; multiples of `align` but the last
   std::vector<Run> owned_runs;        // the owned particles as runs of consecutive indices, by thread
@@ -78,6 +84,8 @@ struct ThreadLayout {
   std::vector<Term> terms;              // zero when laid out; a pair that is not computed keeps +0 (forget())
   std::vector<Term> carry;              // by owner, then particle: zeroed by the owner at every step
   std::vector<std::size_t> carry_start; // threads + 1: thread t's carried sums
+  std::vector<Run> interior_runs, border_runs;          // share t's particles not deferred / deferred, as runs
+  std::vector<std::size_t> interior_start, border_start; // threads + 1: thread t's runs
   int threads = 0;                      // 0: not built
   std::size_t align = 0;
 
@@ -88,6 +96,8 @@ struct ThreadLayout {
   bool fits(int team, std::size_t alignment) const { return threads == team && align == alignment; }
   std::span<const Run> owned(int t) const { return slice(owned_runs, run_start, t); }
   std::span<const Deferred> deferred_of(int t) const { return slice(deferred, deferred_start, t); }
+  std::span<const Run> interior(int t) const { return slice(interior_runs, interior_start, t); }
+  std::span<const Run> border(int t) const { return slice(border_runs, border_start, t); }
   std::span<Term> carried(int t) {
     const auto u = static_cast<std::size_t>(t);
     return {carry.data() + carry_start[u], carry.data() + carry_start[u + 1]};
@@ -99,6 +109,7 @@ struct ThreadLayout {
 
 private:
   void lay_out_shares(const std::vector<double>& work, std::span<const Pair> pairs);
+  void split_shares(); // interior_runs and border_runs from the shares and `deferred`
   std::size_t share_of(std::size_t k) const; // the share holding particle k
   template <class T>
   static std::span<const T> slice(const std::vector<T>& v, const std::vector<std::size_t>& start, int t) {
