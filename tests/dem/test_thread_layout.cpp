@@ -125,3 +125,62 @@ TEST_CASE("the thread layout lets no thread add to the forces of another thread'
     CHECK(layout.bounds.size() == nt + 1);
   }
 }
+
+TEST_CASE("a share's interior is read and added to by its own thread alone, cache lines apart from its border",
+          "[dem][threads][layout]") {
+  const Laid l = pair_list_of_random_packing();
+  const std::size_t n = l.first_pair.size(), np = l.pairs.size();
+  for (const int team : {2, 3}) {
+    CAPTURE(team);
+    ThreadLayout layout;
+    layout.build(l.first_pair, l.incidence, l.pairs, team, 16);
+    // read[k]: some pair range of a thread other than k's share's reads particle k
+    std::vector<char> read_elsewhere(n, 0), deferred(n, 0);
+    for (std::size_t c = 0; c < np; ++c)
+      for (const std::uint32_t k : {l.pairs[c].i, l.pairs[c].j}) {
+        std::size_t s = 0;
+        while (k >= layout.shares[s + 1])
+          ++s;
+        if (s != range_of(layout, c)) read_elsewhere[k] = 1;
+      }
+    for (const ThreadLayout::Deferred& d : layout.deferred)
+      deferred[d.particle] = 1;
+    std::vector<int> part(n, 0); // 1 interior, 2 border
+    std::size_t interior = 0, border = 0;
+    for (int t = 0; t < team; ++t) {
+      const auto u = static_cast<std::size_t>(t);
+      std::uint32_t last = 0;
+      for (const auto& [runs, mark] : {std::pair{layout.interior(t), 1}, std::pair{layout.border(t), 2}}) {
+        last = 0;
+        for (const ThreadLayout::Run& r : runs) {
+          CHECK(r.begin < r.end);
+          CHECK(r.begin >= last); // in index order, not touching the previous run
+          CHECK((last == 0 || r.begin > last));
+          last = r.end;
+          for (std::size_t k = r.begin; k < r.end; ++k) {
+            CHECK(k >= layout.shares[u]);
+            CHECK(k < layout.shares[u + 1]);
+            CHECK(part[k] == 0);
+            part[k] = mark;
+            (mark == 1 ? interior : border) += 1;
+          }
+        }
+      }
+    }
+    CHECK(interior > 0);
+    CHECK(border > 0);
+    for (std::size_t k = 0; k < n; ++k) {
+      CAPTURE(k);
+      REQUIRE(part[k] != 0); // every particle in its share's interior or border
+      if (read_elsewhere[k] || deferred[k]) CHECK(part[k] == 2);
+      if (part[k] != 1) continue;
+      // no particle within line_reach of an interior one is read elsewhere or deferred
+      const std::size_t lo = k >= ThreadLayout::line_reach ? k - ThreadLayout::line_reach : 0;
+      for (std::size_t q = lo; q <= std::min(n - 1, k + ThreadLayout::line_reach); ++q) {
+        const bool same_share = std::upper_bound(layout.shares.begin(), layout.shares.end(), q) ==
+                                std::upper_bound(layout.shares.begin(), layout.shares.end(), k);
+        if (same_share) CHECK(!(read_elsewhere[q] || deferred[q]));
+      }
+    }
+  }
+}
