@@ -72,6 +72,13 @@ void read_psd(SectionReader r, PackingSpec& p) {
 }
 
 // kind = "snapshot": file (relative to the scene file), which must exist; its contents are checked when read.
+// Whether `path` names an existing regular file; false, not a filesystem_error, where the name cannot be
+// looked up (too long, not a directory on the way, no permission): the caller's require() names the key.
+bool is_existing_file(const std::string& path) {
+  std::error_code ec;
+  return std::filesystem::is_regular_file(path, ec);
+}
+
 void read_packing_snapshot(SectionReader& r, PackingSpec& p) {
   const std::optional<std::string> file = r.optional_string("file");
   r.require(file && !file->empty(), "file",
@@ -80,7 +87,7 @@ void read_packing_snapshot(SectionReader& r, PackingSpec& p) {
   const std::filesystem::path fp(*file);
   p.snapshot_file =
       fp.is_absolute() ? fp.string() : (std::filesystem::path(r.file()).parent_path() / fp).string();
-  r.require(std::filesystem::is_regular_file(p.snapshot_file), "file",
+  r.require(is_existing_file(p.snapshot_file), "file",
             "an existing snapshot file (looked for " + p.snapshot_file + ")");
 }
 
@@ -102,7 +109,7 @@ void read_packing_file_keys(SectionReader& r, PackingSpec& p) {
       "file)");
   const std::filesystem::path fp(*file);
   f.path = fp.is_absolute() ? fp.string() : (std::filesystem::path(r.file()).parent_path() / fp).string();
-  r.require(std::filesystem::is_regular_file(f.path), "file",
+  r.require(is_existing_file(f.path), "file",
             "an existing packing file (looked for " + f.path + ")");
   f.format =
       r.has("format") ? choice(r, "format", "", io::parse_packing_format) : io::packing_format_of(f.path);

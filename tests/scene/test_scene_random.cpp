@@ -281,6 +281,19 @@ TEST_CASE("snapshot packings reject a missing file or key and extra packing keys
       parse_in("[packing]\nkind = \"snapshot\"\nfile = \"prep.h5\"\n"),
       Contains("file = \"prep.h5\": an existing snapshot file (looked for /nonexistent/prep.h5)"));
   CHECK_THROWS_WITH(parse_in("[packing]\nkind = \"cube\"\n"), Contains("random, snapshot"));
+  // A name the file system cannot look up (longer than NAME_MAX: ENAMETOOLONG) is the same input error, not
+  // a std::filesystem::filesystem_error (found by tests/fuzz), for a snapshot and for a packing file.
+  // The scene's folder must exist: the lookup then reaches the long name (under /nonexistent it stops at
+  // ENOENT first).
+  const auto parse_here = [](const std::string& text) {
+    return scene::parse_scene(text, (std::filesystem::temp_directory_path() / "s.toml").string());
+  };
+  const std::string long_name(300, 'x');
+  CHECK_THROWS_AS(parse_here("[packing]\nkind = \"snapshot\"\nfile = \"" + long_name + ".h5\"\n"), InputError);
+  CHECK_THROWS_WITH(parse_here("[packing]\nkind = \"snapshot\"\nfile = \"" + long_name + ".h5\"\n"),
+                    Contains("an existing snapshot file"));
+  CHECK_THROWS_WITH(parse_here("[packing]\nkind = \"file\"\nfile = \"" + long_name + ".txt\"\n"),
+                    Contains("xxx.txt"));
   const auto dir = std::filesystem::temp_directory_path();
   const std::string bad = (dir / ("wetdem_not_a_snapshot_" + std::to_string(::getpid()) + ".h5")).string();
   { std::ofstream(bad) << "not hdf5\n"; }
