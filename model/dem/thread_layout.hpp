@@ -82,11 +82,11 @@ struct ThreadLayout {
   std::vector<std::size_t> deferred_start; // threads + 1: thread t's share of `deferred`
   std::vector<Store> stores;               // by pair, then the end (pair UINT32_MAX)
   std::vector<Term> terms;              // zero when laid out; a pair that is not computed keeps +0 (forget())
-  std::vector<Term> carry;              // by owner, then particle: zeroed by the owner at every step
+  std::vector<Term> carry;              // by owner, then particle: +0 again once its share's thread read it
   std::vector<std::size_t> carry_start; // threads + 1: thread t's carried sums
-  std::vector<Run> interior_runs, border_runs;          // share t's particles not deferred / deferred, as runs
+  std::vector<Run> interior_runs, border_runs;           // each share's interior and border, as runs
   std::vector<std::size_t> interior_start, border_start; // threads + 1: thread t's runs
-  int threads = 0;                      // 0: not built
+  int threads = 0;                                       // 0: not built
   std::size_t align = 0;
 
   // first_pair[k]: particle k's first pair (pairs.size() if it has none); `incidence`: the pairs of each
@@ -109,7 +109,7 @@ struct ThreadLayout {
 
 private:
   void lay_out_shares(const std::vector<double>& work, std::span<const Pair> pairs);
-  void split_shares(); // interior_runs and border_runs from the shares and `deferred`
+  void split_shares();                       // interior_runs and border_runs from the shares and `deferred`
   std::size_t share_of(std::size_t k) const; // the share holding particle k
   template <class T>
   static std::span<const T> slice(const std::vector<T>& v, const std::vector<std::size_t>& start, int t) {

@@ -109,8 +109,7 @@ void read_packing_file_keys(SectionReader& r, PackingSpec& p) {
       "file)");
   const std::filesystem::path fp(*file);
   f.path = fp.is_absolute() ? fp.string() : (std::filesystem::path(r.file()).parent_path() / fp).string();
-  r.require(is_existing_file(f.path), "file",
-            "an existing packing file (looked for " + f.path + ")");
+  r.require(is_existing_file(f.path), "file", "an existing packing file (looked for " + f.path + ")");
   f.format =
       r.has("format") ? choice(r, "format", "", io::parse_packing_format) : io::packing_format_of(f.path);
   f.unit = r.si_number(key("packing", "file_unit_mm"));

@@ -26,7 +26,8 @@ TEST_CASE("add_drifts gives add_drift's maxima exactly, for any range", "[dem][l
   }
   const DriftReference a{ref_a.data(), rad_a.data(), Vec3(1.0 + 1e-9, 1.0, 1.0 - 3e-9)};
   const DriftReference b{ref_b.data(), rad_b.data(), Vec3::Ones()};
-  for (const auto& [lo, hi] : {std::pair<std::size_t, std::size_t>{0, n}, {3, 3}, {5, 12}, {7, 200}, {1, 9}}) {
+  for (const auto& [lo, hi] :
+       {std::pair<std::size_t, std::size_t>{0, n}, {3, 3}, {5, 12}, {7, 200}, {1, 9}}) {
     CAPTURE(lo, hi);
     ListDrift da{1e-20, -1.0, 0.0}, db, ea{1e-20, -1.0, 0.0}, eb; // a start the ranges must merge into
     add_drifts(p, lo, hi, a, da, b, db);

@@ -2,8 +2,8 @@
 // what each wrote before it arrived, round after round, whether the wait spins or blocks.
 #include "dem/team_barrier.hpp"
 
-#include <catch2/catch.hpp>
 #include <atomic>
+#include <catch2/catch.hpp>
 #include <chrono>
 #include <thread>
 #include <vector>

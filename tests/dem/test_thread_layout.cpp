@@ -126,8 +126,9 @@ TEST_CASE("the thread layout lets no thread add to the forces of another thread'
   }
 }
 
-TEST_CASE("a share's interior is read and added to by its own thread alone, cache lines apart from its border",
-          "[dem][threads][layout]") {
+TEST_CASE(
+    "a share's interior is read and added to by its own thread alone, cache lines apart from its border",
+    "[dem][threads][layout]") {
   const Laid l = pair_list_of_random_packing();
   const std::size_t n = l.first_pair.size(), np = l.pairs.size();
   for (const int team : {2, 3}) {

@@ -289,7 +289,8 @@ TEST_CASE("snapshot packings reject a missing file or key and extra packing keys
     return scene::parse_scene(text, (std::filesystem::temp_directory_path() / "s.toml").string());
   };
   const std::string long_name(300, 'x');
-  CHECK_THROWS_AS(parse_here("[packing]\nkind = \"snapshot\"\nfile = \"" + long_name + ".h5\"\n"), InputError);
+  CHECK_THROWS_AS(parse_here("[packing]\nkind = \"snapshot\"\nfile = \"" + long_name + ".h5\"\n"),
+                  InputError);
   CHECK_THROWS_WITH(parse_here("[packing]\nkind = \"snapshot\"\nfile = \"" + long_name + ".h5\"\n"),
                     Contains("an existing snapshot file"));
   CHECK_THROWS_WITH(parse_here("[packing]\nkind = \"file\"\nfile = \"" + long_name + ".txt\"\n"),
