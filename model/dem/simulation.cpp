@@ -509,16 +509,13 @@ Staleness staleness(std::span<const PaddedDrift> drift, const PeriodicCell& cell
 }
 } // namespace
 
-// Thread t's sums before its pair range: the forces and torques of the particles it owns, and (with
-// `carried`) its carried sums, which add_deferred() otherwise leaves at +0.
-void Simulation::zero_owned(int t, bool carried) {
+// Thread t's sums before its pair range: the forces and torques of the particles it owns. Its carried sums
+// are +0 already: laid out so, and set back by add_deferred() once read.
+void Simulation::zero_owned(int t) {
   Particles& p = packing_.particles;
   for (const ThreadLayout::Run& r : layout_.owned(t))
     for (std::size_t i = r.begin; i < r.end; ++i)
       p.force[i] = p.torque[i] = Vec3::Zero();
-  if (carried)
-    for (ThreadLayout::Term& sum : layout_.carried(t))
-      sum = ThreadLayout::Term{};
 }
 
 // Particle k's terms from the pairs at or after `end` (the end of the range of its owner, which added the
@@ -735,7 +732,7 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
           add_drift(layout_.border(seat.first), d);
           drift[u] = d;
           moved = barrier.arrive();
-          zero_owned(seat.first, false);
+          zero_owned(seat.first);
         }
         if (spun)
           rest_steps = barrier_rest_steps, spun = false;

@@ -278,7 +278,7 @@ private:
   void ensure_pair_terms(); // pair_force_, pair_torque_*_ sized to the pair list (+0 terms) if they are not
   int lean_team() const;
   void add_deferred(const ThreadLayout::Deferred& d);
-  void zero_owned(int t, bool carried = true);
+  void zero_owned(int t);
   void integrate_lean();
   double list_range() const;
   void rebuild();

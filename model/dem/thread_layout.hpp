@@ -98,10 +98,6 @@ struct ThreadLayout {
   std::span<const Deferred> deferred_of(int t) const { return slice(deferred, deferred_start, t); }
   std::span<const Run> interior(int t) const { return slice(interior_runs, interior_start, t); }
   std::span<const Run> border(int t) const { return slice(border_runs, border_start, t); }
-  std::span<Term> carried(int t) {
-    const auto u = static_cast<std::size_t>(t);
-    return {carry.data() + carry_start[u], carry.data() + carry_start[u + 1]};
-  }
   // The first store at or after pair c.
   const Store* store_from(std::size_t c) const;
   // Pair c is no longer computed (dropped from the contact candidates): its terms +0 again.

@@ -152,11 +152,11 @@ TEST_CASE(
       const auto u = static_cast<std::size_t>(t);
       std::uint32_t last = 0;
       for (const auto& [runs, mark] : {std::pair{layout.interior(t), 1}, std::pair{layout.border(t), 2}}) {
-        last = 0;
+        bool first = true;
         for (const ThreadLayout::Run& r : runs) {
           CHECK(r.begin < r.end);
-          CHECK(r.begin >= last); // in index order, not touching the previous run
-          CHECK((last == 0 || r.begin > last));
+          CHECK((first || r.begin > last)); // in index order, not touching the previous run
+          first = false;
           last = r.end;
           for (std::size_t k = r.begin; k < r.end; ++k) {
             CHECK(k >= layout.shares[u]);
