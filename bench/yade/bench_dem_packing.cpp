@@ -61,6 +61,7 @@ struct Options {
   double suction = 0.0, unbalanced = 1e-2;
   long warmup = 50, steps = 200, max_relax_steps = 200000;
   bool relax = false;
+  std::string balance = "timed"; // the DEM threads' pair split (dem/team_balance.hpp): timed or equal
 };
 
 struct Setup {
@@ -70,11 +71,20 @@ struct Setup {
   std::unique_ptr<dem::Simulation> sim;
 };
 
+// Thread 0's fraction of the pairs in the lean steps (1 on one thread).
+double split0(const dem::Simulation& sim) {
+  const std::vector<double>& f = sim.team_balance().split;
+  return f.empty() ? 1.0 / omp_get_max_threads() : f.front();
+}
+
 Setup make_setup(const Options& o, const dem::Packing& packing) {
   Setup s;
   dem::Packing free = packing;
   std::fill(free.particles.fixed.begin(), free.particles.fixed.end(), std::uint8_t{0});
   s.sim = std::make_unique<dem::Simulation>(std::move(free), dem::ContactLaw{});
+  dem::TeamBalance balance;
+  balance.timed = o.balance == "timed";
+  s.sim->set_team_balance(balance);
   if (o.suction > 0) {
     s.law = bridge::make_bridge_law(o.law, {o.table_file});
     capillary::CapillarySettings cs;
@@ -110,10 +120,11 @@ int run(const Options& o) {
   std::printf(
       "wetdem: %zu spheres, %d thread(s), Su %g Pa: %.4f ms/step wall (%.4f ms CPU), capillary forces "
       "%.4f ms/step; %zu bridges (%zu after the first step), %zu contacts, %zu list pairs, %lld "
-      "rebuilds in the timed steps\n",
+      "rebuilds in the timed steps; %lld team re-splits (thread 0's fraction of the pairs %.3f)\n",
       packing.particles.size(), omp_get_max_threads(), o.suction, wall * 1e3, cpu * 1e3, capillary * 1e3,
       bridges, bridges_first, s.sim->stats().contacts, s.sim->pair_state().pairs.size(),
-      static_cast<long long>(s.sim->rebuilds() - rebuilds0));
+      static_cast<long long>(s.sim->rebuilds() - rebuilds0), static_cast<long long>(s.sim->team_rebalances()),
+      split0(*s.sim));
 
   long relax_steps = 0;
   double relax_s = 0.0, relax_unbalanced = 0.0;
@@ -138,12 +149,14 @@ int run(const Options& o) {
       row, sizeof row,
       "particles,threads,suction_Pa,bridges_first_step,bridges,contacts,list_pairs,rebuilds,"
       "timed_steps,step_wall_s,step_cpu_s,capillary_s_per_step,relax_unbalanced,relax_steps,relax_s,"
-      "relax_converged,relax_final_unbalanced,rupture_gap_ratio\n%zu,%d,%.17g,%zu,%zu,%zu,%zu,%lld,%ld,%.17g,"
-      "%.17g,%.17g,%.17g,%ld,%.17g,%d,%.17g,%.17g\n",
+      "relax_converged,relax_final_unbalanced,rupture_gap_ratio,team_rebalances,team_split0\n%zu,%d,%.17g,%"
+      "zu,"
+      "%zu,%zu,%zu,%lld,%ld,%.17g,%.17g,%.17g,%.17g,%ld,%.17g,%d,%.17g,%.17g,%lld,%.6f\n",
       packing.particles.size(), omp_get_max_threads(), o.suction, bridges_first, bridges,
       s.sim->stats().contacts, s.sim->pair_state().pairs.size(),
       static_cast<long long>(s.sim->rebuilds() - rebuilds0), o.steps, wall, cpu, capillary, o.unbalanced,
-      relax_steps, relax_s, converged, relax_unbalanced, rupture_ratio);
+      relax_steps, relax_s, converged, relax_unbalanced, rupture_ratio,
+      static_cast<long long>(s.sim->team_rebalances()), split0(*s.sim));
   io::write_text_atomically(o.out, row);
   return 0;
 }
@@ -162,6 +175,9 @@ int main(int argc, char** argv) {
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
   app.add_option("--steps", o.steps, "timed steps")->capture_default_str()->check(CLI::PositiveNumber);
+  app.add_option("--balance", o.balance, "the DEM threads' pair split: timed (re-split by speed) or equal")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"timed", "equal"}));
   app.add_flag("--relax", o.relax, "also relax from the file's state to --unbalanced (one SWCC point)");
   app.add_option("--unbalanced", o.unbalanced, "unbalanced force ratio of --relax")->capture_default_str();
   app.add_option("--max-relax-steps", o.max_relax_steps, "step limit of --relax")->capture_default_str();

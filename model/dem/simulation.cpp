@@ -10,6 +10,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 #ifdef _OPENMP
 #include <omp.h>
 #endif
@@ -486,6 +488,11 @@ void add_drift_of_runs(const Particles& p, const PairState& s, const Vec3& scale
     d.candidates.merge(part.candidates);
   }
 }
+void zero_forces_of_runs(Particles& p, std::span<const ThreadLayout::Run> runs) {
+  for (const ThreadLayout::Run& r : runs)
+    for (std::size_t i = r.begin; i < r.end; ++i)
+      p.force[i] = p.torque[i] = Vec3::Zero();
+}
 void move_runs(Particles& p, std::span<const ThreadLayout::Run> runs, const Motion& m) {
   for (const ThreadLayout::Run& r : runs)
     move_particles(p, r.begin, r.end, m);
@@ -565,7 +572,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
   const std::chrono::nanoseconds spin = barrier_rest_ > 0 ? std::chrono::nanoseconds(0) : barrier_spin;
   if (barrier_rest_ > 0) --barrier_rest_;
   const auto region = [&](bool check) { // a rebuild may move every array: pointers taken here
-    if (!layout_.fits(team, align)) layout_.build(first_pair_, incidence_, state_.pairs, team, align);
+    if (!layout_.fits(team, align)) build_layout(team, align);
     const Motion motion = motion_of(*this);
     const std::size_t np = state_.pairs.size();
     partial.assign(D == Diagnostics::dynamics ? 0 : (np + sum_chunk - 1) / sum_chunk, Totals{});
@@ -642,6 +649,25 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
   return total;
 }
 
+void Simulation::build_layout(int team, std::size_t align) {
+  layout_.build(first_pair_, incidence_, state_.pairs, team, align, team_fractions(balance_, team));
+}
+
+void Simulation::set_team_balance(TeamBalance b) {
+  double sum = 0.0;
+  for (const double f : b.split) {
+    if (!(f >= 0.0)) throw std::invalid_argument("dem::TeamBalance: a split fraction below 0");
+    sum += f;
+  }
+  if (!b.split.empty() && std::abs(sum - 1.0) > 1e-9)
+    throw std::invalid_argument("dem::TeamBalance: the split fractions sum to " + std::to_string(sum) +
+                                ", not 1");
+  if (b.window < 1) throw std::invalid_argument("dem::TeamBalance: a window of fewer than 1 step");
+  balance_ = std::move(b);
+  layout_ = ThreadLayout{}; // laid out again in the new fractions
+  team_clock_.reset(0);
+}
+
 bool Simulation::team_steps_apply() const {
 #ifdef _OPENMP
   return lean_diagnostics() == Diagnostics::dynamics && packing_.cell.periodic() && !extra_ &&
@@ -661,17 +687,19 @@ struct alignas(64) PaddedRest {
 // The steps of lean_forces<dynamics>(true) and step() in one region: each thread v computes the pairs of its
 // range (owned sink) and arrives at a barrier; while the others finish their ranges it moves the interior of
 // its share (dem/thread_layout.hpp: particles no other range reads or adds to) and takes its drift; after the
-// barrier it adds the deferred terms of its border, moves the border and takes its drift, which the next
-// step's check reads after the next barrier (the positions checked are the ones a separate check would read:
-// nothing moves the particles between two such steps). Arriving there, it zeroes its owned sums for the next
-// step while the others finish their moves (split-phase barriers, dem/team_barrier.hpp). Every thread takes
-// the same branch at a check (the maxima merged in thread order). The same forces and motion, bit for bit,
-// as the steps one at a time: each particle's operations are the same, only the moment differs.
+// barrier it adds the deferred terms of its slice of the borders (ThreadLayout::after: all shares' borders in
+// equal work per thread), moves the slice, zeroes its forces and takes its drift, which the next step's
+// check reads after the next barrier (the positions checked are the ones a separate check would read:
+// nothing moves the particles between two such steps). Arriving there, it zeroes its interior's forces for
+// the next step while the others finish their moves (split-phase barriers, dem/team_barrier.hpp). Every
+// thread takes the same branch at a check (the maxima merged in thread order) and at the end of a timing
+// window (dem/team_balance.hpp: the busy times, published before the barrier, read by all after it). The
+// same forces and motion, bit for bit, as the steps one at a time: each particle's operations are the same,
+// only the moment differs.
 Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
   const int team = lean_team();
   const auto nt = static_cast<std::size_t>(team);
-  if (!layout_.fits(team, PairBlock::lanes))
-    layout_.build(first_pair_, incidence_, state_.pairs, team, PairBlock::lanes);
+  if (!layout_.fits(team, PairBlock::lanes)) build_layout(team, PairBlock::lanes);
   const Motion motion = motion_of(*this);
   const PairKernelInput in = kernel_input();
   const Vec3 scale = reference_scale(packing_.cell, state_);
@@ -681,6 +709,13 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
   std::vector<PaddedRest> rest(nt, PaddedRest{barrier_rest_});
   TeamBarrier barrier(team, barrier_spin);
   TeamSteps result;
+  const bool timed = balance_.timed;
+  const std::int64_t window = std::max(1, balance_.window);
+  if (team_clock_.threads.size() != nt) team_clock_.reset(nt);
+  std::vector<TeamClock::Thread>& busy = team_clock_.threads;
+  const std::int64_t clock = team_clock_.steps; // the team's steps before this region since its split
+  std::vector<double> scratch(2 * nt * nt);     // thread t's busy times and next fractions at 2 nt t
+  result.split.assign(nt, 0.0);
   // Fixed-size arithmetic only: nothing in this region can throw.
 #pragma omp parallel num_threads(team)
   {
@@ -713,7 +748,23 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
             break;
           }
         }
+        const std::int64_t g = clock + n; // this step's index since the split
+        if (timed && g % window == 0) {   // a window ends: re-split if the busy times call for it
+          const auto w = static_cast<std::size_t>((g / window) % 2);
+          if (g > 0) {
+            const std::span<double> times(scratch.data() + 2 * nt * u, nt), next(times.data() + nt, nt);
+            for (std::size_t v = 0; v < nt; ++v)
+              times[v] = busy[v].seconds[1 - w];
+            if (rebalanced(layout_.split, times, next)) {
+              if (u == 0) result.rebalance = true, std::copy(next.begin(), next.end(), result.split.begin());
+              break;
+            }
+          }
+          busy[u].seconds[w] = 0.0; // read last at the start of the window before
+        }
         if (n == 0) zero_owned(seat.first); // later steps: zeroed after the last one's moves
+        const auto started =
+            timed ? std::chrono::steady_clock::now() : std::chrono::steady_clock::time_point{};
         Totals none;
         pair_range<Diagnostics::dynamics, PairSink::owned>(in, candidates_.lower(layout_.bounds[u]),
                                                            candidates_.lower(layout_.bounds[u + 1]), none);
@@ -724,15 +775,19 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
         PaddedDrift d;
         move_runs(p, layout_.interior(seat.first), motion);
         if (more) add_drift(layout_.interior(seat.first), d);
+        if (timed)
+          busy[u].seconds[static_cast<std::size_t>(((clock + n) / window) % 2)] +=
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         wait(summed);
-        for (const ThreadLayout::Deferred& def : layout_.deferred_of(seat.first))
+        for (const ThreadLayout::Deferred& def : layout_.after_deferred(seat.first))
           add_deferred(def);
-        move_runs(p, layout_.border(seat.first), motion);
+        move_runs(p, layout_.after(seat.first), motion);
         if (more) { // the next step's check reads the drifts after `moved`; the owned sums start again
-          add_drift(layout_.border(seat.first), d);
+          zero_forces_of_runs(p, layout_.after(seat.first)); // before `moved`: their owners may be others
+          add_drift(layout_.after(seat.first), d);
           drift[u] = d;
           moved = barrier.arrive();
-          zero_owned(seat.first);
+          zero_forces_of_runs(p, layout_.interior(seat.first)); // all owned by this thread
         }
         if (spun)
           rest_steps = barrier_rest_steps, spun = false;
@@ -745,6 +800,7 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
   barrier_rest_ = 0;
   for (const PaddedRest& r : rest)
     barrier_rest_ = std::max(barrier_rest_, r.steps);
+  team_clock_.steps += result.done;
   return result;
 }
 
@@ -763,7 +819,12 @@ void Simulation::lean_steps(std::int64_t count) {
       rebuild();
     else if (r.renew)
       renew_candidates();
-    else
+    else if (r.rebalance) { // checked before step `done`, nothing moved since
+      balance_.split = r.split;
+      build_layout(lean_team(), PairBlock::lanes);
+      team_clock_.reset(team_clock_.threads.size());
+      ++team_rebalances_;
+    } else
       break;
     check = false; // as lean_forces() after a rebuild or renewal
   }

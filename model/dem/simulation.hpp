@@ -20,6 +20,7 @@
 #include "dem/pair_list.hpp"
 #include "dem/servo.hpp"
 #include "dem/spatial_order.hpp"
+#include "dem/team_balance.hpp"
 #include "dem/thread_layout.hpp"
 #include "dem/vec.hpp"
 #include "dem/walls.hpp"
@@ -227,6 +228,11 @@ public:
   // how often they were selected again between pair list rebuilds.
   std::span<const std::uint32_t> contact_candidates() const { return candidates_.pairs; }
   std::int64_t candidate_renewals() const { return candidate_renewals_; }
+  // How the threads of the lean steps split the pairs (dem/team_balance.hpp); no result depends on it.
+  // Throws std::invalid_argument for a fraction below 0, fractions that do not sum to 1, a window below 1.
+  void set_team_balance(TeamBalance b);
+  const TeamBalance& team_balance() const { return balance_; }
+  std::int64_t team_rebalances() const { return team_rebalances_; } // the timed re-splits so far
 
   // Restart: replaces the packing (positions as stored, not refolded) and the dynamic state exactly, so the
   // run continues bitwise as the one that was saved. Construct with the saved law and params (skin set to
@@ -267,6 +273,8 @@ private:
     std::int64_t done = 0;             // steps completed
     bool stale = false, renew = false; // stopped before step `done`: rebuild / renew the candidates first
     bool whole = true;                 // false: the region had fewer threads than the layout (nested)
+    bool rebalance = false;            // stopped before step `done` to lay out `split` (timed balance)
+    std::vector<double> split;
   };
   bool team_steps_apply() const;
   TeamSteps team_steps(std::int64_t count, bool check);
@@ -288,6 +296,7 @@ private:
   void reorder(); // spatial order: the particles and all that is kept per particle or pair to Morton order
   void order_restored_state();
   void build_incidence();
+  void build_layout(int team, std::size_t align); // layout_ for the team, in balance_'s fractions
   void gather_forces();
   void servo_update(const Totals& t, const WallTotals& w);
   WallTotals wall_forces();
@@ -326,6 +335,9 @@ private:
   static constexpr std::chrono::nanoseconds barrier_spin{50000};
   static constexpr int barrier_rest_steps = 64;
   int barrier_rest_ = 0;
+  TeamBalance balance_;
+  TeamClock team_clock_;
+  std::int64_t team_rebalances_ = 0;
   std::vector<Vec3> wall_force_, wall_torque_; // per wall contact, this step: on the particle
   Vec3 growth_ =
       Vec3::Zero(); // strain increment of this step (cell mode) / radius factor - 1 (radius mode, x)

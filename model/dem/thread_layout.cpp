@@ -4,6 +4,7 @@
 #include "dem/pair_list.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 namespace wetdem::dem {
@@ -15,15 +16,30 @@ std::size_t pair_of(std::int64_t entry) {
 } // namespace
 
 void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incidence& incidence,
-                         std::span<const Pair> pair_list, int team, std::size_t alignment) {
+                         std::span<const Pair> pair_list, int team, std::size_t alignment,
+                         std::span<const double> fractions) {
   const std::size_t pairs = pair_list.size();
   threads = team;
   align = alignment;
   const auto nt = static_cast<std::size_t>(team);
   const std::size_t units = (pairs + alignment - 1) / alignment;
   bounds.resize(nt + 1);
-  for (std::size_t t = 0; t <= nt; ++t)
-    bounds[t] = std::min(pairs, units * t / nt * alignment);
+  if (fractions.size() == nt) {
+    split.assign(fractions.begin(), fractions.end());
+    double below = 0.0; // the fractions of the ranges before t
+    bounds[0] = 0;
+    for (std::size_t t = 1; t < nt; ++t) {
+      below += split[t - 1];
+      const auto u =
+          static_cast<std::size_t>(std::llround(std::clamp(below, 0.0, 1.0) * static_cast<double>(units)));
+      bounds[t] = std::max(bounds[t - 1], std::min(pairs, u * alignment));
+    }
+    bounds[nt] = pairs;
+  } else {
+    split.assign(nt, 1.0 / static_cast<double>(team));
+    for (std::size_t t = 0; t <= nt; ++t)
+      bounds[t] = std::min(pairs, units * t / nt * alignment);
+  }
   const std::size_t n = first_pair.size();
   // Each particle's owner (the range holding its first pair; the last bound <= it, as empty ranges have
   // equal bounds) and its first term at or after the owner's range (the incidence is in pair order).
@@ -119,6 +135,42 @@ void ThreadLayout::build(std::span<const std::uint32_t> first_pair, const Incide
                          [](const Deferred& d, std::size_t k) { return d.particle < k; }) -
         deferred.begin());
   split_shares();
+  split_after();
+}
+
+// The borders cut into slices of equal work: a border particle 1, a deferred one deferred_work more (its
+// adds cost about as much as its move and drift: 6.5 against 5.3 ns, measured on 10,000 relaxed spheres).
+void ThreadLayout::split_after() {
+  const auto nt = static_cast<std::size_t>(threads);
+  double total = 0.0;
+  for (const Run& r : border_runs)
+    total += static_cast<double>(r.end - r.begin);
+  total += deferred_work * static_cast<double>(deferred.size());
+  after_runs.clear();
+  after_start.assign(1, 0);
+  after_deferred_start.assign(1, 0);
+  std::size_t d = 0, t = 1;
+  double done = 0.0;
+  const auto goal = [&] { return total * static_cast<double>(t) / static_cast<double>(nt); };
+  for (const Run& r : border_runs) {
+    for (std::uint32_t k = r.begin; k < r.end; ++k) {
+      while (t < nt && done >= goal()) { // cut before k
+        after_start.push_back(after_runs.size());
+        after_deferred_start.push_back(d);
+        ++t;
+      }
+      if (after_runs.size() > after_start.back() && after_runs.back().end == k)
+        ++after_runs.back().end;
+      else
+        after_runs.push_back({k, k + 1});
+      done += 1.0;
+      if (d < deferred.size() && deferred[d].particle == k) done += deferred_work, ++d;
+    }
+  }
+  while (after_start.size() <= nt) {
+    after_start.push_back(after_runs.size());
+    after_deferred_start.push_back(deferred.size());
+  }
 }
 
 // Each share's particles into its interior and its border (the deferred particles and their neighbours

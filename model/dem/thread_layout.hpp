@@ -1,8 +1,9 @@
 #pragma once
 // Who does what in the parallel region of a lean DEM step (dem/simulation.hpp). Thread t:
-// - computes the pairs bounds[t] .. bounds[t + 1] - 1 (equal counts) and owns the particles whose first pair
-//   (in pair order) lies in that range, plus the pair-less particles of its index share: it zeroes their
-//   forces and adds their terms of its pairs as the pair loop goes, storing the other ends' terms;
+// - computes the pairs bounds[t] .. bounds[t + 1] - 1 (equal counts, or the fractions `split`) and owns
+//   the particles whose first pair (in pair order) lies in that range, plus the pair-less particles of its
+//   index share: it zeroes their forces and adds their terms of its pairs as the pair loop goes, storing
+//   the other ends' terms;
 // - after a barrier, takes the particles shares[t] .. shares[t + 1] - 1: adds the stored (deferred) terms
 //   of those listed in `deferred`, in pair order onto what their owner added, checks the pair list's drift
 //   and integrates them. Share t starts at the first particle i of range t's first pair (else, for ranges
@@ -16,8 +17,9 @@
 // from +0, as one thread sums it. Share t's particles split into its border (the deferred ones, and their
 // neighbours within line_reach) and its interior: particles not in `deferred`, so owned by thread t with
 // every pair in range t, which no other thread reads or adds to; thread t may move them while the others
-// still run their pair ranges. The layout depends on the pair list and the team alone; no result depends on
-// it.
+// still run their pair ranges. The team steps (dem/simulation.cpp) do the borders after the barrier in slices
+// of equal work, one per thread whatever share a particle lies in (`after`). The layout depends on the pair
+// list, the team and the fractions alone; no result depends on it.
 #include "dem/vec.hpp"
 
 #include <cstddef>
@@ -86,18 +88,27 @@ struct ThreadLayout {
   std::vector<std::size_t> carry_start; // threads + 1: thread t's carried sums
   std::vector<Run> interior_runs, border_runs;           // each share's interior and border, as runs
   std::vector<std::size_t> interior_start, border_start; // threads + 1: thread t's runs
-  int threads = 0;                                       // 0: not built
+  // After the barrier the borders of all shares, in index order, are cut into `threads` slices of equal
+  // work (particles and deferred terms): thread t adds the deferred terms of after_deferred(t) and moves
+  // after_runs(t), whichever shares they lie in (no range reads them until the next barrier).
+  std::vector<Run> after_runs;
+  std::vector<std::size_t> after_start, after_deferred_start; // threads + 1
+  int threads = 0;                                            // 0: not built
   std::size_t align = 0;
+  std::vector<double> split; // each range's fraction of the pairs (dem/team_balance.hpp)
 
   // first_pair[k]: particle k's first pair (pairs.size() if it has none); `incidence`: the pairs of each
-  // particle in pair order.
+  // particle in pair order; `fractions`: each range's fraction of the pairs (empty: equal).
   void build(std::span<const std::uint32_t> first_pair, const Incidence& incidence,
-             std::span<const Pair> pairs, int team, std::size_t alignment);
+             std::span<const Pair> pairs, int team, std::size_t alignment,
+             std::span<const double> fractions = {});
   bool fits(int team, std::size_t alignment) const { return threads == team && align == alignment; }
   std::span<const Run> owned(int t) const { return slice(owned_runs, run_start, t); }
   std::span<const Deferred> deferred_of(int t) const { return slice(deferred, deferred_start, t); }
   std::span<const Run> interior(int t) const { return slice(interior_runs, interior_start, t); }
   std::span<const Run> border(int t) const { return slice(border_runs, border_start, t); }
+  std::span<const Run> after(int t) const { return slice(after_runs, after_start, t); }
+  std::span<const Deferred> after_deferred(int t) const { return slice(deferred, after_deferred_start, t); }
   // The first store at or after pair c.
   const Store* store_from(std::size_t c) const;
   // Pair c is no longer computed (dropped from the contact candidates): its terms +0 again.
@@ -106,6 +117,7 @@ struct ThreadLayout {
 private:
   void lay_out_shares(const std::vector<double>& work, std::span<const Pair> pairs);
   void split_shares();                       // interior_runs and border_runs from the shares and `deferred`
+  void split_after();                        // after_runs and its starts from border_runs and `deferred`
   std::size_t share_of(std::size_t k) const; // the share holding particle k
   template <class T>
   static std::span<const T> slice(const std::vector<T>& v, const std::vector<std::size_t>& start, int t) {

@@ -12,6 +12,7 @@
 #include "dem/thread_layout.hpp"
 
 #include <catch2/catch.hpp>
+#include <cmath>
 #include <vector>
 
 using namespace wetdem::dem;
@@ -45,6 +46,23 @@ Laid pair_list_of_random_packing() {
   return l;
 }
 
+// Teams and pair fractions (empty: equal; dem/team_balance.hpp) the contract is checked for.
+struct Team {
+  int threads;
+  std::vector<double> fractions;
+};
+const std::vector<Team>& teams() {
+  static const std::vector<Team> t{
+      {2, {}}, {3, {}}, {2, {0.3, 0.7}}, {2, {0.72, 0.28}}, {3, {0.5, 0.2, 0.3}}};
+  return t;
+}
+
+ThreadLayout laid_out(const Laid& l, int team, const std::vector<double>& fractions) {
+  ThreadLayout layout;
+  layout.build(l.first_pair, l.incidence, l.pairs, team, 16, fractions);
+  return layout;
+}
+
 std::size_t range_of(const ThreadLayout& layout, std::size_t c) {
   std::size_t t = 0;
   while (c >= layout.bounds[t + 1])
@@ -58,10 +76,9 @@ TEST_CASE("the thread layout lets no thread add to the forces of another thread'
   const Laid l = pair_list_of_random_packing();
   const std::size_t n = l.first_pair.size(), np = l.pairs.size();
   REQUIRE(np > 3 * 16);
-  for (const int team : {2, 3}) {
-    CAPTURE(team);
-    ThreadLayout layout;
-    layout.build(l.first_pair, l.incidence, l.pairs, team, 16);
+  for (const auto& [team, fractions] : teams()) {
+    CAPTURE(team, fractions);
+    const ThreadLayout layout = laid_out(l, team, fractions);
     const auto nt = static_cast<std::size_t>(team);
     const auto share_of = [&](std::size_t k) {
       std::size_t s = 0;
@@ -131,10 +148,9 @@ TEST_CASE(
     "[dem][threads][layout]") {
   const Laid l = pair_list_of_random_packing();
   const std::size_t n = l.first_pair.size(), np = l.pairs.size();
-  for (const int team : {2, 3}) {
-    CAPTURE(team);
-    ThreadLayout layout;
-    layout.build(l.first_pair, l.incidence, l.pairs, team, 16);
+  for (const auto& [team, fractions] : teams()) {
+    CAPTURE(team, fractions);
+    const ThreadLayout layout = laid_out(l, team, fractions);
     // read[k]: some pair range of a thread other than k's share's reads particle k
     std::vector<char> read_elsewhere(n, 0), deferred(n, 0);
     for (std::size_t c = 0; c < np; ++c)
@@ -183,5 +199,75 @@ TEST_CASE(
         if (same_share) CHECK(!(read_elsewhere[q] || deferred[q]));
       }
     }
+  }
+}
+
+TEST_CASE("the pair ranges follow the team's fractions, in whole blocks", "[dem][threads][layout]") {
+  const Laid l = pair_list_of_random_packing();
+  const std::size_t np = l.pairs.size();
+  for (const auto& [team, fractions] : teams()) {
+    CAPTURE(team, fractions);
+    const ThreadLayout layout = laid_out(l, team, fractions);
+    const auto nt = static_cast<std::size_t>(team);
+    REQUIRE(layout.split.size() == nt);
+    REQUIRE(layout.bounds.size() == nt + 1);
+    CHECK(layout.bounds.front() == 0);
+    CHECK(layout.bounds.back() == np);
+    double below = 0.0;
+    for (std::size_t t = 0; t < nt; ++t) {
+      CHECK(layout.split[t] == (fractions.empty() ? 1.0 / static_cast<double>(team) : fractions[t]));
+      CHECK(layout.bounds[t] % 16 == 0);
+      CHECK(layout.bounds[t] <= layout.bounds[t + 1]);
+      // within one block of its fraction of the pairs
+      CHECK(std::abs(static_cast<double>(layout.bounds[t]) - below * static_cast<double>(np)) <= 16.0);
+      below += layout.split[t];
+    }
+  }
+}
+
+TEST_CASE("after the barrier the threads share the borders in equal work, each border particle once",
+          "[dem][threads][layout]") {
+  // Every particle of every share's border is moved by exactly one thread after the barrier, with its
+  // deferred terms added by the same thread; the slices are in index order and within a particle's work of
+  // an equal split (a border particle 1, a deferred one 1 + deferred_work).
+  const Laid l = pair_list_of_random_packing();
+  const std::size_t n = l.first_pair.size();
+  for (const auto& [team, fractions] : teams()) {
+    CAPTURE(team, fractions);
+    const ThreadLayout layout = laid_out(l, team, fractions);
+    std::vector<int> border(n, 0), after(n, -1), deferred_by(n, -1);
+    double total = 0.0;
+    for (int t = 0; t < team; ++t)
+      for (const ThreadLayout::Run& r : layout.border(t))
+        for (std::size_t k = r.begin; k < r.end; ++k)
+          border[k] = 1, total += 1.0;
+    total += ThreadLayout::deferred_work * static_cast<double>(layout.deferred.size());
+    std::uint32_t last = 0;
+    for (int t = 0; t < team; ++t) {
+      double work = 0.0;
+      for (const ThreadLayout::Run& r : layout.after(t)) {
+        CHECK(r.begin < r.end);
+        CHECK(r.begin >= last); // in index order across the slices
+        last = r.end;
+        for (std::size_t k = r.begin; k < r.end; ++k) {
+          CHECK(after[k] == -1);
+          after[k] = t;
+          work += 1.0;
+        }
+      }
+      for (const ThreadLayout::Deferred& d : layout.after_deferred(t)) {
+        deferred_by[d.particle] = t;
+        work += ThreadLayout::deferred_work;
+      }
+      CHECK(std::abs(work - total / team) <= 1.0 + ThreadLayout::deferred_work);
+    }
+    std::size_t deferred = 0;
+    for (int t = 0; t < team; ++t)
+      deferred += layout.after_deferred(t).size();
+    CHECK(deferred == layout.deferred.size());
+    for (const ThreadLayout::Deferred& d : layout.deferred)
+      CHECK(deferred_by[d.particle] == after[d.particle]); // added by the thread that moves it
+    for (std::size_t k = 0; k < n; ++k)
+      CHECK((after[k] != -1) == (border[k] == 1));
   }
 }

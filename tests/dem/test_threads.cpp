@@ -25,6 +25,25 @@ Simulation expanding(std::size_t count, std::uint64_t seed) {
   return sim;
 }
 
+// A moving, colliding packing of `count` spheres with a thin skin: the pair list and the contact candidates
+// go stale many times.
+Simulation colliding(std::size_t count) {
+  RandomPackingSpec spec;
+  spec.count = count;
+  spec.solid_fraction = 0.45;
+  spec.seed = 7;
+  Packing pk = random_loose_packing(SizeDistribution::beta(1e-4, 3e-4, 1.5, 2.0), spec);
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (Vec3& v : pk.particles.velocity) {
+    const double x = u(rng), y = u(rng), z = u(rng);
+    v = 0.5 * Vec3(x, y, z);
+  }
+  IntegrationParams params;
+  params.skin = 4e-6;
+  return Simulation(std::move(pk), ContactLaw{}, params);
+}
+
 Simulation run_with(int threads) {
   omp_set_num_threads(threads);
   Simulation sim = expanding(200, 3);
@@ -126,22 +145,7 @@ TEST_CASE("lean steps on one team across steps give the bits of single full step
   // renewed between two regions, the deferred terms in the layout). Reference: step() one at a time on one
   // thread (every diagnostic, stored pair forces gathered), the same build. A moving, colliding packing with
   // a thin skin, so that both the pair list and the candidates go stale many times inside the team's steps.
-  const auto make = [] {
-    RandomPackingSpec spec;
-    spec.count = 2000;
-    spec.solid_fraction = 0.45;
-    spec.seed = 7;
-    Packing pk = random_loose_packing(SizeDistribution::beta(1e-4, 3e-4, 1.5, 2.0), spec);
-    std::mt19937_64 rng(9);
-    std::uniform_real_distribution<double> u(-1.0, 1.0);
-    for (Vec3& v : pk.particles.velocity) {
-      const double x = u(rng), y = u(rng), z = u(rng);
-      v = 0.5 * Vec3(x, y, z);
-    }
-    IntegrationParams params;
-    params.skin = 4e-6;
-    return Simulation(std::move(pk), ContactLaw{}, params);
-  };
+  const auto make = [] { return colliding(2000); };
   constexpr std::int64_t steps = 700;
   const std::size_t keep = parallel_min_items();
   parallel_min_items() = 0;
@@ -178,4 +182,47 @@ TEST_CASE("lean steps on one team across steps give the bits of single full step
   REQUIRE(reference.candidate_renewals() > 10);
   INFO("rebuilds " << reference.rebuilds() << ", renewals " << reference.candidate_renewals());
   REQUIRE(reference.stats().contacts > 10);
+}
+
+TEST_CASE("lean team steps give the same bits whatever the threads' split of the pairs, fixed or timed",
+          "[dem][threads][balance]") {
+  // The team's pair ranges in fixed uneven fractions, and timed (dem/team_balance.hpp) from a badly uneven
+  // start with a short window, so that the layout is re-split inside the runs; each run equals the 1-thread
+  // run bit for bit (no result depends on the split).
+  constexpr std::int64_t steps = 500;
+  const std::size_t keep = parallel_min_items();
+  parallel_min_items() = 0;
+  omp_set_num_threads(1);
+  Simulation one = colliding(2000);
+  one.run(steps);
+  struct Case {
+    int threads;
+    TeamBalance balance;
+  };
+  const std::vector<Case> cases{{2, {{0.2, 0.8}, false, 128}},
+                                {2, {{0.75, 0.25}, false, 128}},
+                                {3, {{0.5, 0.3, 0.2}, false, 128}},
+                                {2, {{0.15, 0.85}, true, 8}},
+                                {3, {{0.6, 0.25, 0.15}, true, 8}}};
+  for (const Case& c : cases) {
+    CAPTURE(c.threads, c.balance.split, c.balance.timed);
+    omp_set_num_threads(c.threads);
+    Simulation other = colliding(2000);
+    other.set_team_balance(c.balance);
+    other.run(steps);
+    if (c.balance.timed) {
+      CHECK(other.team_rebalances() > 0); // re-split from the uneven start
+    } else {
+      CHECK(other.team_rebalances() == 0);
+      CHECK(other.team_balance().split == c.balance.split);
+    }
+    CHECK(one.rebuilds() == other.rebuilds());
+    CHECK(one.stats().stress == other.stats().stress);
+    CHECK(testing::same_particles(one.particles(), other.particles()));
+    CHECK(one.particles().angular_velocity == other.particles().angular_velocity);
+    CHECK(one.pair_state().shear_force == other.pair_state().shear_force);
+  }
+  parallel_min_items() = keep;
+  REQUIRE(one.rebuilds() > 5);
+  REQUIRE(one.stats().contacts > 10);
 }
