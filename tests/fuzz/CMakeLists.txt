@@ -18,6 +18,7 @@ set_tests_properties("fuzz: build the scene fuzzer (clang, ASan, UBSan)" PROPERT
 file(GLOB seed_scenes CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/cases/*/*.toml ${CMAKE_CURRENT_SOURCE_DIR}/corpus/*)
 add_test(NAME "fuzz: 100000 mutated scenes"
          COMMAND ${CMAKE_COMMAND} -DFUZZER=${fuzz_build}/fuzz_scene -DCORPUS=${fuzz_corpus}
-                 "-DSEEDS=${seed_scenes}" -DRUNS=100000 -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
+                 -DWORKDIR=${CMAKE_CURRENT_BINARY_DIR}/workdir "-DSEEDS=${seed_scenes}" -DRUNS=100000 -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
 set_tests_properties("fuzz: 100000 mutated scenes" PROPERTIES LABELS "unit;fuzz" FIXTURES_REQUIRED wetdem_fuzzer
                      TIMEOUT 900)
