@@ -519,10 +519,7 @@ Staleness staleness(std::span<const PaddedDrift> drift, const PeriodicCell& cell
 // Thread t's sums before its pair range: the forces and torques of the particles it owns. Its carried sums
 // are +0 already: laid out so, and set back by add_deferred() once read.
 void Simulation::zero_owned(int t) {
-  Particles& p = packing_.particles;
-  for (const ThreadLayout::Run& r : layout_.owned(t))
-    for (std::size_t i = r.begin; i < r.end; ++i)
-      p.force[i] = p.torque[i] = Vec3::Zero();
+  zero_forces_of_runs(packing_.particles, layout_.owned(t));
 }
 
 // Particle k's terms from the pairs at or after `end` (the end of the range of its owner, which added the
@@ -748,9 +745,9 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
             break;
           }
         }
-        const std::int64_t g = clock + n; // this step's index since the split
-        if (timed && g % window == 0) {   // a window ends: re-split if the busy times call for it
-          const auto w = static_cast<std::size_t>((g / window) % 2);
+        const std::int64_t g = clock + n;                          // this step's index since the split
+        const auto w = static_cast<std::size_t>((g / window) % 2); // its window's parity
+        if (timed && g % window == 0) { // a window ends: re-split if the busy times call for it
           if (g > 0) {
             const std::span<double> times(scratch.data() + 2 * nt * u, nt), next(times.data() + nt, nt);
             for (std::size_t v = 0; v < nt; ++v)
@@ -776,7 +773,7 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
         move_runs(p, layout_.interior(seat.first), motion);
         if (more) add_drift(layout_.interior(seat.first), d);
         if (timed)
-          busy[u].seconds[static_cast<std::size_t>(((clock + n) / window) % 2)] +=
+          busy[u].seconds[w] +=
               std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
         wait(summed);
         for (const ThreadLayout::Deferred& def : layout_.after_deferred(seat.first))
