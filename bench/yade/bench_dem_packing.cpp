@@ -27,6 +27,7 @@
 #include <ctime>
 #include <memory>
 #include <omp.h>
+#include <vector>
 
 namespace {
 using namespace wetdem;
@@ -60,6 +61,7 @@ struct Options {
   std::string packing, out, law = "table", table_file, variant = "reduce";
   double suction = 0.0, unbalanced = 1e-2;
   long warmup = 50, steps = 200, max_relax_steps = 200000;
+  long interleave = 0, block = 200, block_warmup = 20; // --interleave: rounds of 1 and N threads in turn
   bool relax = false;
   std::string balance = "timed"; // the DEM threads' pair split (dem/team_balance.hpp): timed or equal
 };
@@ -97,6 +99,37 @@ Setup make_setup(const Options& o, const dem::Packing& packing) {
   return s;
 }
 
+// --interleave K: K rounds, each `block` steps on 1 thread and then on N (OMP_NUM_THREADS), each block after
+// `block_warmup` untimed steps on its thread count (the layout built, the caches filled), on the same
+// simulation: both sides of a round meet the host in the same second. Prints each round's wall ms per step
+// and speed-up, and their minimum, median and maximum.
+void interleave_threads(const Options& o, dem::Simulation& sim) {
+  const int n = omp_get_max_threads();
+  std::vector<double> ratio;
+  double fastest[2] = {1e300, 1e300}; // the host's interference least: each side's fastest block
+  for (long r = 0; r < o.interleave; ++r) {
+    double ms[2];
+    for (int side = 0; side < 2; ++side) {
+      omp_set_num_threads(side == 0 ? 1 : n);
+      sim.run(o.block_warmup);
+      const double w0 = wall_now();
+      sim.run(o.block);
+      ms[side] = (wall_now() - w0) / static_cast<double>(o.block) * 1e3;
+      fastest[side] = std::min(fastest[side], ms[side]);
+    }
+    ratio.push_back(ms[0] / ms[1]);
+    std::printf("interleave: round %ld: 1 thread %.4f ms/step, %d threads %.4f ms/step, speed-up %.3f\n",
+                r + 1, ms[0], n, ms[1], ratio.back());
+  }
+  omp_set_num_threads(n);
+  std::vector<double> sorted = ratio;
+  std::sort(sorted.begin(), sorted.end());
+  std::printf("interleave: %d threads / 1, %zu rounds: min %.3f, median %.3f, max %.3f\n", n, sorted.size(),
+              sorted.front(), sorted[sorted.size() / 2], sorted.back());
+  std::printf("interleave: fastest blocks: 1 thread %.4f ms/step, %d threads %.4f ms/step, speed-up %.3f\n",
+              fastest[0], n, fastest[1], fastest[0] / fastest[1]);
+}
+
 int run(const Options& o) {
   const dem::Packing packing = bench::read_packing_text(o.packing);
   Setup s = make_setup(o, packing);
@@ -125,6 +158,8 @@ int run(const Options& o) {
       bridges, bridges_first, s.sim->stats().contacts, s.sim->pair_state().pairs.size(),
       static_cast<long long>(s.sim->rebuilds() - rebuilds0), static_cast<long long>(s.sim->team_rebalances()),
       split0(*s.sim));
+
+  if (o.interleave > 0) interleave_threads(o, *s.sim);
 
   long relax_steps = 0;
   double relax_s = 0.0, relax_unbalanced = 0.0;
@@ -178,6 +213,16 @@ int main(int argc, char** argv) {
   app.add_option("--balance", o.balance, "the DEM threads' pair split: timed (re-split by speed) or equal")
       ->capture_default_str()
       ->check(CLI::IsMember({"timed", "equal"}));
+  app.add_option("--interleave", o.interleave,
+                 "after the timed steps, this many rounds of --block steps on 1 thread, then on all")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--block", o.block, "timed steps per side of an --interleave round")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  app.add_option("--block-warmup", o.block_warmup, "untimed steps before each --interleave block")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
   app.add_flag("--relax", o.relax, "also relax from the file's state to --unbalanced (one SWCC point)");
   app.add_option("--unbalanced", o.unbalanced, "unbalanced force ratio of --relax")->capture_default_str();
   app.add_option("--max-relax-steps", o.max_relax_steps, "step limit of --relax")->capture_default_str();

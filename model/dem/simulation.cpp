@@ -364,33 +364,54 @@ void Simulation::pair_range(const PairKernelInput& in, std::size_t lo, std::size
   for (std::size_t s = lo; s < hi; s += PairBlock::lanes) {
     const std::size_t n = std::min(PairBlock::lanes, hi - s);
     contact_block(in, s, n, b);
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::uint32_t c = in.index[s + k];
-      const Pair pr = in.pairs[c];
-      if constexpr (S == PairSink::store) {
+    if constexpr (S == PairSink::store) {
+      for (std::size_t k = 0; k < n; ++k) {
+        const std::uint32_t c = in.index[s + k];
         stored_force[c] = b.force(k);
         stored_torque_i[c] = b.torque_i(k);
         stored_torque_j[c] = b.torque_j(k);
-      } else if (S == PairSink::all) { // gather_forces() order: i's reaction and torque, then j's (+0 terms
-        add_term<true>(force[pr.i], torque[pr.i], b.force(k), b.torque_i(k)); // if no contact)
-        add_term<false>(force[pr.j], torque[pr.j], b.force(k), b.torque_j(k));
-      } else { // the same, each end where the layout's store says (the pairs not computed keep +0 terms)
-        while (store->pair < c)
-          ++store;
-        const bool listed = store->pair == c;
-        add_end_term<true>(listed ? store->slot_i : ThreadLayout::no_slot, force[pr.i], torque[pr.i], carry,
-                           terms, b.force(k), b.torque_i(k));
-        add_end_term<false>(listed ? store->slot_j : ThreadLayout::no_slot, force[pr.j], torque[pr.j], carry,
-                            terms, b.force(k), b.torque_j(k));
       }
-      if constexpr (D == Diagnostics::full && S == PairSink::all) { // the contacts, for decoupled_axis()
-        if (b.force(k) != Vec3::Zero()) { // as the kernel left the shear force (after the step)
-          const Vec3 normal_force = b.force(k) - in.shear_force[c];
-          ++noted[pr.i], ++noted[pr.j];
-          noted_force[pr.i] = noted_force[pr.j] = normal_force; // the last in pair order stays
+    } else {
+      // Owned: a block whose pairs have no store adds every term directly, as the all sink (most blocks;
+      // the stores are the pairs with an end in another share or deferred).
+      bool direct = true;
+      if constexpr (S == PairSink::owned) {
+        while (store->pair < in.index[s])
+          ++store;
+        direct = store->pair > in.index[s + n - 1]; // the candidates' pair indices increase
+      }
+      if (direct) { // gather_forces() order: i's reaction and torque, then j's (+0 terms if no contact)
+        for (std::size_t k = 0; k < n; ++k) {
+          const Pair pr = in.pairs[in.index[s + k]];
+          add_term<true>(force[pr.i], torque[pr.i], b.force(k), b.torque_i(k));
+          add_term<false>(force[pr.j], torque[pr.j], b.force(k), b.torque_j(k));
+        }
+      } else { // the same, each end where the layout's store says (the pairs not computed keep +0 terms)
+        for (std::size_t k = 0; k < n; ++k) {
+          const std::uint32_t c = in.index[s + k];
+          const Pair pr = in.pairs[c];
+          while (store->pair < c)
+            ++store;
+          const bool listed = store->pair == c;
+          add_end_term<true>(listed ? store->slot_i : ThreadLayout::no_slot, force[pr.i], torque[pr.i], carry,
+                             terms, b.force(k), b.torque_i(k));
+          add_end_term<false>(listed ? store->slot_j : ThreadLayout::no_slot, force[pr.j], torque[pr.j],
+                              carry, terms, b.force(k), b.torque_j(k));
         }
       }
-      if constexpr (D != Diagnostics::dynamics) {
+    }
+    if constexpr (D == Diagnostics::full && S == PairSink::all) { // the contacts, for decoupled_axis()
+      for (std::size_t k = 0; k < n; ++k) {
+        if (b.force(k) == Vec3::Zero()) continue; // as the kernel left the shear force (after the step)
+        const std::uint32_t c = in.index[s + k];
+        const Pair pr = in.pairs[c];
+        const Vec3 normal_force = b.force(k) - in.shear_force[c];
+        ++noted[pr.i], ++noted[pr.j];
+        noted_force[pr.i] = noted_force[pr.j] = normal_force; // the last in pair order stays
+      }
+    }
+    if constexpr (D != Diagnostics::dynamics) {
+      for (std::size_t k = 0; k < n; ++k) {
         if (!b.touch[k]) continue;
         const Vec3 f = b.force(k), l = b.branch(k);
         const double d = b.d[k], kn = b.kn[k];
