@@ -102,7 +102,7 @@ Setup make_setup(const Options& o, const dem::Packing& packing) {
 // --interleave K: K rounds, each `block` steps on 1 thread and then on N (OMP_NUM_THREADS), each block after
 // `block_warmup` untimed steps on its thread count (the layout built, the caches filled), on the same
 // simulation: both sides of a round meet the host in the same second. Prints each round's wall ms per step
-// and speed-up, and their minimum, median and maximum.
+// and speed-up, the speed-ups' minimum, median and maximum, and the ratio of each side's fastest block.
 void interleave_threads(const Options& o, dem::Simulation& sim) {
   const int n = omp_get_max_threads();
   std::vector<double> ratio;
@@ -122,10 +122,9 @@ void interleave_threads(const Options& o, dem::Simulation& sim) {
                 r + 1, ms[0], n, ms[1], ratio.back());
   }
   omp_set_num_threads(n);
-  std::vector<double> sorted = ratio;
-  std::sort(sorted.begin(), sorted.end());
-  std::printf("interleave: %d threads / 1, %zu rounds: min %.3f, median %.3f, max %.3f\n", n, sorted.size(),
-              sorted.front(), sorted[sorted.size() / 2], sorted.back());
+  std::sort(ratio.begin(), ratio.end());
+  std::printf("interleave: %d threads / 1, %zu rounds: min %.3f, median %.3f, max %.3f\n", n, ratio.size(),
+              ratio.front(), ratio[ratio.size() / 2], ratio.back());
   std::printf("interleave: fastest blocks: 1 thread %.4f ms/step, %d threads %.4f ms/step, speed-up %.3f\n",
               fastest[0], n, fastest[1], fastest[0] / fastest[1]);
 }
