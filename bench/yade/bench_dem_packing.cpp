@@ -152,11 +152,13 @@ int run(const Options& o) {
   std::printf(
       "wetdem: %zu spheres, %d thread(s), Su %g Pa: %.4f ms/step wall (%.4f ms CPU), capillary forces "
       "%.4f ms/step; %zu bridges (%zu after the first step), %zu contacts, %zu list pairs, %lld "
-      "rebuilds in the timed steps; %lld team re-splits (thread 0's fraction of the pairs %.3f)\n",
+      "rebuilds in the timed steps; %lld team re-splits (thread 0's fraction of the pairs %.3f); %lld team "
+      "pauses (other threads without a core%s)\n",
       packing.particles.size(), omp_get_max_threads(), o.suction, wall * 1e3, cpu * 1e3, capillary * 1e3,
       bridges, bridges_first, s.sim->stats().contacts, s.sim->pair_state().pairs.size(),
       static_cast<long long>(s.sim->rebuilds() - rebuilds0), static_cast<long long>(s.sim->team_rebalances()),
-      split0(*s.sim));
+      split0(*s.sim), static_cast<long long>(s.sim->team_pauses()),
+      s.sim->team_watch_readable() ? "" : "; their delays could not be read");
 
   if (o.interleave > 0) interleave_threads(o, *s.sim);
 
@@ -183,14 +185,15 @@ int run(const Options& o) {
       row, sizeof row,
       "particles,threads,suction_Pa,bridges_first_step,bridges,contacts,list_pairs,rebuilds,"
       "timed_steps,step_wall_s,step_cpu_s,capillary_s_per_step,relax_unbalanced,relax_steps,relax_s,"
-      "relax_converged,relax_final_unbalanced,rupture_gap_ratio,team_rebalances,team_split0\n%zu,%d,%.17g,%"
-      "zu,"
-      "%zu,%zu,%zu,%lld,%ld,%.17g,%.17g,%.17g,%.17g,%ld,%.17g,%d,%.17g,%.17g,%lld,%.6f\n",
+      "relax_converged,relax_final_unbalanced,rupture_gap_ratio,team_rebalances,team_split0,team_pauses\n%zu,"
+      "%d,"
+      "%.17g,%zu,%zu,%zu,%zu,%lld,%ld,%.17g,%.17g,%.17g,%.17g,%ld,%.17g,%d,%.17g,%.17g,%lld,%.6f,%lld\n",
       packing.particles.size(), omp_get_max_threads(), o.suction, bridges_first, bridges,
       s.sim->stats().contacts, s.sim->pair_state().pairs.size(),
       static_cast<long long>(s.sim->rebuilds() - rebuilds0), o.steps, wall, cpu, capillary, o.unbalanced,
       relax_steps, relax_s, converged, relax_unbalanced, rupture_ratio,
-      static_cast<long long>(s.sim->team_rebalances()), split0(*s.sim));
+      static_cast<long long>(s.sim->team_rebalances()), split0(*s.sim),
+      static_cast<long long>(s.sim->team_pauses()));
   io::write_text_atomically(o.out, row);
   return 0;
 }

@@ -2,7 +2,7 @@ target_sources(wetdem_model PRIVATE
   particles.cpp cell.cpp packing_lattice.cpp neighbours.cpp stress.cpp
   contact_law.cpp pair_list.cpp servo.cpp simulation.cpp psd.cpp packing_random.cpp preparation.cpp
   sample_preparation.cpp walls.cpp relax_progress.cpp packing_numbering.cpp spatial_order.cpp
-  thread_layout.cpp team_barrier.cpp team_balance.cpp contact_candidates.cpp)
+  thread_layout.cpp team_barrier.cpp team_balance.cpp contact_candidates.cpp partner_core_watch.cpp)
 
 # The contact-force pair kernel (pair_kernel.cpp) promises each pair the bits of the scalar contact law on any
 # CPU: one object library with -ffp-contract=off (no a * b + c contracted into FMA, which Clang's default or

@@ -7,6 +7,7 @@
 #include "dem/team_barrier.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -566,6 +567,7 @@ void Simulation::add_deferred(const ThreadLayout::Deferred& d) {
 
 int Simulation::lean_team() const {
 #ifdef _OPENMP
+  if (team_pause_ > 0) return 1; // the other threads lacked a core (pause_team())
   return go_parallel(packing_.particles.size()) ? omp_get_max_threads() : 1;
 #else
   return 1;
@@ -585,10 +587,8 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
   std::vector<PaddedDrift> drift(static_cast<std::size_t>(team));
   std::vector<Totals> partial;
   Particles& p = packing_.particles;
-  bool stale = false, renew = false, spun_out = false;
-  // The team's barriers spin up to barrier_spin, or not at all for a while after one outlasted it.
-  const std::chrono::nanoseconds spin = barrier_rest_ > 0 ? std::chrono::nanoseconds(0) : barrier_spin;
-  if (barrier_rest_ > 0) --barrier_rest_;
+  bool stale = false, renew = false;
+  std::atomic<bool> lacked{false};      // a thread found the others without a core (watch_)
   const auto region = [&](bool check) { // a rebuild may move every array: pointers taken here
     if (!layout_.fits(team, align)) build_layout(team, align);
     const Motion motion = motion_of(*this);
@@ -599,16 +599,18 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
     const Vec3 scale = reference_scale(packing_.cell, state_);
     const Vec3 candidate_scale_now = candidate_scale(packing_.cell, candidates_);
     const auto share = [&](int v) { return layout_.shares[static_cast<std::size_t>(v)]; };
-    TeamBarrier barrier(team, spin);
+    TeamBarrier barrier(team, barrier_spin);
     // Fixed-size arithmetic only: nothing in this region can throw.
 #pragma omp parallel num_threads(team) if (team > 1)
     {
       const TeamSeat seat = team_seat();
       const int first = seat.first, stride = seat.stride;
+      if (stride == team && team > 1) watch_.seat(first, team);
       const auto sync = [&] { // every thread of the team takes the same branch
-        if (stride == team)
-          barrier.wait();
-        else {
+        if (stride == team) {
+          if (barrier.wait(barrier_spin) && watch_.lacks_core(first))
+            lacked.store(true, std::memory_order_relaxed);
+        } else {
 #pragma omp barrier
         }
       };
@@ -650,7 +652,6 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
         sync(); // the region's own end barrier then finds every thread there
       }
     }
-    spun_out = spun_out || barrier.spun_out();
   };
   region(true);
   if (stale || renew) {
@@ -660,7 +661,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
       renew_candidates();
     region(false);
   }
-  if (spun_out) barrier_rest_ = barrier_rest_steps;
+  if (lacked.load(std::memory_order_relaxed)) pause_team_for_core();
   Totals total; // the chunk sums in chunk order, any thread count
   for (const Totals& c : partial)
     total += c;
@@ -695,13 +696,6 @@ bool Simulation::team_steps_apply() const {
 #endif
 }
 
-namespace {
-// A thread's barrier rest count (steps left without spinning), on a cache line of its own.
-struct alignas(64) PaddedRest {
-  int steps = 0;
-};
-} // namespace
-
 // The steps of lean_forces<dynamics>(true) and step() in one region: each thread v computes the pairs of its
 // range (owned sink) and arrives at a barrier; while the others finish their ranges it moves the interior of
 // its share (dem/thread_layout.hpp: particles no other range reads or adds to) and takes its drift; after the
@@ -724,8 +718,10 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
   const Vec3 candidate_scale_now = candidate_scale(packing_.cell, candidates_);
   Particles& p = packing_.particles;
   std::vector<PaddedDrift> drift(nt);
-  std::vector<PaddedRest> rest(nt, PaddedRest{barrier_rest_});
   TeamBarrier barrier(team, barrier_spin);
+  // The others lacked a core: `lacked` set before a thread arrives at the barrier after the moves and read by
+  // all after it (the same branch for all), `lacked_at_end` set when a thread leaves the steps.
+  std::atomic<bool> lacked{false}, lacked_at_end{false};
   TeamSteps result;
   const bool timed = balance_.timed;
   const std::int64_t window = std::max(1, balance_.window);
@@ -743,10 +739,10 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
       if (seat.first == 0) result.whole = false;
     } else {
       const std::size_t lo = layout_.shares[u], hi = layout_.shares[u + 1];
-      int& rest_steps = rest[u].steps;
-      bool spun = false;
+      watch_.seat(seat.first, team);
+      bool lost = false; // this thread found the others without a core: published at its next `moved`
       const auto wait = [&](std::uint32_t ticket) {
-        spun = barrier.wait(ticket, rest_steps > 0 ? std::chrono::nanoseconds(0) : barrier_spin) || spun;
+        if (barrier.wait(ticket, barrier_spin) && watch_.lacks_core(seat.first)) lost = true;
       };
       const auto add_drift = [&](std::span<const ThreadLayout::Run> runs, PaddedDrift& d) {
         add_drift_of_runs(p, state_, scale, candidates_, candidate_scale_now, runs, d);
@@ -765,6 +761,7 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
             if (u == 0) result.stale = st.list, result.renew = st.candidates;
             break;
           }
+          if (lacked.load(std::memory_order_relaxed)) break; // the steps left on one thread (pause_team)
         }
         const std::int64_t g = clock + n;                          // this step's index since the split
         const auto w = static_cast<std::size_t>((g / window) % 2); // its window's parity
@@ -804,27 +801,41 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
           zero_forces_of_runs(p, layout_.after(seat.first)); // before `moved`: their owners may be others
           add_drift(layout_.after(seat.first), d);
           drift[u] = d;
+          if (lost) lacked.store(true, std::memory_order_relaxed);
           moved = barrier.arrive();
           zero_forces_of_runs(p, layout_.interior(seat.first)); // all owned by this thread
         }
-        if (spun)
-          rest_steps = barrier_rest_steps, spun = false;
-        else if (rest_steps > 0)
-          --rest_steps;
       }
       if (u == 0) result.done = n;
+      if (lost) lacked_at_end.store(true, std::memory_order_relaxed);
     }
   }
-  barrier_rest_ = 0;
-  for (const PaddedRest& r : rest)
-    barrier_rest_ = std::max(barrier_rest_, r.steps);
+  if (lacked.load(std::memory_order_relaxed) || lacked_at_end.load(std::memory_order_relaxed))
+    pause_team_for_core();
   team_clock_.steps += result.done;
   return result;
 }
 
+void Simulation::pause_team_for_core() {
+  const bool again = team_pauses_ > 0 && steps_ - team_pause_end_ <= team_pause_again_steps;
+  team_pause_span_ = again ? std::min(2 * team_pause_span_, team_pause_max_steps) : team_pause_min_steps;
+  team_pause_ = team_pause_span_;
+  team_pause_end_ = steps_ + team_pause_span_;
+  ++team_pauses_;
+}
+
 void Simulation::lean_steps(std::int64_t count) {
   bool check = true;
-  while (count > 0 && team_steps_apply()) {
+  while (count > 0) {
+    if (team_pause_ > 0) { // the other threads lacked a core: these steps on one thread, then the team again
+      const std::int64_t k = std::min(count, team_pause_);
+      for (std::int64_t s = 0; s < k; ++s)
+        step(lean_diagnostics());
+      count -= k;
+      check = true; // the particles moved since the team's last check
+      continue;
+    }
+    if (!team_steps_apply()) break;
     const TeamSteps r = team_steps(count, check);
     for (std::int64_t s = 0; s < r.done; ++s) { // what step() adds to them
       time_ += dt_;
@@ -842,7 +853,7 @@ void Simulation::lean_steps(std::int64_t count) {
       build_layout(lean_team(), PairBlock::lanes);
       team_clock_.reset(team_clock_.threads.size());
       ++team_rebalances_;
-    } else
+    } else if (team_pause_ == 0)
       break;
     check = false; // as lean_forces() after a rebuild or renewal
   }
@@ -978,6 +989,7 @@ void Simulation::step() {
 }
 
 void Simulation::step(Diagnostics level) {
+  const bool paused = team_pause_ > 0; // this step on one thread: it counts down the pause
   const bool walls = !packing_.cell.periodic();
   // Lean steps move the particles in their pair loop's region unless walls or extra forces add to the forces
   // first (then integrate_lean() after them).
@@ -1042,6 +1054,7 @@ void Simulation::step(Diagnostics level) {
   }
   time_ += dt_;
   ++steps_;
+  if (paused) --team_pause_;
 }
 
 void Simulation::scale_geometry(double s) {

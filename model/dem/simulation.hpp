@@ -18,6 +18,7 @@
 #include "dem/neighbours.hpp"
 #include "dem/packing.hpp"
 #include "dem/pair_list.hpp"
+#include "dem/partner_core_watch.hpp"
 #include "dem/servo.hpp"
 #include "dem/spatial_order.hpp"
 #include "dem/team_balance.hpp"
@@ -25,6 +26,7 @@
 #include "dem/vec.hpp"
 #include "dem/walls.hpp"
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdint>
@@ -233,6 +235,17 @@ public:
   void set_team_balance(TeamBalance b);
   const TeamBalance& team_balance() const { return balance_; }
   std::int64_t team_rebalances() const { return team_rebalances_; } // the timed re-splits so far
+  // The next `steps` lean steps run on one thread, the same bits as on the team. The team's barriers ask for
+  // it when the other threads lack a core (dem/partner_core_watch.hpp: another process holds it), since steps
+  // on the one core are then faster than waiting for the others a time slice at a time. The first pause lasts
+  // team_pause_min_steps; one asked again within team_pause_again_steps of the last one's end lasts twice as
+  // long, up to team_pause_max_steps (a lasting load pays for few tries of the team; a passing one, little).
+  void pause_team(std::int64_t steps) { team_pause_ = std::max<std::int64_t>(0, steps); }
+  std::int64_t team_paused_steps() const { return team_pause_; } // left
+  std::int64_t team_pauses() const { return team_pauses_; }      // asked by the barriers so far
+  bool team_watch_readable() const { return watch_.readable(); } // false: the delays cannot be read
+  static constexpr std::int64_t team_pause_min_steps = 32, team_pause_max_steps = 2048,
+                                team_pause_again_steps = 64;
 
   // Restart: replaces the packing (positions as stored, not refolded) and the dynamic state exactly, so the
   // run continues bitwise as the one that was saved. Construct with the saved law and params (skin set to
@@ -330,11 +343,13 @@ private:
   Incidence incidence_;                   // pairs of each particle, in pair order
   std::vector<std::uint32_t> first_pair_; // per particle: its first pair (pairs.size() if none)
   ThreadLayout layout_;                   // lean steps: each thread's pairs and particles
-  // Lean steps' barriers (dem/team_barrier.hpp): spin up to barrier_spin; after a step in which a wait
-  // outlasted it (a partner without a core), barrier_rest_steps steps block at once.
+  // Lean steps' barriers (dem/team_barrier.hpp) spin up to barrier_spin, then block. After a wait that
+  // outlasted it, the waiting thread asks watch_ whether the others lack a core; if so the team pauses.
   static constexpr std::chrono::nanoseconds barrier_spin{50000};
-  static constexpr int barrier_rest_steps = 64;
-  int barrier_rest_ = 0;
+  PartnerCoreWatch watch_;
+  std::int64_t team_pause_ = 0, team_pauses_ = 0;
+  std::int64_t team_pause_span_ = 0, team_pause_end_ = 0; // the last pause's length, the step it ended at
+  void pause_team_for_core();
   TeamBalance balance_;
   TeamClock team_clock_;
   std::int64_t team_rebalances_ = 0;

@@ -29,7 +29,6 @@ bool TeamBarrier::wait(std::uint32_t gen, std::chrono::nanoseconds spin) {
       relax_cpu();
       if (k % 64 == 0 && std::chrono::steady_clock::now() > until) break;
     }
-    spun_out_.store(true, std::memory_order_relaxed);
   }
   for (std::uint32_t g = gen; g == gen; g = generation_.load(std::memory_order_acquire))
     generation_.wait(gen, std::memory_order_acquire);

@@ -31,13 +31,10 @@ public:
   // reads nor writes what the others touch before their own wait.
   std::uint32_t arrive();
   bool wait(std::uint32_t ticket, std::chrono::nanoseconds spin);
-  // Whether some wait outlasted its spin (a partner without a core: spinning did not pay).
-  bool spun_out() const { return spun_out_.load(std::memory_order_relaxed); }
 
 private:
   alignas(64) std::atomic<std::uint32_t> arrived_{0};
   alignas(64) std::atomic<std::uint32_t> generation_{0};
-  alignas(64) std::atomic<bool> spun_out_{false};
   std::uint32_t team_;
   std::chrono::nanoseconds spin_;
 };

@@ -44,6 +44,33 @@ Simulation colliding(std::size_t count) {
   return Simulation(std::move(pk), ContactLaw{}, params);
 }
 
+// Every loop on the team however few its items (parallel_min_items() 0), while in scope.
+struct EveryLoopOnTheTeam {
+  std::size_t keep = parallel_min_items();
+  EveryLoopOnTheTeam() { parallel_min_items() = 0; }
+  ~EveryLoopOnTheTeam() { parallel_min_items() = keep; }
+  EveryLoopOnTheTeam(const EveryLoopOnTheTeam&) = delete;
+  EveryLoopOnTheTeam& operator=(const EveryLoopOnTheTeam&) = delete;
+};
+
+// `colliding(2000)` after `steps` lean steps on one thread: the reference of the team's runs.
+Simulation colliding_on_one_thread(std::int64_t steps) {
+  omp_set_num_threads(1);
+  Simulation one = colliding(2000);
+  one.run(steps);
+  return one;
+}
+
+// The end states of two runs of colliding(2000), bit for bit.
+void check_same_end(const Simulation& one, const Simulation& other) {
+  CHECK(one.steps_done() == other.steps_done());
+  CHECK(one.rebuilds() == other.rebuilds());
+  CHECK(one.stats().stress == other.stats().stress);
+  CHECK(testing::same_particles(one.particles(), other.particles()));
+  CHECK(one.particles().angular_velocity == other.particles().angular_velocity);
+  CHECK(one.pair_state().shear_force == other.pair_state().shear_force);
+}
+
 Simulation run_with(int threads) {
   omp_set_num_threads(threads);
   Simulation sim = expanding(200, 3);
@@ -190,11 +217,8 @@ TEST_CASE("lean team steps give the same bits whatever the threads' split of the
   // start with a short window, so that the layout is re-split inside the runs; each run equals the 1-thread
   // run bit for bit (no result depends on the split).
   constexpr std::int64_t steps = 500;
-  const std::size_t keep = parallel_min_items();
-  parallel_min_items() = 0;
-  omp_set_num_threads(1);
-  Simulation one = colliding(2000);
-  one.run(steps);
+  const EveryLoopOnTheTeam all;
+  const Simulation one = colliding_on_one_thread(steps);
   struct Case {
     int threads;
     TeamBalance balance;
@@ -216,13 +240,60 @@ TEST_CASE("lean team steps give the same bits whatever the threads' split of the
       CHECK(other.team_rebalances() == 0);
       CHECK(other.team_balance().split == c.balance.split);
     }
-    CHECK(one.rebuilds() == other.rebuilds());
-    CHECK(one.stats().stress == other.stats().stress);
-    CHECK(testing::same_particles(one.particles(), other.particles()));
-    CHECK(one.particles().angular_velocity == other.particles().angular_velocity);
-    CHECK(one.pair_state().shear_force == other.pair_state().shear_force);
+    check_same_end(one, other);
   }
-  parallel_min_items() = keep;
   REQUIRE(one.rebuilds() > 5);
   REQUIRE(one.stats().contacts > 10);
+}
+
+TEST_CASE("a pause of the team runs its steps on one thread and then the team again, with the same bits",
+          "[dem][threads][core-watch]") {
+  // Simulation::pause_team(): what the team's barriers ask for when the other threads lack a core
+  // (dem/partner_core_watch.hpp). Reference: run() on one thread. The pauses start inside run() calls, last
+  // across a call's end and across rebuilds, and the team takes the steps after them (lean_steps).
+  const EveryLoopOnTheTeam all;
+  constexpr std::int64_t steps = 600;
+  const Simulation one = colliding_on_one_thread(steps);
+  std::vector<std::int64_t> rebuild_at; // the first three steps after step 60 whose check rebuilds the list
+  {
+    Simulation stepped = colliding(2000);
+    for (std::int64_t s = 0; s < steps && rebuild_at.size() < 3; ++s) {
+      const std::int64_t before = stepped.rebuilds();
+      stepped.step();
+      if (s > 60 && stepped.rebuilds() > before) rebuild_at.push_back(s);
+    }
+  }
+  for (const int threads : {2, 3}) {
+    CAPTURE(threads);
+    omp_set_num_threads(threads);
+    Simulation other = colliding(2000);
+    // The countdown is checked where the barriers asked for no pause of their own (more threads than free
+    // cores, as 3 on this 2-core machine, do ask: their steps then run on one thread too).
+    const auto left_is = [&](std::int64_t n) {
+      if (other.team_pauses() == 0) CHECK(other.team_paused_steps() == n);
+    };
+    other.run(50);
+    other.pause_team(120);
+    other.run(70);
+    left_is(50);    // 70 of the 120 steps taken
+    other.run(200); // 50 paused, then 150 on the team
+    left_is(0);
+    other.pause_team(7);
+    other.run(steps - 320);
+    left_is(0);
+    INFO("pauses the barriers asked for: " << other.team_pauses());
+    check_same_end(one, other);
+    // A pause that ends just before a step whose check rebuilds the list: the team's first step after it
+    // checks the drift as a step on its own does (a step late, the list and the bits would differ).
+    for (const std::int64_t r : rebuild_at) {
+      CAPTURE(r);
+      Simulation resumed = colliding(2000);
+      resumed.run(40);
+      resumed.pause_team(r - 40);
+      resumed.run(steps - 40);
+      check_same_end(one, resumed);
+    }
+  }
+  REQUIRE(one.rebuilds() > 5);
+  REQUIRE(rebuild_at.size() == 3);
 }
