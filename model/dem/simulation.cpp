@@ -810,15 +810,14 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
       if (lost) lacked_at_end.store(true, std::memory_order_relaxed);
     }
   }
-  if (lacked.load(std::memory_order_relaxed) || lacked_at_end.load(std::memory_order_relaxed))
-    pause_team_for_core();
+  result.lacked_core =
+      lacked.load(std::memory_order_relaxed) || lacked_at_end.load(std::memory_order_relaxed);
   team_clock_.steps += result.done;
   return result;
 }
 
 void Simulation::pause_team_for_core() {
-  const bool again = team_pauses_ > 0 && steps_ - team_pause_end_ <= team_pause_again_steps;
-  team_pause_span_ = again ? std::min(2 * team_pause_span_, team_pause_max_steps) : team_pause_min_steps;
+  team_pause_span_ = next_team_pause(team_pause_span_, steps_ - team_pause_end_);
   team_pause_ = team_pause_span_;
   team_pause_end_ = steps_ + team_pause_span_;
   ++team_pauses_;
@@ -843,6 +842,7 @@ void Simulation::lean_steps(std::int64_t count) {
     }
     if (r.done > 0) growth_ = Vec3::Zero(); // servo_update() without a servo
     count -= r.done;
+    if (r.lacked_core) pause_team_for_core(); // counted from the steps done
     if (!r.whole) break;
     if (r.stale)
       rebuild();

@@ -237,15 +237,12 @@ public:
   std::int64_t team_rebalances() const { return team_rebalances_; } // the timed re-splits so far
   // The next `steps` lean steps run on one thread, the same bits as on the team. The team's barriers ask for
   // it when the other threads lack a core (dem/partner_core_watch.hpp: another process holds it), since steps
-  // on the one core are then faster than waiting for the others a time slice at a time. The first pause lasts
-  // team_pause_min_steps; one asked again within team_pause_again_steps of the last one's end lasts twice as
-  // long, up to team_pause_max_steps (a lasting load pays for few tries of the team; a passing one, little).
+  // on the one core are then faster than waiting for the others a time slice at a time; for how long:
+  // next_team_pause().
   void pause_team(std::int64_t steps) { team_pause_ = std::max<std::int64_t>(0, steps); }
   std::int64_t team_paused_steps() const { return team_pause_; } // left
   std::int64_t team_pauses() const { return team_pauses_; }      // asked by the barriers so far
   bool team_watch_readable() const { return watch_.readable(); } // false: the delays cannot be read
-  static constexpr std::int64_t team_pause_min_steps = 32, team_pause_max_steps = 2048,
-                                team_pause_again_steps = 64;
 
   // Restart: replaces the packing (positions as stored, not refolded) and the dynamic state exactly, so the
   // run continues bitwise as the one that was saved. Construct with the saved law and params (skin set to
@@ -287,6 +284,7 @@ private:
     bool stale = false, renew = false; // stopped before step `done`: rebuild / renew the candidates first
     bool whole = true;                 // false: the region had fewer threads than the layout (nested)
     bool rebalance = false;            // stopped before step `done` to lay out `split` (timed balance)
+    bool lacked_core = false;          // the other threads lacked a core: pause after step `done`
     std::vector<double> split;
   };
   bool team_steps_apply() const;

@@ -141,3 +141,25 @@ TEST_CASE("a copy of the watch watches afresh", "[dem][threads][core-watch]") {
   CHECK_FALSE(watch.lacks_core(-1)); // seats outside the team's range are not watched
   CHECK_FALSE(watch.lacks_core(PartnerCoreWatch::max_team));
 }
+
+TEST_CASE("a pause asked again soon after the last lasts twice as long, up to the bound; a later one starts "
+          "short",
+          "[dem][threads][core-watch]") {
+  using wetdem::dem::next_team_pause;
+  using wetdem::dem::team_pause_again;
+  using wetdem::dem::team_pause_max;
+  using wetdem::dem::team_pause_min;
+  CHECK(next_team_pause(0, 0) == team_pause_min); // the first
+  std::int64_t span = team_pause_min;
+  int doublings = 0;
+  while (span < team_pause_max) {
+    const std::int64_t next = next_team_pause(span, team_pause_again); // asked again at the bound: soon
+    REQUIRE(next == 2 * span);
+    span = next, ++doublings;
+  }
+  CHECK(doublings == 6); // 32 .. 2048
+  CHECK(next_team_pause(team_pause_max, 0) == team_pause_max);
+  CHECK(next_team_pause(team_pause_max, team_pause_again + 1) == team_pause_min); // a passing load
+  CHECK(next_team_pause(100, 1) == 200);                                          // any length doubles
+  CHECK(next_team_pause(1500, 1) == team_pause_max);                              // clamped
+}
