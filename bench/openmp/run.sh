@@ -10,8 +10,12 @@
 # Part 2: the runtime's own default (OMP_WAIT_POLICY unset in a plain program: libgomp spins GOMP_SPINCOUNT
 # iterations, then sleeps), which `wetdem` never runs with, measured on bench_dem_packing (relaxed10000,
 # 2 kPa, 2 threads, the other core busy): unset vs PASSIVE vs ACTIVE.
+# Part 3: the DEM team's pause (dem/partner_core_watch.hpp: the lean steps on one thread while the other
+# threads lack a core), on bench_dem_packing (relaxed10000, dry, 1000 steps): 1 and 2 threads, the other core
+# busy and idle, alternating; the ratio that matters is 2 threads / 1 thread with the other core busy (no
+# factor: about 1), and the pauses the team took.
 # Usage: bench/openmp/run.sh [--wetdem W] [--repeats 3] [--steps 100] [--packing-dir DIR] [--out DIR]
-#                            [--part 1|2|both]
+#                            [--part 1|2|3|all]
 #   --packing-dir: where bench/yade keeps relaxed10000.txt (default out/bench-yade; prepared there if missing)
 # On a machine shared with other jobs the "idle" core is not idle: the load column says how busy it was.
 set -euo pipefail
@@ -22,7 +26,7 @@ reps=3
 steps=100
 packing_dir=$root/out/bench-yade
 out=$root/out/bench-openmp
-part=both
+part=all
 while [[ $# -gt 0 ]]; do
   case "$1" in
     --wetdem) wetdem="$2"; shift 2 ;;
@@ -31,7 +35,7 @@ while [[ $# -gt 0 ]]; do
     --packing-dir) packing_dir="$2"; shift 2 ;;
     --out) out="$2"; shift 2 ;;
     --part) part="$2"; shift 2 ;;
-    -h|--help) sed -n '2,17p' "$0"; exit 0 ;;
+    -h|--help) sed -n '2,21p' "$0"; exit 0 ;;
     *) echo "run.sh: unknown option '$1' (see --help)" >&2; exit 2 ;;
   esac
 done
@@ -73,7 +77,7 @@ one_run() {
 median() { tr ' ' '\n' | grep -v '^$' | sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
 configs=("1 unset idle" "2 unset idle" "2 ACTIVE idle" "2 unset busy" "2 ACTIVE busy" "1 unset busy")
 declare -A times
-[[ $part == 2 ]] && reps1=0 || reps1=$reps
+[[ $part == all || $part == 1 ]] && reps1=$reps || reps1=0
 for ((r = 1; r <= reps1; ++r)); do
   for c in "${configs[@]}"; do
     read -r th pol oth <<<"$c"
@@ -97,9 +101,9 @@ a=$(echo "${times[2 ACTIVE busy]}" | median) p=$(echo "${times[2 unset busy]}" |
 printf 'other core busy: ACTIVE / wetdem'"'"'s PASSIVE = %.2fx\n' "$(echo "$a / $p" | bc -l)"
 fi
 
-# Part 2: the runtime's default in a plain program
-[[ $part == 1 ]] && exit 0
 steps_bench=$root/build/release/bench/yade/bench_dem_packing
+# Part 2: the runtime's default in a plain program
+if [[ $part == all || $part == 2 ]]; then
 echo
 echo "part 2: bench_dem_packing, relaxed10000, 2 kPa, 2 threads, other core busy: ms per DEM step (wall)"
 declare -A step_ms
@@ -125,4 +129,35 @@ p=$(echo "${step_ms[PASSIVE]}" | median)
 for pol in unset PASSIVE ACTIVE; do
   m=$(echo "${step_ms[$pol]}" | median)
   printf '  %-8s median %8.3f ms/step  %5.2fx PASSIVE   (all: %s)\n' "$pol" "$m" "$(echo "$m / $p" | bc -l)" "${step_ms[$pol]}"
+done
+fi
+
+# Part 3: the DEM team on a loaded machine
+[[ $part == all || $part == 3 ]] || exit 0
+echo
+echo "part 3: bench_dem_packing, relaxed10000, dry, 1000 steps: ms per DEM step (wall), [team pauses]"
+declare -A team_ms
+for ((r = 1; r <= reps; ++r)); do
+  line="rep $r"
+  for other in busy idle; do
+    for th in 1 2; do
+      busy=
+      if [[ $other == busy ]]; then (while :; do :; done) & busy=$!; fi
+      OMP_WAIT_POLICY=PASSIVE OMP_NUM_THREADS=$th "$steps_bench" --packing "$base" --suction 0 --warmup 20 --steps 1000 \
+        --out "$out/team.csv" >"$out/team.txt"
+      if [[ -n $busy ]]; then kill "$busy"; wait "$busy" 2>/dev/null || true; fi
+      busy=
+      ms=$(python3 -c "import csv,sys; print('%.3f' % (float(next(csv.DictReader(open(sys.argv[1])))['step_wall_s']) * 1e3))" \
+        "$out/team.csv")
+      pauses=$(python3 -c "import csv,sys; print(next(csv.DictReader(open(sys.argv[1])))['team_pauses'])" "$out/team.csv")
+      team_ms[$th $other]+="$ms "
+      line+="  $th thread(s), other core $other: $ms [$pauses]"
+    done
+  done
+  echo "$line  load $(load)"
+done
+for other in busy idle; do
+  one=$(echo "${team_ms[1 $other]}" | median) two=$(echo "${team_ms[2 $other]}" | median)
+  printf '  other core %-4s: 1 thread %.3f, 2 threads %.3f ms/step (medians): 2 threads / 1 = %.2fx the time\n' \
+    "$other" "$one" "$two" "$(echo "$two / $one" | bc -l)"
 done
