@@ -817,6 +817,7 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
 }
 
 void Simulation::pause_team_for_core() {
+  if (!team_pauses_allowed_) return;
   team_pause_span_ = next_team_pause(team_pause_span_, steps_ - team_pause_end_);
   team_pause_ = team_pause_span_;
   team_pause_end_ = steps_ + team_pause_span_;

@@ -240,6 +240,9 @@ public:
   // on the one core are then faster than waiting for the others a time slice at a time; for how long:
   // next_team_pause().
   void pause_team(std::int64_t steps) { team_pause_ = std::max<std::int64_t>(0, steps); }
+  // Whether the barriers may pause the team (on by default); off, the team waits for the others however long
+  // (a measurement of the team itself, a test that needs its steps).
+  void set_team_pauses(bool allowed) { team_pauses_allowed_ = allowed; }
   std::int64_t team_paused_steps() const { return team_pause_; } // left
   std::int64_t team_pauses() const { return team_pauses_; }      // asked by the barriers so far
   bool team_watch_readable() const { return watch_.readable(); } // false: the delays cannot be read
@@ -346,6 +349,7 @@ private:
   static constexpr std::chrono::nanoseconds barrier_spin{50000};
   PartnerCoreWatch watch_;
   std::int64_t team_pause_ = 0, team_pauses_ = 0;
+  bool team_pauses_allowed_ = true;
   std::int64_t team_pause_span_ = 0, team_pause_end_ = 0; // the last pause's length, the step it ended at
   void pause_team_for_core();
   TeamBalance balance_;

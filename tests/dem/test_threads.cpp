@@ -1,13 +1,22 @@
 // OpenMP determinism: a quasi-static run with 1 and with 2 threads gives the same trajectory.
 #include "dem/deterministic_sum.hpp"
 #include "dem/packing_random.hpp"
+#include "dem/partner_core_watch.hpp"
 #include "dem/preparation.hpp"
 #include "same_state.hpp"
 
+#include <atomic>
 #include <catch2/catch.hpp>
+#include <chrono>
 #include <omp.h>
 #include <random>
+#include <thread>
 #include <vector>
+
+#if defined(__linux__)
+#include <pthread.h>
+#include <sched.h>
+#endif
 
 using namespace wetdem::dem;
 
@@ -233,6 +242,7 @@ TEST_CASE("lean team steps give the same bits whatever the threads' split of the
     omp_set_num_threads(c.threads);
     Simulation other = colliding(2000);
     other.set_team_balance(c.balance);
+    other.set_team_pauses(false); // 3 threads on 2 cores would pause the team before it re-splits
     other.run(steps);
     if (c.balance.timed) {
       CHECK(other.team_rebalances() > 0); // re-split from the uneven start
@@ -267,11 +277,8 @@ TEST_CASE("a pause of the team runs its steps on one thread and then the team ag
     CAPTURE(threads);
     omp_set_num_threads(threads);
     Simulation other = colliding(2000);
-    // The countdown is checked where the barriers asked for no pause of their own (more threads than free
-    // cores, as 3 on this 2-core machine, do ask: their steps then run on one thread too).
-    const auto left_is = [&](std::int64_t n) {
-      if (other.team_pauses() == 0) CHECK(other.team_paused_steps() == n);
-    };
+    other.set_team_pauses(false); // only the pauses asked here (3 threads on 2 cores would ask their own)
+    const auto left_is = [&](std::int64_t n) { CHECK(other.team_paused_steps() == n); };
     other.run(50);
     other.pause_team(120);
     other.run(70);
@@ -281,13 +288,14 @@ TEST_CASE("a pause of the team runs its steps on one thread and then the team ag
     other.pause_team(7);
     other.run(steps - 320);
     left_is(0);
-    INFO("pauses the barriers asked for: " << other.team_pauses());
+    CHECK(other.team_pauses() == 0); // none by the barriers
     check_same_end(one, other);
     // A pause that ends just before a step whose check rebuilds the list: the team's first step after it
     // checks the drift as a step on its own does (a step late, the list and the bits would differ).
     for (const std::int64_t r : rebuild_at) {
       CAPTURE(r);
       Simulation resumed = colliding(2000);
+      resumed.set_team_pauses(false);
       resumed.run(40);
       resumed.pause_team(r - 40);
       resumed.run(steps - 40);
@@ -297,3 +305,51 @@ TEST_CASE("a pause of the team runs its steps on one thread and then the team ag
   REQUIRE(one.rebuilds() > 5);
   REQUIRE(rebuild_at.size() == 3);
 }
+
+#if defined(__linux__)
+TEST_CASE("a team whose other thread shares its core with a busy thread pauses on one thread, with the same "
+          "bits",
+          "[dem][threads][core-watch]") {
+  // The team's own pauses (dem/partner_core_watch.hpp): team thread 1 and a busy thread pinned to one CPU,
+  // team thread 0 to another. Thread 1 then waits for its core about half the time, thread 0 waits for it at
+  // every barrier, and the team pauses; the run keeps the 1-thread bits.
+  cpu_set_t original;
+  REQUIRE(pthread_getaffinity_np(pthread_self(), sizeof original, &original) == 0);
+  std::vector<int> cpus;
+  for (int c = 0; c < CPU_SETSIZE && cpus.size() < 2; ++c)
+    if (CPU_ISSET(c, &original)) cpus.push_back(c);
+  if (cpus.size() < 2 || !wetdem::dem::run_queue_delay_ns(wetdem::dem::current_thread_id())) {
+    WARN("fewer than 2 CPUs, or no per-thread scheduler statistics: not checked");
+    return;
+  }
+  const auto pin = [](int cpu) {
+    cpu_set_t one;
+    CPU_ZERO(&one);
+    CPU_SET(cpu, &one);
+    return pthread_setaffinity_np(pthread_self(), sizeof one, &one) == 0;
+  };
+  const EveryLoopOnTheTeam all;
+  constexpr std::int64_t steps = 600;
+  const Simulation one = colliding_on_one_thread(steps);
+  omp_set_num_threads(2);
+  std::atomic<int> pinned{0};
+#pragma omp parallel num_threads(2)
+  if (pin(cpus[static_cast<std::size_t>(omp_get_thread_num())])) ++pinned;
+  std::atomic<bool> stop{false};
+  std::thread hog([&] {
+    if (pin(cpus[1])) ++pinned;
+    while (!stop.load(std::memory_order_relaxed)) {
+    }
+  });
+  Simulation team = colliding(2000);
+  team.run(steps);
+  stop = true;
+  hog.join();
+#pragma omp parallel num_threads(2)
+  pthread_setaffinity_np(pthread_self(), sizeof original, &original);
+  REQUIRE(pinned.load() == 3);
+  INFO("pauses " << team.team_pauses());
+  CHECK(team.team_pauses() > 0);
+  check_same_end(one, team);
+}
+#endif
