@@ -25,7 +25,7 @@ std::optional<std::int64_t> run_queue_delay_ns(int tid);
 // steps the first time, or if the last pause ended more than team_pause_again steps ago; else twice the last
 // pause, up to team_pause_max (a lasting load pays for few tries of the team, a passing one for little).
 // `last` is the last pause's length (0: none yet), `since_end` the steps since it ended.
-inline constexpr std::int64_t team_pause_min = 32, team_pause_max = 2048, team_pause_again = 64;
+inline constexpr std::int64_t team_pause_min = 8, team_pause_max = 2048, team_pause_again = 64;
 constexpr std::int64_t next_team_pause(std::int64_t last, std::int64_t since_end) {
   if (last <= 0 || since_end > team_pause_again) return team_pause_min;
   return last >= team_pause_max / 2 ? team_pause_max : 2 * last;

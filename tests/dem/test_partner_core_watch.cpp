@@ -157,7 +157,7 @@ TEST_CASE("a pause asked again soon after the last lasts twice as long, up to th
     REQUIRE(next == 2 * span);
     span = next, ++doublings;
   }
-  CHECK(doublings == 6); // 32 .. 2048
+  CHECK(doublings == 8); // 8 .. 2048
   CHECK(next_team_pause(team_pause_max, 0) == team_pause_max);
   CHECK(next_team_pause(team_pause_max, team_pause_again + 1) == team_pause_min); // a passing load
   CHECK(next_team_pause(100, 1) == 200);                                          // any length doubles
