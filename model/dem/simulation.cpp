@@ -608,7 +608,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
       if (stride == team && team > 1) watch_.seat(first, team);
       const auto sync = [&] { // every thread of the team takes the same branch
         if (stride == team) {
-          if (barrier.wait(barrier_spin) && watch_.lacks_core(first))
+          if (barrier.wait(barrier_spin) && team_pauses_allowed_ && watch_.lacks_core(first))
             lacked.store(true, std::memory_order_relaxed);
         } else {
 #pragma omp barrier
@@ -742,7 +742,8 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
       watch_.seat(seat.first, team);
       bool lost = false; // this thread found the others without a core: published at its next `moved`
       const auto wait = [&](std::uint32_t ticket) {
-        if (barrier.wait(ticket, barrier_spin) && watch_.lacks_core(seat.first)) lost = true;
+        if (barrier.wait(ticket, barrier_spin) && team_pauses_allowed_ && watch_.lacks_core(seat.first))
+          lost = true;
       };
       const auto add_drift = [&](std::span<const ThreadLayout::Run> runs, PaddedDrift& d) {
         add_drift_of_runs(p, state_, scale, candidates_, candidate_scale_now, runs, d);
@@ -843,6 +844,7 @@ void Simulation::lean_steps(std::int64_t count) {
     }
     if (r.done > 0) growth_ = Vec3::Zero(); // servo_update() without a servo
     count -= r.done;
+    team_steps_done_ += r.done;
     if (r.lacked_core) pause_team_for_core(); // counted from the steps done
     if (!r.whole) break;
     if (r.stale)
@@ -854,7 +856,7 @@ void Simulation::lean_steps(std::int64_t count) {
       build_layout(lean_team(), PairBlock::lanes);
       team_clock_.reset(team_clock_.threads.size());
       ++team_rebalances_;
-    } else if (team_pause_ == 0)
+    } else if (!r.lacked_core) // else paused: the steps on one thread, then the team again
       break;
     check = false; // as lean_forces() after a rebuild or renewal
   }

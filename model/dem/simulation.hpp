@@ -243,9 +243,10 @@ public:
   // Whether the barriers may pause the team (on by default); off, the team waits for the others however long
   // (a measurement of the team itself, a test that needs its steps).
   void set_team_pauses(bool allowed) { team_pauses_allowed_ = allowed; }
-  std::int64_t team_paused_steps() const { return team_pause_; } // left
-  std::int64_t team_pauses() const { return team_pauses_; }      // asked by the barriers so far
-  bool team_watch_readable() const { return watch_.readable(); } // false: the delays cannot be read
+  std::int64_t team_paused_steps() const { return team_pause_; }    // left
+  std::int64_t team_pauses() const { return team_pauses_; }         // asked by the barriers so far
+  std::int64_t team_steps_done() const { return team_steps_done_; } // lean steps the team took in one region
+  bool team_watch_readable() const { return watch_.readable(); }    // false: the delays cannot be read
 
   // Restart: replaces the packing (positions as stored, not refolded) and the dynamic state exactly, so the
   // run continues bitwise as the one that was saved. Construct with the saved law and params (skin set to
@@ -348,7 +349,7 @@ private:
   // outlasted it, the waiting thread asks watch_ whether the others lack a core; if so the team pauses.
   static constexpr std::chrono::nanoseconds barrier_spin{50000};
   PartnerCoreWatch watch_;
-  std::int64_t team_pause_ = 0, team_pauses_ = 0;
+  std::int64_t team_pause_ = 0, team_pauses_ = 0, team_steps_done_ = 0;
   bool team_pauses_allowed_ = true;
   std::int64_t team_pause_span_ = 0, team_pause_end_ = 0; // the last pause's length, the step it ended at
   void pause_team_for_core();

@@ -343,6 +343,11 @@ TEST_CASE("a team whose other thread shares its core with a busy thread pauses o
   });
   Simulation team = colliding(2000);
   team.run(steps);
+  // With the pauses off the team keeps its own steps: its timed split re-splits from an uneven start.
+  Simulation unpaused = colliding(2000);
+  unpaused.set_team_pauses(false);
+  unpaused.set_team_balance({{0.85, 0.15}, true, 8});
+  unpaused.run(steps);
   stop = true;
   hog.join();
 #pragma omp parallel num_threads(2)
@@ -350,6 +355,11 @@ TEST_CASE("a team whose other thread shares its core with a busy thread pauses o
   REQUIRE(pinned.load() == 3);
   INFO("pauses " << team.team_pauses());
   CHECK(team.team_pauses() > 0);
+  CHECK(team.team_steps_done() < steps - 8); // the first pause's 8 steps at least on one thread
   check_same_end(one, team);
+  CHECK(unpaused.team_pauses() == 0);
+  CHECK(unpaused.team_rebalances() > 0);
+  CHECK(unpaused.team_steps_done() == steps - 1); // all but run()'s first (full) step
+  check_same_end(one, unpaused);
 }
 #endif
