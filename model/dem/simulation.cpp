@@ -608,8 +608,7 @@ template <Simulation::Diagnostics D> Simulation::Totals Simulation::lean_forces(
       if (stride == team && team > 1) watch_.seat(first, team);
       const auto sync = [&] { // every thread of the team takes the same branch
         if (stride == team) {
-          if (barrier.wait(barrier_spin) && team_pauses_allowed_ && watch_.lacks_core(first))
-            lacked.store(true, std::memory_order_relaxed);
+          if (barrier.wait() && others_lack_core(first)) lacked.store(true, std::memory_order_relaxed);
         } else {
 #pragma omp barrier
         }
@@ -742,8 +741,7 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
       watch_.seat(seat.first, team);
       bool lost = false; // this thread found the others without a core: published at its next `moved`
       const auto wait = [&](std::uint32_t ticket) {
-        if (barrier.wait(ticket, barrier_spin) && team_pauses_allowed_ && watch_.lacks_core(seat.first))
-          lost = true;
+        if (barrier.wait(ticket, barrier_spin) && others_lack_core(seat.first)) lost = true;
       };
       const auto add_drift = [&](std::span<const ThreadLayout::Run> runs, PaddedDrift& d) {
         add_drift_of_runs(p, state_, scale, candidates_, candidate_scale_now, runs, d);
@@ -818,7 +816,6 @@ Simulation::TeamSteps Simulation::team_steps(std::int64_t count, bool check) {
 }
 
 void Simulation::pause_team_for_core() {
-  if (!team_pauses_allowed_) return;
   team_pause_span_ = next_team_pause(team_pause_span_, steps_ - team_pause_end_);
   team_pause_ = team_pause_span_;
   team_pause_end_ = steps_ + team_pause_span_;

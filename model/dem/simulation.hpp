@@ -352,6 +352,8 @@ private:
   std::int64_t team_pause_ = 0, team_pauses_ = 0, team_steps_done_ = 0;
   bool team_pauses_allowed_ = true;
   std::int64_t team_pause_span_ = 0, team_pause_end_ = 0; // the last pause's length, the step it ended at
+  // Thread `seat`'s wait outlasted the spin: whether the team should pause (never with the pauses off).
+  bool others_lack_core(int seat) { return team_pauses_allowed_ && watch_.lacks_core(seat); }
   void pause_team_for_core();
   TeamBalance balance_;
   TeamClock team_clock_;

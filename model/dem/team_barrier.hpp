@@ -22,7 +22,7 @@ public:
 
   // Returns when every thread of the team has called it (the n-th time); what each wrote before is then
   // visible to all.
-  void wait() { wait(spin_); }
+  bool wait() { return wait(spin_); }
   // The same, spinning at most `spin` (threads may pass different bounds); true if this wait outlasted it.
   bool wait(std::chrono::nanoseconds spin) { return wait(arrive(), spin); }
   // The same in two halves (a split-phase barrier): arrive() publishes what the thread wrote before it and
