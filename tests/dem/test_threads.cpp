@@ -331,10 +331,13 @@ TEST_CASE("a team whose other thread shares its core with a busy thread pauses o
   const EveryLoopOnTheTeam all;
   constexpr std::int64_t steps = 600;
   const Simulation one = colliding_on_one_thread(steps);
+  // Every thread of OpenMP's pool that may serve as team thread 1 (the pool may hold more than two, from
+  // earlier teams of OMP_NUM_THREADS) goes beside the busy thread; thread 0 (this one) stays apart.
+  constexpr int pool = 8;
   omp_set_num_threads(2);
   std::atomic<int> pinned{0};
-#pragma omp parallel num_threads(2)
-  if (pin(cpus[static_cast<std::size_t>(omp_get_thread_num())])) ++pinned;
+#pragma omp parallel num_threads(pool)
+  if (pin(cpus[omp_get_thread_num() == 0 ? 0 : 1])) ++pinned;
   std::atomic<bool> stop{false};
   std::thread hog([&] {
     if (pin(cpus[1])) ++pinned;
@@ -350,9 +353,9 @@ TEST_CASE("a team whose other thread shares its core with a busy thread pauses o
   unpaused.run(steps);
   stop = true;
   hog.join();
-#pragma omp parallel num_threads(2)
+#pragma omp parallel num_threads(pool)
   pthread_setaffinity_np(pthread_self(), sizeof original, &original);
-  REQUIRE(pinned.load() == 3);
+  REQUIRE(pinned.load() >= 3); // this thread, the hog and at least one pool thread
   INFO("pauses " << team.team_pauses());
   CHECK(team.team_pauses() > 0);
   CHECK(team.team_steps_done() < steps - 8); // the first pause's 8 steps at least on one thread
