@@ -83,14 +83,4 @@ inline double select_bits(bool c, double a, double b) {
                                (std::bit_cast<std::uint64_t>(b) & ~m));
 }
 
-// The target clones of the vectorised kernels (table_kernels.cpp; capillary/fusion.cpp has its own,
-// FUSION_CLONES) where GCC targets x86-64: AVX2 (4 doubles a vector) and the baseline, picked at load time.
-// Neither uses FMA (avx2 does not imply fma), and the element operations and their order are those of the
-// scalar code: the same bits on any CPU.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define WETDEM_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
-#else
-#define WETDEM_VECTOR_CLONES
-#endif
-
 } // namespace wetdem::bridge

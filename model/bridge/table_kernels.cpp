@@ -5,6 +5,7 @@
 #include "bridge/table_kernels.hpp"
 
 #include "bridge/fast_math.hpp"
+#include "core/target_clones.hpp"
 
 #include <algorithm>
 #include <bit>
@@ -236,15 +237,15 @@ template <class Rows>
 }
 } // namespace
 
-// The lookups, each compiled twice where GCC targets x86-64 (WETDEM_VECTOR_CLONES, fast_math.hpp): for AVX2
+// The lookups, each compiled twice where GCC or Clang targets x86-64 (core/target_clones.hpp): for AVX2
 // (the direct path's 3-D contraction takes half the instructions) and for the baseline. Neither uses FMA
 // (this file is built with -ffp-contract=off), so both round identically: the results do not depend on the
 // CPU.
-WETDEM_VECTOR_CLONES BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q) {
+WETDEM_CLONES_AVX2 BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q) {
   const DirectRows rows(t, s);
   return finish(rows, plan(t, rows, q), q);
 }
-WETDEM_VECTOR_CLONES BridgeState slice_lookup(const SuctionSlice& slice, const Query& q) {
+WETDEM_CLONES_AVX2 BridgeState slice_lookup(const SuctionSlice& slice, const Query& q) {
   const SliceRows rows{&slice};
   return finish(rows, plan(*slice.table, rows, q), q);
 }
@@ -311,8 +312,8 @@ alignas(32) constexpr double zero_row[memo::size] = {};
 // the keys, w stencils and outcomes (vector loops: the divisions, square roots and stencils run in vector
 // lanes, each lane with the scalar operations, so the same bits), the contraction of each lane's memo row
 // (four lanes at a time), the answers chosen without a branch (vector loop).
-WETDEM_VECTOR_CLONES void memo_lookup_lanes(const BridgeTable& t, const MemoLanes& in, const PairAnswers& out,
-                                            bool* done) {
+WETDEM_CLONES_AVX2_GNU_VECTORS void memo_lookup_lanes(const BridgeTable& t, const MemoLanes& in,
+                                                      const PairAnswers& out, bool* done) {
   constexpr int nb = memo_batch;
   const int n = in.n;
   const double lo = t.w.lo, inv = t.w.inverse_step();
@@ -403,16 +404,16 @@ WETDEM_VECTOR_CLONES void memo_lookup_lanes(const BridgeTable& t, const MemoLane
   }
 }
 
-WETDEM_VECTOR_CLONES BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q,
-                                                      bool new_key) {
+WETDEM_CLONES_AVX2 BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q,
+                                                    bool new_key) {
   return fill_memo(*slice.table, SliceRows{&slice}, m, q, new_key);
 }
-WETDEM_VECTOR_CLONES BridgeState fill_memo_direct(const BridgeTable& t, double s, PairMemo& m, const Query& q,
-                                                  bool new_key) {
+WETDEM_CLONES_AVX2 BridgeState fill_memo_direct(const BridgeTable& t, double s, PairMemo& m, const Query& q,
+                                                bool new_key) {
   return fill_memo(t, DirectRows(t, s), m, q, new_key);
 }
 
-WETDEM_VECTOR_CLONES void finish_block(const BridgeTable& t, const Block& b, BridgeState* out) {
+WETDEM_CLONES_AVX2 void finish_block(const BridgeTable& t, const Block& b, BridgeState* out) {
   Plan p[block_size];
   if (b.slice) {
     const SliceRows rows{b.slice};

@@ -4,6 +4,7 @@
 #include "capillary/fusion_caps.hpp"
 #include "core/enum_names.hpp"
 #include "core/errors.hpp"
+#include "core/target_clones.hpp"
 #include "dem/deterministic_sum.hpp"
 
 #include <algorithm>
@@ -116,16 +117,11 @@ double fusion_test_angle(const BridgeEnds& b, std::size_t k, bool j_end, FusionA
 }
 
 namespace {
-// The clones of the count's loops where GCC targets x86-64, picked at load time: AVX-512 (x86-64-v4), AVX2
-// and the baseline. The pair loop's AVX-512 form is written with intrinsics (count_fast_avx512: GCC 12 splits
-// AVX-512 vector-extension masks lane by lane). x86-64-v4 has FMA: this file is built with -ffp-contract=off
-// (capillary/CMakeLists.txt), so nothing contracts a * b + c; every clone performs the element operations of
-// the scalar code in its order: the same bits on any CPU.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define FUSION_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
-#else
-#define FUSION_CLONES
-#endif
+// The clones of the count's loops where GCC or Clang targets x86-64 (core/target_clones.hpp): AVX-512
+// (x86-64-v4), AVX2 and the baseline. The pair loop's AVX-512 form is written with intrinsics
+// (count_fast_avx512: GCC 12 splits AVX-512 vector-extension masks lane by lane). x86-64-v4 has FMA: this
+// file is built with -ffp-contract=off (capillary/CMakeLists.txt), so nothing contracts a * b + c; every
+// clone performs the element operations of the scalar code in its order: the same bits on any CPU.
 #if defined(__x86_64__) && (defined(__GNUC__) || defined(__clang__))
 #define WETDEM_FUSION_AVX512 1
 #else
@@ -137,8 +133,8 @@ constexpr double half_pi = 0.5 * std::numbers::pi;
 // The cosines and sines of n angles (np >= n: the padding too), a vector loop. Error <= 1e-15: caps_meet's
 // 1e-12 band holds; the rare angle outside [0, pi/2] is redone by fast_cos_sin (its std::cos / std::sin
 // branch).
-FUSION_CLONES void cos_sin(const double* __restrict angle, double* __restrict cs, double* __restrict sn,
-                           std::size_t n, std::size_t np) {
+WETDEM_CLONES_AVX512_AVX2 void cos_sin(const double* __restrict angle, double* __restrict cs,
+                                       double* __restrict sn, std::size_t n, std::size_t np) {
   std::int64_t outside = 0;
 #pragma omp simd reduction(| : outside)
   for (std::size_t y = 0; y < np; ++y) {
@@ -318,9 +314,9 @@ using LaneMask = decltype(Lanes{} < Lanes{});
 
 // The overlap counts of the ends of particles [p_lo, p_hi) in double precision (caps_meet's test, lane blocks
 // of each particle's own ends), each end's count written at its end code.
-FUSION_CLONES void count_particles(const BridgeIncidence& inc, const BridgeEnds& b, FusionAngleRule rule,
-                                   std::size_t p_lo, std::size_t p_hi, bool avx512, ChunkCaps& caps,
-                                   int* end_overlaps) {
+WETDEM_CLONES_AVX512_AVX2 void count_particles(const BridgeIncidence& inc, const BridgeEnds& b,
+                                               FusionAngleRule rule, std::size_t p_lo, std::size_t p_hi,
+                                               bool avx512, ChunkCaps& caps, int* end_overlaps) {
   const std::size_t lo = inc.offset[p_lo], n = inc.offset[p_hi] - lo;
   caps.gather(inc, b, rule, lo, n);
   const std::uint32_t* end = inc.end.data() + lo;
@@ -425,10 +421,11 @@ inline float lane_t(double angle) {
 
 // The ends of group positions end[0 .. n) into the columns (pads[s]: the pad lanes of slot s), branch-free:
 // a pad reads the end its code names (a real end of its group) and is overwritten.
-FUSION_CLONES void gather_group(const BridgeEnds& b, FusionAngleRule rule,
-                                const std::uint32_t* __restrict end, const std::uint16_t* __restrict pads,
-                                std::size_t n, float* __restrict ux, float* __restrict uy,
-                                float* __restrict uz, float* __restrict t) {
+WETDEM_CLONES_AVX512_AVX2 void gather_group(const BridgeEnds& b, FusionAngleRule rule,
+                                            const std::uint32_t* __restrict end,
+                                            const std::uint16_t* __restrict pads, std::size_t n,
+                                            float* __restrict ux, float* __restrict uy, float* __restrict uz,
+                                            float* __restrict t) {
   const Eigen::Vector3d* normal = b.normal.data();
   for (std::size_t q = 0; q < n; ++q) {
     const bool pad = (pads[q / group_lanes] >> (q % group_lanes) & 1u) != 0;
@@ -513,8 +510,8 @@ gather_group_avx512(const BridgeEnds& b, FusionAngleRule rule, const std::uint32
 // to t^11 and cos t to t^10 by Horner (remainders t^13/13! <= 7e-12, t^12/12! <= 1.2e-10), then cos x =
 // (cos t - sin t) / sqrt 2, sin x = (cos t + sin t) / sqrt 2. Error <= eps = 5e-7 (the rounding of t, of the
 // Horner steps and of the rotation; test_fusion_count checks it over [0, pi/2)).
-FUSION_CLONES void lane_cos_sin(const float* __restrict t, float* __restrict cs, float* __restrict sn,
-                                std::size_t n) {
+WETDEM_CLONES_AVX512_AVX2 void lane_cos_sin(const float* __restrict t, float* __restrict cs,
+                                            float* __restrict sn, std::size_t n) {
   for (std::size_t q = 0; q < n; ++q) {
     const float x = t[q], x2 = x * x;
     const float s =
@@ -555,7 +552,7 @@ struct LaneSlot {
 // The pair test of a group of `slots` slots, every pair of slots a < b in its 16 lanes: each met pair added
 // to both positions' counts. Returns the lanes to count again (a pair within the band, a test angle outside
 // [0, pi/2): a NaN cosine, or a normal beyond the check), as bits.
-FUSION_CLONES unsigned count_group(GroupCaps& caps, std::size_t slots) {
+WETDEM_CLONES_AVX512_AVX2 unsigned count_group(GroupCaps& caps, std::size_t slots) {
   const Columns g{caps.ux, caps.uy, caps.uz, caps.cs, caps.sn};
   std::int32_t* __restrict count = caps.count;
   ILanes bad = {};

@@ -4,6 +4,7 @@
 // order (no contraction into FMA on the clones that have it; square roots and divisions of every lane, the
 // selects keeping the scalar code's choice), so the results are the same bits on any CPU.
 #include "capillary/network_builder.hpp"
+#include "core/target_clones.hpp"
 
 #include <algorithm>
 
@@ -15,15 +16,11 @@
 
 namespace wetdem::capillary::detail {
 
-// Where GCC targets x86-64: clones for AVX-512 (8 lanes), AVX2 (4 lanes) and the baseline, picked at load
-// time. A square root or division costs the divider the same time on 1, 4 or 8 lanes.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define WETDEM_BLOCK_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
-#else
-#define WETDEM_BLOCK_CLONES
-#endif
+// Where GCC or Clang targets x86-64 (core/target_clones.hpp): clones for AVX-512 (8 lanes), AVX2 (4 lanes)
+// and the baseline, picked at load time. A square root or division costs the divider the same time on 1, 4 or
+// 8 lanes.
 
-WETDEM_BLOCK_CLONES void measure_block(QueryBlock& block, bool gaps, double tolerance) {
+WETDEM_CLONES_AVX512_AVX2 void measure_block(QueryBlock& block, bool gaps, double tolerance) {
   const std::size_t n = block.n;
   const double* __restrict x = block.branch[0], * __restrict y = block.branch[1], * __restrict z = block.branch[2];
   double* __restrict nx = block.normal[0], * __restrict ny = block.normal[1], * __restrict nz = block.normal[2];
@@ -62,8 +59,8 @@ template <FusedForce f>
 }
 } // namespace
 
-WETDEM_BLOCK_CLONES void fused_forces(FusedForce f, std::size_t n, const double* pendular, const int* m,
-                                      double* force) {
+WETDEM_CLONES_AVX512_AVX2 void fused_forces(FusedForce f, std::size_t n, const double* pendular, const int* m,
+                                            double* force) {
   switch (f) {
   case FusedForce::pendular:
     return fused_loop<FusedForce::pendular>(n, pendular, m, force);
@@ -74,7 +71,8 @@ WETDEM_BLOCK_CLONES void fused_forces(FusedForce f, std::size_t n, const double*
   }
 }
 
-WETDEM_BLOCK_CLONES void fuse_forces_in_place(FusedForce f, std::size_t n, const int* m, double* force) {
+WETDEM_CLONES_AVX512_AVX2 void fuse_forces_in_place(FusedForce f, std::size_t n, const int* m,
+                                                    double* force) {
   switch (f) {
   case FusedForce::pendular:
     return; // F unchanged
@@ -87,9 +85,9 @@ WETDEM_BLOCK_CLONES void fuse_forces_in_place(FusedForce f, std::size_t n, const
 
 // The three columns as 4-wide vectors (the fourth element unused): column c += f * l_c, element by element
 // the operations of Eigen's sum.noalias() += f * l.transpose().
-WETDEM_BLOCK_CLONES void add_bridge_stress(std::size_t n, const double* force, const Eigen::Vector3d* normal,
-                                           const Eigen::Vector3d* branch, Eigen::Matrix3d& sum,
-                                           double& force_sum) {
+WETDEM_CLONES_AVX512_AVX2 void add_bridge_stress(std::size_t n, const double* force,
+                                                 const Eigen::Vector3d* normal, const Eigen::Vector3d* branch,
+                                                 Eigen::Matrix3d& sum, double& force_sum) {
   using Four = double __attribute__((vector_size(4 * sizeof(double))));
   Four col[3];
   for (int c = 0; c < 3; ++c)
@@ -168,13 +166,14 @@ template <bool with_stress>
 }
 } // namespace
 
-WETDEM_BLOCK_CLONES void add_sorted_bridge_forces(const BridgeNetwork& net, Eigen::Vector3d* particle_force,
-                                                  Eigen::Matrix3d& sum, double& force_sum) {
+WETDEM_CLONES_AVX512_AVX2 void add_sorted_bridge_forces(const BridgeNetwork& net,
+                                                        Eigen::Vector3d* particle_force, Eigen::Matrix3d& sum,
+                                                        double& force_sum) {
   sorted_pass<true>(net, particle_force, &sum, &force_sum);
 }
 
-WETDEM_BLOCK_CLONES void add_sorted_particle_forces(const BridgeNetwork& net,
-                                                    Eigen::Vector3d* particle_force) {
+WETDEM_CLONES_AVX512_AVX2 void add_sorted_particle_forces(const BridgeNetwork& net,
+                                                          Eigen::Vector3d* particle_force) {
   sorted_pass<false>(net, particle_force, nullptr, nullptr);
 }
 

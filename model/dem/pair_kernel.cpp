@@ -1,5 +1,7 @@
 #include "dem/pair_kernel.hpp"
 
+#include "core/target_clones.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -13,15 +15,10 @@
 namespace wetdem::dem {
 
 namespace {
-// The kernel's clones where GCC targets x86-64: AVX-512 (x86-64-v4, 8 doubles a vector, masks for the
-// selects), AVX2 (4 doubles) and the baseline, picked at load time. x86-64-v4 has FMA, but this library is
-// built with -ffp-contract=off (CMakeLists.txt): no clone contracts a * b + c, and add, multiply, divide and
-// sqrt round the same in any lane width: the same bits on any CPU.
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
-#define WETDEM_PAIR_CLONES __attribute__((target_clones("arch=x86-64-v4", "avx2", "default")))
-#else
-#define WETDEM_PAIR_CLONES
-#endif
+// The kernel's clones where GCC or Clang targets x86-64 (core/target_clones.hpp): AVX-512 (x86-64-v4, 8
+// doubles a vector, masks for the selects), AVX2 (4 doubles) and the baseline, picked at load time. x86-64-v4
+// has FMA, but this library is built with -ffp-contract=off (CMakeLists.txt): no clone contracts a * b + c,
+// and add, multiply, divide and sqrt round the same in any lane width: the same bits on any CPU.
 
 constexpr std::size_t lanes = PairBlock::lanes;
 
@@ -154,7 +151,7 @@ void gather(const PairKernelInput& in, const Ends& e, Gathered& g) {
 
 // Every lane as the scalar loop computes one pair (dem/simulation.cpp's history; contact_law.hpp), with the
 // branches as selects. Eigen's Vector3d sums (dot, squaredNorm) run x + y first, then + z.
-WETDEM_PAIR_CLONES void compute(const Gathered& g, const PairKernelInput& in, PairBlock& b) {
+WETDEM_CLONES_AVX512_AVX2 void compute(const Gathered& g, const PairKernelInput& in, PairBlock& b) {
   const double Lx = in.lengths.x(), Ly = in.lengths.y(), Lz = in.lengths.z();
   const double rx = in.strain_rate.x(), ry = in.strain_rate.y(), rz = in.strain_rate.z();
   const double young = in.law.young, alpha = in.law.stiffness_ratio;
