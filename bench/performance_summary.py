@@ -82,7 +82,10 @@ def lammps_rows(d):
             "workload": f"{n:,} spheres",
             "values": "wetdem " + span([get(x, "wetdem", "2", "ms_per_step") for x in reps], "{:.3f}")
                       + " ms on 2 threads; the machine's ceiling (two 1-thread runs at once) " + span(ceiling)
-                      + "x; LAMMPS 2 ranks / 1: " + span(sl) + "x",
+                      + "x; LAMMPS 2 ranks / 1: " + span(sl) + "x; per repetition "
+                      + ", ".join(f"{v:.2f}" for v in sw) + "x, which is "
+                      + ", ".join(f"{v / c:.2f}" if c else "?" for v, c in zip(sw, ceiling))
+                      + " of that repetition's ceiling",
             "ratio": span(sw) + "x", "target": ">= 1.8x", "met": "yes" if min(sw) >= 1.8 else "no",
             "load": span(ld, "{:.1f}"), "reps": str(len(reps))})
     return out
