@@ -36,7 +36,7 @@ function(wetdem_cli_test name)
   set_tests_properties("${T_PREFIX}: ${name}" PROPERTIES LABELS unit)
 endfunction()
 
-foreach(component closedform bridge dem scene capillary hydraulics io verification cli plot install fuzz crosscompiler faults yade slurm)
+foreach(component closedform bridge dem scene capillary hydraulics io verification cli plot install fuzz crosscompiler faults yade slurm clones)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${component}/CMakeLists.txt)
     add_subdirectory(${component})
   endif()

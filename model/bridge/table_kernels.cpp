@@ -241,13 +241,23 @@ template <class Rows>
 // (the direct path's 3-D contraction takes half the instructions) and for the baseline. Neither uses FMA
 // (this file is built with -ffp-contract=off), so both round identically: the results do not depend on the
 // CPU.
-WETDEM_CLONES_AVX2 BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q) {
+namespace { // the clones have internal linkage: see core/target_clones.hpp
+WETDEM_CLONES_AVX2 BridgeState direct_lookup_clones(const BridgeTable& t, double s, const Query& q) {
   const DirectRows rows(t, s);
   return finish(rows, plan(t, rows, q), q);
 }
-WETDEM_CLONES_AVX2 BridgeState slice_lookup(const SuctionSlice& slice, const Query& q) {
+} // namespace
+BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q) {
+  return direct_lookup_clones(t, s, q);
+}
+namespace { // the clones have internal linkage: see core/target_clones.hpp
+WETDEM_CLONES_AVX2 BridgeState slice_lookup_clones(const SuctionSlice& slice, const Query& q) {
   const SliceRows rows{&slice};
   return finish(rows, plan(*slice.table, rows, q), q);
+}
+} // namespace
+BridgeState slice_lookup(const SuctionSlice& slice, const Query& q) {
+  return slice_lookup_clones(slice, q);
 }
 
 // The helpers below take and return 4-wide vectors; always inlined, so no call passes them (GCC and Clang
@@ -257,12 +267,18 @@ WETDEM_CLONES_AVX2 BridgeState slice_lookup(const SuctionSlice& slice, const Que
 #endif
 // Four lanes of 4 doubles (GCC's and Clang's vector extension: one AVX register, two SSE2 halves on the
 // baseline); element by element the scalar operations.
+// No helper takes or returns one by value: Clang 14 rejects such a call from a clone of another instruction
+// set
+// ("AVX vector argument without 'avx' enabled changes the ABI"), even where the call is inlined.
 using Four = double __attribute__((vector_size(4 * sizeof(double))));
-// Four doubles from p (unaligned).
-[[gnu::always_inline]] inline Four load_four(const double* p) {
+// The same at any double's address (packed: loaded unaligned; Clang keeps a vector typedef's own alignment
+// whatever `aligned` says), which may alias the doubles.
+struct [[gnu::packed, gnu::may_alias]] FourAt {
   Four v;
-  std::memcpy(&v, p, sizeof v);
-  return v;
+};
+// Four doubles from p (unaligned), as a reference: a load where its .v is read.
+[[gnu::always_inline]] inline const FourAt& load_four(const double* p) {
+  return *reinterpret_cast<const FourAt*>(p);
 }
 
 // For lanes l = 0..3 of a group: c_l = combine(w_l, node 0, node 1, node 2, node 3) of the memo values
@@ -276,8 +292,8 @@ using Four = double __attribute__((vector_size(4 * sizeof(double))));
   Four c[4];
   for (int l = 0; l < 4; ++l) {
     const double* r = row[l];
-    const Four last = load_four(r + memo::rupture); // rupture gap, node 3's three fields
-    c[l] = load_four(r) * w0[l] + load_four(r + 4) * w1[l] + load_four(r + 8) * w2[l] +
+    const Four last = load_four(r + memo::rupture).v; // rupture gap, node 3's three fields
+    c[l] = load_four(r).v * w0[l] + load_four(r + 4).v * w1[l] + load_four(r + 8).v * w2[l] +
            __builtin_shufflevector(last, last, 1, 2, 3, 0) * w3[l];
   }
   const Four lo01 = __builtin_shufflevector(c[0], c[1], 0, 4, 2, 6),
@@ -290,13 +306,10 @@ using Four = double __attribute__((vector_size(4 * sizeof(double))));
   f[3] = __builtin_shufflevector(hi01, hi23, 2, 3, 6, 7);
 }
 
-// The comparisons of two Four (-1: true, 0: false per element), and what they select.
+// The comparisons of two Four (-1: true, 0: false per element); `m ? a : b` selects element by element.
 using Mask = long long __attribute__((vector_size(4 * sizeof(double))));
-[[gnu::always_inline]] inline Four select(Mask m, Four a, Four b) {
-  return std::bit_cast<Four>((std::bit_cast<Mask>(a) & m) | (std::bit_cast<Mask>(b) & ~m));
-}
 // The first min(count, 4) elements of v to p.
-[[gnu::always_inline]] inline void store_lanes(Four v, double* p, int count) {
+[[gnu::always_inline]] inline void store_lanes(const Four& v, double* p, int count) {
   if (count >= 4) {
     std::memcpy(p, &v, sizeof v);
     return;
@@ -312,8 +325,9 @@ alignas(32) constexpr double zero_row[memo::size] = {};
 // the keys, w stencils and outcomes (vector loops: the divisions, square roots and stencils run in vector
 // lanes, each lane with the scalar operations, so the same bits), the contraction of each lane's memo row
 // (four lanes at a time), the answers chosen without a branch (vector loop).
-WETDEM_CLONES_AVX2_GNU_VECTORS void memo_lookup_lanes(const BridgeTable& t, const MemoLanes& in,
-                                                      const PairAnswers& out, bool* done) {
+namespace { // the clones have internal linkage: see core/target_clones.hpp
+WETDEM_CLONES_AVX2 void memo_lookup_lanes_clones(const BridgeTable& t, const MemoLanes& in,
+                                                 const PairAnswers& out, bool* done) {
   constexpr int nb = memo_batch;
   const int n = in.n;
   const double lo = t.w.lo, inv = t.w.inverse_step();
@@ -323,9 +337,10 @@ WETDEM_CLONES_AVX2_GNU_VECTORS void memo_lookup_lanes(const BridgeTable& t, cons
   alignas(32) double r1[nb], r2[nb], gap_in[nb];
   if (n == nb) {
     for (int i = 0; i < nb; i += 4) { // four at a time (a loop the compiler would make into calls)
-      store_lanes(load_four(in.r1 + i), r1 + i, 4);
-      store_lanes(load_four(in.r2 + i), r2 + i, 4);
-      store_lanes(load_four(in.gap + i), gap_in + i, 4);
+      const Four a = load_four(in.r1 + i).v, b = load_four(in.r2 + i).v, g = load_four(in.gap + i).v;
+      store_lanes(a, r1 + i, 4); // copies: a reference to .v would claim its vector's alignment
+      store_lanes(b, r2 + i, 4);
+      store_lanes(g, gap_in + i, 4);
     }
   } else {
     for (int i = 0; i < nb; ++i) {
@@ -391,29 +406,44 @@ WETDEM_CLONES_AVX2_GNU_VECTORS void memo_lookup_lanes(const BridgeTable& t, cons
   // The answers, four lanes at a time: scaled_force() (the same products), the filling angles in the pair's
   // order, all 0 past rupture (bit masks: the outcomes alternate at random); no volume (law.hpp).
   for (int i = 0; i < n; i += 4) {
-    const Four g = load_four(gap + i), r = load_four(rupture + i), a = load_four(rs + i);
-    const Mask exists = ~(g > r), first_small = load_four(r1 + i) <= load_four(r2 + i);
+    const Four g = load_four(gap + i).v, r = load_four(rupture + i).v, a = load_four(rs + i).v;
+    const Mask exists = ~(g > r), first_small = load_four(r1 + i).v <= load_four(r2 + i).v;
     const Four* c = f[i / 4];
     const Four force = (c[0] * c[0]) * (in.gamma * a);
-    const Four a1 = select(first_small, c[1], c[2]), a2 = select(first_small, c[2], c[1]);
+    const Four a1 = first_small ? c[1] : c[2], a2 = first_small ? c[2] : c[1];
     const Four zero = {0.0, 0.0, 0.0, 0.0};
-    store_lanes(select(exists, force, zero), out.force + i, n - i);
-    store_lanes(select(exists, a1, zero), out.filling_angle_1 + i, n - i);
-    store_lanes(select(exists, a2, zero), out.filling_angle_2 + i, n - i);
+    store_lanes(exists ? force : zero, out.force + i, n - i);
+    store_lanes(exists ? a1 : zero, out.filling_angle_1 + i, n - i);
+    store_lanes(exists ? a2 : zero, out.filling_angle_2 + i, n - i);
     store_lanes(r, out.rupture_gap + i, n - i);
   }
 }
+} // namespace
+void memo_lookup_lanes(const BridgeTable& t, const MemoLanes& in, const PairAnswers& out, bool* done) {
+  memo_lookup_lanes_clones(t, in, out, done);
+}
 
-WETDEM_CLONES_AVX2 BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q,
-                                                    bool new_key) {
+namespace { // the clones have internal linkage: see core/target_clones.hpp
+WETDEM_CLONES_AVX2 BridgeState fill_memo_from_slice_clones(const SuctionSlice& slice, PairMemo& m,
+                                                           const Query& q, bool new_key) {
   return fill_memo(*slice.table, SliceRows{&slice}, m, q, new_key);
 }
-WETDEM_CLONES_AVX2 BridgeState fill_memo_direct(const BridgeTable& t, double s, PairMemo& m, const Query& q,
-                                                bool new_key) {
+} // namespace
+BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q, bool new_key) {
+  return fill_memo_from_slice_clones(slice, m, q, new_key);
+}
+namespace { // the clones have internal linkage: see core/target_clones.hpp
+WETDEM_CLONES_AVX2 BridgeState fill_memo_direct_clones(const BridgeTable& t, double s, PairMemo& m,
+                                                       const Query& q, bool new_key) {
   return fill_memo(t, DirectRows(t, s), m, q, new_key);
 }
+} // namespace
+BridgeState fill_memo_direct(const BridgeTable& t, double s, PairMemo& m, const Query& q, bool new_key) {
+  return fill_memo_direct_clones(t, s, m, q, new_key);
+}
 
-WETDEM_CLONES_AVX2 void finish_block(const BridgeTable& t, const Block& b, BridgeState* out) {
+namespace { // the clones have internal linkage: see core/target_clones.hpp
+WETDEM_CLONES_AVX2 void finish_block_clones(const BridgeTable& t, const Block& b, BridgeState* out) {
   Plan p[block_size];
   if (b.slice) {
     const SliceRows rows{b.slice};
@@ -430,6 +460,10 @@ WETDEM_CLONES_AVX2 void finish_block(const BridgeTable& t, const Block& b, Bridg
   }
   for (int i = 0; i < b.n; ++i)
     out[b.index[i]] = finish(rows[i], p[i], b.q[i]);
+}
+} // namespace
+void finish_block(const BridgeTable& t, const Block& b, BridgeState* out) {
+  finish_block_clones(t, b, out);
 }
 
 double scaled_rupture_gap(const BridgeTable& t, double k, double s) {

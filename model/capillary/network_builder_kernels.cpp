@@ -20,7 +20,8 @@ namespace wetdem::capillary::detail {
 // and the baseline, picked at load time. A square root or division costs the divider the same time on 1, 4 or
 // 8 lanes.
 
-WETDEM_CLONES_AVX512_AVX2 void measure_block(QueryBlock& block, bool gaps, double tolerance) {
+namespace { // the clones have internal linkage: see core/target_clones.hpp
+WETDEM_CLONES_AVX512_AVX2 void measure_block_clones(QueryBlock& block, bool gaps, double tolerance) {
   const std::size_t n = block.n;
   const double* __restrict x = block.branch[0], * __restrict y = block.branch[1], * __restrict z = block.branch[2];
   double* __restrict nx = block.normal[0], * __restrict ny = block.normal[1], * __restrict nz = block.normal[2];
@@ -43,6 +44,10 @@ WETDEM_CLONES_AVX512_AVX2 void measure_block(QueryBlock& block, bool gaps, doubl
       nz[q] = d > 0.0 ? z[q] / d : z[q];
     }
 }
+} // namespace
+void measure_block(QueryBlock& block, bool gaps, double tolerance) {
+  measure_block_clones(block, gaps, tolerance);
+}
 
 namespace {
 template <FusedForce f>
@@ -59,8 +64,9 @@ template <FusedForce f>
 }
 } // namespace
 
-WETDEM_CLONES_AVX512_AVX2 void fused_forces(FusedForce f, std::size_t n, const double* pendular, const int* m,
-                                            double* force) {
+namespace { // the clones have internal linkage: see core/target_clones.hpp
+WETDEM_CLONES_AVX512_AVX2 void fused_forces_clones(FusedForce f, std::size_t n, const double* pendular,
+                                                   const int* m, double* force) {
   switch (f) {
   case FusedForce::pendular:
     return fused_loop<FusedForce::pendular>(n, pendular, m, force);
@@ -70,9 +76,14 @@ WETDEM_CLONES_AVX512_AVX2 void fused_forces(FusedForce f, std::size_t n, const d
     return fused_loop<FusedForce::reduced>(n, pendular, m, force);
   }
 }
+} // namespace
+void fused_forces(FusedForce f, std::size_t n, const double* pendular, const int* m, double* force) {
+  fused_forces_clones(f, n, pendular, m, force);
+}
 
-WETDEM_CLONES_AVX512_AVX2 void fuse_forces_in_place(FusedForce f, std::size_t n, const int* m,
-                                                    double* force) {
+namespace { // the clones have internal linkage: see core/target_clones.hpp
+WETDEM_CLONES_AVX512_AVX2 void fuse_forces_in_place_clones(FusedForce f, std::size_t n, const int* m,
+                                                           double* force) {
   switch (f) {
   case FusedForce::pendular:
     return; // F unchanged
@@ -82,12 +93,18 @@ WETDEM_CLONES_AVX512_AVX2 void fuse_forces_in_place(FusedForce f, std::size_t n,
     return fused_in_place<FusedForce::reduced>(n, m, force);
   }
 }
+} // namespace
+void fuse_forces_in_place(FusedForce f, std::size_t n, const int* m, double* force) {
+  fuse_forces_in_place_clones(f, n, m, force);
+}
 
 // The three columns as 4-wide vectors (the fourth element unused): column c += f * l_c, element by element
 // the operations of Eigen's sum.noalias() += f * l.transpose().
-WETDEM_CLONES_AVX512_AVX2 void add_bridge_stress(std::size_t n, const double* force,
-                                                 const Eigen::Vector3d* normal, const Eigen::Vector3d* branch,
-                                                 Eigen::Matrix3d& sum, double& force_sum) {
+namespace { // the clones have internal linkage: see core/target_clones.hpp
+WETDEM_CLONES_AVX512_AVX2 void add_bridge_stress_clones(std::size_t n, const double* force,
+                                                        const Eigen::Vector3d* normal,
+                                                        const Eigen::Vector3d* branch, Eigen::Matrix3d& sum,
+                                                        double& force_sum) {
   using Four = double __attribute__((vector_size(4 * sizeof(double))));
   Four col[3];
   for (int c = 0; c < 3; ++c)
@@ -106,6 +123,11 @@ WETDEM_CLONES_AVX512_AVX2 void add_bridge_stress(std::size_t n, const double* fo
     for (int r = 0; r < 3; ++r)
       sum(r, c) = col[c][r];
   force_sum = total;
+}
+} // namespace
+void add_bridge_stress(std::size_t n, const double* force, const Eigen::Vector3d* normal,
+                       const Eigen::Vector3d* branch, Eigen::Matrix3d& sum, double& force_sum) {
+  add_bridge_stress_clones(n, force, normal, branch, sum, force_sum);
 }
 
 bool sorted_by_first_end(const BridgeEnds& ends) {
@@ -166,15 +188,26 @@ template <bool with_stress>
 }
 } // namespace
 
-WETDEM_CLONES_AVX512_AVX2 void add_sorted_bridge_forces(const BridgeNetwork& net,
-                                                        Eigen::Vector3d* particle_force, Eigen::Matrix3d& sum,
-                                                        double& force_sum) {
+namespace { // the clones have internal linkage: see core/target_clones.hpp
+WETDEM_CLONES_AVX512_AVX2 void add_sorted_bridge_forces_clones(const BridgeNetwork& net,
+                                                               Eigen::Vector3d* particle_force,
+                                                               Eigen::Matrix3d& sum, double& force_sum) {
   sorted_pass<true>(net, particle_force, &sum, &force_sum);
 }
+} // namespace
+void add_sorted_bridge_forces(const BridgeNetwork& net, Eigen::Vector3d* particle_force, Eigen::Matrix3d& sum,
+                              double& force_sum) {
+  add_sorted_bridge_forces_clones(net, particle_force, sum, force_sum);
+}
 
-WETDEM_CLONES_AVX512_AVX2 void add_sorted_particle_forces(const BridgeNetwork& net,
-                                                          Eigen::Vector3d* particle_force) {
+namespace { // the clones have internal linkage: see core/target_clones.hpp
+WETDEM_CLONES_AVX512_AVX2 void add_sorted_particle_forces_clones(const BridgeNetwork& net,
+                                                                 Eigen::Vector3d* particle_force) {
   sorted_pass<false>(net, particle_force, nullptr, nullptr);
+}
+} // namespace
+void add_sorted_particle_forces(const BridgeNetwork& net, Eigen::Vector3d* particle_force) {
+  add_sorted_particle_forces_clones(net, particle_force);
 }
 
 } // namespace wetdem::capillary::detail
