@@ -235,41 +235,27 @@ template <class Rows>
   m.tag = p.sw.first;
   return from_memo_row(m.values, p.sw, p.rupture, q);
 }
-} // namespace
 
 // The lookups, each compiled twice where GCC or Clang targets x86-64 (core/target_clones.hpp): for AVX2
 // (the direct path's 3-D contraction takes half the instructions) and for the baseline. Neither uses FMA
 // (this file is built with -ffp-contract=off), so both round identically: the results do not depend on the
 // CPU.
-namespace { // the clones have internal linkage: see core/target_clones.hpp
 WETDEM_CLONES_AVX2 BridgeState direct_lookup_clones(const BridgeTable& t, double s, const Query& q) {
   const DirectRows rows(t, s);
   return finish(rows, plan(t, rows, q), q);
 }
-} // namespace
-BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q) {
-  return direct_lookup_clones(t, s, q);
-}
-namespace { // the clones have internal linkage: see core/target_clones.hpp
 WETDEM_CLONES_AVX2 BridgeState slice_lookup_clones(const SuctionSlice& slice, const Query& q) {
   const SliceRows rows{&slice};
   return finish(rows, plan(*slice.table, rows, q), q);
 }
-} // namespace
-BridgeState slice_lookup(const SuctionSlice& slice, const Query& q) {
-  return slice_lookup_clones(slice, q);
-}
 
-// The helpers below take and return 4-wide vectors; always inlined, so no call passes them (GCC and Clang
-// warn that such a call's ABI would differ without AVX).
-#if defined(__GNUC__) // GCC and Clang
+#if defined(__GNUC__) // GCC and Clang: their notes on 4-wide vectors and the AVX ABI
 #pragma GCC diagnostic ignored "-Wpsabi"
 #endif
 // Four lanes of 4 doubles (GCC's and Clang's vector extension: one AVX register, two SSE2 halves on the
-// baseline); element by element the scalar operations.
-// No helper takes or returns one by value: Clang 14 rejects such a call from a clone of another instruction
-// set
-// ("AVX vector argument without 'avx' enabled changes the ABI"), even where the call is inlined.
+// baseline); element by element the scalar operations. No helper below takes or returns one by value: Clang
+// 14 rejects such a call inside a clone ("AVX vector argument without 'avx' enabled changes the ABI"), even
+// where the call is inlined.
 using Four = double __attribute__((vector_size(4 * sizeof(double))));
 // The same at any double's address (packed: loaded unaligned; Clang keeps a vector typedef's own alignment
 // whatever `aligned` says), which may alias the doubles.
@@ -325,7 +311,6 @@ alignas(32) constexpr double zero_row[memo::size] = {};
 // the keys, w stencils and outcomes (vector loops: the divisions, square roots and stencils run in vector
 // lanes, each lane with the scalar operations, so the same bits), the contraction of each lane's memo row
 // (four lanes at a time), the answers chosen without a branch (vector loop).
-namespace { // the clones have internal linkage: see core/target_clones.hpp
 WETDEM_CLONES_AVX2 void memo_lookup_lanes_clones(const BridgeTable& t, const MemoLanes& in,
                                                  const PairAnswers& out, bool* done) {
   constexpr int nb = memo_batch;
@@ -418,31 +403,16 @@ WETDEM_CLONES_AVX2 void memo_lookup_lanes_clones(const BridgeTable& t, const Mem
     store_lanes(r, out.rupture_gap + i, n - i);
   }
 }
-} // namespace
-void memo_lookup_lanes(const BridgeTable& t, const MemoLanes& in, const PairAnswers& out, bool* done) {
-  memo_lookup_lanes_clones(t, in, out, done);
-}
 
-namespace { // the clones have internal linkage: see core/target_clones.hpp
 WETDEM_CLONES_AVX2 BridgeState fill_memo_from_slice_clones(const SuctionSlice& slice, PairMemo& m,
                                                            const Query& q, bool new_key) {
   return fill_memo(*slice.table, SliceRows{&slice}, m, q, new_key);
 }
-} // namespace
-BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q, bool new_key) {
-  return fill_memo_from_slice_clones(slice, m, q, new_key);
-}
-namespace { // the clones have internal linkage: see core/target_clones.hpp
 WETDEM_CLONES_AVX2 BridgeState fill_memo_direct_clones(const BridgeTable& t, double s, PairMemo& m,
                                                        const Query& q, bool new_key) {
   return fill_memo(t, DirectRows(t, s), m, q, new_key);
 }
-} // namespace
-BridgeState fill_memo_direct(const BridgeTable& t, double s, PairMemo& m, const Query& q, bool new_key) {
-  return fill_memo_direct_clones(t, s, m, q, new_key);
-}
 
-namespace { // the clones have internal linkage: see core/target_clones.hpp
 WETDEM_CLONES_AVX2 void finish_block_clones(const BridgeTable& t, const Block& b, BridgeState* out) {
   Plan p[block_size];
   if (b.slice) {
@@ -461,7 +431,25 @@ WETDEM_CLONES_AVX2 void finish_block_clones(const BridgeTable& t, const Block& b
   for (int i = 0; i < b.n; ++i)
     out[b.index[i]] = finish(rows[i], p[i], b.q[i]);
 }
+
 } // namespace
+
+// What other files call: the clones above have internal linkage (core/target_clones.hpp).
+BridgeState direct_lookup(const BridgeTable& t, double s, const Query& q) {
+  return direct_lookup_clones(t, s, q);
+}
+BridgeState slice_lookup(const SuctionSlice& slice, const Query& q) {
+  return slice_lookup_clones(slice, q);
+}
+void memo_lookup_lanes(const BridgeTable& t, const MemoLanes& in, const PairAnswers& out, bool* done) {
+  memo_lookup_lanes_clones(t, in, out, done);
+}
+BridgeState fill_memo_from_slice(const SuctionSlice& slice, PairMemo& m, const Query& q, bool new_key) {
+  return fill_memo_from_slice_clones(slice, m, q, new_key);
+}
+BridgeState fill_memo_direct(const BridgeTable& t, double s, PairMemo& m, const Query& q, bool new_key) {
+  return fill_memo_direct_clones(t, s, m, q, new_key);
+}
 void finish_block(const BridgeTable& t, const Block& b, BridgeState* out) {
   finish_block_clones(t, b, out);
 }

@@ -20,7 +20,7 @@ namespace wetdem::capillary::detail {
 // and the baseline, picked at load time. A square root or division costs the divider the same time on 1, 4 or
 // 8 lanes.
 
-namespace { // the clones have internal linkage: see core/target_clones.hpp
+namespace {
 WETDEM_CLONES_AVX512_AVX2 void measure_block_clones(QueryBlock& block, bool gaps, double tolerance) {
   const std::size_t n = block.n;
   const double* __restrict x = block.branch[0], * __restrict y = block.branch[1], * __restrict z = block.branch[2];
@@ -44,12 +44,7 @@ WETDEM_CLONES_AVX512_AVX2 void measure_block_clones(QueryBlock& block, bool gaps
       nz[q] = d > 0.0 ? z[q] / d : z[q];
     }
 }
-} // namespace
-void measure_block(QueryBlock& block, bool gaps, double tolerance) {
-  measure_block_clones(block, gaps, tolerance);
-}
 
-namespace {
 template <FusedForce f>
 [[gnu::always_inline]] inline void fused_loop(std::size_t n, const double* __restrict pendular,
                                               const int* __restrict m, double* __restrict force) {
@@ -62,9 +57,7 @@ template <FusedForce f>
   for (std::size_t k = 0; k < n; ++k)
     force[k] = fused_force(f, force[k], static_cast<double>(m[k]));
 }
-} // namespace
 
-namespace { // the clones have internal linkage: see core/target_clones.hpp
 WETDEM_CLONES_AVX512_AVX2 void fused_forces_clones(FusedForce f, std::size_t n, const double* pendular,
                                                    const int* m, double* force) {
   switch (f) {
@@ -76,12 +69,7 @@ WETDEM_CLONES_AVX512_AVX2 void fused_forces_clones(FusedForce f, std::size_t n, 
     return fused_loop<FusedForce::reduced>(n, pendular, m, force);
   }
 }
-} // namespace
-void fused_forces(FusedForce f, std::size_t n, const double* pendular, const int* m, double* force) {
-  fused_forces_clones(f, n, pendular, m, force);
-}
 
-namespace { // the clones have internal linkage: see core/target_clones.hpp
 WETDEM_CLONES_AVX512_AVX2 void fuse_forces_in_place_clones(FusedForce f, std::size_t n, const int* m,
                                                            double* force) {
   switch (f) {
@@ -93,14 +81,9 @@ WETDEM_CLONES_AVX512_AVX2 void fuse_forces_in_place_clones(FusedForce f, std::si
     return fused_in_place<FusedForce::reduced>(n, m, force);
   }
 }
-} // namespace
-void fuse_forces_in_place(FusedForce f, std::size_t n, const int* m, double* force) {
-  fuse_forces_in_place_clones(f, n, m, force);
-}
 
 // The three columns as 4-wide vectors (the fourth element unused): column c += f * l_c, element by element
 // the operations of Eigen's sum.noalias() += f * l.transpose().
-namespace { // the clones have internal linkage: see core/target_clones.hpp
 WETDEM_CLONES_AVX512_AVX2 void add_bridge_stress_clones(std::size_t n, const double* force,
                                                         const Eigen::Vector3d* normal,
                                                         const Eigen::Vector3d* branch, Eigen::Matrix3d& sum,
@@ -124,21 +107,7 @@ WETDEM_CLONES_AVX512_AVX2 void add_bridge_stress_clones(std::size_t n, const dou
       sum(r, c) = col[c][r];
   force_sum = total;
 }
-} // namespace
-void add_bridge_stress(std::size_t n, const double* force, const Eigen::Vector3d* normal,
-                       const Eigen::Vector3d* branch, Eigen::Matrix3d& sum, double& force_sum) {
-  add_bridge_stress_clones(n, force, normal, branch, sum, force_sum);
-}
 
-bool sorted_by_first_end(const BridgeEnds& ends) {
-  const int *i = ends.i.data(), *j = ends.j.data();
-  bool sorted = true;
-  for (std::size_t k = 0; k < ends.size(); ++k) // no early exit: the loop vectorises
-    sorted &= (k == 0 || i[k - 1] <= i[k]) & (i[k] <= j[k]);
-  return sorted;
-}
-
-namespace {
 // The one pass over bridges sorted by their first end: the particles' forces (f_i += F n summed in registers
 // over the run of particle i, f_j -= F n) and, `with_stress`, the stress and the force sum.
 template <bool with_stress>
@@ -186,28 +155,47 @@ template <bool with_stress>
     *force_sum = total;
   }
 }
-} // namespace
 
-namespace { // the clones have internal linkage: see core/target_clones.hpp
 WETDEM_CLONES_AVX512_AVX2 void add_sorted_bridge_forces_clones(const BridgeNetwork& net,
                                                                Eigen::Vector3d* particle_force,
                                                                Eigen::Matrix3d& sum, double& force_sum) {
   sorted_pass<true>(net, particle_force, &sum, &force_sum);
 }
-} // namespace
-void add_sorted_bridge_forces(const BridgeNetwork& net, Eigen::Vector3d* particle_force, Eigen::Matrix3d& sum,
-                              double& force_sum) {
-  add_sorted_bridge_forces_clones(net, particle_force, sum, force_sum);
-}
 
-namespace { // the clones have internal linkage: see core/target_clones.hpp
 WETDEM_CLONES_AVX512_AVX2 void add_sorted_particle_forces_clones(const BridgeNetwork& net,
                                                                  Eigen::Vector3d* particle_force) {
   sorted_pass<false>(net, particle_force, nullptr, nullptr);
 }
 } // namespace
+
+// What other files call: the clones above have internal linkage (core/target_clones.hpp).
+void measure_block(QueryBlock& block, bool gaps, double tolerance) {
+  measure_block_clones(block, gaps, tolerance);
+}
+void fused_forces(FusedForce f, std::size_t n, const double* pendular, const int* m, double* force) {
+  fused_forces_clones(f, n, pendular, m, force);
+}
+void fuse_forces_in_place(FusedForce f, std::size_t n, const int* m, double* force) {
+  fuse_forces_in_place_clones(f, n, m, force);
+}
+void add_bridge_stress(std::size_t n, const double* force, const Eigen::Vector3d* normal,
+                       const Eigen::Vector3d* branch, Eigen::Matrix3d& sum, double& force_sum) {
+  add_bridge_stress_clones(n, force, normal, branch, sum, force_sum);
+}
+void add_sorted_bridge_forces(const BridgeNetwork& net, Eigen::Vector3d* particle_force, Eigen::Matrix3d& sum,
+                              double& force_sum) {
+  add_sorted_bridge_forces_clones(net, particle_force, sum, force_sum);
+}
 void add_sorted_particle_forces(const BridgeNetwork& net, Eigen::Vector3d* particle_force) {
   add_sorted_particle_forces_clones(net, particle_force);
+}
+
+bool sorted_by_first_end(const BridgeEnds& ends) {
+  const int *i = ends.i.data(), *j = ends.j.data();
+  bool sorted = true;
+  for (std::size_t k = 0; k < ends.size(); ++k) // no early exit: the loop vectorises
+    sorted &= (k == 0 || i[k - 1] <= i[k]) & (i[k] <= j[k]);
+  return sorted;
 }
 
 } // namespace wetdem::capillary::detail
